@@ -1,0 +1,20 @@
+// `pdsim-dem run SCENE --out DIR`: a scene under its prescribed motion, no middleware.
+#pragma once
+
+#include <string>
+
+namespace pdsim {
+
+struct RunOptions {
+  std::string scene_path;
+  std::string out_dir;
+  std::string backend = "auto";
+  std::string restart;      // checkpoint to continue from
+  bool quiet = false;
+  bool allow_unsafe_step = false;
+};
+
+// Returns the process exit code: 0 done, 2 bad input, 3 a guard stopped the run.
+int run_scene(const RunOptions& options);
+
+}  // namespace pdsim

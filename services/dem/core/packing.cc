@@ -1,0 +1,145 @@
+// Random packing on a jittered cubic lattice: non-overlapping by construction, reproducible from
+// the seed, up to a solid fraction of about 0.45. Under gravity the lowest sites are filled first
+// so that settling is short.
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "dem/core/particle_init.h"
+#include "dem/scene/scene_io.h"
+
+namespace pdsim {
+namespace {
+
+constexpr double kSpacing = 2.1;  // lattice spacing in largest radii: leaves room to jitter
+
+struct Site {
+  V3d p;
+  double height;
+  double key;
+};
+
+double set_max_radius(const ParticleSet& s) { return s.radius() > 0 ? s.radius() : s.radius_max(); }
+
+std::vector<Site> lattice_sites(const ParticleSet& set, const CavitySet& cavities, int cavity,
+                                const V3d& down, std::mt19937_64& rng) {
+  const double r = set_max_radius(set), s = kSpacing * r;
+  V3d lo = cavities.cavities[cavity].lo, hi = cavities.cavities[cavity].hi;
+  if (set.packing().has_region_min()) lo = to_v3(set.packing().region_min());
+  if (set.packing().has_region_max()) hi = to_v3(set.packing().region_max());
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Site> sites;
+  for (double z = lo.z + r; z <= hi.z - r + 1e-12; z += s)
+    for (double y = lo.y + r; y <= hi.y - r + 1e-12; y += s)
+      for (double x = lo.x + r; x <= hi.x - r + 1e-12; x += s) {
+        const V3d p{x, y, z};
+        if (cavities.clearance(cavity, p) < r * 1.0001) continue;
+        sites.push_back({p, dot(p, down), u(rng)});
+      }
+  const bool layered = norm(down) > 0;
+  std::sort(sites.begin(), sites.end(), [layered](const Site& a, const Site& b) {
+    if (layered && std::fabs(a.height - b.height) > 1e-9) return a.height > b.height;
+    return a.key < b.key;
+  });
+  return sites;
+}
+
+uint32_t requested_count(const ParticleSet& set, double cavity_volume_estimate) {
+  if (set.amount_case() == ParticleSet::kCount) return set.count();
+  const double r = set.radius() > 0 ? set.radius() : 0.5 * (set.radius_min() + set.radius_max());
+  return static_cast<uint32_t>(set.fill_fraction() * cavity_volume_estimate / (4.0 / 3.0 * M_PI * r * r * r));
+}
+
+double box_volume(const CavityModel& c) {
+  const V3d d = c.hi - c.lo;
+  return d.x * d.y * d.z;
+}
+
+// Volume of the cavity by counting lattice points (exact enough to turn a fill fraction into a
+// count; the shapes' closed forms live with the scene validation).
+double cavity_volume(const CavitySet& cavities, int cavity) {
+  const CavityModel& c = cavities.cavities[cavity];
+  const int n = 60;
+  const V3d d = c.hi - c.lo;
+  int inside = 0;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const V3d p = c.lo + V3d{d.x * (i + 0.5) / n, d.y * (j + 0.5) / n, d.z * (k + 0.5) / n};
+        if (cavities.clearance(cavity, p) >= 0) ++inside;
+      }
+  return box_volume(c) * inside / (n * n * n);
+}
+
+void place_random(const Scene& scene, int set_index, const CavitySet& cavities, int cavity,
+                  int material, std::vector<ParticleInit>* out) {
+  const ParticleSet& set = scene.particles(set_index);
+  const std::string field = "particles[" + std::to_string(set_index) + "]";
+  if (!cavities.cavities[cavity].bounded &&
+      !(set.packing().has_region_min() && set.packing().has_region_max()))
+    throw SceneError("field `" + field + ".packing`: a random packing in the half-space cavity `" +
+                     set.cavity() + "` needs packing.region_min and region_max (the box to fill)");
+  std::mt19937_64 rng(set.packing().seed());
+  const V3d g = to_v3(scene.gravity());
+  const V3d down = norm(g) > 0 ? unit(g) : V3d{};
+  const std::vector<Site> sites = lattice_sites(set, cavities, cavity, down, rng);
+  const uint32_t count = requested_count(set, cavity_volume(cavities, cavity));
+  if (sites.size() < count)
+    throw SceneError("field `" + field + ".count`: only " + std::to_string(sites.size()) + " of " +
+                     std::to_string(count) + " particles fit in cavity `" + set.cavity() +
+                     "` (lattice packing, spacing 2.1 radii); use fewer or smaller particles, a "
+                     "larger cavity, or place them explicitly");
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double r_max = set_max_radius(set);
+  const double jitter = 0.5 * (kSpacing - 2) * r_max * 0.99;
+  for (uint32_t i = 0; i < count; ++i) {
+    ParticleInit p;
+    p.radius = set.radius() > 0 ? set.radius()
+                                : set.radius_min() + (set.radius_max() - set.radius_min()) * 0.5 * (u(rng) + 1);
+    const V3d jittered = sites[i].p + V3d{u(rng), u(rng), u(rng)} * jitter;
+    p.position = cavities.clearance(cavity, jittered) >= p.radius ? jittered : sites[i].p;
+    p.material = material;
+    p.cavity = cavity;
+    p.set = set_index;
+    out->push_back(p);
+  }
+}
+
+void place_explicit(const ParticleSet& set, int set_index, int cavity, int material,
+                    std::vector<ParticleInit>* out) {
+  for (const ExplicitParticle& e : set.explicit_()) {
+    ParticleInit p;
+    p.position = to_v3(e.position());
+    p.velocity = to_v3(e.velocity());
+    p.spin = to_v3(e.angular_velocity());
+    p.radius = e.radius() > 0 ? e.radius() : set.radius();
+    p.material = material;
+    p.cavity = cavity;
+    p.set = set_index;
+    p.probe = e.probe();
+    out->push_back(p);
+  }
+}
+
+}  // namespace
+
+std::vector<ParticleInit> place_particles(const Scene& scene, const CavitySet& cavities,
+                                          const ContactTable& table) {
+  std::vector<ParticleInit> out;
+  for (int s = 0; s < scene.particles_size(); ++s) {
+    const ParticleSet& set = scene.particles(s);
+    const int cavity = cavities.index(set.cavity());
+    const int material = table.index(set.material());
+    const size_t first = out.size();
+    if (set.explicit__size() > 0)
+      place_explicit(set, s, cavity, material, &out);
+    else
+      place_random(scene, s, cavities, cavity, material, &out);
+    for (uint32_t probe : set.probes())
+      if (first + probe < out.size()) out[first + probe].probe = true;
+  }
+  return out;
+}
+
+}  // namespace pdsim

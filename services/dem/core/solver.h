@@ -1,0 +1,88 @@
+// The particle solver's library API: load a scene, advance an interval under given body
+// kinematics, read the wrench and the energy ledger, checkpoint and restore. The DDS service
+// and the standalone runner both drive it.
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dem/core/kinematics.h"
+#include "dem/core/scene_setup.h"
+#include "results.pb.h"
+#include "scene.pb.h"
+
+namespace pdsim {
+
+enum class Backend { kCpu };
+
+// A guard stopped the run; the solver's state is the one at the offending step.
+class GuardError : public std::runtime_error {
+ public:
+  GuardError(const GuardEvent& event) : std::runtime_error(event.message()), event_(event) {}
+  const GuardEvent& event() const { return event_; }
+
+ private:
+  GuardEvent event_;
+};
+
+struct BodyWrench {
+  V3d force;   // N, world frame: what the particles push on the cavity walls
+  V3d moment;  // N m, about the body reference point, world frame
+};
+
+struct IntervalResult {
+  std::vector<BodyWrench> mean;  // per body, impulse / interval (momentum exchanged exactly)
+  std::vector<BodyWrench> end;   // per body, at the end of the interval
+  EnergyLedger losses;           // dissipation and wall work during the interval
+  uint64_t steps = 0;
+};
+
+// Per particle, in the scene's order (ids are stable across internal re-sorting).
+struct ParticleSnapshot {
+  std::vector<V3d> position, velocity, spin;  // body frame; spin relative to the body
+  std::vector<double> radius;
+  std::vector<int> cavity;
+  std::vector<bool> probe;
+};
+
+struct SolverOptions {
+  Backend backend = Backend::kCpu;
+  bool force_double = false;  // ignore scene.precision
+};
+
+class ParticleSolver {
+ public:
+  explicit ParticleSolver(std::shared_ptr<const SceneSetup> setup) : setup_(std::move(setup)) {}
+  virtual ~ParticleSolver() = default;
+
+  // Throws SceneError for scenes the solver cannot run (with the field and the fix).
+  static std::unique_ptr<ParticleSolver> create(const Scene& scene, const SolverOptions& options = {});
+
+  // Advance by `interval` (a whole number of steps) under the given kinematics.
+  virtual IntervalResult advance(double interval, const KinematicsSource& kinematics) = 0;
+  // The ledger at the current instant (kinetic and potential energy need the body's motion).
+  virtual EnergyLedger ledger(const KinematicsSource& kinematics) const = 0;
+  // Start time and ledger afresh (after settling), keeping the particles where they are.
+  virtual void reset_clock(const KinematicsSource& kinematics) = 0;
+
+  virtual void checkpoint(std::ostream& out) const = 0;
+  virtual void restore(std::istream& in) = 0;  // throws std::runtime_error for a foreign file
+
+  virtual ParticleSnapshot snapshot() const = 0;
+  virtual double time() const = 0;
+  virtual uint64_t steps() const = 0;
+  virtual size_t particle_count() const = 0;
+  virtual std::string backend_name() const = 0;
+  virtual std::string precision_name() const = 0;
+  const SceneSetup& setup() const { return *setup_; }
+  const TimeStepChoice& time_step() const { return setup_->time_step; }
+  double dt() const { return setup_->time_step.dt; }
+
+ protected:
+  std::shared_ptr<const SceneSetup> setup_;
+};
+
+}  // namespace pdsim

@@ -1,0 +1,432 @@
+#include "dem/cpu/cpu_solver.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "dem/core/format.h"
+#include <stdexcept>
+
+namespace pdsim {
+namespace {
+
+constexpr size_t kBlock = 256;             // particles per reduction block
+constexpr uint64_t kReorderInterval = 100; // steps between re-sorts of storage by cell
+
+template <class T>
+WallSurface<T> to_precision(const WallSurface<double>& s) {
+  return {s.kind, V3<T>(s.origin), V3<T>(s.direction), static_cast<T>(s.radius)};
+}
+
+template <class T>
+PairLaw<T> to_precision(const PairLaw<double>& l) {
+  PairLaw<T> o;
+  o.e_star = static_cast<T>(l.e_star); o.g_star = static_cast<T>(l.g_star);
+  o.kn = static_cast<T>(l.kn); o.damping = static_cast<T>(l.damping);
+  o.kt_ratio = static_cast<T>(l.kt_ratio); o.mu = static_cast<T>(l.mu);
+  o.mu_roll = static_cast<T>(l.mu_roll); o.relax_rate = static_cast<T>(l.relax_rate);
+  return o;
+}
+
+V3d rotate(const Mat3d& r, const V3d& v) { return r.apply(v); }
+
+}  // namespace
+
+template <class T>
+CpuSolver<T>::CpuSolver(std::shared_ptr<const SceneSetup> setup)
+    : ParticleSolver(std::move(setup)), config_(setup_->table.config()) {
+  const SceneSetup& s = *setup_;
+  n_materials_ = s.table.size();
+  for (int a = 0; a < n_materials_; ++a)
+    for (int b = 0; b < n_materials_; ++b) laws_.push_back(to_precision<T>(s.table.law(a, b)));
+  for (const WallSurface<double>& w : s.cavities.surfaces) surfaces_.push_back(to_precision<T>(w));
+  for (const CavityModel& c : s.cavities.cavities) {
+    cavity_first_surface_.push_back(c.first_surface);
+    cavity_surface_count_.push_back(c.surface_count);
+    cavity_body_.push_back(c.body);
+  }
+  const size_t n = s.particles.size();
+  for (size_t i = 0; i < n; ++i) {
+    const ParticleInit& q = s.particles[i];
+    const double m = s.table.material(q.material).density() * 4.0 / 3.0 * M_PI * std::pow(q.radius, 3);
+    p_.x.push_back(V3<T>(q.position));
+    p_.v.push_back(V3<T>(q.velocity));
+    p_.w.push_back(s.needs_rotation ? V3<T>(q.spin) : V3<T>{});
+    p_.radius.push_back(static_cast<T>(q.radius));
+    p_.mass.push_back(static_cast<T>(m));
+    p_.inv_mass.push_back(static_cast<T>(1 / m));
+    p_.inv_inertia.push_back(static_cast<T>(1 / (0.4 * m * q.radius * q.radius)));
+    p_.material.push_back(q.material);
+    p_.cavity.push_back(q.cavity);
+    p_.id.push_back(static_cast<int>(i));
+    p_.probe.push_back(q.probe ? 1 : 0);
+  }
+  p_.a.assign(n, V3<T>{});
+  p_.wdot.assign(n, V3<T>{});
+  if (s.needs_history) {
+    p_.partner.assign(n * kMaxContacts, 0);
+    p_.spring.assign(n * kMaxContacts, V3<T>{});
+    p_.contacts.assign(n, 0);
+    new_partner_ = p_.partner;
+    new_spring_ = p_.spring;
+    new_contacts_ = p_.contacts;
+  }
+  grid_.configure(s.cavities, s.particles);
+  kin_.assign(static_cast<size_t>(s.body_count), BodyKinematics{});
+  frame_.assign(static_cast<size_t>(s.body_count), FrameAcceleration<T>{});
+  wrench_.assign(static_cast<size_t>(s.body_count), BodyWrench{});
+  const size_t blocks = (n + kBlock - 1) / kBlock;
+  block_acc_.assign(blocks * (5 + 6 * static_cast<size_t>(s.body_count)), 0.0);
+  block_hit_.assign(blocks, GuardHit{});
+}
+
+template <class T>
+std::string CpuSolver<T>::precision_name() const {
+  return sizeof(T) == sizeof(double) ? "double" : "float";
+}
+
+template <class T>
+void CpuSolver<T>::update_frames(const KinematicsSource& kinematics, double t) {
+  for (size_t b = 0; b < kin_.size(); ++b) {
+    kin_[b] = kinematics.at(static_cast<int>(b), t);
+    const BodyKinematics& k = kin_[b];
+    const Mat3d& r = k.rotation;
+    frame_[b].gravity_minus_origin = V3<T>(r.apply_transpose(setup_->gravity - k.acceleration));
+    frame_[b].omega = V3<T>(r.apply_transpose(k.omega));
+    frame_[b].alpha = V3<T>(r.apply_transpose(k.alpha));
+  }
+}
+
+template <class T>
+V3<T>* CpuSolver<T>::history_slot(size_t i, int partner, GuardHit* hit) {
+  if (p_.partner.empty()) return nullptr;
+  const size_t base = i * kMaxContacts;
+  int& count = new_contacts_[i];
+  if (count >= kMaxContacts) {
+    if (hit->kind == 0) *hit = {static_cast<int>(i), 3, static_cast<double>(count + 1), partner};
+    return nullptr;
+  }
+  V3<T> carried{};
+  for (int k = 0; k < p_.contacts[i]; ++k)
+    if (p_.partner[base + k] == partner) { carried = p_.spring[base + k]; break; }
+  new_partner_[base + count] = partner;
+  new_spring_[base + count] = carried;
+  return &new_spring_[base + count++];
+}
+
+template <class T>
+void CpuSolver<T>::wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit) {
+  const int c = p_.cavity[i];
+  const V3<T> xi = p_.x[i];
+  const T ri = p_.radius[i];
+  V3<T> fw{}, tw{};
+  for (int s = cavity_first_surface_[c]; s < cavity_first_surface_[c] + cavity_surface_count_[c]; ++s) {
+    ContactGeometry<T> g;
+    const T d = surface_distance(surfaces_[s], xi, &g.n);
+    if (d >= ri) continue;
+    if (d < T(0) && hit->kind == 0) *hit = {static_cast<int>(i), 2, static_cast<double>(d), s};
+    g.delta = ri - d;
+    if (g.delta > T(setup_->guards.max_overlap_fraction) * ri && hit->kind == 0)
+      *hit = {static_cast<int>(i), 1, static_cast<double>(g.delta / ri), -1 - s};
+    g.arm_i = d > T(0) ? d : T(0);
+    g.r_eff = ri;
+    g.m_eff = p_.mass[i];
+    const ContactMotion<T> m{p_.v[i], p_.w[i], V3<T>{}};
+    const int wall_material = setup_->cavities.cavities[c].wall_material;
+    const PairLaw<T>& law = laws_[p_.material[i] * n_materials_ + wall_material];
+    const ContactResult<T> r = evaluate_contact(config_, law, g, m, history_slot(i, -1 - s, hit), dt);
+    fw += r.force;
+    tw += r.torque;
+    acc[0] += r.loss_normal; acc[1] += r.loss_tangential;
+    acc[2] += r.loss_sliding; acc[3] += r.loss_rolling;
+    acc[4] += r.elastic;
+  }
+  *f += fw;
+  *tq += tw;
+  // The walls get the opposite force and the opposite angular impulse about the body origin.
+  double* body = acc + 5 + 6 * cavity_body_[c];
+  const V3<T> moment = cross(xi, fw) + tw;
+  body[0] -= fw.x; body[1] -= fw.y; body[2] -= fw.z;
+  body[3] -= moment.x; body[4] -= moment.y; body[5] -= moment.z;
+}
+
+template <class T>
+void CpuSolver<T>::particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit) {
+  const int c = p_.cavity[i];
+  if (!grid_.active(c)) return;
+  const V3<T> xi = p_.x[i];
+  const T ri = p_.radius[i];
+  const T overlap_limit = T(setup_->guards.max_overlap_fraction);
+  grid_.for_each_near(c, xi, [&](int jj) {
+    const size_t j = static_cast<size_t>(jj);
+    if (j == i) return;
+    const V3<T> d = xi - p_.x[j];
+    const T reach = ri + p_.radius[j];
+    const T dist2 = norm2(d);
+    if (dist2 >= reach * reach || dist2 <= T(0)) return;
+    const T dist = std::sqrt(dist2);
+    ContactGeometry<T> g;
+    g.n = d * (T(1) / dist);
+    g.delta = reach - dist;
+    const T r_small = ri < p_.radius[j] ? ri : p_.radius[j];
+    if (g.delta > overlap_limit * r_small && hit->kind == 0)
+      *hit = {static_cast<int>(i), 1, static_cast<double>(g.delta / r_small), p_.id[j]};
+    g.arm_i = ri - T(0.5) * g.delta;
+    g.arm_j = p_.radius[j] - T(0.5) * g.delta;
+    g.r_eff = ri * p_.radius[j] / reach;
+    g.m_eff = p_.mass[i] * p_.mass[j] / (p_.mass[i] + p_.mass[j]);
+    const ContactMotion<T> m{p_.v[i] - p_.v[j], p_.w[i], p_.w[j]};
+    const PairLaw<T>& law = laws_[p_.material[i] * n_materials_ + p_.material[j]];
+    const ContactResult<T> r = evaluate_contact(config_, law, g, m, history_slot(i, p_.id[j], hit), dt);
+    *f += r.force;
+    *tq += r.torque;
+    // Both partners evaluate the contact; each books half of what it stores and loses.
+    acc[0] += 0.5 * r.loss_normal; acc[1] += 0.5 * r.loss_tangential;
+    acc[2] += 0.5 * r.loss_sliding; acc[3] += 0.5 * r.loss_rolling;
+    acc[4] += 0.5 * r.elastic;
+  });
+}
+
+template <class T>
+void CpuSolver<T>::particle_forces(size_t i, T dt, double* acc, GuardHit* hit) {
+  if (!new_contacts_.empty()) new_contacts_[i] = 0;
+  V3<T> f{}, tq{};
+  wall_contacts(i, dt, &f, &tq, acc, hit);
+  particle_contacts(i, dt, &f, &tq, acc, hit);
+  const FrameAcceleration<T>& fr = frame_[cavity_body_[p_.cavity[i]]];
+  p_.a[i] = f * p_.inv_mass[i] + frame_acceleration(fr, p_.x[i], p_.v[i]);
+  if (setup_->needs_rotation) p_.wdot[i] = tq * p_.inv_inertia[i] + frame_spin_acceleration(fr, p_.w[i]);
+}
+
+template <class T>
+typename CpuSolver<T>::StepTotals CpuSolver<T>::compute_forces(T dt) {
+  const size_t n = p_.size(), blocks = block_hit_.size();
+  const size_t stride = 5 + 6 * kin_.size();
+  std::fill(block_acc_.begin(), block_acc_.end(), 0.0);
+#pragma omp parallel for schedule(static)
+  for (size_t b = 0; b < blocks; ++b) {
+    block_hit_[b] = GuardHit{};
+    for (size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i)
+      particle_forces(i, dt, &block_acc_[b * stride], &block_hit_[b]);
+  }
+  for (size_t b = 0; b < blocks; ++b) {
+    const GuardHit& h = block_hit_[b];
+    if (h.kind == 0) continue;
+    std::string msg;
+    const int id = p_.id[h.particle];
+    if (h.kind == 1)
+      msg = strf("overlap of %.3g of the radius with %s %d (limit %g): the "
+                    "step is too large for these impact speeds or stiffness; reduce time_step or "
+                    "raise guards.max_overlap_fraction", h.value, h.partner >= 0 ? "particle" : "wall surface",
+                    h.partner >= 0 ? h.partner : -1 - h.partner, setup_->guards.max_overlap_fraction);
+    else if (h.kind == 2)
+      msg = strf("centre %.3g m outside wall surface %d of cavity `%s`: the "
+                    "particle escaped; reduce the time step or check the initial positions",
+                    -h.value, h.partner, setup_->cavities.cavities[p_.cavity[h.particle]].name.c_str());
+    else
+      msg = strf("more than %d simultaneous contacts: the size ratio is too "
+                    "large for the history store", kMaxContacts);
+    trip(h.kind == 1 ? "overlap" : h.kind == 2 ? "escape" : "contacts", id, msg);
+  }
+  StepTotals t;
+  t.wall.assign(kin_.size(), BodyWrench{});
+  for (size_t b = 0; b < blocks; ++b) {
+    const double* a = &block_acc_[b * stride];
+    for (int k = 0; k < 4; ++k) t.loss[k] += a[k];
+    t.elastic += a[4];
+    for (size_t body = 0; body < kin_.size(); ++body) {
+      const double* w = a + 5 + 6 * body;
+      t.wall[body].force += V3d{w[0], w[1], w[2]};
+      t.wall[body].moment += V3d{w[3], w[4], w[5]};
+    }
+  }
+  if (!new_contacts_.empty()) {
+    p_.partner.swap(new_partner_);
+    p_.spring.swap(new_spring_);
+    p_.contacts.swap(new_contacts_);
+  }
+  return t;
+}
+
+template <class T>
+void CpuSolver<T>::trip(const std::string& guard, int particle, const std::string& message) {
+  GuardEvent e;
+  e.set_guard(guard);
+  e.set_step(step_);
+  e.set_time(time_);
+  e.set_particle(static_cast<uint32_t>(particle));
+  const std::string head = strf("guard `%s` stopped the run at step %llu (t = %.6g s): particle %d: ",
+                guard.c_str(), static_cast<unsigned long long>(step_), time_, particle);
+  e.set_message(head + message);
+  throw GuardError(e);
+}
+
+template <class T>
+void CpuSolver<T>::kick(T half_dt) {
+  const size_t n = p_.size();
+  const bool spin = setup_->needs_rotation;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    p_.v[i] += p_.a[i] * half_dt;
+    if (spin) p_.w[i] += p_.wdot[i] * half_dt;
+  }
+}
+
+template <class T>
+void CpuSolver<T>::check_motion_guards() {
+  const T limit2 = T(setup_->guards.max_speed * setup_->guards.max_speed);
+  for (size_t i = 0; i < p_.size(); ++i) {
+    const T s2 = norm2(p_.v[i]);
+    if (!std::isfinite(s2) || !std::isfinite(norm2(p_.x[i])))
+      trip("nan", p_.id[i], "position or velocity is not finite; reduce the time step");
+    if (s2 > limit2) {
+      const std::string msg = strf("speed %.4g m/s relative to the body exceeds guards.max_speed "
+                    "= %g m/s; reduce the time step or raise the limit", std::sqrt(static_cast<double>(s2)),
+                    setup_->guards.max_speed);
+      trip("speed", p_.id[i], msg);
+    }
+  }
+}
+
+template <class T>
+void CpuSolver<T>::book_step(const StepTotals& totals, double dt) {
+  double power = 0;
+  for (size_t b = 0; b < kin_.size(); ++b) {
+    const BodyKinematics& k = kin_[b];
+    BodyWrench w{rotate(k.rotation, totals.wall[b].force), rotate(k.rotation, totals.wall[b].moment)};
+    // The walls push the particles with -w; they move with V and spin with omega.
+    power -= dot(w.force, k.velocity) + dot(w.moment, k.omega);
+    wrench_[b] = w;
+  }
+  accumulated_.set_wall_work(accumulated_.wall_work() + 0.5 * dt * (wall_power_ + power));
+  wall_power_ = power;
+  accumulated_.set_normal_damping(accumulated_.normal_damping() + totals.loss[0]);
+  accumulated_.set_tangential_damping(accumulated_.tangential_damping() + totals.loss[1]);
+  accumulated_.set_sliding_friction(accumulated_.sliding_friction() + totals.loss[2]);
+  accumulated_.set_rolling(accumulated_.rolling() + totals.loss[3]);
+  elastic_ = totals.elastic;
+}
+
+template <class T>
+void CpuSolver<T>::prime(const KinematicsSource& kinematics) {
+  update_frames(kinematics, time_);
+  grid_.build(p_.x, p_.cavity);
+  const StepTotals t = compute_forces(T(0));
+  const double keep = accumulated_.wall_work();
+  book_step(t, 0.0);
+  accumulated_.set_wall_work(keep);
+  primed_ = true;
+  const EnergyLedger l = ledger(kinematics);
+  accumulated_.set_initial_total(l.kinetic_translation() + l.kinetic_rotation() +
+                                 l.potential_gravity() + l.elastic());
+}
+
+template <class T>
+void CpuSolver<T>::step(const KinematicsSource& kinematics) {
+  const T dt = static_cast<T>(setup_->time_step.dt), half = T(0.5) * dt;
+  kick(half);
+  const size_t n = p_.size();
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) p_.x[i] += p_.v[i] * dt;
+  const double t_new = time_ + setup_->time_step.dt;
+  update_frames(kinematics, t_new);
+  grid_.build(p_.x, p_.cavity);
+  const StepTotals totals = compute_forces(dt);
+  kick(half);
+  time_ = t_new;
+  ++step_;
+  book_step(totals, setup_->time_step.dt);
+  check_motion_guards();
+  if (step_ % kReorderInterval == 0) {
+    grid_.build(p_.x, p_.cavity);
+    if (grid_.order().size() == p_.size()) p_.permute(grid_.order());
+  }
+}
+
+template <class T>
+IntervalResult CpuSolver<T>::advance(double interval, const KinematicsSource& kinematics) {
+  const double dt = setup_->time_step.dt;
+  const double count = std::round(interval / dt);
+  if (count < 1 || std::fabs(count * dt - interval) > 1e-6 * dt) {
+    const std::string msg = strf("advance: interval %.9g s is not a whole number of time steps "
+                  "(dt = %.9g s); choose the coupling interval as n * dt", interval, dt);
+    throw std::invalid_argument(msg);
+  }
+  if (!primed_) prime(kinematics);
+  IntervalResult r;
+  r.mean.assign(kin_.size(), BodyWrench{});
+  const EnergyLedger before = accumulated_;
+  for (uint64_t s = 0; s < static_cast<uint64_t>(count); ++s) {
+    const std::vector<BodyWrench> previous = wrench_;
+    step(kinematics);
+    // Trapezoid of the step-end forces: exactly the momentum velocity Verlet hands over.
+    for (size_t b = 0; b < kin_.size(); ++b) {
+      r.mean[b].force += (previous[b].force + wrench_[b].force) * (0.5 * dt / interval);
+      r.mean[b].moment += (previous[b].moment + wrench_[b].moment) * (0.5 * dt / interval);
+    }
+  }
+  r.end = wrench_;
+  r.steps = static_cast<uint64_t>(count);
+  r.losses.set_wall_work(accumulated_.wall_work() - before.wall_work());
+  r.losses.set_normal_damping(accumulated_.normal_damping() - before.normal_damping());
+  r.losses.set_tangential_damping(accumulated_.tangential_damping() - before.tangential_damping());
+  r.losses.set_sliding_friction(accumulated_.sliding_friction() - before.sliding_friction());
+  r.losses.set_rolling(accumulated_.rolling() - before.rolling());
+  return r;
+}
+
+template <class T>
+EnergyLedger CpuSolver<T>::ledger(const KinematicsSource& kinematics) const {
+  EnergyLedger l = accumulated_;
+  double kt = 0, kr = 0, pot = 0;
+  for (size_t i = 0; i < p_.size(); ++i) {
+    const int body = cavity_body_[p_.cavity[i]];
+    const BodyKinematics k = kinematics.at(body, time_);
+    const V3d omega = k.rotation.apply_transpose(k.omega);
+    const V3d r(p_.x[i]);
+    const V3d v = k.rotation.apply_transpose(k.velocity) + cross(omega, r) + V3d(p_.v[i]);
+    const double m = static_cast<double>(p_.mass[i]);
+    kt += 0.5 * m * norm2(v);
+    if (setup_->needs_rotation) kr += 0.5 / static_cast<double>(p_.inv_inertia[i]) * norm2(V3d(p_.w[i]) + omega);
+    pot -= m * dot(setup_->gravity, k.position + k.rotation.apply(r));
+  }
+  l.set_kinetic_translation(kt);
+  l.set_kinetic_rotation(kr);
+  l.set_potential_gravity(pot);
+  l.set_elastic(primed_ ? elastic_ : 0.0);
+  const double dissipated = l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling();
+  l.set_residual(kt + kr + pot + l.elastic() + dissipated - l.wall_work() - l.initial_total());
+  return l;
+}
+
+template <class T>
+void CpuSolver<T>::reset_clock(const KinematicsSource& kinematics) {
+  time_ = 0;
+  step_ = 0;
+  accumulated_ = EnergyLedger{};
+  primed_ = false;
+  wall_power_ = 0;
+  prime(kinematics);
+}
+
+template <class T>
+ParticleSnapshot CpuSolver<T>::snapshot() const {
+  const size_t n = p_.size();
+  ParticleSnapshot s;
+  s.position.resize(n); s.velocity.resize(n); s.spin.resize(n);
+  s.radius.resize(n); s.cavity.resize(n); s.probe.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(p_.id[i]);
+    s.position[k] = V3d(p_.x[i]);
+    s.velocity[k] = V3d(p_.v[i]);
+    s.spin[k] = V3d(p_.w[i]);
+    s.radius[k] = static_cast<double>(p_.radius[i]);
+    s.cavity[k] = p_.cavity[i];
+    s.probe[k] = p_.probe[i] != 0;
+  }
+  return s;
+}
+
+template class CpuSolver<float>;
+template class CpuSolver<double>;
+
+}  // namespace pdsim

@@ -1,0 +1,85 @@
+// The CPU reference backend (OpenMP). Each particle sums the forces of its own contacts, so no
+// two threads write the same particle; sums over particles run in fixed blocks in a fixed order,
+// so a run is reproducible bit for bit whatever the thread count.
+#pragma once
+
+#include <memory>
+
+#include "dem/core/scene_setup.h"
+#include "dem/core/solver.h"
+#include "dem/cpu/cell_grid.h"
+#include "dem/cpu/particle_arrays.h"
+#include "dem/physics/contact.h"
+#include "dem/physics/frame.h"
+
+namespace pdsim {
+
+template <class T>
+class CpuSolver : public ParticleSolver {
+ public:
+  explicit CpuSolver(std::shared_ptr<const SceneSetup> setup);
+
+  IntervalResult advance(double interval, const KinematicsSource& kinematics) override;
+  EnergyLedger ledger(const KinematicsSource& kinematics) const override;
+  void reset_clock(const KinematicsSource& kinematics) override;
+  void checkpoint(std::ostream& out) const override;
+  void restore(std::istream& in) override;
+  ParticleSnapshot snapshot() const override;
+  double time() const override { return time_; }
+  uint64_t steps() const override { return step_; }
+  size_t particle_count() const override { return p_.size(); }
+  std::string backend_name() const override { return "cpu"; }
+  std::string precision_name() const override;
+
+ private:
+  // Per-step sums, reduced in a fixed order. Layout: losses, elastic, then per body F and M.
+  struct StepTotals {
+    double loss[4] = {0, 0, 0, 0};  // normal, tangential damping, sliding, rolling
+    double elastic = 0;
+    std::vector<BodyWrench> wall;   // body frame: what the particles push on the walls
+  };
+  struct GuardHit {
+    int particle = -1;
+    int kind = 0;  // 0 none, 1 overlap, 2 escape, 3 contacts
+    double value = 0;
+    int partner = 0;
+  };
+
+  void prime(const KinematicsSource& kinematics);
+  void step(const KinematicsSource& kinematics);
+  void update_frames(const KinematicsSource& kinematics, double t);
+  StepTotals compute_forces(T dt);
+  void particle_forces(size_t i, T dt, double* acc, GuardHit* hit);
+  void wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit);
+  void particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit);
+  V3<T>* history_slot(size_t i, int partner, GuardHit* hit);
+  void kick(T half_dt);
+  void check_motion_guards();
+  void book_step(const StepTotals& totals, double dt);
+  [[noreturn]] void trip(const std::string& guard, int particle, const std::string& message);
+
+  ContactConfig config_;
+  int n_materials_ = 0;
+  std::vector<PairLaw<T>> laws_;
+  std::vector<WallSurface<T>> surfaces_;
+  std::vector<int> cavity_first_surface_, cavity_surface_count_, cavity_body_;
+  ParticleArrays<T> p_;
+  std::vector<int> new_partner_, new_contacts_;
+  std::vector<V3<T>> new_spring_;
+  CellGrid grid_;
+
+  std::vector<BodyKinematics> kin_;
+  std::vector<FrameAcceleration<T>> frame_;
+
+  double time_ = 0;
+  uint64_t step_ = 0;
+  bool primed_ = false;
+  EnergyLedger accumulated_;           // wall work and losses since the clock started
+  double elastic_ = 0;
+  double wall_power_ = 0;              // W, at the last force evaluation
+  std::vector<BodyWrench> wrench_;     // world frame, at the last force evaluation
+  std::vector<double> block_acc_;
+  std::vector<GuardHit> block_hit_;
+};
+
+}  // namespace pdsim

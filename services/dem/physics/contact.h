@@ -1,0 +1,79 @@
+// One contact, evaluated from particle i's side: normal, tangential and rolling laws combined,
+// with the energy this step dissipated by each mechanism. Particle-particle and particle-wall
+// contacts both come here (a wall is a partner with no velocity, spin or lever arm).
+#pragma once
+
+#include "dem/physics/normal_contact.h"
+#include "dem/physics/rolling_resistance.h"
+#include "dem/physics/tangential_contact.h"
+
+namespace pdsim {
+
+template <class T>
+struct ContactGeometry {
+  V3<T> n;       // unit normal, from the partner towards i
+  T delta = 0;   // m, overlap (> 0)
+  T arm_i = 0;   // m, centre of i to the contact point
+  T arm_j = 0;   // m, centre of j to the contact point (0 for a wall)
+  T r_eff = 0;   // m, R*
+  T m_eff = 0;   // kg, m*
+};
+
+template <class T>
+struct ContactMotion {
+  V3<T> v_rel;   // m/s, velocity of i's centre minus j's (body frame)
+  V3<T> w_i;     // rad/s, spins relative to the body frame
+  V3<T> w_j;
+};
+
+template <class T>
+struct ContactResult {
+  V3<T> force;    // N, on i
+  V3<T> torque;   // N m, on i about its centre
+  T fn = 0;       // N, normal force magnitude
+  T elastic = 0;  // J, stored (normal + tangential)
+  T loss_normal = 0, loss_tangential = 0, loss_sliding = 0, loss_rolling = 0;  // J this step
+};
+
+template <class T>
+PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairLaw<T>& law,
+                                           const ContactGeometry<T>& g, const ContactMotion<T>& m,
+                                           V3<T>* history, T dt) {
+  ContactResult<T> out;
+  const V3<T> v_contact = m.v_rel - cross(m.w_i * g.arm_i + m.w_j * g.arm_j, g.n);
+  const T v_n = dot(v_contact, g.n);
+  const T delta_dot = -v_n;
+  const NormalResult<T> nr = normal_force(cfg.normal, law, g.delta, delta_dot, g.m_eff, g.r_eff);
+  out.fn = nr.force;
+  out.force = g.n * nr.force;
+  out.elastic = nr.energy;
+  // Damping power is (F - F_elastic) * delta_dot; a clamped force loses the elastic part too.
+  out.loss_normal = (nr.elastic - nr.force) * v_n * dt;
+
+  if (cfg.tangential == TangentialLaw::kNone || law.mu <= T(0)) return out;
+  const V3<T> v_t = v_contact - g.n * v_n;
+  TangentialResult<T> tr;
+  if (cfg.tangential == TangentialLaw::kCoulomb) {
+    const T gamma_t = law.relax_rate * T(2.0 / 7.0) * g.m_eff;
+    tr = coulomb_tangential(v_t, nr.force, law.mu, gamma_t, dt);
+  } else {
+    T kt = 0, ct = 0;
+    tangential_coefficients(cfg.normal, law, g.delta, g.m_eff, g.r_eff, &kt, &ct);
+    tr = mindlin_tangential(history, g.n, v_t, nr.force, law.mu, kt, ct, dt);
+  }
+  out.force += tr.force;
+  out.torque = cross(g.n, tr.force) * (-g.arm_i);
+  out.elastic += tr.spring_energy;
+  out.loss_tangential = tr.damping_loss;
+  out.loss_sliding = tr.sliding_loss;
+
+  if (cfg.rolling == RollingLaw::kNone || law.mu_roll <= T(0)) return out;
+  const T gamma_r = law.relax_rate * T(0.4) * g.m_eff * g.r_eff * g.r_eff;
+  const RollingResult<T> rr =
+      rolling_torque(m.w_i - m.w_j, g.n, nr.force, law.mu_roll, g.r_eff, gamma_r, dt);
+  out.torque += rr.torque;
+  out.loss_rolling = rr.loss;
+  return out;
+}
+
+}  // namespace pdsim
