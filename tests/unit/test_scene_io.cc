@@ -21,7 +21,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Writes `text` to a file of its own under the build tree and returns its path.
 std::string write_scene(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::path(PDSIM_BINARY_DIR) / "test_scene_io";
+  const std::filesystem::path dir = std::filesystem::path(PDSIM_BINARY_DIR) / "scene_files";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / name).string();
   std::ofstream(path) << text;
@@ -130,9 +130,10 @@ TEST(SceneLoad, ReferenceDocExampleIsValid) {
   std::ifstream doc(std::string(PDSIM_SOURCE_DIR) + "/docs/scene-reference.md");
   ASSERT_TRUE(doc) << "docs/scene-reference.md not found";
   const std::string text((std::istreambuf_iterator<char>(doc)), std::istreambuf_iterator<char>());
-  const std::size_t start = text.find("```pbtxt\n");
+  const std::string fence = "```pbtxt\n";
+  const std::size_t start = text.find(fence);
   ASSERT_NE(start, std::string::npos) << "no ```pbtxt block in the scene reference";
-  const std::size_t body = start + 10;
+  const std::size_t body = start + fence.size();
   const std::string example = text.substr(body, text.find("```", body) - body);
   EXPECT_NO_THROW(load_scene_file(write_scene("reference_example.pbtxt", example)));
 }

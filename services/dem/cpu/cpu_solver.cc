@@ -62,6 +62,8 @@ CpuSolver<T>::CpuSolver(std::shared_ptr<const SceneSetup> setup)
   }
   p_.a.assign(n, V3<T>{});
   p_.wdot.assign(n, V3<T>{});
+  p_.v_pred.assign(n, V3<T>{});
+  p_.w_pred.assign(n, V3<T>{});
   if (s.needs_history) {
     p_.partner.assign(n * kMaxContacts, 0);
     p_.spring.assign(n * kMaxContacts, V3<T>{});
@@ -130,7 +132,7 @@ void CpuSolver<T>::wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* ac
     g.arm_i = d > T(0) ? d : T(0);
     g.r_eff = ri;
     g.m_eff = p_.mass[i];
-    const ContactMotion<T> m{p_.v[i], p_.w[i], V3<T>{}};
+    const ContactMotion<T> m{p_.v_pred[i], p_.w_pred[i], V3<T>{}};
     const int wall_material = setup_->cavities.cavities[c].wall_material;
     const PairLaw<T>& law = laws_[p_.material[i] * n_materials_ + wall_material];
     const ContactResult<T> r = evaluate_contact(config_, law, g, m, history_slot(i, -1 - s, hit), dt);
@@ -174,7 +176,7 @@ void CpuSolver<T>::particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double
     g.arm_j = p_.radius[j] - T(0.5) * g.delta;
     g.r_eff = ri * p_.radius[j] / reach;
     g.m_eff = p_.mass[i] * p_.mass[j] / (p_.mass[i] + p_.mass[j]);
-    const ContactMotion<T> m{p_.v[i] - p_.v[j], p_.w[i], p_.w[j]};
+    const ContactMotion<T> m{p_.v_pred[i] - p_.v_pred[j], p_.w_pred[i], p_.w_pred[j]};
     const PairLaw<T>& law = laws_[p_.material[i] * n_materials_ + p_.material[j]];
     const ContactResult<T> r = evaluate_contact(config_, law, g, m, history_slot(i, p_.id[j], hit), dt);
     *f += r.force;
@@ -193,8 +195,9 @@ void CpuSolver<T>::particle_forces(size_t i, T dt, double* acc, GuardHit* hit) {
   wall_contacts(i, dt, &f, &tq, acc, hit);
   particle_contacts(i, dt, &f, &tq, acc, hit);
   const FrameAcceleration<T>& fr = frame_[cavity_body_[p_.cavity[i]]];
-  p_.a[i] = f * p_.inv_mass[i] + frame_acceleration(fr, p_.x[i], p_.v[i]);
-  if (setup_->needs_rotation) p_.wdot[i] = tq * p_.inv_inertia[i] + frame_spin_acceleration(fr, p_.w[i]);
+  p_.a[i] = f * p_.inv_mass[i] + frame_acceleration(fr, p_.x[i], p_.v_pred[i]);
+  if (setup_->needs_rotation)
+    p_.wdot[i] = tq * p_.inv_inertia[i] + frame_spin_acceleration(fr, p_.w_pred[i]);
 }
 
 template <class T>
@@ -272,6 +275,23 @@ void CpuSolver<T>::kick(T half_dt) {
 }
 
 template <class T>
+void CpuSolver<T>::kick_drift_predict(T dt) {
+  const size_t n = p_.size();
+  const bool spin = setup_->needs_rotation;
+  const T half = T(0.5) * dt;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    p_.v[i] += p_.a[i] * half;
+    p_.x[i] += p_.v[i] * dt;
+    p_.v_pred[i] = p_.v[i] + p_.a[i] * half;
+    if (spin) {
+      p_.w[i] += p_.wdot[i] * half;
+      p_.w_pred[i] = p_.w[i] + p_.wdot[i] * half;
+    }
+  }
+}
+
+template <class T>
 void CpuSolver<T>::check_motion_guards() {
   const T limit2 = T(setup_->guards.max_speed * setup_->guards.max_speed);
   for (size_t i = 0; i < p_.size(); ++i) {
@@ -310,6 +330,8 @@ template <class T>
 void CpuSolver<T>::prime(const KinematicsSource& kinematics) {
   update_frames(kinematics, time_);
   grid_.build(p_.x, p_.cavity);
+  p_.v_pred = p_.v;
+  p_.w_pred = p_.w;
   const StepTotals t = compute_forces(T(0));
   const double keep = accumulated_.wall_work();
   book_step(t, 0.0);
@@ -323,10 +345,7 @@ void CpuSolver<T>::prime(const KinematicsSource& kinematics) {
 template <class T>
 void CpuSolver<T>::step(const KinematicsSource& kinematics) {
   const T dt = static_cast<T>(setup_->time_step.dt), half = T(0.5) * dt;
-  kick(half);
-  const size_t n = p_.size();
-#pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i) p_.x[i] += p_.v[i] * dt;
+  kick_drift_predict(dt);
   const double t_new = time_ + setup_->time_step.dt;
   update_frames(kinematics, t_new);
   grid_.build(p_.x, p_.cavity);

@@ -54,6 +54,7 @@ class CpuSolver : public ParticleSolver {
   void particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit);
   V3<T>* history_slot(size_t i, int partner, GuardHit* hit);
   void kick(T half_dt);
+  void kick_drift_predict(T dt);
   void check_motion_guards();
   void book_step(const StepTotals& totals, double dt);
   [[noreturn]] void trip(const std::string& guard, int particle, const std::string& message);

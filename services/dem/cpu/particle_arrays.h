@@ -16,6 +16,9 @@ template <class T>
 struct ParticleArrays {
   std::vector<V3<T>> x, v, w;        // position, velocity, spin relative to the body
   std::vector<V3<T>> a, wdot;        // accelerations at the current step
+  // Velocities predicted for the end of the step (v_n + dt a_n): velocity-dependent forces and
+  // their losses use them, which keeps the damping and its energy booking second order.
+  std::vector<V3<T>> v_pred, w_pred;
   std::vector<T> radius, mass, inv_mass, inv_inertia;
   std::vector<int> material, cavity, id;
   std::vector<uint8_t> probe;
@@ -41,7 +44,7 @@ void permute_vector(std::vector<V>* values, const std::vector<int>& order, int s
 
 template <class T>
 void ParticleArrays<T>::permute(const std::vector<int>& order) {
-  for (auto* vec : {&x, &v, &w, &a, &wdot}) permute_vector(vec, order, 1);
+  for (auto* vec : {&x, &v, &w, &a, &wdot, &v_pred, &w_pred}) permute_vector(vec, order, 1);
   for (auto* vec : {&radius, &mass, &inv_mass, &inv_inertia}) permute_vector(vec, order, 1);
   for (auto* vec : {&material, &cavity, &id, &contacts}) permute_vector(vec, order, 1);
   permute_vector(&probe, order, 1);

@@ -26,12 +26,14 @@ constexpr int kMaxOverlapsReported = 10;
 
 // ---- Values written back as the user wrote them ------------------------------------------
 
-// The shortest %g form that reads back as the same double, with a compact exponent (1e-6).
+// %g as a user would type it, with enough digits to read back as the same double and a
+// compact exponent (1e-6, 2.1e11).
 std::string number(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char text[32];
-  for (int digits = 1; digits <= 17; ++digits) {
+  // At least %g's 6 digits, so that 7800 stays 7800 rather than 7.8e+03.
+  for (int digits = 6; digits <= 17; ++digits) {
     std::snprintf(text, sizeof text, "%.*g", digits, v);
     if (std::strtod(text, nullptr) == v) break;
   }
@@ -848,8 +850,9 @@ class SceneValidator {
     } else {
       add(path + ".fill_fraction", number(set.fill_fraction()),
           "fill_fraction " + number(set.fill_fraction()) + " fills " + rounded(solid / available) +
-              " of " + space + limit +
-              "use a smaller fill_fraction, a bigger cavity or a bigger packing region");
+              " of " + space + limit + "use fill_fraction <= " +
+              rounded(kMaxRandomFraction * available / cavity_volume(*cavity.cavity)) +
+              (has_region(set) ? ", a bigger packing region" : "") + " or a bigger cavity");
     }
   }
 
