@@ -20,7 +20,7 @@ struct TimeStepChoice {
   std::string reason;
 };
 
-constexpr double kDefaultFractionOfContact = 0.04;  // 25 steps per contact
+constexpr double kDefaultFractionOfContact = 0.02;  // 50 steps per contact: elastic energy error < 1e-4 per impact
 constexpr double kDefaultMinStepsPerContact = 10;
 
 // Throws SceneError if the step is unsafe and the scene does not allow it.

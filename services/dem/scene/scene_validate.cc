@@ -266,7 +266,7 @@ class SceneValidator {
       } else {
         check_unique_name(path + ".name", m.name(), "material", &seen, "steel");
       }
-      if (!m.name().empty() && material_names_.count(m.name()) == 0) {
+      if (!m.name().empty() && m.name() != kRigidWall && material_names_.count(m.name()) == 0) {
         material_names_.insert(m.name());
         material_order_.push_back(m.name());
       }
@@ -771,11 +771,12 @@ class SceneValidator {
     return set.packing().has_region_min() || set.packing().has_region_max();
   }
 
+  // True when the packing region (if any) is usable, so the fit can be checked.
   bool check_packing(const std::string& path, const RandomPacking& packing) {
-    const bool settle = check(path + ".settle_time", packing.settle_time(), kNonNegative,
-                              "give the settling time in s, or 0 for the default");
-    const bool region = !packing.has_region_min() && !packing.has_region_max();
-    return (region || check_region(path, packing)) && settle;
+    check(path + ".settle_time", packing.settle_time(), kNonNegative,
+          "give the settling time in s, or 0 for the default");
+    const bool whole_cavity = !packing.has_region_min() && !packing.has_region_max();
+    return whole_cavity || check_region(path, packing);
   }
 
   bool check_region(const std::string& path, const RandomPacking& packing) {
