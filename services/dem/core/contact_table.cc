@@ -82,6 +82,7 @@ void ContactTable::fill_pair(const InteractionPair& pair, int a, int b) {
   law.kn = model_.lsd_stiffness();
   law.kt_ratio = model_.tangential_stiffness_ratio() > 0 ? model_.tangential_stiffness_ratio()
                                                          : 2.0 / 7.0;
+  law.coulomb_viscosity = model_.coulomb_viscosity();
   law.mu = pair.friction();
   law.mu_roll = pair.rolling_friction();
   law.damping = calibrated(config_.normal, pair.restitution());

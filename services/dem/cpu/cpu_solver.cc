@@ -17,15 +17,6 @@ WallSurface<T> to_precision(const WallSurface<double>& s) {
   return {s.kind, V3<T>(s.origin), V3<T>(s.direction), static_cast<T>(s.radius)};
 }
 
-template <class T>
-PairLaw<T> to_precision(const PairLaw<double>& l) {
-  PairLaw<T> o;
-  o.e_star = static_cast<T>(l.e_star); o.g_star = static_cast<T>(l.g_star);
-  o.kn = static_cast<T>(l.kn); o.damping = static_cast<T>(l.damping);
-  o.kt_ratio = static_cast<T>(l.kt_ratio); o.mu = static_cast<T>(l.mu);
-  o.mu_roll = static_cast<T>(l.mu_roll); o.relax_rate = static_cast<T>(l.relax_rate);
-  return o;
-}
 
 V3d rotate(const Mat3d& r, const V3d& v) { return r.apply(v); }
 
@@ -37,7 +28,7 @@ CpuSolver<T>::CpuSolver(std::shared_ptr<const SceneSetup> setup)
   const SceneSetup& s = *setup_;
   n_materials_ = s.table.size();
   for (int a = 0; a < n_materials_; ++a)
-    for (int b = 0; b < n_materials_; ++b) laws_.push_back(to_precision<T>(s.table.law(a, b)));
+    for (int b = 0; b < n_materials_; ++b) laws_.push_back(PairLaw<T>(s.table.law(a, b)));
   for (const WallSurface<double>& w : s.cavities.surfaces) surfaces_.push_back(to_precision<T>(w));
   for (const CavityModel& c : s.cavities.cavities) {
     cavity_first_surface_.push_back(c.first_surface);

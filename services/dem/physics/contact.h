@@ -54,7 +54,8 @@ PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairL
   const V3<T> v_t = v_contact - g.n * v_n;
   TangentialResult<T> tr;
   if (cfg.tangential == TangentialLaw::kCoulomb) {
-    const T gamma_t = law.relax_rate * T(2.0 / 7.0) * g.m_eff;
+    const T gamma_t = law.coulomb_viscosity > T(0) ? law.coulomb_viscosity
+                                                   : law.relax_rate * T(2.0 / 7.0) * g.m_eff;
     tr = coulomb_tangential(v_t, nr.force, law.mu, gamma_t, dt);
   } else {
     T kt = 0, ct = 0;

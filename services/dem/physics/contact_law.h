@@ -19,6 +19,13 @@ struct ContactConfig {
 
 template <class T>
 struct PairLaw {
+  PairLaw() = default;
+  template <class U>  // the same coefficients in another precision
+  explicit PairLaw(const PairLaw<U>& o)
+      : e_star(T(o.e_star)), g_star(T(o.g_star)), kn(T(o.kn)), damping(T(o.damping)),
+        kt_ratio(T(o.kt_ratio)), mu(T(o.mu)), mu_roll(T(o.mu_roll)), relax_rate(T(o.relax_rate)),
+        coulomb_viscosity(T(o.coulomb_viscosity)) {}
+
   T e_star = 0;      // Pa, effective Young's modulus (Hertz)
   T g_star = 0;      // Pa, effective shear modulus (Mindlin with Hertz)
   T kn = 0;          // N/m, normal stiffness (LSD)
@@ -29,6 +36,8 @@ struct PairLaw {
   T mu_roll = 0;     // rolling friction
   T relax_rate = 0;  // 1/s: the history-free Coulomb and rolling laws are viscous below their cap,
                      // with a relaxation time of a tenth of the shortest contact duration
+  T coulomb_viscosity = 0;  // N s/m: when > 0, the history-free Coulomb law's gamma_t for every
+                            // contact (as LIGGGHTS' gammat), instead of the relaxation rule
 };
 
 }  // namespace pdsim
