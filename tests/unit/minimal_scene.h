@@ -4,7 +4,7 @@
 
 namespace pdsim {
 
-inline constexpr const char* kMinimalScene = R"pb(
+inline constexpr const char* kMinimalScene = R"scene(
 name: "minimal"
 material { name: "steel" density: 7800 youngs_modulus: 2.1e11 poisson_ratio: 0.3 }
 interaction { material_a: "steel" material_b: "steel" restitution: 0.8 friction: 0.3 }
@@ -17,6 +17,6 @@ body {
 particles { name: "grains" cavity: "hole" material: "steel" radius: 0.0015 count: 50 }
 gravity { z: -9.81 }
 duration: 0.5
-)pb";
+)scene";
 
 }  // namespace pdsim

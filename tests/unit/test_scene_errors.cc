@@ -124,9 +124,10 @@ TEST_F(SceneErrors, UnknownCavityListsTheKnownOnes) {
 
 TEST_F(SceneErrors, NoAmount) {
   grains().clear_count();
-  EXPECT_EQ(only_problem(),
-            "field `particles[0].count` = (unset): a particle set needs an amount; give count: 100, "
-            "fill_fraction: 0.3 or explicit { position { ... } } entries");
+  EXPECT_EQ(
+      only_problem(),
+      "field `particles[0].count` = (unset): a particle set needs an amount; give count: 100, "
+      "fill_fraction: 0.3 or explicit { position { ... } } entries");
 }
 
 TEST_F(SceneErrors, CountAndExplicitTogether) {
@@ -148,15 +149,15 @@ TEST_F(SceneErrors, ParticlesThatCannotFit) {
   grains().set_count(400);
   EXPECT_EQ(only_problem(),
             "field `particles[0].count` = 400: 400 particles of radius 0.0015 fill 0.9 of cavity "
-            "`hole` (6.3e-6 m^3); a random packing fits at most 0.5: use fewer particles (at most "
-            "222), a smaller radius or a bigger cavity");
+            "`hole` (6.3e-6 m^3); a random packing fits at most 0.45: use fewer particles (at most "
+            "200), a smaller radius or a bigger cavity");
 }
 
 TEST_F(SceneErrors, FillFractionThatCannotFit) {
   grains().set_fill_fraction(0.55);
   EXPECT_EQ(only_problem(),
             "field `particles[0].fill_fraction` = 0.55: fill_fraction 0.55 fills 0.55 of cavity "
-            "`hole` (6.3e-6 m^3); a random packing fits at most 0.5: use fill_fraction <= 0.5 or a "
+            "`hole` (6.3e-6 m^3); a random packing fits at most 0.45: use fill_fraction <= 0.45 or a "
             "bigger cavity");
 }
 
@@ -166,7 +167,7 @@ TEST_F(SceneErrors, SetsThatCannotFitTogether) {
   EXPECT_EQ(only_problem(),
             "field `particles[1].packing` = (shared cavity): together the random sets "
             "particles[0], particles[1] fill 0.72 of cavity `hole`; a random packing fits at most "
-            "0.5: use fewer or smaller particles, or a bigger cavity");
+            "0.45: use fewer or smaller particles, or a bigger cavity");
 }
 
 TEST_F(SceneErrors, RandomPackingInAPlaneNeedsARegion) {
@@ -349,9 +350,10 @@ TEST_F(SceneErrors, PairWithUnknownMaterial) {
 
 TEST_F(SceneErrors, RestitutionOfZero) {
   scene.mutable_interaction(0)->clear_restitution();
-  EXPECT_EQ(only_problem(),
-            "field `interaction[0].restitution` = 0: restitution must be in (0, 1]; give the normal "
-            "coefficient of restitution, e.g. restitution: 0.8");
+  EXPECT_EQ(
+      only_problem(),
+      "field `interaction[0].restitution` = 0: restitution must be in (0, 1]; give the normal "
+      "coefficient of restitution, e.g. restitution: 0.8");
 }
 
 TEST_F(SceneErrors, RollingFrictionWithoutARollingModel) {

@@ -99,8 +99,7 @@ TEST(SceneLoad, MissingFileNamesThePath) {
 
 TEST(SceneLoad, SyntaxErrorNamesTheFile) {
   const std::string path = write_scene("syntax.pbtxt", "duration: 1\nbody {\n");
-  EXPECT_EQ(error_of([&] { load_scene_file(path); }),
-            path + ":3:1: Expected identifier, got: ");
+  EXPECT_EQ(error_of([&] { load_scene_file(path); }), path + ":3:1: Expected identifier, got: ");
 }
 
 TEST(SceneLoad, ListsEveryProblemOnItsOwnLine) {
@@ -109,10 +108,12 @@ TEST(SceneLoad, ListsEveryProblemOnItsOwnLine) {
   text.replace(text.find("duration: 0.5"), 13, "duration: 0");
   const std::string path = write_scene("two_problems.pbtxt", text);
   EXPECT_EQ(error_of([&] { load_scene_file(path); }),
-            path + ": field `duration` = 0: duration must be > 0; give the simulated time in s, "
-                   "e.g. duration: 1\n" +
-                path + ": field `particles[0].radius` = -0.001: radius must be > 0; give the "
-                       "grain radius in metres, e.g. radius: 0.0015");
+            path +
+                ": field `duration` = 0: duration must be > 0; give the simulated time in s, "
+                "e.g. duration: 1\n" +
+                path +
+                ": field `particles[0].radius` = -0.001: radius must be > 0; give the "
+                "grain radius in metres, e.g. radius: 0.0015");
 }
 
 TEST(SceneLoad, NormalisesAxesAndNormals) {
@@ -172,8 +173,7 @@ Cavity plane(Vec3 point, Vec3 normal) {
 
 TEST(CavityGeometry, VolumesMatchClosedForms) {
   EXPECT_DOUBLE_EQ(cavity_volume(cylinder(vec(0, 0, 1), 0.01, 0.02)), kPi * 0.01 * 0.01 * 0.02);
-  EXPECT_DOUBLE_EQ(cavity_volume(box(vec(1, 2, 3), vec(0.01, 0.02, 0.03))),
-                   0.02 * 0.04 * 0.06);
+  EXPECT_DOUBLE_EQ(cavity_volume(box(vec(1, 2, 3), vec(0.01, 0.02, 0.03))), 0.02 * 0.04 * 0.06);
   EXPECT_DOUBLE_EQ(cavity_volume(sphere(vec(0, 0, 0), 0.02)), 4.0 / 3.0 * kPi * 8e-6);
   EXPECT_EQ(cavity_volume(plane(vec(0, 0, 0), vec(0, 0, 1))), kInf);
   EXPECT_EQ(cavity_volume(Cavity()), 0.0);
@@ -239,10 +239,8 @@ TEST(CavityGeometry, BoundsOfEachShape) {
   expect_bounds(cylinder(vec(1, 0, 1), 0.5, 2.0), vec(-e, -0.5, -e), vec(e, 0.5, e));
   expect_bounds(box(vec(1, 1, 1), vec(1, 2, 3)), vec(0, -1, -2), vec(2, 3, 4));
   expect_bounds(sphere(vec(0, 1, 0), 2), vec(-2, -1, -2), vec(2, 3, 2));
-  expect_bounds(plane(vec(0, 0.5, 0), vec(0, 2, 0)), vec(-kInf, 0.5, -kInf),
-                vec(kInf, kInf, kInf));
-  expect_bounds(plane(vec(0, 0, 0), vec(1, 1, 0)), vec(-kInf, -kInf, -kInf),
-                vec(kInf, kInf, kInf));
+  expect_bounds(plane(vec(0, 0.5, 0), vec(0, 2, 0)), vec(-kInf, 0.5, -kInf), vec(kInf, kInf, kInf));
+  expect_bounds(plane(vec(0, 0, 0), vec(1, 1, 0)), vec(-kInf, -kInf, -kInf), vec(kInf, kInf, kInf));
 }
 
 }  // namespace

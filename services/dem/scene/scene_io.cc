@@ -34,8 +34,9 @@ std::size_t offset_of(const std::string& line, int column) {
 
 bool is_identifier(const std::string& s) {
   return !s.empty() && std::isalpha(static_cast<unsigned char>(s[0])) &&
-         std::all_of(s.begin(), s.end(),
-                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+         std::all_of(s.begin(), s.end(), [](char c) {
+           return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+         });
 }
 
 // Protobuf reports an unknown, repeated or conflicting field (or enum value) at the token after

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -18,7 +19,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Random insertion without overlap jams well below close packing (~0.64); half the volume is
 // what a packing generator can still reach in reasonable time.
-constexpr double kMaxRandomFraction = 0.5;
+constexpr double kMaxRandomFraction = 0.45;  // the packer's lattice (spacing 2.1 radii) holds at most ~0.45
 constexpr double kMaxFillFraction = 0.6;
 constexpr const char* kRigidWall = "wall";
 // Overlaps grow with the square of the particle count; a long list would bury the first ones.
