@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dem/scene/cavity_geometry.h"
+
 namespace pdsim {
 
 V3d to_v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
@@ -34,7 +36,7 @@ WallSurface<double> plane(const V3d& point, const V3d& normal) {
   return {SurfaceKind::kPlane, point, unit(normal), 0.0};
 }
 
-void add_box(const BoxWall& b, CavityModel* m, std::vector<WallSurface<double>>* out) {
+void add_box(const BoxWall& b, std::vector<WallSurface<double>>* out) {
   const V3d c = to_v3(b.center()), h = to_v3(b.half_extents());
   const V3d axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   const double half[3] = {h.x, h.y, h.z};
@@ -42,36 +44,30 @@ void add_box(const BoxWall& b, CavityModel* m, std::vector<WallSurface<double>>*
     out->push_back(plane(c - axes[a] * half[a], axes[a]));
     out->push_back(plane(c + axes[a] * half[a], -axes[a]));
   }
-  m->lo = c - h;
-  m->hi = c + h;
 }
 
-void add_cylinder(const CylinderWall& cyl, CavityModel* m, std::vector<WallSurface<double>>* out) {
+void add_cylinder(const CylinderWall& cyl, std::vector<WallSurface<double>>* out) {
   const V3d c = to_v3(cyl.center()), a = unit(to_v3(cyl.axis()));
   const double half = 0.5 * cyl.length(), r = cyl.radius();
   out->push_back({SurfaceKind::kCylinderInside, c, a, r});
   out->push_back(plane(c - a * half, a));
   out->push_back(plane(c + a * half, -a));
-  // Exact box of a cylinder: along each world axis, half * |a_i| + r * sqrt(1 - a_i^2).
-  const double ai[3] = {a.x, a.y, a.z};
-  double e[3];
-  for (int i = 0; i < 3; ++i) e[i] = half * std::fabs(ai[i]) + r * std::sqrt(std::max(0.0, 1 - ai[i] * ai[i]));
-  m->lo = c - V3d{e[0], e[1], e[2]};
-  m->hi = c + V3d{e[0], e[1], e[2]};
 }
 
 }  // namespace
 
 void add_shape(const Cavity& cavity, CavityModel* m, std::vector<WallSurface<double>>* out) {
+  Vec3 lo, hi;
+  cavity_bounds(cavity, &lo, &hi);
+  m->lo = to_v3(lo);
+  m->hi = to_v3(hi);
   switch (cavity.shape_case()) {
-    case Cavity::kBox: add_box(cavity.box(), m, out); break;
-    case Cavity::kCylinder: add_cylinder(cavity.cylinder(), m, out); break;
+    case Cavity::kBox: add_box(cavity.box(), out); break;
+    case Cavity::kCylinder: add_cylinder(cavity.cylinder(), out); break;
     case Cavity::kSphere: {
       const V3d c = to_v3(cavity.sphere().center());
       const double r = cavity.sphere().radius();
       out->push_back({SurfaceKind::kSphereInside, c, V3d{0, 0, 1}, r});
-      m->lo = c - V3d{r, r, r};
-      m->hi = c + V3d{r, r, r};
       break;
     }
     case Cavity::kPlane:

@@ -11,11 +11,12 @@ namespace pdsim {
 
 struct CavityModel {
   std::string name;
+  Cavity shape;                    // as the scene gives it (volume, bounds: scene/cavity_geometry.h)
   int body = 0;
   int wall_material = -1;          // index into the contact table's materials (rigid wall: last)
   int first_surface = 0;           // into the scene's surface list
   int surface_count = 0;
-  V3d lo, hi;                      // bounding box in the body frame (finite: planes get bounded later)
+  V3d lo, hi;                      // bounding box in the body frame (infinite for a plane)
   bool bounded = true;             // false for a plane (half-space)
 };
 

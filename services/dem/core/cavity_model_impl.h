@@ -16,6 +16,7 @@ CavitySet build_cavities(const Scene& scene, const MaterialIndex& wall_material_
     for (const Cavity& c : scene.body(b).cavity()) {
       CavityModel m;
       m.name = c.name();
+      m.shape = c;
       m.body = b;
       m.wall_material = wall_material_index(c.wall_material());
       m.first_surface = static_cast<int>(set.surfaces.size());

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "dem/core/particle_init.h"
+#include "dem/scene/cavity_geometry.h"
 #include "dem/scene/scene_io.h"
 
 namespace pdsim {
@@ -51,27 +52,6 @@ uint32_t requested_count(const ParticleSet& set, double cavity_volume_estimate) 
   return static_cast<uint32_t>(set.fill_fraction() * cavity_volume_estimate / (4.0 / 3.0 * M_PI * r * r * r));
 }
 
-double box_volume(const CavityModel& c) {
-  const V3d d = c.hi - c.lo;
-  return d.x * d.y * d.z;
-}
-
-// Volume of the cavity by counting lattice points (exact enough to turn a fill fraction into a
-// count; the shapes' closed forms live with the scene validation).
-double cavity_volume(const CavitySet& cavities, int cavity) {
-  const CavityModel& c = cavities.cavities[cavity];
-  const int n = 60;
-  const V3d d = c.hi - c.lo;
-  int inside = 0;
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const V3d p = c.lo + V3d{d.x * (i + 0.5) / n, d.y * (j + 0.5) / n, d.z * (k + 0.5) / n};
-        if (cavities.clearance(cavity, p) >= 0) ++inside;
-      }
-  return box_volume(c) * inside / (n * n * n);
-}
-
 void place_random(const Scene& scene, int set_index, const CavitySet& cavities, int cavity,
                   int material, std::vector<ParticleInit>* out) {
   const ParticleSet& set = scene.particles(set_index);
@@ -84,7 +64,7 @@ void place_random(const Scene& scene, int set_index, const CavitySet& cavities, 
   const V3d g = to_v3(scene.gravity());
   const V3d down = norm(g) > 0 ? unit(g) : V3d{};
   const std::vector<Site> sites = lattice_sites(set, cavities, cavity, down, rng);
-  const uint32_t count = requested_count(set, cavity_volume(cavities, cavity));
+  const uint32_t count = requested_count(set, cavity_volume(cavities.cavities[cavity].shape));
   if (sites.size() < count)
     throw SceneError("field `" + field + ".count`: only " + std::to_string(sites.size()) + " of " +
                      std::to_string(count) + " particles fit in cavity `" + set.cavity() +

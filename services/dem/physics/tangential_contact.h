@@ -61,6 +61,10 @@ PDSIM_HD TangentialResult<T> mindlin_tangential(V3<T>* xi, const V3<T>& n, const
     // Truncate: the spring keeps what the capped force allows beside the damping force.
     f = f_mag > T(0) ? f * (cap / f_mag) : f;
     spring = kt > T(0) ? (f - damping_force) * (T(-1) / kt) : V3<T>{};
+    // When the damping force alone exceeds the cap, that rule leaves a spring pushing along the
+    // slip (~c_t v/k_t, unbounded as the overlap -> 0); a later step would turn it into a
+    // friction force along the slip. A spring never pushes against the capped force: drop it.
+    if (dot(spring, f) > T(0)) spring = V3<T>{};
     r.spring_energy = T(0.5) * kt * norm2(spring);
     r.sliding_loss = -dot(f, v_t) * dt - (r.spring_energy - energy_before);
   } else {
