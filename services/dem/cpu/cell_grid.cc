@@ -2,7 +2,8 @@
 
 namespace pdsim {
 
-void CellGrid::configure(const CavitySet& cavities, const std::vector<ParticleInit>& particles) {
+void CellGrid::configure(const CavitySet& cavities, const std::vector<ParticleInit>& particles,
+                         double skin) {
   const size_t nc = cavities.cavities.size();
   grids_.assign(nc, CavityGrid{});
   std::vector<int> count(nc, 0);
@@ -29,7 +30,7 @@ void CellGrid::configure(const CavitySet& cavities, const std::vector<ParticleIn
     V3d box_hi = cav.bounded ? cav.hi : hi[c] + V3d{pad, pad, pad};
     const V3d size = box_hi - box_lo;
     g.lo = box_lo;
-    g.cell = 2 * max_radius[c];
+    g.cell = 2 * max_radius[c] + skin;
     // Keep the cell count near the particle count: an empty grid costs memory and scan time.
     const double cells = (size.x / g.cell + 1) * (size.y / g.cell + 1) * (size.z / g.cell + 1);
     const double budget = 8.0 * count[c] + 64;

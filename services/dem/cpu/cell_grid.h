@@ -22,7 +22,8 @@ struct CavityGrid {
 
 class CellGrid {
  public:
-  void configure(const CavitySet& cavities, const std::vector<ParticleInit>& particles);
+  // Cells at least one largest diameter plus `skin` wide.
+  void configure(const CavitySet& cavities, const std::vector<ParticleInit>& particles, double skin);
 
   template <class T>
   void build(const std::vector<V3<T>>& x, const std::vector<int>& cavity);

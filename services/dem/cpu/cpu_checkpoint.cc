@@ -26,6 +26,9 @@ void CpuSolver<T>::checkpoint(std::ostream& out) const {
   for (const auto* v : {&p_.radius, &p_.mass, &p_.inv_mass, &p_.inv_inertia}) write_vector(out, *v);
   for (const auto* v : {&p_.material, &p_.cavity, &p_.id, &p_.partner, &p_.contacts}) write_vector(out, *v);
   write_vector(out, p_.probe);
+  const uint8_t listed = neighbors_.built() ? 1 : 0;
+  write_block(out, &listed, 1);
+  if (listed) write_vector(out, neighbors_.reference());
 }
 
 template <class T>
@@ -50,6 +53,16 @@ void CpuSolver<T>::restore(std::istream& in) {
   for (auto* v : {&p_.radius, &p_.mass, &p_.inv_mass, &p_.inv_inertia}) read_vector(in, v, "particle scalars");
   for (auto* v : {&p_.material, &p_.cavity, &p_.id, &p_.partner, &p_.contacts}) read_vector(in, v, "particle ids");
   read_vector(in, &p_.probe, "probes");
+  // Rebuild the neighbour list exactly as it was built: from the positions of its last build.
+  uint8_t listed = 0;
+  read_block(in, &listed, 1, "neighbour list flag");
+  neighbors_.invalidate();
+  if (listed) {
+    std::vector<V3d> reference(p_.size());
+    read_vector(in, &reference, "neighbour list reference");
+    std::vector<V3<T>> at_build(reference.begin(), reference.end());
+    neighbors_.build(at_build, p_.radius, p_.cavity, &grid_);
+  }
   primed_ = true;
 }
 

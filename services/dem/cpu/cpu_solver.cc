@@ -11,6 +11,7 @@ namespace {
 
 constexpr size_t kBlock = 256;             // particles per reduction block
 constexpr uint64_t kReorderInterval = 100; // steps between re-sorts of storage by cell
+constexpr double kSkin = 0.2;              // neighbour-list skin, in largest radii
 
 template <class T>
 WallSurface<T> to_precision(const WallSurface<double>& s) {
@@ -63,7 +64,10 @@ CpuSolver<T>::CpuSolver(std::shared_ptr<const SceneSetup> setup)
     new_spring_ = p_.spring;
     new_contacts_ = p_.contacts;
   }
-  grid_.configure(s.cavities, s.particles);
+  double max_radius = 0;
+  for (const ParticleInit& q : s.particles) max_radius = std::max(max_radius, q.radius);
+  neighbors_.configure(kSkin * max_radius);
+  grid_.configure(s.cavities, s.particles, neighbors_.skin());
   kin_.assign(static_cast<size_t>(s.body_count), BodyKinematics{});
   frame_.assign(static_cast<size_t>(s.body_count), FrameAcceleration<T>{});
   wrench_.assign(static_cast<size_t>(s.body_count), BodyWrench{});
@@ -144,18 +148,15 @@ void CpuSolver<T>::wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* ac
 
 template <class T>
 void CpuSolver<T>::particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit) {
-  const int c = p_.cavity[i];
-  if (!grid_.active(c)) return;
   const V3<T> xi = p_.x[i];
   const T ri = p_.radius[i];
   const T overlap_limit = T(setup_->guards.max_overlap_fraction);
-  grid_.for_each_near(c, xi, [&](int jj) {
-    const size_t j = static_cast<size_t>(jj);
-    if (j == i) return;
+  for (const int* it = neighbors_.begin(i); it != neighbors_.end(i); ++it) {
+    const size_t j = static_cast<size_t>(*it);
     const V3<T> d = xi - p_.x[j];
     const T reach = ri + p_.radius[j];
     const T dist2 = norm2(d);
-    if (dist2 >= reach * reach || dist2 <= T(0)) return;
+    if (dist2 >= reach * reach || dist2 <= T(0)) continue;
     const T dist = std::sqrt(dist2);
     ContactGeometry<T> g;
     g.n = d * (T(1) / dist);
@@ -176,7 +177,7 @@ void CpuSolver<T>::particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double
     acc[0] += 0.5 * r.loss_normal; acc[1] += 0.5 * r.loss_tangential;
     acc[2] += 0.5 * r.loss_sliding; acc[3] += 0.5 * r.loss_rolling;
     acc[4] += 0.5 * r.elastic;
-  });
+  }
 }
 
 template <class T>
@@ -320,7 +321,7 @@ void CpuSolver<T>::book_step(const StepTotals& totals, double dt) {
 template <class T>
 void CpuSolver<T>::prime(const KinematicsSource& kinematics) {
   update_frames(kinematics, time_);
-  grid_.build(p_.x, p_.cavity);
+  refresh_neighbors();
   p_.v_pred = p_.v;
   p_.w_pred = p_.w;
   const StepTotals t = compute_forces(T(0));
@@ -339,7 +340,7 @@ void CpuSolver<T>::step(const KinematicsSource& kinematics) {
   kick_drift_predict(dt);
   const double t_new = time_ + setup_->time_step.dt;
   update_frames(kinematics, t_new);
-  grid_.build(p_.x, p_.cavity);
+  refresh_neighbors();
   const StepTotals totals = compute_forces(dt);
   kick(half);
   time_ = t_new;
@@ -348,8 +349,16 @@ void CpuSolver<T>::step(const KinematicsSource& kinematics) {
   check_motion_guards();
   if (step_ % kReorderInterval == 0) {
     grid_.build(p_.x, p_.cavity);
-    if (grid_.order().size() == p_.size()) p_.permute(grid_.order());
+    if (grid_.order().size() == p_.size()) {
+      p_.permute(grid_.order());
+      neighbors_.invalidate();  // indices changed
+    }
   }
+}
+
+template <class T>
+void CpuSolver<T>::refresh_neighbors() {
+  if (neighbors_.stale(p_.x)) neighbors_.build(p_.x, p_.radius, p_.cavity, &grid_);
 }
 
 template <class T>

@@ -8,6 +8,7 @@
 #include "dem/core/scene_setup.h"
 #include "dem/core/solver.h"
 #include "dem/cpu/cell_grid.h"
+#include "dem/cpu/neighbor_list.h"
 #include "dem/cpu/particle_arrays.h"
 #include "dem/physics/contact.h"
 #include "dem/physics/frame.h"
@@ -55,6 +56,7 @@ class CpuSolver : public ParticleSolver {
   V3<T>* history_slot(size_t i, int partner, GuardHit* hit);
   void kick(T half_dt);
   void kick_drift_predict(T dt);
+  void refresh_neighbors();
   void check_motion_guards();
   void book_step(const StepTotals& totals, double dt);
   [[noreturn]] void trip(const std::string& guard, int particle, const std::string& message);
@@ -68,6 +70,7 @@ class CpuSolver : public ParticleSolver {
   std::vector<int> new_partner_, new_contacts_;
   std::vector<V3<T>> new_spring_;
   CellGrid grid_;
+  NeighborList neighbors_;
 
   std::vector<BodyKinematics> kin_;
   std::vector<FrameAcceleration<T>> frame_;
