@@ -3,3 +3,6 @@
 # Scene files: parsing, validation messages, cavity geometry.
 pdsim_test(test_scene_io unit test_scene_io.cc)
 pdsim_test(test_scene_errors unit test_scene_errors.cc)
+pdsim_test(test_contact_laws unit test_contact_laws.cc)
+pdsim_test(test_checkpoint unit test_checkpoint.cc)
+pdsim_test(test_determinism unit test_determinism.cc)

@@ -1,1 +1,4 @@
 # Physics against references (label: validation).
+pdsim_test(test_damper_level validation test_damper_level.cc)
+pdsim_test(test_hertz_seed validation test_hertz_seed.cc)
+pdsim_test(test_chung_ooi validation test_chung_ooi.cc)

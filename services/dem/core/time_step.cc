@@ -16,8 +16,13 @@ double contact_duration(const ContactTable& table, int a, int b, double r_eff, d
   const PairLaw<double>& law = table.law(a, b);
   if (table.config().normal == NormalLaw::kLsd) {
     const double w0 = std::sqrt(law.kn / m_eff);
-    const double zeta = std::min(law.damping, 0.99);
-    return M_PI / (w0 * std::sqrt(1 - zeta * zeta));
+    // The undamped half period: under the no-tension rule a damped contact ends sooner (0.59 of
+    // it at e = 0.1, 0.98 at e = 0.9), while pi/omega_d grows without bound as zeta -> 1 and
+    // left 3 steps in a contact meant to get 50.
+    // An overdamped contact (low restitution) is over within the damping time m*/c: at
+    // e = 0.01 (zeta = 4.8) steps of pi/(50 w0) made c dt/m* = 0.6 and the damping loss was
+    // booked 25% high, so the duration is capped at pi m*/c.
+    return M_PI / (w0 * std::max(1.0, 2 * law.damping));
   }
   return 2.8683 * std::pow(m_eff * m_eff / (r_eff * law.e_star * law.e_star * v), 0.2);
 }

@@ -45,6 +45,7 @@ void CpuSolver<T>::restore(std::istream& in) {
   read_block(in, &step_, sizeof step_, "step");
   uint64_t size = 0;
   in.read(reinterpret_cast<char*>(&size), sizeof size);
+  if (!in || size > (1u << 16)) throw std::runtime_error("checkpoint: ledger block is corrupt");
   std::string ledger(size, '\0');
   in.read(ledger.data(), static_cast<std::streamsize>(size));
   if (!in || !accumulated_.ParseFromString(ledger)) throw std::runtime_error("checkpoint: ledger is corrupt");

@@ -12,6 +12,9 @@ namespace {
 constexpr size_t kBlock = 256;             // particles per reduction block
 constexpr uint64_t kReorderInterval = 100; // steps between re-sorts of storage by cell
 constexpr double kSkin = 0.2;              // neighbour-list skin, in largest radii
+// Below this many particles a thread team costs more than it saves (measured: one grain took
+// 150 us per step with two threads, 8 us with one).
+constexpr size_t kParallelMin = 2048;
 
 template <class T>
 WallSurface<T> to_precision(const WallSurface<double>& s) {
@@ -197,7 +200,7 @@ typename CpuSolver<T>::StepTotals CpuSolver<T>::compute_forces(T dt) {
   const size_t n = p_.size(), blocks = block_hit_.size();
   const size_t stride = 5 + 6 * kin_.size();
   std::fill(block_acc_.begin(), block_acc_.end(), 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (size_t b = 0; b < blocks; ++b) {
     block_hit_[b] = GuardHit{};
     for (size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i)
@@ -259,7 +262,7 @@ template <class T>
 void CpuSolver<T>::kick(T half_dt) {
   const size_t n = p_.size();
   const bool spin = setup_->needs_rotation;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (size_t i = 0; i < n; ++i) {
     p_.v[i] += p_.a[i] * half_dt;
     if (spin) p_.w[i] += p_.wdot[i] * half_dt;
@@ -271,7 +274,7 @@ void CpuSolver<T>::kick_drift_predict(T dt) {
   const size_t n = p_.size();
   const bool spin = setup_->needs_rotation;
   const T half = T(0.5) * dt;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (size_t i = 0; i < n; ++i) {
     p_.v[i] += p_.a[i] * half;
     p_.x[i] += p_.v[i] * dt;
@@ -341,10 +344,12 @@ void CpuSolver<T>::step(const KinematicsSource& kinematics) {
   const double t_new = time_ + setup_->time_step.dt;
   update_frames(kinematics, t_new);
   refresh_neighbors();
-  const StepTotals totals = compute_forces(dt);
-  kick(half);
+  // The clock moves with the positions, so that an overlap or escape guard tripped by the
+  // forces names this step (as the nan and speed guards do), not the one before.
   time_ = t_new;
   ++step_;
+  const StepTotals totals = compute_forces(dt);
+  kick(half);
   book_step(totals, setup_->time_step.dt);
   check_motion_guards();
   if (step_ % kReorderInterval == 0) {

@@ -66,7 +66,7 @@ bool NeighborList::stale(const std::vector<V3<T>>& x) const {
   const double limit2 = 0.25 * skin_ * skin_;
   const size_t n = x.size();
   int moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved)
+#pragma omp parallel for schedule(static) reduction(| : moved) if (n > 2048)
   for (size_t i = 0; i < n; ++i) moved |= norm2(V3d(x[i]) - reference_[i]) > limit2 ? 1 : 0;
   return moved != 0;
 }

@@ -43,7 +43,8 @@ PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairL
   const V3<T> v_contact = m.v_rel - cross(m.w_i * g.arm_i + m.w_j * g.arm_j, g.n);
   const T v_n = dot(v_contact, g.n);
   const T delta_dot = -v_n;
-  const NormalResult<T> nr = normal_force(cfg.normal, law, g.delta, delta_dot, g.m_eff, g.r_eff);
+  const NormalResult<T> nr =
+      normal_force(cfg.normal, law, g.delta, delta_dot, g.m_eff, g.r_eff, dt);
   out.fn = nr.force;
   out.force = g.n * nr.force;
   out.elastic = nr.energy;

@@ -44,11 +44,34 @@ PDSIM_HD NormalResult<T> hertz_normal(const PairLaw<T>& law, T delta, T delta_do
   return r;
 }
 
+// Mean damping force over the time since touch plus half a step, for the first step of a
+// contact (approach speed taken as constant over it). Velocity Verlet applies each step's force
+// for a whole step, so without this the impulse depends on where inside a step the grains
+// touched: a first-order error in dt, because the damping force starts at once (LSD: c v) or
+// steeply (Hertz: as delta^1/4); it cost up to 7% in restitution at 50 steps per contact. The
+// elastic force starts from zero and its start and end errors cancel: it is left as it is.
+template <class T>
+PDSIM_HD T onset_mean_damping(NormalLaw law_kind, const PairLaw<T>& law, T age, T delta_dot,
+                              T m_eff, T r_eff, T dt) {
+  const T span = age + T(0.5) * dt, v = delta_dot;
+  if (law_kind == NormalLaw::kLsd)
+    return T(2) * law.damping * std::sqrt(law.kn * m_eff) * v * span / dt;
+  const T k = T(4) / T(3) * law.e_star * std::sqrt(r_eff);
+  const T reach = v * span;  // overlap half a step ahead
+  return law.damping * std::sqrt(m_eff * k) * std::sqrt(std::sqrt(reach)) * reach / T(1.25) / dt;
+}
+
+// dt > 0 enables the first-step treatment (a contact younger than one step: delta < delta' dt).
 template <class T>
 PDSIM_HD NormalResult<T> normal_force(NormalLaw law_kind, const PairLaw<T>& law, T delta,
-                                      T delta_dot, T m_eff, T r_eff) {
-  return law_kind == NormalLaw::kLsd ? lsd_normal(law, delta, delta_dot, m_eff)
-                                     : hertz_normal(law, delta, delta_dot, m_eff, r_eff);
+                                      T delta_dot, T m_eff, T r_eff, T dt = T(0)) {
+  NormalResult<T> r = law_kind == NormalLaw::kLsd
+                          ? lsd_normal(law, delta, delta_dot, m_eff)
+                          : hertz_normal(law, delta, delta_dot, m_eff, r_eff);
+  if (dt > T(0) && delta_dot > T(0) && delta < delta_dot * dt)
+    r.force = r.elastic + onset_mean_damping(law_kind, law, delta / delta_dot, delta_dot, m_eff,
+                                             r_eff, dt);
+  return r;
 }
 
 // Tangential spring stiffness and damping coefficient matching the normal law:

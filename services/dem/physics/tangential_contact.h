@@ -65,6 +65,10 @@ PDSIM_HD TangentialResult<T> mindlin_tangential(V3<T>* xi, const V3<T>& n, const
     // slip (~c_t v/k_t, unbounded as the overlap -> 0); a later step would turn it into a
     // friction force along the slip. A spring never pushes against the capped force: drop it.
     if (dot(spring, f) > T(0)) spring = V3<T>{};
+    // Nor does the spring hold more than the cap (with f = 0, e.g. under the no-tension clamp,
+    // the rule above leaves c_t v/k_t; its energy was booked as a negative sliding loss and then
+    // vanished unbooked when the contact ended).
+    if (kt * norm(spring) > cap) spring = spring * (cap / (kt * norm(spring)));
     r.spring_energy = T(0.5) * kt * norm2(spring);
     r.sliding_loss = -dot(f, v_t) * dt - (r.spring_energy - energy_before);
   } else {

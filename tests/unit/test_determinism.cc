@@ -1,0 +1,149 @@
+// Reproducibility (DESIGN.md §3: "reductions are in a fixed order, so a run is reproducible bit
+// for bit on one machine and backend"): the same scene run twice, and with one and with two
+// OpenMP threads, gives bit-identical particle states, ledgers and wrenches, in float and double.
+//
+// The scene has 600 colliding grains (three reduction blocks of 256, so two threads really
+// split the work) with Mindlin history, friction and rolling resistance. Exact comparisons on
+// purpose: the same computation must give the same bits. Run time: about 3 s in Release.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "dem/core/format.h"
+#include "dem/core/motion.h"
+#include "dem/core/solver.h"
+#include "dem/scene/scene_io.h"
+#include "dem/scene/scene_validate.h"
+
+namespace pdsim {
+namespace {
+
+// A block of nx*ny*nz steel grains (r = 1 mm, 0.05 mm apart) with random velocities up to
+// 0.5 m/s, in a box shaken along z and rocked about x, under gravity: they collide at once, so
+// contacts (and Mindlin springs) exist at every checkpoint. Hertz softened 1000x for a larger
+// step. `friction` lets a test change one coefficient (another scene, same particle count).
+std::string colliding_scene(const std::string& name, int nx, int ny, int nz, const char* precision,
+                            double friction = 0.4) {
+  const double r = 1e-3, s = 2.05e-3;
+  std::string grains;
+  uint64_t state = 12345;
+  auto uniform = [&state]() {  // LCG: the same numbers on every platform
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5;
+  };
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double x = (i - 0.5 * (nx - 1)) * s, y = (j - 0.5 * (ny - 1)) * s,
+                     z = (k - 0.5 * (nz - 1)) * s;
+        const double vx = uniform(), vy = uniform(), vz = uniform();
+        grains += strf("  explicit { position { x: %.17g y: %.17g z: %.17g } "
+                       "velocity { x: %.17g y: %.17g z: %.17g } }\n",
+                       x, y, z, vx, vy, vz);
+      }
+  const double hx = 0.5 * nx * s + 0.5e-3, hy = 0.5 * ny * s + 0.5e-3, hz = 0.5 * nz * s + 0.5e-3;
+  return strf(R"pb(
+name: "%s"
+material { name: "steel" density: 7800 youngs_modulus: 2.1e11 poisson_ratio: 0.3 }
+interaction { material_a: "steel" material_b: "steel" restitution: 0.7 friction: %.17g rolling_friction: 0.02 }
+interaction { material_a: "steel" material_b: "wall" restitution: 0.6 friction: %.17g rolling_friction: 0.02 }
+contact { normal: HERTZ tangential: MINDLIN rolling: CONSTANT_TORQUE young_scale: 1e-3 }
+body {
+  name: "damper"
+  motion {
+    translation { axis { z: 1 } amplitude: 5e-4 frequency: 50 }
+    rotation { axis { x: 1 } amplitude: 0.1 frequency: 20 }
+  }
+  cavity { name: "box" box { half_extents { x: %.17g y: %.17g z: %.17g } } }
+}
+particles {
+  name: "grains" cavity: "box" material: "steel" radius: %.17g
+%s}
+gravity { z: -9.81 }
+time_step { characteristic_speed: 2 }
+precision: %s
+duration: 1
+)pb",
+              name.c_str(), friction, friction, hx, hy, hz, r, grains.c_str(), precision);
+}
+
+Scene checked_scene(const std::string& text) {
+  Scene scene = parse_scene_text(text, "determinism-test");
+  std::string problems;
+  for (const SceneProblem& p : validate_scene(scene)) problems += format_problem(p) + "\n";
+  EXPECT_TRUE(problems.empty()) << problems;
+  return scene;
+}
+
+template <class V>
+bool same_bits(const std::vector<V>& a, const std::vector<V>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(V)) == 0;
+}
+
+bool same_bits(const V3d& a, const V3d& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+struct RunResult {
+  ParticleSnapshot end;
+  std::string ledger;               // serialized EnergyLedger at the end
+  std::vector<IntervalResult> intervals;
+  size_t particles = 0;
+};
+
+// Four intervals of 100 steps (storage re-sorted after each) with `threads` OpenMP threads.
+RunResult run(const Scene& scene, int threads) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  EXPECT_EQ(omp_get_max_threads(), threads);
+  const PrescribedMotion motion(scene);
+  auto solver = ParticleSolver::create(scene);
+  RunResult r;
+  r.particles = solver->particle_count();
+  for (int i = 0; i < 4; ++i) r.intervals.push_back(solver->advance(100 * solver->dt(), motion));
+  r.end = solver->snapshot();
+  const EnergyLedger l = solver->ledger(motion);
+  r.ledger = l.SerializeAsString();
+  // The grains did collide and rub: the history and the friction paths were exercised.
+  EXPECT_GT(l.normal_damping(), 0.0);
+  EXPECT_GT(l.sliding_friction() + l.tangential_damping(), 0.0);
+  EXPECT_GT(l.rolling(), 0.0);
+  omp_set_num_threads(before);
+  return r;
+}
+
+void expect_identical(const RunResult& a, const RunResult& b, const std::string& what) {
+  EXPECT_TRUE(same_bits(a.end.position, b.end.position)) << what << ": positions differ";
+  EXPECT_TRUE(same_bits(a.end.velocity, b.end.velocity)) << what << ": velocities differ";
+  EXPECT_TRUE(same_bits(a.end.spin, b.end.spin)) << what << ": spins differ";
+  EXPECT_EQ(a.ledger, b.ledger) << what << ": ledgers differ";
+  ASSERT_EQ(a.intervals.size(), b.intervals.size());
+  for (size_t i = 0; i < a.intervals.size(); ++i) {
+    const IntervalResult &ra = a.intervals[i], &rb = b.intervals[i];
+    EXPECT_EQ(ra.losses.SerializeAsString(), rb.losses.SerializeAsString())
+        << what << ": interval " << i << " losses";
+    for (size_t body = 0; body < ra.end.size(); ++body) {
+      EXPECT_TRUE(same_bits(ra.end[body].force, rb.end[body].force)) << what << ": interval " << i;
+      EXPECT_TRUE(same_bits(ra.end[body].moment, rb.end[body].moment)) << what << ": interval " << i;
+      EXPECT_TRUE(same_bits(ra.mean[body].force, rb.mean[body].force)) << what << ": interval " << i;
+      EXPECT_TRUE(same_bits(ra.mean[body].moment, rb.mean[body].moment)) << what << ": interval " << i;
+    }
+  }
+}
+
+class Determinism : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Determinism, SameSceneSameBits) {
+  const Scene scene = checked_scene(colliding_scene("determinism", 10, 10, 6, GetParam()));
+  const RunResult first = run(scene, 2), second = run(scene, 2), serial = run(scene, 1);
+  ASSERT_GT(first.particles, 2u * 256u) << "needs several reduction blocks";
+  expect_identical(first, second, "run twice");
+  expect_identical(first, serial, "2 threads vs 1");
+}
+
+INSTANTIATE_TEST_SUITE_P(Precision, Determinism, ::testing::Values("DOUBLE", "FLOAT"));
+
+}  // namespace
+}  // namespace pdsim

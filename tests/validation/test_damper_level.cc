@@ -1,0 +1,286 @@
+// Damper-level cross-checks (REFERENCES.md §4): a single ball in a container shaken along its
+// axis, without gravity, against the closed forms of the energy dissipated per cycle, and a grain
+// pressed against the outer wall of a hole in a spinning body against m omega^2 r_h.
+//
+// Tolerances: the closed forms assume instantaneous impacts; the scenes here use Hertz contacts
+// with t_c omega ~ 0.01, so the finite-contact error is of that order (measured +0.6%), and
+// the damper-level 3% (the level set for these cross-checks) is the test tolerance.
+// The rotating-frame case is a static equilibrium, checked to 0.1% (the brief's level; the
+// solver delivers it to ~1e-9 in double).
+//
+// Run time budget: about 8 s in Release on the 2-core development machine (one particle; the
+// shaking cases take 40k-80k steps per cycle). One particle is one OpenMP block, so the tests
+// run on one thread: a second thread adds only the cost of three parallel regions per step.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <omp.h>
+
+#include "dem/core/format.h"
+#include "dem/core/motion.h"
+#include "dem/core/solver.h"
+#include "dem/scene/scene_io.h"
+#include "dem/scene/scene_validate.h"
+
+namespace pdsim {
+namespace {
+
+constexpr double kDensity = 7800;  // kg/m^3, steel
+
+double sphere_mass(double r) { return kDensity * 4.0 / 3.0 * M_PI * r * r * r; }
+
+// Fails the test with every validation problem if the scene does not validate.
+Scene checked_scene(const std::string& text, const std::string& origin) {
+  Scene scene = parse_scene_text(text, origin);
+  std::string problems;
+  for (const SceneProblem& p : validate_scene(scene)) problems += format_problem(p) + "\n";
+  EXPECT_TRUE(problems.empty()) << problems;
+  return scene;
+}
+
+// ---- (a), (b): one ball between two walls of a box shaken along x, no gravity ---------------
+
+struct ShakenBall {
+  double amplitude;    // X, m
+  double frequency;    // Hz
+  double restitution;  // e
+  double travel;       // d, m: free travel of the ball's centre between the two end walls
+  double phase;        // rad: container phase at t = 0 (x_c = X sin(w t + phase))
+  double x0, v0;       // m, m/s: ball position and velocity relative to the body at t = 0
+  int steps_per_cycle;  // dt = T / steps_per_cycle, so that a cycle is a whole number of steps
+  double impact_speed;  // m/s, relative: the Hertz contact duration is quoted at this speed
+};
+
+constexpr double kBallRadius = 0.005;  // m
+// Hertz, steel with E scaled by 1e-2: 1.6e-4 s at 1.26 m/s on the rigid wall, t_c w = 0.01 at
+// 10 Hz. Hertz rather than LSD: its damping force starts from zero with the overlap, while the
+// LSD dashpot jumps to c v at the first contact step, which makes the delivered restitution
+// depend on where the contact starts within a step (measured on this orbit with LSD k = 2e6 N/m,
+// 58 steps per contact: e = 0.492..0.506 impact to impact, W wandering by +-1.5% cycle to
+// cycle; with this Hertz contact: e = 0.4988..0.4999, W steady to +-0.1%).
+constexpr double kYoungScale = 1e-2;
+// LSD stiffness for the rotating-frame case: omega_0 = sqrt(k/m) = 3.1e4 rad/s for r = 4 mm.
+constexpr double kStiffness = 2e6;  // N/m
+
+std::string shaken_ball_scene(const ShakenBall& s) {
+  const double r = kBallRadius;
+  return strf(R"pb(
+name: "shaken-ball"
+material { name: "steel" density: %.17g youngs_modulus: 2.1e11 poisson_ratio: 0.3 }
+interaction { material_a: "steel" material_b: "wall" restitution: %.17g friction: 0 }
+contact { normal: HERTZ tangential: COULOMB young_scale: %.17g }
+time_step { absolute: %.17g characteristic_speed: %.17g }
+body {
+  name: "container"
+  motion { translation { axis { x: 1 } amplitude: %.17g frequency: %.17g phase: %.17g } }
+  cavity { name: "slot" box { half_extents { x: %.17g y: %.17g z: %.17g } } }
+}
+particles {
+  name: "ball" cavity: "slot" material: "steel" radius: %.17g
+  explicit { position { x: %.17g } velocity { x: %.17g } }
+}
+duration: 1
+)pb",
+              kDensity, s.restitution, kYoungScale, 1.0 / (s.frequency * s.steps_per_cycle),
+              s.impact_speed, s.amplitude, s.frequency, s.phase,
+              0.5 * s.travel + r, 3 * r, 3 * r, r, s.x0, s.v0);
+}
+
+struct CycleEnergy {
+  std::vector<double> dissipated;  // J per cycle, normal damping, each measured cycle
+  std::vector<double> wall_work;   // J per cycle
+  double mean_dissipated = 0;
+  double contact_duration = 0;
+};
+
+// Advances `settle` cycles, then measures `cycles` whole cycles one by one.
+CycleEnergy run_cycles(const ShakenBall& s, int settle, int cycles) {
+  omp_set_num_threads(1);
+  const Scene scene = checked_scene(shaken_ball_scene(s), "shaken-ball");
+  auto solver = ParticleSolver::create(scene);
+  const PrescribedMotion motion(scene);
+  const double period = 1.0 / s.frequency;
+  solver->advance(settle * period, motion);
+  CycleEnergy out;
+  out.contact_duration = solver->time_step().contact_duration;
+  for (int c = 0; c < cycles; ++c) {
+    const IntervalResult r = solver->advance(period, motion);
+    out.dissipated.push_back(r.losses.normal_damping());
+    out.wall_work.push_back(r.losses.wall_work());
+    out.mean_dissipated += r.losses.normal_damping() / cycles;
+  }
+  return out;
+}
+
+// (a) Symmetric orbit, two impacts per cycle at phases phi and phi + pi (REFERENCES.md §4):
+// d/X = -pi (1+e)/(1-e) cos(phi) - 2 sin(phi), W = 4 m X^2 w^2 cos^2(phi) (1+e)/(1-e).
+TEST(DamperLevel, SingleBallSymmetricOrbitEnergyPerCycle) {
+  const double X = 0.01, f = 10, w = 2 * M_PI * f, e = 0.5, phi = 2 * M_PI / 3;
+  const double d = X * (-M_PI * (1 + e) / (1 - e) * std::cos(phi) - 2 * std::sin(phi));
+  EXPECT_NEAR(d / X, 2.9803, 5e-5);  // the reference's number
+  // On the orbit the ball leaves the right wall (centre at x_c + d/2) at phase phi with world
+  // velocity -u, u = -X w cos(phi) (1+e)/(1-e), and flies freely for half a period. Start it
+  // a quarter period later, mid-flight (phase phi + pi/2), where no contact is under way.
+  const double u = -X * w * std::cos(phi) * (1 + e) / (1 - e);
+  const double theta0 = phi + M_PI / 2;
+  const double x_world = X * std::sin(phi) + 0.5 * d - u * (M_PI / 2) / w;
+  // dt = T/40000 = 2.5e-6 s: 63 steps per contact (t_c = 1.58e-4 s at the impact speed).
+  const double x0 = x_world - X * std::sin(theta0), v0 = -u - X * w * std::cos(theta0);
+  const double impact = 2 * X * w * std::fabs(std::cos(phi)) / (1 - e);  // relative, 1.257 m/s
+  const ShakenBall s{X, f, e, d, theta0, x0, v0, 40000, impact};
+
+  const CycleEnergy r = run_cycles(s, 2, 4);
+  const double m = sphere_mass(kBallRadius), unit = m * X * X * w * w;
+  const double W = 4 * unit * std::pow(std::cos(phi), 2) * (1 + e) / (1 - e);
+  std::printf("(a) e = %.2f, phi = 120 deg, d/X = %.4f, t_c w = %.4f\n", e, d / X,
+              r.contact_duration * w);
+  std::printf("    W/(m X^2 w^2): reference %.4f, ledger mean %.4f (%+.2f%%)\n", W / unit,
+              r.mean_dissipated / unit, 100 * (r.mean_dissipated / W - 1));
+  ASSERT_LT(r.contact_duration * w, 0.02) << "contacts must be short against the period";
+  for (size_t c = 0; c < r.dissipated.size(); ++c) {
+    std::printf("    cycle %zu: normal_damping %.4f, wall_work %.4f (units of m X^2 w^2)\n", c,
+                r.dissipated[c] / unit, r.wall_work[c] / unit);
+    // Each cycle on its own: the orbit is periodic, not only on average.
+    EXPECT_NEAR(r.dissipated[c] / W, 1.0, 0.03) << "cycle " << c;
+    // Periodic state: the walls' work per cycle is what the contacts dissipate.
+    EXPECT_NEAR(r.wall_work[c] / r.dissipated[c], 1.0, 0.03) << "cycle " << c;
+  }
+  EXPECT_NEAR(r.mean_dissipated / W, 1.0, 0.03);
+}
+
+// (b) Nearly plastic ball (e = 0 is outside the schema's (0, 1]; e = 0.01 here). The e = 0 slug
+// leaves a wall at peak wall speed and hits the other at theta1 - sin(theta1) = d/X:
+// W = m X^2 w^2 (1 - cos(theta1))^2 (REFERENCES.md §4: 1.8382 at d/X = 1, 3.3576 at d/X = 2).
+// The e = 0.01 ball sticks after a few tiny chatters, so its W differs from the slug's by far
+// less than the tolerance: the walls' work per cycle (exact in the periodic state) matches the
+// e = 0 closed form to 1e-4 at these settings.
+//
+// Time step: e = 0.01 calls for heavy damping (Hertz g = 10.7 after calibration), a contact
+// whose damping time m/c is far below its elastic duration. The trajectory is right at any
+// stable step (the walls' work is the e = 0 value to 1e-4), but the ledger's booked normal
+// damping over-counts by O((c dt/m)^2): measured +0.30% (d/X = 1) and +0.59% (d/X = 2) at
+// T/80000 used here, +0.07%/+0.11% at T/160000. (With LSD, zeta = 4.8, it is much worse:
+// +24% at T/40000, +4.3% at T/80000, +1.0% at T/160000, k = 2e6 N/m.)
+double slug_theta1(double d_over_x) {
+  double lo = 0, hi = M_PI;  // theta - sin(theta) rises monotonically from 0 to pi on [0, pi]
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (mid - std::sin(mid) < d_over_x ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+void check_plastic_slug(double d_over_x, double reference) {
+  const double X = 0.01, f = 10, w = 2 * M_PI * f, e = 0.01;
+  const double theta1 = slug_theta1(d_over_x);
+  const double W = X * X * w * w * std::pow(1 - std::cos(theta1), 2);  // per unit mass
+  EXPECT_NEAR(W / (X * X * w * w), reference, 5e-5) << "closed form vs REFERENCES.md";
+  // Start as the slug leaves the left wall at peak wall speed: phase 0, at rest on the wall.
+  const double d = d_over_x * X;
+  const ShakenBall s{X, f, e, d, 0.0, -0.5 * d, 0.0, 80000, X * w * (1 - std::cos(theta1))};
+  const CycleEnergy r = run_cycles(s, 1, 2);
+  const double m = sphere_mass(kBallRadius), unit = m * X * X * w * w;
+  std::printf("(b) e = %.2f, d/X = %.1f: W/(m X^2 w^2) reference (e = 0) %.4f, ledger %.4f "
+              "(%+.2f%%)\n",
+              e, d_over_x, W / (X * X * w * w), r.mean_dissipated / unit,
+              100 * (r.mean_dissipated / (m * W) - 1));
+  for (size_t c = 0; c < r.dissipated.size(); ++c) {
+    std::printf("    cycle %zu: normal_damping %.4f, wall_work %.4f (units of m X^2 w^2)\n", c,
+                r.dissipated[c] / unit, r.wall_work[c] / unit);
+    EXPECT_NEAR(r.dissipated[c] / (m * W), 1.0, 0.03) << "cycle " << c << ": ledger normal_damping";
+    EXPECT_NEAR(r.wall_work[c] / (m * W), 1.0, 0.03) << "cycle " << c << ": wall work";
+  }
+  EXPECT_NEAR(r.mean_dissipated / (m * W), 1.0, 0.03);
+}
+
+TEST(DamperLevel, PlasticSlugTravelOneAmplitude) { check_plastic_slug(1.0, 1.8382); }
+TEST(DamperLevel, PlasticSlugTravelTwoAmplitudes) { check_plastic_slug(2.0, 3.3576); }
+
+// ---- (c) rotating frame ------------------------------------------------------------------------
+
+// A grain in a cylindrical hole (axis parallel to the spin axis z, centre offset from it) of a
+// body spinning at constant omega, resting against the hole's outer wall: the wall carries the
+// centripetal force m omega^2 r_h, r_h the grain centre's distance from the spin axis. The hole
+// is offset along the spin axis too (z = 0.01 m), so the moment about the body origin, p x F,
+// is not zero. Sliding friction makes the grain co-rotate; rolling resistance damps the one mode
+// friction cannot, the grain rolling to and fro along the hole's wall (a pendulum in the
+// centrifugal field that Coriolis excites while the grain sinks into the wall; without it the
+// force wobbles by 3e-5 and the moment by 1.5e-4 relative, still inside 0.1%).
+TEST(DamperLevel, RotatingFrameWallForceIsCentripetal) {
+  const double omega = 100;                     // rad/s
+  const double hole_x = 0.04, hole_z = 0.01;    // m, hole centre (body frame)
+  const double hole_r = 0.01, r = 0.004;        // m
+  const double m = sphere_mass(r);
+  // Start at rest relative to the body, touching the outer wall (a hair inside, as validation
+  // asks); it sinks to the overlap m omega^2 r_h / k = 4.8e-7 m and the contact damping settles it.
+  const double r_h0 = hole_x + hole_r - r * (1 + 1e-9);
+  const std::string text = strf(R"pb(
+name: "spinning-hole"
+material { name: "steel" density: %.17g youngs_modulus: 2.1e11 poisson_ratio: 0.3 }
+interaction {
+  material_a: "steel" material_b: "wall" restitution: 0.5 friction: 0.3 rolling_friction: 0.05
+}
+contact { normal: LSD tangential: COULOMB rolling: CONSTANT_TORQUE lsd_stiffness: %.17g }
+body {
+  name: "gear"
+  motion { spin { axis { z: 1 } rate: %.17g } }
+  cavity { name: "hole" cylinder { center { x: %.17g z: %.17g } axis { z: 1 } radius: %.17g length: 0.02 } }
+}
+particles {
+  name: "grain" cavity: "hole" material: "steel" radius: %.17g
+  explicit { position { x: %.17g z: %.17g } }
+}
+duration: 1
+)pb",
+                                kDensity, kStiffness, omega, hole_x, hole_z, hole_r, r, r_h0, hole_z);
+  const Scene scene = checked_scene(text, "spinning-hole");
+  omp_set_num_threads(1);
+  auto solver = ParticleSolver::create(scene);
+  const PrescribedMotion motion(scene);
+  const double dt = solver->dt();
+  // Let it settle: 0.02 s is ~160 contact damping times 1/(zeta omega_0) (zeta = 0.26).
+  solver->advance(std::round(0.02 / dt) * dt, motion);
+  // Then sample the wall force over one revolution: it must stay m omega^2 r_h throughout.
+  const int samples = 12;
+  const double interval = std::round(2 * M_PI / omega / samples / dt) * dt;
+  double worst_force = 0, worst_moment = 0;
+  for (int k = 0; k < samples; ++k) {
+    const IntervalResult res = solver->advance(interval, motion);
+    const ParticleSnapshot snap = solver->snapshot();
+    const V3d p = snap.position[0];  // body frame
+    const double r_h = std::hypot(p.x, p.y);
+    const double expected = m * omega * omega * r_h;
+    const BodyKinematics kin = motion.at(0, solver->time());
+    const V3d f_world = res.end[0].force, m_world = res.end[0].moment;
+    const V3d f_body = kin.rotation.apply_transpose(f_world);
+    const V3d m_body = kin.rotation.apply_transpose(m_world);
+    // The particles push the wall outwards, along the radius through the grain's centre.
+    const V3d outward{p.x / r_h, p.y / r_h, 0};
+    const V3d f_expected = outward * expected;
+    // Its moment about the body origin: p x F (the force acts along the line through p).
+    const V3d m_expected = cross(p, f_expected);
+    const double ef = norm(f_body - f_expected) / expected;
+    const double em = norm(m_body - m_expected) / norm(m_expected);
+    worst_force = std::max(worst_force, ef);
+    worst_moment = std::max(worst_moment, em);
+    EXPECT_NEAR(norm(f_world) / expected, 1.0, 1e-3) << "sample " << k;
+    EXPECT_LT(ef, 1e-3) << "sample " << k << ": body-frame force " << f_body.x << " " << f_body.y
+                        << " " << f_body.z;
+    EXPECT_LT(em, 1e-3) << "sample " << k << ": body-frame moment " << m_body.x << " "
+                        << m_body.y << " " << m_body.z;
+    EXPECT_NEAR(r_h, r_h0, 1e-6) << "the grain stays against the outer wall";
+    if (k == 0)
+      std::printf("(c) m w^2 r_h = %.9g N, |F| = %.9g N; moment y (body) %.9g N m, expected "
+                  "%.9g N m\n",
+                  expected, norm(f_world), m_body.y, m_expected.y);
+  }
+  std::printf("    over one revolution: worst relative force error %.3g, moment error %.3g\n",
+              worst_force, worst_moment);
+}
+
+}  // namespace
+}  // namespace pdsim
