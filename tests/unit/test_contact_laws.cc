@@ -143,7 +143,7 @@ TEST(TangentialContact, MindlinSpringBelowTheCap) {
   V3d xi{1e-6, 0, 0};
   const V3d n{0, 0, 1}, v{0.01, 0, 0};
   const double kt = 1e5, ct = 0.5, dt = 1e-6, fn = 10, mu = 0.5;
-  const TangentialResult<double> r = mindlin_tangential(&xi, n, v, fn, mu, kt, ct, dt);
+  const TangentialResult<double> r = mindlin_tangential(&xi, n, v, v * dt, fn, mu, kt, ct, dt);
   // xi = 1e-6 + v dt = 1.01e-6; F = -kt xi - ct v = -0.101 - 0.005.
   expect_vec(xi * 1e6, {1.01, 0, 0});
   expect_vec(r.force, {-0.106, 0, 0});
@@ -156,7 +156,7 @@ TEST(TangentialContact, MindlinTruncatesAtTheCap) {
   V3d xi{0, 2e-4, 0};  // kt |xi| = 20 N, far above mu Fn = 5 N
   const V3d n{0, 0, 1}, v{0, 0.1, 0};
   const double kt = 1e5, ct = 0.5, dt = 1e-6, fn = 10, mu = 0.5;
-  const TangentialResult<double> r = mindlin_tangential(&xi, n, v, fn, mu, kt, ct, dt);
+  const TangentialResult<double> r = mindlin_tangential(&xi, n, v, v * dt, fn, mu, kt, ct, dt);
   // The force is exactly the Coulomb cap, against the spring's direction.
   EXPECT_NEAR(norm(r.force), mu * fn, 1e-12);
   expect_vec(r.force, {0, -5, 0});
@@ -174,13 +174,13 @@ TEST(TangentialContact, MindlinRotatesTheSpringIntoTheTangentPlane) {
   // A spring left over from a contact whose normal has since turned by 90 degrees, onto it.
   V3d xi{1e-6, 0, 0};
   const V3d n{1, 0, 0};
-  const TangentialResult<double> r = mindlin_tangential(&xi, n, V3d{}, 1e3, 0.5, 1e5, 0.0, 1e-6);
+  const TangentialResult<double> r = mindlin_tangential(&xi, n, V3d{}, V3d{}, 1e3, 0.5, 1e5, 0.0, 1e-6);
   // Along n there is no tangential part: the spring (and its force) vanishes.
   EXPECT_EQ(norm(xi), 0.0);
   EXPECT_EQ(norm(r.force), 0.0);
   // Tilted by 45 degrees: the spring is rotated, not projected (length kept).
   V3d xi2{1e-6, 0, 1e-6};
-  mindlin_tangential(&xi2, V3d{0, 0, 1}, V3d{}, 1e3, 0.5, 1e5, 0.0, 1e-6);
+  mindlin_tangential(&xi2, V3d{0, 0, 1}, V3d{}, V3d{}, 1e3, 0.5, 1e5, 0.0, 1e-6);
   EXPECT_NEAR(norm(xi2), std::sqrt(2.0) * 1e-6, 1e-20);
   EXPECT_NEAR(xi2.z, 0.0, 1e-22);
 }

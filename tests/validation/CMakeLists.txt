@@ -2,3 +2,5 @@
 pdsim_test(test_damper_level validation test_damper_level.cc)
 pdsim_test(test_hertz_seed validation test_hertz_seed.cc)
 pdsim_test(test_chung_ooi validation test_chung_ooi.cc)
+pdsim_test(test_energy validation test_energy.cc)
+pdsim_test(test_hard_cases validation test_hard_cases.cc)

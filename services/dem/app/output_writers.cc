@@ -38,13 +38,13 @@ void write_wrench_row(CsvWriter& csv, double t, const std::vector<BodyWrench>& m
 
 std::string energy_header() {
   return "t,kinetic_translation,kinetic_rotation,potential_gravity,elastic,wall_work,"
-         "normal_damping,tangential_damping,sliding_friction,rolling,residual";
+         "normal_damping,tangential_damping,sliding_friction,rolling,tangential_stiffness,residual";
 }
 
 void write_energy_row(CsvWriter& csv, double t, const EnergyLedger& l) {
   csv.row({t, l.kinetic_translation(), l.kinetic_rotation(), l.potential_gravity(), l.elastic(),
            l.wall_work(), l.normal_damping(), l.tangential_damping(), l.sliding_friction(),
-           l.rolling(), l.residual()});
+           l.rolling(), l.tangential_stiffness(), l.residual()});
 }
 
 std::string probe_header() { return "t,id,x,y,z,vx,vy,vz,wx,wy,wz"; }

@@ -20,7 +20,9 @@ struct TimeStepChoice {
   std::string reason;
 };
 
-constexpr double kDefaultFractionOfContact = 0.02;  // 50 steps per contact: elastic energy error < 1e-4 per impact
+// 64 steps per contact: elastic energy error < 1e-4 per impact (7.5e-5 at 50 steps) and the
+// ledger residual of a shaken, damped, frictional box < 1e-3 of the energy put in (1.2e-3 at 50).
+constexpr double kDefaultFractionOfContact = 1.0 / 64;
 constexpr double kDefaultMinStepsPerContact = 10;
 
 // Throws SceneError if the step is unsafe and the scene does not allow it.

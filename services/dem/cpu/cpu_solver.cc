@@ -62,9 +62,11 @@ CpuSolver<T>::CpuSolver(std::shared_ptr<const SceneSetup> setup)
   if (s.needs_history) {
     p_.partner.assign(n * kMaxContacts, 0);
     p_.spring.assign(n * kMaxContacts, V3<T>{});
+    p_.spring_energy.assign(n * kMaxContacts, T(0));
     p_.contacts.assign(n, 0);
     new_partner_ = p_.partner;
     new_spring_ = p_.spring;
+    new_spring_energy_ = p_.spring_energy;
     new_contacts_ = p_.contacts;
   }
   double max_radius = 0;
@@ -75,7 +77,7 @@ CpuSolver<T>::CpuSolver(std::shared_ptr<const SceneSetup> setup)
   frame_.assign(static_cast<size_t>(s.body_count), FrameAcceleration<T>{});
   wrench_.assign(static_cast<size_t>(s.body_count), BodyWrench{});
   const size_t blocks = (n + kBlock - 1) / kBlock;
-  block_acc_.assign(blocks * (5 + 6 * static_cast<size_t>(s.body_count)), 0.0);
+  block_acc_.assign(blocks * (kBodyBase + 6 * static_cast<size_t>(s.body_count)), 0.0);
   block_hit_.assign(blocks, GuardHit{});
 }
 
@@ -130,20 +132,19 @@ void CpuSolver<T>::wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* ac
     g.arm_i = d > T(0) ? d : T(0);
     g.r_eff = ri;
     g.m_eff = p_.mass[i];
-    const ContactMotion<T> m{p_.v_pred[i], p_.w_pred[i], V3<T>{}};
+    const ContactMotion<T> m{p_.v_pred[i], p_.w_pred[i], V3<T>{}, p_.v[i], p_.w[i], V3<T>{}};
     const int wall_material = setup_->cavities.cavities[c].wall_material;
     const PairLaw<T>& law = laws_[p_.material[i] * n_materials_ + wall_material];
-    const ContactResult<T> r = evaluate_contact(config_, law, g, m, history_slot(i, -1 - s, hit), dt);
+    V3<T>* slot = history_slot(i, -1 - s, hit);
+    const ContactResult<T> r = evaluate_contact(config_, law, g, m, slot, dt);
     fw += r.force;
     tw += r.torque;
-    acc[0] += r.loss_normal; acc[1] += r.loss_tangential;
-    acc[2] += r.loss_sliding; acc[3] += r.loss_rolling;
-    acc[4] += r.elastic;
+    book_contact(r, slot, 1.0, acc);
   }
   *f += fw;
   *tq += tw;
   // The walls get the opposite force and the opposite angular impulse about the body origin.
-  double* body = acc + 5 + 6 * cavity_body_[c];
+  double* body = acc + kBodyBase + 6 * cavity_body_[c];
   const V3<T> moment = cross(xi, fw) + tw;
   body[0] -= fw.x; body[1] -= fw.y; body[2] -= fw.z;
   body[3] -= moment.x; body[4] -= moment.y; body[5] -= moment.z;
@@ -171,15 +172,41 @@ void CpuSolver<T>::particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double
     g.arm_j = p_.radius[j] - T(0.5) * g.delta;
     g.r_eff = ri * p_.radius[j] / reach;
     g.m_eff = p_.mass[i] * p_.mass[j] / (p_.mass[i] + p_.mass[j]);
-    const ContactMotion<T> m{p_.v_pred[i] - p_.v_pred[j], p_.w_pred[i], p_.w_pred[j]};
+    const ContactMotion<T> m{p_.v_pred[i] - p_.v_pred[j], p_.w_pred[i], p_.w_pred[j],
+                             p_.v[i] - p_.v[j], p_.w[i], p_.w[j]};
     const PairLaw<T>& law = laws_[p_.material[i] * n_materials_ + p_.material[j]];
-    const ContactResult<T> r = evaluate_contact(config_, law, g, m, history_slot(i, p_.id[j], hit), dt);
+    V3<T>* slot = history_slot(i, p_.id[j], hit);
+    const ContactResult<T> r = evaluate_contact(config_, law, g, m, slot, dt);
     *f += r.force;
     *tq += r.torque;
     // Both partners evaluate the contact; each books half of what it stores and loses.
-    acc[0] += 0.5 * r.loss_normal; acc[1] += 0.5 * r.loss_tangential;
-    acc[2] += 0.5 * r.loss_sliding; acc[3] += 0.5 * r.loss_rolling;
-    acc[4] += 0.5 * r.elastic;
+    book_contact(r, slot, 0.5, acc);
+  }
+}
+
+// acc: the block's sums (losses, then elastic); share: 1 for a wall, 1/2 for each partner.
+template <class T>
+void CpuSolver<T>::book_contact(const ContactResult<T>& r, const V3<T>* slot, double share,
+                                double* acc) {
+  if (slot) new_spring_energy_[static_cast<size_t>(slot - new_spring_.data())] = r.spring;
+  acc[0] += share * r.loss_normal;
+  acc[1] += share * r.loss_tangential;
+  acc[2] += share * r.loss_sliding;
+  acc[3] += share * r.loss_rolling;
+  acc[4] += share * r.loss_stiffness;
+  acc[kLosses] += share * r.elastic;
+}
+
+// A contact that opened since the last step takes its spring's energy with it: the tangential
+// traction relaxes as the contact area vanishes. Booked as sliding friction.
+template <class T>
+void CpuSolver<T>::book_released_springs(size_t i, double* acc) {
+  const size_t base = i * kMaxContacts;
+  for (int k = 0; k < p_.contacts[i]; ++k) {
+    const int partner = p_.partner[base + k];
+    bool kept = false;
+    for (int q = 0; q < new_contacts_[i] && !kept; ++q) kept = new_partner_[base + q] == partner;
+    if (!kept) acc[2] += (partner >= 0 ? 0.5 : 1.0) * static_cast<double>(p_.spring_energy[base + k]);
   }
 }
 
@@ -189,6 +216,7 @@ void CpuSolver<T>::particle_forces(size_t i, T dt, double* acc, GuardHit* hit) {
   V3<T> f{}, tq{};
   wall_contacts(i, dt, &f, &tq, acc, hit);
   particle_contacts(i, dt, &f, &tq, acc, hit);
+  if (!new_contacts_.empty()) book_released_springs(i, acc);
   const FrameAcceleration<T>& fr = frame_[cavity_body_[p_.cavity[i]]];
   p_.a[i] = f * p_.inv_mass[i] + frame_acceleration(fr, p_.x[i], p_.v_pred[i]);
   if (setup_->needs_rotation)
@@ -198,7 +226,7 @@ void CpuSolver<T>::particle_forces(size_t i, T dt, double* acc, GuardHit* hit) {
 template <class T>
 typename CpuSolver<T>::StepTotals CpuSolver<T>::compute_forces(T dt) {
   const size_t n = p_.size(), blocks = block_hit_.size();
-  const size_t stride = 5 + 6 * kin_.size();
+  const size_t stride = kBodyBase + 6 * kin_.size();
   std::fill(block_acc_.begin(), block_acc_.end(), 0.0);
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (size_t b = 0; b < blocks; ++b) {
@@ -229,10 +257,10 @@ typename CpuSolver<T>::StepTotals CpuSolver<T>::compute_forces(T dt) {
   t.wall.assign(kin_.size(), BodyWrench{});
   for (size_t b = 0; b < blocks; ++b) {
     const double* a = &block_acc_[b * stride];
-    for (int k = 0; k < 4; ++k) t.loss[k] += a[k];
-    t.elastic += a[4];
+    for (size_t k = 0; k < kLosses; ++k) t.loss[k] += a[k];
+    t.elastic += a[kLosses];
     for (size_t body = 0; body < kin_.size(); ++body) {
-      const double* w = a + 5 + 6 * body;
+      const double* w = a + kBodyBase + 6 * body;
       t.wall[body].force += V3d{w[0], w[1], w[2]};
       t.wall[body].moment += V3d{w[3], w[4], w[5]};
     }
@@ -240,6 +268,7 @@ typename CpuSolver<T>::StepTotals CpuSolver<T>::compute_forces(T dt) {
   if (!new_contacts_.empty()) {
     p_.partner.swap(new_partner_);
     p_.spring.swap(new_spring_);
+    p_.spring_energy.swap(new_spring_energy_);
     p_.contacts.swap(new_contacts_);
   }
   return t;
@@ -318,6 +347,7 @@ void CpuSolver<T>::book_step(const StepTotals& totals, double dt) {
   accumulated_.set_tangential_damping(accumulated_.tangential_damping() + totals.loss[1]);
   accumulated_.set_sliding_friction(accumulated_.sliding_friction() + totals.loss[2]);
   accumulated_.set_rolling(accumulated_.rolling() + totals.loss[3]);
+  accumulated_.set_tangential_stiffness(accumulated_.tangential_stiffness() + totals.loss[4]);
   elastic_ = totals.elastic;
 }
 
@@ -395,6 +425,7 @@ IntervalResult CpuSolver<T>::advance(double interval, const KinematicsSource& ki
   r.losses.set_tangential_damping(accumulated_.tangential_damping() - before.tangential_damping());
   r.losses.set_sliding_friction(accumulated_.sliding_friction() - before.sliding_friction());
   r.losses.set_rolling(accumulated_.rolling() - before.rolling());
+  r.losses.set_tangential_stiffness(accumulated_.tangential_stiffness() - before.tangential_stiffness());
   return r;
 }
 
@@ -417,7 +448,8 @@ EnergyLedger CpuSolver<T>::ledger(const KinematicsSource& kinematics) const {
   l.set_kinetic_rotation(kr);
   l.set_potential_gravity(pot);
   l.set_elastic(primed_ ? elastic_ : 0.0);
-  const double dissipated = l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling();
+  const double dissipated = l.normal_damping() + l.tangential_damping() + l.sliding_friction() +
+                            l.rolling() + l.tangential_stiffness();
   l.set_residual(kt + kr + pot + l.elastic() + dissipated - l.wall_work() - l.initial_total());
   return l;
 }

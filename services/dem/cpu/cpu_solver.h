@@ -34,8 +34,10 @@ class CpuSolver : public ParticleSolver {
 
  private:
   // Per-step sums, reduced in a fixed order. Layout: losses, elastic, then per body F and M.
+  static constexpr size_t kLosses = 5;  // normal, tangential damping, sliding, rolling, stiffness
+  static constexpr size_t kBodyBase = kLosses + 1;
   struct StepTotals {
-    double loss[4] = {0, 0, 0, 0};  // normal, tangential damping, sliding, rolling
+    double loss[kLosses] = {0, 0, 0, 0, 0};
     double elastic = 0;
     std::vector<BodyWrench> wall;   // body frame: what the particles push on the walls
   };
@@ -54,6 +56,8 @@ class CpuSolver : public ParticleSolver {
   void wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit);
   void particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit);
   V3<T>* history_slot(size_t i, int partner, GuardHit* hit);
+  void book_contact(const ContactResult<T>& r, const V3<T>* slot, double share, double* acc);
+  void book_released_springs(size_t i, double* acc);
   void kick(T half_dt);
   void kick_drift_predict(T dt);
   void refresh_neighbors();
@@ -69,6 +73,7 @@ class CpuSolver : public ParticleSolver {
   ParticleArrays<T> p_;
   std::vector<int> new_partner_, new_contacts_;
   std::vector<V3<T>> new_spring_;
+  std::vector<T> new_spring_energy_;
   CellGrid grid_;
   NeighborList neighbors_;
 

@@ -25,6 +25,7 @@ struct ParticleArrays {
   // Mindlin history: kMaxContacts slots per particle; partner is a particle id or -1 - surface.
   std::vector<int> partner, contacts;
   std::vector<V3<T>> spring;
+  std::vector<T> spring_energy;  // J, stored in each slot's spring at the last step
 
   size_t size() const { return x.size(); }
 
@@ -50,6 +51,7 @@ void ParticleArrays<T>::permute(const std::vector<int>& order) {
   permute_vector(&probe, order, 1);
   permute_vector(&partner, order, kMaxContacts);
   permute_vector(&spring, order, kMaxContacts);
+  permute_vector(&spring_energy, order, kMaxContacts);
 }
 
 }  // namespace pdsim

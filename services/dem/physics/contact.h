@@ -21,9 +21,11 @@ struct ContactGeometry {
 
 template <class T>
 struct ContactMotion {
-  V3<T> v_rel;   // m/s, velocity of i's centre minus j's (body frame)
-  V3<T> w_i;     // rad/s, spins relative to the body frame
+  V3<T> v_rel;   // m/s, velocity of i's centre minus j's (body frame), predicted end of step
+  V3<T> w_i;     // rad/s, spins relative to the body frame, predicted end of step
   V3<T> w_j;
+  V3<T> v_drift; // the same over the step just taken (x_new - x_old = v_drift dt): MINDLIN's
+  V3<T> w_i_drift, w_j_drift;  // spring follows these
 };
 
 template <class T>
@@ -32,7 +34,9 @@ struct ContactResult {
   V3<T> torque;   // N m, on i about its centre
   T fn = 0;       // N, normal force magnitude
   T elastic = 0;  // J, stored (normal + tangential)
+  T spring = 0;   // J, stored in the tangential spring
   T loss_normal = 0, loss_tangential = 0, loss_sliding = 0, loss_rolling = 0;  // J this step
+  T loss_stiffness = 0;  // J, signed: Hertz-Mindlin spring energy change from k_t(delta)
 };
 
 template <class T>
@@ -61,11 +65,20 @@ PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairL
   } else {
     T kt = 0, ct = 0;
     tangential_coefficients(cfg.normal, law, g.delta, g.m_eff, g.r_eff, &kt, &ct);
-    tr = mindlin_tangential(history, g.n, v_t, nr.force, law.mu, kt, ct, dt);
+    const T xi2_before = history ? norm2(*history) : T(0);
+    const V3<T> drift = m.v_drift - cross(m.w_i_drift * g.arm_i + m.w_j_drift * g.arm_j, g.n);
+    const V3<T> slip = (drift - g.n * dot(drift, g.n)) * dt;
+    tr = mindlin_tangential(history, g.n, v_t, slip, nr.force, law.mu, kt, ct, dt);
+    // k_t ~ sqrt(delta): the stored 1/2 k_t xi^2 changes at 1/4 k_t xi^2 delta'/delta with no
+    // work done; book it (signed, xi^2 at mid-step) or the ledger cannot balance.
+    if (cfg.normal == NormalLaw::kHertz && history)
+      out.loss_stiffness =
+          -T(0.125) * kt * (xi2_before + norm2(*history)) * delta_dot / g.delta * dt;
   }
   out.force += tr.force;
   out.torque = cross(g.n, tr.force) * (-g.arm_i);
   out.elastic += tr.spring_energy;
+  out.spring = tr.spring_energy;
   out.loss_tangential = tr.damping_loss;
   out.loss_sliding = tr.sliding_loss;
 

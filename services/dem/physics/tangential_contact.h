@@ -45,14 +45,17 @@ PDSIM_HD V3<T> rotate_into_tangent_plane(const V3<T>& xi, const V3<T>& n) {
   return projected * std::sqrt(len2 / plen2);
 }
 
-// xi: spring elongation (m), updated in place. kt, ct from tangential_coefficients.
+// xi: spring elongation (m), updated in place by `slip`, the tangential displacement of the
+// contact points over the step (the drift velocity times dt: the spring then follows the
+// positions, and its work matches its energy to second order); v_t, the end-of-step tangential
+// velocity, drives the damping. kt, ct from tangential_coefficients.
 template <class T>
 PDSIM_HD TangentialResult<T> mindlin_tangential(V3<T>* xi, const V3<T>& n, const V3<T>& v_t,
-                                                T fn, T mu, T kt, T ct, T dt) {
+                                                const V3<T>& slip, T fn, T mu, T kt, T ct, T dt) {
   TangentialResult<T> r;
   V3<T> spring = rotate_into_tangent_plane(*xi, n);
   const T energy_before = T(0.5) * kt * norm2(spring);
-  spring += v_t * dt;
+  spring += slip;
   const V3<T> damping_force = v_t * (-ct);
   V3<T> f = spring * (-kt) + damping_force;
   const T cap = mu * fn;
