@@ -17,6 +17,7 @@ add_library(pdsim_dem STATIC
   core/motion.cc
   core/packing.cc
   core/scene_setup.cc
+  core/settling.cc
   core/solver.cc
   core/checkpoint.cc
   cpu/cell_grid.cc

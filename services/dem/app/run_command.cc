@@ -12,6 +12,7 @@
 #include "dem/app/output_writers.h"
 #include "dem/app/vtk_writer.h"
 #include "dem/core/motion.h"
+#include "dem/core/settling.h"
 #include "dem/core/solver.h"
 #include "dem/scene/scene_io.h"
 
@@ -29,30 +30,6 @@ double seconds_since(Clock::time_point t0) {
 double output_interval(const Scene& scene, double dt) {
   const double wanted = scene.outputs().interval() > 0 ? scene.outputs().interval() : scene.duration() / 1000;
   return std::max(1.0, std::round(wanted / dt)) * dt;
-}
-
-// Settle under gravity with the body at rest: until the grains are still or the time is up.
-void settle(ParticleSolver& solver, const Scene& scene) {
-  double settle_time = 0;
-  bool wanted = false;
-  for (const ParticleSet& s : scene.particles())
-    if (s.packing().settle()) {
-      wanted = true;
-      settle_time = std::max(settle_time, s.packing().settle_time());
-    }
-  if (!wanted) return;
-  const AtRest rest;
-  const double chunk = std::max(1.0, std::round(0.01 / solver.dt())) * solver.dt();
-  const double limit = settle_time > 0 ? settle_time : 2.0;
-  double t = 0;
-  while (t < limit) {
-    solver.advance(chunk, rest);
-    t += chunk;
-    const EnergyLedger l = solver.ledger(rest);
-    if (settle_time <= 0 && l.kinetic_translation() < 1e-6 * std::fabs(l.potential_gravity()) + 1e-15) break;
-  }
-  spdlog::info("settled for {:.4g} s", t);
-  solver.reset_clock(PrescribedMotion(scene));
 }
 
 struct Progress {
@@ -110,7 +87,8 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
     solver->restore(in);
     spdlog::info("restarted from {} at t = {:.6g} s", opt.restart, solver->time());
   } else {
-    settle(*solver, scene);
+    const double settled = settle_packing(*solver, scene);
+    if (settled > 0) spdlog::info("settled for {:.4g} s before the motion starts", settled);
   }
   write_cavities_vtk(dir + "cavity.vtk", solver->setup());
   CsvWriter wrench(dir + "wrench.csv", wrench_header(scene.body_size()));

@@ -1,5 +1,6 @@
 #include "dem/core/scene_setup.h"
 
+#include <algorithm>
 #include <functional>
 
 namespace pdsim {
@@ -24,7 +25,11 @@ SceneSetup::SceneSetup(const Scene& s)
       time_step(choose_time_step(s, table, cavities, particles, PrescribedMotion(s))),
       gravity(to_v3(s.gravity())),
       body_count(s.body_size()) {
-  table.set_relax_rate(10.0 / time_step.contact_duration);
+  // Relax in a tenth of the shortest contact, but never faster than a quarter step: a grain in a
+  // dense bed feels the viscous branch of up to ~8 contacts at once, and explicit integration of
+  // their sum is stable only while dt * sum(gamma)/m < 2 (at 22 steps per contact the default
+  // rate made beds chatter and the ledger residual jump from 7e-4 to 3e-2).
+  table.set_relax_rate(std::min(10.0 / time_step.contact_duration, 0.25 / time_step.dt));
   if (s.guards().max_overlap_fraction() > 0) guards.max_overlap_fraction = s.guards().max_overlap_fraction();
   if (s.guards().max_speed() > 0) guards.max_speed = s.guards().max_speed();
   needs_rotation = any_pair(table, &PairLaw<double>::mu) || any_pair(table, &PairLaw<double>::mu_roll);

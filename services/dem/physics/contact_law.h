@@ -36,6 +36,7 @@ struct PairLaw {
   T mu_roll = 0;     // rolling friction
   T relax_rate = 0;  // 1/s: the history-free Coulomb and rolling laws are viscous below their cap,
                      // with a relaxation time of a tenth of the shortest contact duration
+                     // (at most 4 steps/relaxation: stable in dense beds)
   T coulomb_viscosity = 0;  // N s/m: when > 0, the history-free Coulomb law's gamma_t for every
                             // contact (as LIGGGHTS' gammat), instead of the relaxation rule
 };

@@ -5,7 +5,8 @@ Reads setup.json, pin.dat (per-period mean input power) and emech.dat (mechanica
 container frame at the end of each period) from the run directory. For each averaging window it
 reports the mean input power  <P_in>  and the energy-balance dissipation
   P_diss = <P_in> - (E_mech(end) - E_mech(start)) / T_window
-(elastic energy neglected: its change over a window is below 1e-4 of the dissipated energy).
+(contact elastic energy is left out: in this regime it is of order 1e-3 of a window's
+dissipated energy or less).
 Prints one JSON object; with --series also the per-period table."""
 import argparse
 import json

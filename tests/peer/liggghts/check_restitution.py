@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Measure the normal restitution LIGGGHTS delivers with the contact settings of make_input.py.
 
+The step is a fixed fraction of the contact, so the discrete restitution depends on where in a
+step the contact begins; the check samples --phases onsets and reports mean, min and max.
+
 Two head-on impacts without gravity or friction effects (central, no spin):
   ball-ball: two balls approaching at +-v/2 (relative speed v), e = -v_rel'/v_rel;
   ball-wall: one ball moving at -v onto a static zplane primitive (atom type 2), e = v'/v.
@@ -15,6 +18,7 @@ import subprocess
 import sys
 import tempfile
 
+sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from make_input import lsd_no_tension, zeta_for_restitution  # noqa: E402
 
@@ -61,8 +65,6 @@ set atom 1 vz {-v}
     s += f"""fix integr all nve/sphere
 variable v1 equal vz[1]
 variable v2 equal {"vz[2]" if kind == "pp" else "0"}
-variable gap equal {"z[2]-z[1]-" + str(2*r) if kind == "pp" else "z[1]-" + str(-r)}
-fix dur all ave/time 1 1 1 v_gap file contact_{kind}.dat
 thermo_style custom step v_v1 v_v2
 run {nsteps}
 print "RESULT {kind} ${{v1}} ${{v2}}"
@@ -74,12 +76,13 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument("--radius", type=float, default=1.5e-3)
     p.add_argument("--density", type=float, default=7850.0)
-    p.add_argument("--kn", type=float, default=2.0e4)
+    p.add_argument("--kn", type=float, default=1.0e5)
     p.add_argument("--restitution", type=float, default=0.6)
     p.add_argument("--friction", type=float, default=0.3)
     p.add_argument("--speed", type=float, default=0.5, help="relative impact speed, m/s")
     p.add_argument("--steps-per-contact", type=float, default=20.0)
-    p.add_argument("--tol", type=float, default=0.01)
+    p.add_argument("--tol", type=float, default=0.01, help="on the phase-averaged e")
+    p.add_argument("--phases", type=int, default=8, help="contact onsets per step sampled")
     a = p.parse_args()
     r, rho, kn, e = a.radius, a.density, a.kn, a.restitution
     m = 4 / 3 * math.pi * r ** 3 * rho
@@ -94,20 +97,29 @@ def main():
     ok = True
     with tempfile.TemporaryDirectory() as d:
         for kind in ("pp", "pw"):
-            gap = 0.4 * r if kind == "pp" else 0.2 * r
-            nsteps = int((gap / a.speed + 3 * tc_pw) / dt)
-            with open(os.path.join(d, f"in.{kind}"), "w") as f:
-                f.write(deck(kind, r, rho, kn, c_pp, c_pw, gt, a.friction, dt, a.speed, nsteps))
-            out = subprocess.run([exe, "-in", f"in.{kind}", "-log", "none"], cwd=d,
-                                 capture_output=True, text=True, check=True).stdout
-            line = [l for l in out.splitlines() if l.startswith("RESULT")][-1].split()
-            v1, v2 = float(line[2]), float(line[3])
-            e_meas = (v2 - v1) / a.speed if kind == "pp" else v1 / a.speed
-            steps_in_contact = sum(1 for l in open(os.path.join(d, f"contact_{kind}.dat"))
-                                   if not l.startswith("#") and float(l.split()[1]) < 0)
-            res[f"e_{kind}"] = e_meas
-            res[f"t_overlap_{kind}_measured"] = steps_in_contact * dt
-            ok &= abs(e_meas - e) <= a.tol
+            es = []
+            # contact onset at different fractions of a step: the discrete restitution depends on it
+            for k in range(a.phases):
+                gap0 = 0.4 * r if kind == "pp" else 0.2 * r
+                gap = gap0 + a.speed * dt * k / a.phases
+                nsteps = int((gap / a.speed + 3 * tc_pw) / dt)
+                text = deck(kind, r, rho, kn, c_pp, c_pw, gt, a.friction, dt, a.speed, nsteps)
+                if kind == "pp":
+                    text = text.replace(f"single 0 0 {1.2*r} ", f"single 0 0 {1.2*r + (gap - gap0)} ")
+                else:
+                    text = text.replace(f"single 0 0 {-0.8*r} ", f"single 0 0 {-0.8*r + (gap - gap0)} ")
+                with open(os.path.join(d, f"in.{kind}"), "w") as f:
+                    f.write(text)
+                out = subprocess.run([exe, "-in", f"in.{kind}", "-log", "none"], cwd=d,
+                                     capture_output=True, text=True, check=True).stdout
+                line = [l for l in out.splitlines() if l.startswith("RESULT")][-1].split()
+                v1, v2 = float(line[2]), float(line[3])
+                es.append((v2 - v1) / a.speed if kind == "pp" else v1 / a.speed)
+            mean = sum(es) / len(es)
+            res[f"e_{kind}_mean"] = mean
+            res[f"e_{kind}_min"] = min(es)
+            res[f"e_{kind}_max"] = max(es)
+            ok &= abs(mean - e) <= a.tol
     res["ok"] = ok
     print(json.dumps(res, indent=1))
     sys.exit(0 if ok else 1)

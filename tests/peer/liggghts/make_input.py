@@ -18,16 +18,18 @@ Contact law (matched to pdsim's LSD + COULOMB, the PMB model):
               (m* = m/2) and ball-wall (m* = m) contacts. The wall is atom type 2, so its
               coefficients are set independently of the ball-ball ones (LIGGGHTS would otherwise
               give the wall the particle material).
-  tangential: no_history: F_t = -min(mu |F_n|, gamma_t |v_t|) v_t/|v_t|  (= pdsim COULOMB), or
-              history (--tangential history): linear spring k_t = ratio*k_n with Coulomb cap and
-              spring truncation, tangential damping off (= pdsim MINDLIN with no tangential
-              damping).
+  tangential: no_history: F_t = -min(mu |F_n|, gamma_t |v_t|) v_t/|v_t|  (= pdsim COULOMB with
+              contact.coulomb_viscosity = gamma_t), or history (--tangential history): linear
+              spring k_t = ratio*k_n, Coulomb cap on the spring force with truncation, tangential
+              damping off. NOTE: history is NOT pdsim's MINDLIN (pdsim damps the spring with
+              c_t = 2 zeta sqrt(k_t m*), caps spring+damping and rotates the spring keeping its
+              length; LIGGGHTS projects it); it is here for experiments only.
   rolling:    none.
 
 Particles: a seeded random choice of N sites of an HCP lattice (spacing 1.02 d) filling the whole
 cavity, written to a data file; they settle under gravity for --settle s before the shaking starts.
 
-Prints a JSON summary of the derived numbers (masses, damping coefficients, contact duration,
+The defaults are the peer-test regime (see NOTES.md). Prints a JSON summary of the derived numbers (masses, damping coefficients, contact duration,
 steps per contact, ...) to stdout.
 """
 import argparse
@@ -94,30 +96,32 @@ def main():
     p.add_argument("--count", type=int, default=1000)
     p.add_argument("--cyl-radius", type=float, default=15e-3, help="inner radius R, m")
     p.add_argument("--cyl-length", type=float, default=60e-3, help="inner length L, m")
-    p.add_argument("--kn", type=float, default=2.0e4, help="LSD normal stiffness, N/m")
+    p.add_argument("--kn", type=float, default=1.0e5, help="LSD normal stiffness, N/m")
     p.add_argument("--kt-ratio", type=float, default=2.0 / 7.0, help="k_t/k_n (history only)")
     p.add_argument("--restitution", type=float, default=0.6,
                    help="delivered normal restitution (no-tension), ball-ball and ball-wall")
     p.add_argument("--restitution-wall", type=float, default=None, help="ball-wall, if different")
     p.add_argument("--friction", type=float, default=0.3, help="Coulomb mu, ball-ball and ball-wall")
     p.add_argument("--tangential", choices=["no_history", "history"], default="no_history")
-    p.add_argument("--gammat", type=float, default=None,
-                   help="N s/m, regularisation viscosity of no_history (default: see --tau-t)")
-    p.add_argument("--tau-t", type=float, default=0.25,
-                   help="if --gammat unset: gamma_t = (m/7) / (tau_t * t_c,pp)  (slip relaxation "
-                        "time of a ball-ball contact = tau_t contact durations)")
+    p.add_argument("--gammat", type=float, default=2.0,
+                   help="N s/m, regularisation viscosity of no_history, every pair (= pdsim "
+                        "contact.coulomb_viscosity); 0: pdsim's default rule gamma_t = (10/t_c) "
+                        "(2/7) m* per pair, t_c = pi/w_d of the ball-ball contact")
     p.add_argument("--gravity", type=float, default=9.81, help="m/s^2, along -z")
-    p.add_argument("--freq", type=float, default=25.0, help="Hz")
+    p.add_argument("--freq", type=float, default=15.0, help="Hz")
     p.add_argument("--Gamma", type=float, default=None, help="peak acceleration / g (sets amplitude)")
-    p.add_argument("--amplitude", type=float, default=None, help="m (instead of --Gamma)")
+    p.add_argument("--amplitude", type=float, default=9.0e-3, help="m (--Gamma overrides)")
     p.add_argument("--steps-per-period", type=int, default=None,
                    help="dt = period / this (default: smallest giving >= --min-steps-per-contact)")
     p.add_argument("--min-steps-per-contact", type=float, default=20.0)
-    p.add_argument("--settle", type=float, default=0.3, help="s of settling before the shaking")
-    p.add_argument("--transient", type=float, default=0.5, help="s of shaking before the windows")
-    p.add_argument("--window", type=float, default=1.0, help="s per averaging window")
+    p.add_argument("--settle", type=float, default=0.2, help="s of settling before the shaking")
+    p.add_argument("--transient", type=float, default=0.4, help="s of shaking before the windows")
+    p.add_argument("--window", type=float, default=0.8, help="s per averaging window")
     p.add_argument("--nwindows", type=int, default=2)
     p.add_argument("--seed", type=int, default=1, help="packing seed")
+    p.add_argument("--diag-overlap", type=int, default=0,
+                   help="write the largest ball-ball and ball-wall overlaps every N steps of the "
+                        "shaking to overlap.dat (diagnostic; 0: off)")
     p.add_argument("--dump", type=float, default=0.0, help="s between particle dumps (0: none)")
     a = p.parse_args()
 
@@ -137,15 +141,15 @@ def main():
     tc_pp = lsd_no_tension(z_pp)[1] / wd_pp            # no-tension duration, ball-ball
     w0_pw = math.sqrt(kn / mstar_pw)
     tc_pw = lsd_no_tension(z_pw)[1] / (w0_pw * math.sqrt(1 - z_pw ** 2))
-    gammat = a.gammat if a.gammat is not None else (m / 7.0) / (a.tau_t * tc_pp)
+    tc_pdsim = math.pi / wd_pp  # pdsim's LSD contact duration (shortest pair)
+    if a.gammat > 0:
+        gt_pp = gt_pw = a.gammat
+    else:
+        gt_pp = (10.0 / tc_pdsim) * (2.0 / 7.0) * mstar_pp
+        gt_pw = (10.0 / tc_pdsim) * (2.0 / 7.0) * mstar_pw
 
     w = 2.0 * math.pi * a.freq
-    if a.amplitude is not None:
-        X = a.amplitude
-    elif a.Gamma is not None:
-        X = a.Gamma * a.gravity / w ** 2
-    else:
-        raise SystemExit("give --Gamma or --amplitude")
+    X = a.Gamma * a.gravity / w ** 2 if a.Gamma is not None else a.amplitude
     period = 1.0 / a.freq
     if a.steps_per_period:
         nper = a.steps_per_period
@@ -183,14 +187,22 @@ def main():
     if a.tangential == "no_history":
         tan = "tangential no_history"
         opts = "absolute_damping on limitForce on tangential_damping on"
-        gt = gammat
     else:
         tan = "tangential history"
         opts = "absolute_damping on limitForce on tangential_damping off"
-        gt = 0.0
+        gt_pp = gt_pw = 0.0
     model = f"model hooke/stiffness {tan}"
 
     t_drive0 = n_settle * dt
+    diag = ""
+    if a.diag_overlap > 0:
+        diag = f"""compute pgl all pair/gran/local delta
+compute dpp all reduce max c_pgl[1]
+variable oc atom {r:.10g}-({R:.10g}-sqrt(x*x+y*y))
+variable ob atom {r:.10g}-z
+variable ot atom z-({L:.10g}-{r:.10g})
+compute dpw all reduce max v_oc v_ob v_ot
+"""
     deck = f"""# PMB cylinder peer test, generated by make_input.py (do not edit; regenerate)
 # {json.dumps(vars(a))}
 atom_style      granular
@@ -209,7 +221,7 @@ neigh_modify    delay 0 every 1 check yes
 fix m_kn all property/global kn peratomtypepair 2 {pair(kn, kn)}
 fix m_kt all property/global kt peratomtypepair 2 {pair(kt, kt)}
 fix m_gn all property/global gamman_abs peratomtypepair 2 {pair(c_pp, c_pw)}
-fix m_gt all property/global gammat_abs peratomtypepair 2 {pair(gt, gt)}
+fix m_gt all property/global gammat_abs peratomtypepair 2 {pair(gt_pp, gt_pw)}
 fix m_mu all property/global coefficientFriction peratomtypepair 2 {pair(a.friction, a.friction)}
 
 pair_style      gran {model} {opts}
@@ -229,10 +241,10 @@ variable pe    equal mass(all)*{a.gravity:.10g}*xcm(all,z)
 variable emech equal c_ke+c_rke+v_pe
 variable zcm   equal xcm(all,z)
 thermo_style    custom step time atoms c_ke c_rke v_zcm
-thermo          {nper*5}
+thermo          {max(1, nper // 5)}
 thermo_modify   norm no lost error
 
-# ---- settling: {ncyc_settle} periods, gravity only
+{diag}# ---- settling: {ncyc_settle} periods, gravity only
 run             {n_settle}
 
 # ---- shaking: x_c = X sin(w (t - t0)); fictitious acceleration -x_c'' along +z
@@ -242,9 +254,13 @@ variable t0    equal {t_drive0:.12g}
 variable afict equal v_X*v_w*v_w*sin(v_w*(time-v_t0))
 variable pin   equal v_afict*mass(all)*vcm(all,z)
 fix shake all gravity v_afict vector 0 0 1
+thermo          {nper}
 # one row per period: mean input power over the period, and the mechanical energy at its end
 fix avg_p all ave/time 1 {nper} {nper} v_pin v_zcm c_ke file pin.dat
 fix avg_e all ave/time {nper} 1 {nper} v_emech c_ke c_rke v_pe file emech.dat
+"""
+    if a.diag_overlap > 0:
+        deck += f"""fix diag_o all ave/time {a.diag_overlap} 1 {a.diag_overlap} c_dpp c_dpw[1] c_dpw[2] c_dpw[3] file overlap.dat
 """
     if a.dump > 0:
         nd = max(1, int(round(a.dump / dt)))
@@ -256,13 +272,12 @@ fix avg_e all ave/time {nper} 1 {nper} v_emech c_ke c_rke v_pe file emech.dat
 
     summary = dict(
         mass=m, total_mass=N * m, kn=kn, kt=kt, e_pp=e_pp, e_pw=e_pw, zeta_pp=z_pp, zeta_pw=z_pw,
-        c_pp=c_pp, c_pw=c_pw, gammat=gt, tc_pp=tc_pp, tc_pw=tc_pw, dt=dt,
+        c_pp=c_pp, c_pw=c_pw, gammat_pp=gt_pp, gammat_pw=gt_pw, tc_pp=tc_pp, tc_pdsim=tc_pdsim, tc_pw=tc_pw, dt=dt,
         steps_per_contact_pp=tc_pp / dt, steps_per_period=nper, amplitude=X,
         Gamma=X * w * w / a.gravity, omega=w, period=period, n_settle=n_settle,
         n_drive=n_drive, t_drive0=t_drive0, periods_transient=ncyc_trans,
         periods_per_window=ncyc_win, nwindows=a.nwindows, lattice_sites=len(sites),
         fill_fraction=N * 4 / 3 * math.pi * r ** 3 / (math.pi * R * R * L),
-        static_overlap_bottom_est=(N * m * a.gravity / (math.pi * R * R / (4 * r * r))) / kn / r,
     )
     with open(os.path.join(a.out, "setup.json"), "w") as f:
         json.dump(summary, f, indent=1)

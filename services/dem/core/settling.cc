@@ -1,0 +1,35 @@
+#include "dem/core/settling.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dem/core/motion.h"
+
+namespace pdsim {
+
+double settle_packing(ParticleSolver& solver, const Scene& scene) {
+  double settle_time = 0;
+  bool wanted = false;
+  for (const ParticleSet& s : scene.particles())
+    if (s.packing().settle()) {
+      wanted = true;
+      settle_time = std::max(settle_time, s.packing().settle_time());
+    }
+  if (!wanted) return 0;
+  const AtRest rest;
+  const double chunk = std::max(1.0, std::round(0.01 / solver.dt())) * solver.dt();
+  const double limit = settle_time > 0 ? settle_time : 2.0;
+  double t = 0;
+  while (t < limit - 0.5 * solver.dt()) {
+    const double span = std::min(chunk, std::max(solver.dt(), std::round((limit - t) / solver.dt()) * solver.dt()));
+    solver.advance(span, rest);
+    t += span;
+    const EnergyLedger l = solver.ledger(rest);
+    // Without a given time: still means kinetic energy below 1e-6 of the potential in play.
+    if (settle_time <= 0 && l.kinetic_translation() < 1e-6 * std::fabs(l.potential_gravity()) + 1e-15) break;
+  }
+  solver.reset_clock(PrescribedMotion(scene));
+  return t;
+}
+
+}  // namespace pdsim
