@@ -6,3 +6,6 @@ pdsim_test(test_scene_errors unit test_scene_errors.cc)
 pdsim_test(test_contact_laws unit test_contact_laws.cc)
 pdsim_test(test_checkpoint unit test_checkpoint.cc)
 pdsim_test(test_determinism unit test_determinism.cc)
+# The command line: messages and exit codes, outputs, restart.
+pdsim_test(test_cli unit test_cli.cc)
+add_dependencies(test_cli pdsim-dem)

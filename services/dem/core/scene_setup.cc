@@ -34,7 +34,11 @@ SceneSetup::SceneSetup(const Scene& s)
   if (s.guards().max_speed() > 0) guards.max_speed = s.guards().max_speed();
   needs_rotation = any_pair(table, &PairLaw<double>::mu) || any_pair(table, &PairLaw<double>::mu_roll);
   needs_history = needs_rotation && table.config().tangential == TangentialLaw::kMindlin;
-  scene_hash = std::hash<std::string>{}(s.SerializeAsString());
+  // A restart may run longer or write other outputs: the hash covers only the physics.
+  Scene physics = s;
+  physics.clear_duration();
+  physics.clear_outputs();
+  scene_hash = std::hash<std::string>{}(physics.SerializeAsString());
 }
 
 }  // namespace pdsim

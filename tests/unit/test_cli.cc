@@ -1,0 +1,189 @@
+// The command line of pdsim-dem: every bad flag or file gets a message that names it and says
+// what to do, with exit code 2; a guard stop exits 3 with the state dumped; a run writes its
+// files; --restart continues a run bit for bit.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kExe = PDSIM_BINARY_DIR "/services/dem/pdsim-dem";
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string out = fs::temp_directory_path() / "pdsim-cli-out.txt";
+  const int status = std::system((kExe + " " + args + " > " + out + " 2>&1").c_str());
+  std::ifstream in(out);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+std::string write_scene(const std::string& name, const std::string& text) {
+  const std::string path = fs::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string last_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+// 27 grains with friction and Mindlin history in a shaken box.
+std::string box_scene(double duration, const std::string& time_step = "") {
+  return R"(
+name: "cli-box"
+material { name: "glass" density: 2500 youngs_modulus: 1e8 poisson_ratio: 0.25 }
+interaction { material_a: "glass" material_b: "glass" restitution: 0.7 friction: 0.4 }
+interaction { material_a: "glass" material_b: "wall" restitution: 0.7 friction: 0.4 }
+contact { normal: HERTZ tangential: MINDLIN }
+gravity { z: -9.81 }
+body { name: "box" motion { translation { axis { z: 1 } amplitude: 0.002 frequency: 20 } }
+       cavity { name: "b" box { half_extents { x: 0.01 y: 0.01 z: 0.01 } } } }
+particles { name: "g" cavity: "b" material: "glass" radius: 0.002 count: 27 packing { seed: 3 }
+            probes: [0, 13] }
+)" + time_step + "\nduration: " + std::to_string(duration) + "\noutputs { interval: 0.002 }\n";
+}
+
+TEST(Cli, NoArgumentsPrintsUsage) {
+  const Result r = run("");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("usage: pdsim-dem run SCENE.pbtxt --out DIR"), std::string::npos);
+}
+
+TEST(Cli, UnknownCommand) {
+  const Result r = run("simulate x.pbtxt");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("pdsim-dem: unknown command `simulate`"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownFlag) {
+  const Result r = run("run x.pbtxt --out /tmp/x --fast");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("pdsim-dem: unknown flag `--fast`"), std::string::npos) << r.output;
+}
+
+TEST(Cli, MissingOut) {
+  const Result r = run("run x.pbtxt");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("missing --out DIR (where the results go)"), std::string::npos);
+}
+
+TEST(Cli, FlagWithoutValue) {
+  const Result r = run("run x.pbtxt --out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--out needs a value"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownBackend) {
+  const Result r = run("run " PDSIM_SOURCE_DIR "/scenarios/hertz-steel-bead.pbtxt --out /tmp/x --backend gpu");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--backend gpu: unknown backend; use auto or cpu"), std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, MissingSceneFileIsNamed) {
+  const Result r = run("run /nonexistent/scene.pbtxt --out /tmp/x");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/scene.pbtxt"), std::string::npos) << r.output;
+}
+
+TEST(Cli, SyntaxErrorGivesLineAndColumn) {
+  const std::string path = write_scene("cli-syntax.pbtxt", "name: \"x\"\nmaterial { name: \"a\" densty: 1 }\n");
+  const Result r = run("run " + path + " --out /tmp/x");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find(path + ":2:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("densty"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnsafeStepIsRefusedUnlessAllowed) {
+  const std::string path = write_scene("cli-unsafe.pbtxt", box_scene(0.01, "time_step { fraction_of_contact: 0.5 }"));
+  const std::string out = fs::temp_directory_path() / "pdsim-cli-unsafe";
+  fs::remove_all(out);
+  const Result r = run("run " + path + " --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("field `time_step`: dt ="), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("allow_unsafe: true"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out + "/summary.json")) << "nothing is written for a refused scene";
+  const Result allowed = run("run " + path + " --out " + out + " --allow-unsafe-step --quiet");
+  EXPECT_NE(allowed.code, 2) << allowed.output;
+}
+
+TEST(Cli, GuardStopExitsThreeAndDumpsTheState) {
+  // A grain shot at a wall at 300 m/s: over guards.max_speed (100 m/s) at once.
+  const std::string path = write_scene("cli-guard.pbtxt", R"(
+name: "cli-guard"
+material { name: "steel" density: 7850 youngs_modulus: 2.1e11 poisson_ratio: 0.3 }
+interaction { material_a: "steel" material_b: "wall" restitution: 0.9 friction: 0 }
+body { name: "b" motion { at_rest: true } cavity { name: "c" box { half_extents { x: 0.01 y: 0.01 z: 0.01 } } } }
+particles { name: "p" cavity: "c" material: "steel" radius: 0.001
+            explicit { position { x: 0 } velocity { x: 300 } } }
+time_step { characteristic_speed: 1 }
+duration: 0.001
+)");
+  const std::string out = fs::temp_directory_path() / "pdsim-cli-guard";
+  fs::remove_all(out);
+  const Result r = run("run " + path + " --out " + out + " --quiet");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("guard `speed` stopped the run at step 1"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(out + "/guard-dump.csv"));
+  const std::string summary = read(out + "/summary.json");
+  EXPECT_NE(summary.find("\"completed\": false"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"guard\": \"speed\""), std::string::npos) << summary;
+}
+
+TEST(Cli, RunWritesItsFiles) {
+  const std::string out = fs::temp_directory_path() / "pdsim-cli-bead";
+  fs::remove_all(out);
+  const Result r = run("run " PDSIM_SOURCE_DIR "/scenarios/hertz-steel-bead.pbtxt --out " + out + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"summary.json", "wrench.csv", "energy.csv", "particles.csv", "cavity.vtk", "checkpoint.bin"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  EXPECT_EQ(read(out + "/wrench.csv").substr(0, 20), "t,fx,fy,fz,mx,my,mz\n");
+  EXPECT_NE(read(out + "/summary.json").find("\"completed\": true"), std::string::npos);
+}
+
+TEST(Cli, RestartContinuesBitForBit) {
+  const std::string full = write_scene("cli-full.pbtxt", box_scene(0.04));
+  const std::string half = write_scene("cli-half.pbtxt", box_scene(0.02));
+  const std::string tmp = fs::temp_directory_path();
+  for (const char* d : {"/pdsim-cli-full", "/pdsim-cli-half", "/pdsim-cli-rest"}) fs::remove_all(tmp + d);
+  ASSERT_EQ(run("run " + full + " --out " + tmp + "/pdsim-cli-full --quiet").code, 0);
+  ASSERT_EQ(run("run " + half + " --out " + tmp + "/pdsim-cli-half --quiet").code, 0);
+  const Result r = run("run " + full + " --out " + tmp + "/pdsim-cli-rest --quiet --restart " + tmp +
+                       "/pdsim-cli-half/checkpoint.bin");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(last_line(tmp + "/pdsim-cli-rest/particles.csv"), last_line(tmp + "/pdsim-cli-full/particles.csv"));
+  EXPECT_EQ(last_line(tmp + "/pdsim-cli-rest/energy.csv"), last_line(tmp + "/pdsim-cli-full/energy.csv"));
+  // A checkpoint of another scene is refused, naming the fix.
+  const std::string other = write_scene("cli-other.pbtxt", box_scene(0.04, "time_step { fraction_of_contact: 0.01 }"));
+  const Result refused = run("run " + other + " --out " + tmp + "/pdsim-cli-rest --quiet --restart " + tmp +
+                             "/pdsim-cli-half/checkpoint.bin");
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.output.find("restart from a checkpoint of the same scene file"), std::string::npos)
+      << refused.output;
+}
+
+}  // namespace
