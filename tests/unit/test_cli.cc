@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace {
 
@@ -22,7 +23,8 @@ struct Result {
 };
 
 Result run(const std::string& args) {
-  const std::string out = fs::temp_directory_path() / "pdsim-cli-out.txt";
+  // One file per process: ctest runs these tests in parallel.
+  const std::string out = fs::temp_directory_path() / ("pdsim-cli-" + std::to_string(getpid()) + ".txt");
   const int status = std::system((kExe + " " + args + " > " + out + " 2>&1").c_str());
   std::ifstream in(out);
   std::stringstream text;
@@ -31,7 +33,7 @@ Result run(const std::string& args) {
 }
 
 std::string write_scene(const std::string& name, const std::string& text) {
-  const std::string path = fs::temp_directory_path() / name;
+  const std::string path = fs::temp_directory_path() / (std::to_string(getpid()) + "-" + name);
   std::ofstream(path) << text;
   return path;
 }

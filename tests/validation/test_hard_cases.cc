@@ -22,7 +22,9 @@
 #include <vector>
 
 #include "dem/core/motion.h"
+#include "dem/core/format.h"
 #include "dem/core/solver.h"
+#include "dem/core/time_step.h"
 #include "dem/scene/scene_io.h"
 #include "dem/scene/scene_validate.h"
 #include "scene_builders.h"
@@ -239,7 +241,8 @@ TEST(HardCases, ShakingAtFiftyGWithTheDefaultStep) {
   const double wall_speed = amplitude * w;
   // A free grain meets a wall moving against it at up to twice the wall's peak speed.
   EXPECT_GE(ts.characteristic_speed, 2 * wall_speed) << ts.reason;
-  EXPECT_NEAR(ts.steps_per_contact, 50, 1e-9) << ts.reason;
+  const double default_steps = 1 / kDefaultFractionOfContact;
+  EXPECT_NEAR(ts.steps_per_contact, default_steps, 1e-9) << ts.reason;
   const ShakeRecord rec = shake(*solver, scene, frequency, 4);
   // Hertz t_c ~ v^-1/5: the steps per contact the fastest grain seen actually got.
   const double steps_at_max = ts.steps_per_contact * std::pow(ts.characteristic_speed / rec.max_speed, 0.2);
@@ -249,13 +252,12 @@ TEST(HardCases, ShakingAtFiftyGWithTheDefaultStep) {
               wall_speed, ts.characteristic_speed, ts.dt, rec.max_speed, steps_at_max, rec.wall_work,
               rec.max_residual);
   EXPECT_GT(rec.wall_work, 0);
-  // The fastest impact must still get nearly the default's 50 steps: at 45 the elastic error per
-  // impact is (50/45)^2.7 = 1.3 times the default's (test_energy: 7.5e-5), still ~1e-4. (Grains
-  // can outrun 2 X w: each impact adds up to (1 + e) X w, the Fermi pumping of a shaken box.)
-  EXPECT_GE(steps_at_max, 45) << "grains outran the speed the step was chosen for";
-  // At the default step the ledger balances to < 1e-3 (test_energy, COULOMB); MINDLIN's unbooked
-  // stiffness-change term adds ~2.5e-3: bound it at 1e-2.
-  EXPECT_LT(rec.max_residual, 1e-2);
+  // The fastest impact must still get nearly the default's steps: at 90% of them the elastic error
+  // per impact is 0.9^-2.7 = 1.3 times the default's (test_energy: < 1e-4). (Grains can outrun
+  // 2 X w: each impact adds up to (1 + e) X w, the Fermi pumping of a shaken box.)
+  EXPECT_GE(steps_at_max, 0.9 * default_steps) << "grains outran the speed the step was chosen for";
+  // At the default step the ledger balances to < 1e-3 of the energy put in (test_energy).
+  EXPECT_LT(rec.max_residual, 1e-3);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -273,7 +275,7 @@ TEST(HardCases, UnsafeStepIsRefusedWithTheFix) {
     EXPECT_TRUE(contains(m, "field `time_step`")) << m;
     EXPECT_TRUE(contains(m, "gives only 2 steps per contact")) << m;
     EXPECT_TRUE(contains(m, "the guard needs at least 10")) << m;
-    EXPECT_TRUE(contains(m, "fraction_of_contact: 0.02")) << m;      // the fix
+    EXPECT_TRUE(contains(m, strf("fraction_of_contact: %g", kDefaultFractionOfContact))) << m;  // the fix
     EXPECT_TRUE(contains(m, "time_step.allow_unsafe: true")) << m;   // the override
   }
   Scene unsafe = test::scene_from_text(

@@ -67,7 +67,10 @@ PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairL
     tangential_coefficients(cfg.normal, law, g.delta, g.m_eff, g.r_eff, &kt, &ct);
     const T xi2_before = history ? norm2(*history) : T(0);
     const V3<T> drift = m.v_drift - cross(m.w_i_drift * g.arm_i + m.w_j_drift * g.arm_j, g.n);
-    const V3<T> slip = (drift - g.n * dot(drift, g.n)) * dt;
+    // A contact younger than one step has slipped only for its age (delta / delta'), not dt.
+    const bool young = dt > T(0) && delta_dot > T(0) && g.delta < delta_dot * dt;
+    const T slip_time = young ? g.delta / delta_dot : dt;
+    const V3<T> slip = (drift - g.n * dot(drift, g.n)) * slip_time;
     tr = mindlin_tangential(history, g.n, v_t, slip, nr.force, law.mu, kt, ct, dt);
     // k_t ~ sqrt(delta): the stored 1/2 k_t xi^2 changes at 1/4 k_t xi^2 delta'/delta with no
     // work done; book it (signed, xi^2 at mid-step) or the ledger cannot balance.
