@@ -46,9 +46,10 @@ case "$cmd" in
   test)
     install_missing
     if [ "${1:-}" = "--sanitize" ]; then
-      # ASan + UBSan build of everything; the unit and validation tests run under it.
+      # ASan + UBSan build of everything; the unit and validation tests run under it (not the
+      # LIGGGHTS peer run, which would take ten minutes sanitized and adds no new code paths).
       configure_and_build "$root/build-asan" -DPDSIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
-      cd "$root/build-asan" && ctest --output-on-failure -j "$(nproc)" -L unit
+      cd "$root/build-asan" && ctest --output-on-failure -j "$(nproc)" -L 'unit|validation' -E LiggghtsPeer
     else
       configure_and_build "$build"
       cd "$build" && ctest --output-on-failure -j "$(nproc)" --timeout 600
