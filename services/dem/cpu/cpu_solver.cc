@@ -358,9 +358,7 @@ void CpuSolver<T>::prime(const KinematicsSource& kinematics) {
   p_.v_pred = p_.v;
   p_.w_pred = p_.w;
   const StepTotals t = compute_forces(T(0));
-  const double keep = accumulated_.wall_work();
-  book_step(t, 0.0);
-  accumulated_.set_wall_work(keep);
+  book_step(t, 0.0);  // dt = 0: sets the wall power and wrench, books nothing
   primed_ = true;
   const EnergyLedger l = ledger(kinematics);
   accumulated_.set_initial_total(l.kinetic_translation() + l.kinetic_rotation() +
