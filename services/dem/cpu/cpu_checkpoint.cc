@@ -64,7 +64,7 @@ void CpuSolver<T>::restore(std::istream& in) {
     std::vector<V3d> reference(p_.size());
     read_vector(in, &reference, "neighbour list reference");
     std::vector<V3<T>> at_build(reference.begin(), reference.end());
-    neighbors_.build(at_build, p_.radius, p_.cavity, &grid_);
+    build_neighbors(at_build);
   }
   primed_ = true;
 }

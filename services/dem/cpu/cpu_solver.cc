@@ -59,6 +59,8 @@ CpuSolver<T>::CpuSolver(std::shared_ptr<const SceneSetup> setup)
   p_.wdot.assign(n, V3<T>{});
   p_.v_pred.assign(n, V3<T>{});
   p_.w_pred.assign(n, V3<T>{});
+  force_.assign(n, V3<T>{});
+  torque_.assign(n, V3<T>{});
   if (s.needs_history) {
     p_.partner.assign(n * kMaxContacts, 0);
     p_.spring.assign(n * kMaxContacts, V3<T>{});
@@ -155,11 +157,13 @@ void CpuSolver<T>::particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double
   const V3<T> xi = p_.x[i];
   const T ri = p_.radius[i];
   const T overlap_limit = T(setup_->guards.max_overlap_fraction);
-  for (const int* it = neighbors_.begin(i); it != neighbors_.end(i); ++it) {
-    const size_t j = static_cast<size_t>(*it);
+  for (size_t k = neighbors_.first(i); k < neighbors_.first(i + 1); ++k) {
+    const size_t j = neighbors_.partner(k);
     const V3<T> d = xi - p_.x[j];
     const T reach = ri + p_.radius[j];
     const T dist2 = norm2(d);
+    pair_force_[k] = V3<T>{};
+    pair_torque_[k] = V3<T>{};
     if (dist2 >= reach * reach || dist2 <= T(0)) continue;
     const T dist = std::sqrt(dist2);
     ContactGeometry<T> g;
@@ -179,12 +183,13 @@ void CpuSolver<T>::particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double
     const ContactResult<T> r = evaluate_contact(config_, law, g, m, slot, dt);
     *f += r.force;
     *tq += r.torque;
-    // Both partners evaluate the contact; each books half of what it stores and loses.
-    book_contact(r, slot, 0.5, acc);
+    pair_force_[k] = r.force;
+    pair_torque_[k] = r.torque_j;
+    book_contact(r, slot, 1.0, acc);
   }
 }
 
-// acc: the block's sums (losses, then elastic); share: 1 for a wall, 1/2 for each partner.
+// acc: the block's sums (losses, then elastic); share: of the contact's energies to book here.
 template <class T>
 void CpuSolver<T>::book_contact(const ContactResult<T>& r, const V3<T>* slot, double share,
                                 double* acc) {
@@ -206,7 +211,7 @@ void CpuSolver<T>::book_released_springs(size_t i, double* acc) {
     const int partner = p_.partner[base + k];
     bool kept = false;
     for (int q = 0; q < new_contacts_[i] && !kept; ++q) kept = new_partner_[base + q] == partner;
-    if (!kept) acc[2] += (partner >= 0 ? 0.5 : 1.0) * static_cast<double>(p_.spring_energy[base + k]);
+    if (!kept) acc[2] += static_cast<double>(p_.spring_energy[base + k]);
   }
 }
 
@@ -217,6 +222,18 @@ void CpuSolver<T>::particle_forces(size_t i, T dt, double* acc, GuardHit* hit) {
   wall_contacts(i, dt, &f, &tq, acc, hit);
   particle_contacts(i, dt, &f, &tq, acc, hit);
   if (!new_contacts_.empty()) book_released_springs(i, acc);
+  force_[i] = f;
+  torque_[i] = tq;
+}
+
+// Second pass: the reactions of the pairs i does not own, then i's accelerations.
+template <class T>
+void CpuSolver<T>::gather_reactions(size_t i) {
+  V3<T> f = force_[i], tq = torque_[i];
+  for (const int* k = neighbors_.reverse_begin(i); k != neighbors_.reverse_end(i); ++k) {
+    f -= pair_force_[static_cast<size_t>(*k)];
+    tq += pair_torque_[static_cast<size_t>(*k)];
+  }
   const FrameAcceleration<T>& fr = frame_[cavity_body_[p_.cavity[i]]];
   p_.a[i] = f * p_.inv_mass[i] + frame_acceleration(fr, p_.x[i], p_.v_pred[i]);
   if (setup_->needs_rotation)
@@ -234,6 +251,8 @@ typename CpuSolver<T>::StepTotals CpuSolver<T>::compute_forces(T dt) {
     for (size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i)
       particle_forces(i, dt, &block_acc_[b * stride], &block_hit_[b]);
   }
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (size_t i = 0; i < n; ++i) gather_reactions(i);
   for (size_t b = 0; b < blocks; ++b) {
     const GuardHit& h = block_hit_[b];
     if (h.kind == 0) continue;
@@ -391,7 +410,14 @@ void CpuSolver<T>::step(const KinematicsSource& kinematics) {
 
 template <class T>
 void CpuSolver<T>::refresh_neighbors() {
-  if (neighbors_.stale(p_.x)) neighbors_.build(p_.x, p_.radius, p_.cavity, &grid_);
+  if (neighbors_.stale(p_.x)) build_neighbors(p_.x);
+}
+
+template <class T>
+void CpuSolver<T>::build_neighbors(const std::vector<V3<T>>& x) {
+  neighbors_.build(x, p_.radius, p_.cavity, p_.id, &grid_);
+  pair_force_.resize(neighbors_.pair_count());
+  pair_torque_.resize(neighbors_.pair_count());
 }
 
 template <class T>

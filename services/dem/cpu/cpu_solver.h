@@ -53,6 +53,7 @@ class CpuSolver : public ParticleSolver {
   void update_frames(const KinematicsSource& kinematics, double t);
   StepTotals compute_forces(T dt);
   void particle_forces(size_t i, T dt, double* acc, GuardHit* hit);
+  void gather_reactions(size_t i);
   void wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit);
   void particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit);
   V3<T>* history_slot(size_t i, int partner, GuardHit* hit);
@@ -61,6 +62,7 @@ class CpuSolver : public ParticleSolver {
   void kick(T half_dt);
   void kick_drift_predict(T dt);
   void refresh_neighbors();
+  void build_neighbors(const std::vector<V3<T>>& x);
   void check_motion_guards();
   void book_step(const StepTotals& totals, double dt);
   [[noreturn]] void trip(const std::string& guard, int particle, const std::string& message);
@@ -74,6 +76,8 @@ class CpuSolver : public ParticleSolver {
   std::vector<int> new_partner_, new_contacts_;
   std::vector<V3<T>> new_spring_;
   std::vector<T> new_spring_energy_;
+  std::vector<V3<T>> force_, torque_;             // per particle, between the two passes
+  std::vector<V3<T>> pair_force_, pair_torque_;   // per owned pair: on the owner, on the partner
   CellGrid grid_;
   NeighborList neighbors_;
 

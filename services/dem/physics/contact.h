@@ -32,6 +32,7 @@ template <class T>
 struct ContactResult {
   V3<T> force;    // N, on i
   V3<T> torque;   // N m, on i about its centre
+  V3<T> torque_j; // N m, on the partner about its centre (its force is -force)
   T fn = 0;       // N, normal force magnitude
   T elastic = 0;  // J, stored (normal + tangential)
   T spring = 0;   // J, stored in the tangential spring
@@ -79,7 +80,9 @@ PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairL
           -T(0.125) * kt * (xi2_before + norm2(*history)) * delta_dot / g.delta * dt;
   }
   out.force += tr.force;
-  out.torque = cross(g.n, tr.force) * (-g.arm_i);
+  const V3<T> n_cross_ft = cross(g.n, tr.force);
+  out.torque = n_cross_ft * (-g.arm_i);
+  out.torque_j = n_cross_ft * (-g.arm_j);
   out.elastic += tr.spring_energy;
   out.spring = tr.spring_energy;
   out.loss_tangential = tr.damping_loss;
@@ -90,6 +93,7 @@ PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairL
   const RollingResult<T> rr =
       rolling_torque(m.w_i - m.w_j, g.n, nr.force, law.mu_roll, g.r_eff, gamma_r, dt);
   out.torque += rr.torque;
+  out.torque_j -= rr.torque;
   out.loss_rolling = rr.loss;
   return out;
 }
