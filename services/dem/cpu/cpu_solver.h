@@ -1,6 +1,7 @@
-// The CPU reference backend (OpenMP). Each particle sums the forces of its own contacts, so no
-// two threads write the same particle; sums over particles run in fixed blocks in a fixed order,
-// so a run is reproducible bit for bit whatever the thread count.
+// The CPU reference backend (OpenMP). Each contact is evaluated once, by the particle that owns
+// the pair, which writes only itself and the pair's reaction slot; a second pass gathers the
+// reactions. Sums over particles run in fixed blocks in a fixed order, so a run is reproducible
+// bit for bit whatever the thread count.
 #pragma once
 
 #include <memory>
