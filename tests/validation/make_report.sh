@@ -26,7 +26,8 @@ tmp=$(mktemp)
     set -e
     # The tables and notes the tests print, then each test's verdict.
     grep -v -E '^(Running main|Note: Google Test|\[==========\]|\[----------\]|\[ RUN      \]|$)' "$tmp" |
-      sed -E 's/^\[       OK \] (.*) \(([0-9]+) ms\)$/- passed: `\1` (\2 ms)/; s/^\[  FAILED  \] (.*)$/- **FAILED**: `\1`/; s/^\[  PASSED  \] (.*)$/- all passed: \1/; s/^\[  SKIPPED \] (.*)$/- skipped: `\1`/'
+      sed -E 's/^\[       OK \] (.*) \(([0-9]+) ms\)$/- passed: `\1` (\2 ms)/; s/^\[  FAILED  \] (.*)$/- **FAILED**: `\1`/; s/^\[  PASSED  \] (.*)$/- all passed: \1/; s/^\[  SKIPPED \] (.*)$/- skipped: `\1`/' |
+      awk '{ table = ($0 ~ /^\|/); if (table != was) print ""; print; was = table }'
   done
 } > "$out.new"
 mv "$out.new" "$out"
