@@ -1,9 +1,9 @@
 // CPU throughput on the PMB cylinder scaled to N particles (not a test: numbers go into
 // docs/PERFORMANCE.md with the machine named). Usage:
 //   pdsim-bench-cpu [--particles 1000,10000,100000] [--steps 2000] [--warmup 2000]
-//                   [--tangential MINDLIN|COULOMB] [--liggghts-dir DIR]
-// With --liggghts-dir, the initial state and a matched LIGGGHTS input are written there per N
-// (bench/run_liggghts_bench.sh runs LIGGGHTS on them).
+//                   [--tangential COULOMB|MINDLIN] [--liggghts-dir DIR]
+// With --liggghts-dir, the state at the start of the timed window is written there per N as a
+// LIGGGHTS data file (bench/run_cpu_vs_liggghts.sh runs LIGGGHTS from it).
 #include <omp.h>
 
 #include <chrono>
@@ -34,7 +34,7 @@ std::vector<int> parse_list(const std::string& s) {
 int main(int argc, char** argv) {
   std::vector<int> sizes{1000, 10000, 100000};
   int steps = 2000, warmup = 2000;
-  std::string tangential = "MINDLIN", liggghts_dir;
+  std::string tangential = "COULOMB", liggghts_dir;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--particles") sizes = parse_list(v);
@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     else if (a == "--liggghts-dir") liggghts_dir = v;
     else { std::fprintf(stderr, "pdsim-bench-cpu: unknown flag %s\n", a.c_str()); return 2; }
   }
-  std::printf("# pdsim CPU backend, PMB cylinder scaled, Hertz + %s, %d threads\n",
+  std::printf("# pdsim CPU backend, PMB cylinder scaled, LSD + %s, %d threads\n",
               tangential.c_str(), omp_get_max_threads());
   std::printf("%10s %12s %14s %12s\n", "N", "us/step", "particle-steps/s", "dt (s)");
   for (int n : sizes) {
