@@ -346,6 +346,18 @@ struct WallShot {
   double fraction_of_contact = 0.02;
 };
 
+// A grain of radius r shot at a rigid flat with restitution e and friction mu.
+inline WallShot wall_shot(const Material& grain, double r, double e, double mu,
+                          const std::string& tangential) {
+  WallShot shot;
+  shot.grain = grain;
+  shot.r = r;
+  shot.e = e;
+  shot.mu = mu;
+  shot.tangential = tangential;
+  return shot;
+}
+
 struct WallShotResult {
   ImpactRun run;
   V3d v, w;              // simulated, after separation

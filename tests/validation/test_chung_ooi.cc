@@ -260,12 +260,7 @@ TEST(ChungOoi, Test5_ObliqueConstantNormalSpeed) {
                            3.0, 4.0, 5.0, 6.0, 8.0, 10.0};
   for (const Material& m : {kSteel, kPolyethylene}) {
     for (const char* tangential : kTangential) {
-      WallShot shot;
-      shot.grain = m;
-      shot.r = r;
-      shot.e = e;
-      shot.mu = mu;
-      shot.tangential = tangential;
+      const WallShot shot = wall_shot(m, r, e, mu, tangential);
       std::vector<ObliqueRow> rows;
       for (double psi : ratios) {
         const double vt = psi * vn;
@@ -308,12 +303,7 @@ TEST(ChungOoi, Test6_SpinningSphereOnPlane) {
   const double w_c = 3.5 * mu * (1 + e) * vn / r;  // R w0 / Vn = 2.1: w0 = 4.2 rad/s
   for (const Material& m : {kAlAlloy33, kNylon}) {
     for (const char* tangential : kTangential) {
-      WallShot shot;
-      shot.grain = m;
-      shot.r = r;
-      shot.e = e;
-      shot.mu = mu;
-      shot.tangential = tangential;
+      const WallShot shot = wall_shot(m, r, e, mu, tangential);
       std::vector<ObliqueRow> rows;
       for (double w0 : spins) {
         const WallShotResult res = shoot_wall(shot, 0, vn, w0);

@@ -98,12 +98,7 @@ struct Shot {
 
 std::vector<Shot> seed_sweep(const std::string& tangential, const std::vector<double>& angles) {
   const double v = 2.0, e = 0.8, mu = 0.2;
-  WallShot shot;
-  shot.grain = kSteel;
-  shot.r = kRadius;
-  shot.e = e;
-  shot.mu = mu;
-  shot.tangential = tangential;
+  const WallShot shot = wall_shot(kSteel, kRadius, e, mu, tangential);
   std::vector<Shot> out;
   for (double th : angles) {
     const WallShotResult r = shoot_wall(shot, v * std::sin(rad(th)), v * std::cos(rad(th)), 0);
