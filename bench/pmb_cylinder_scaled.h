@@ -52,6 +52,7 @@ struct CylinderCase {
   int particles = 1000;
   std::string tangential = "COULOMB";  // the scenario's; MINDLIN only for experiments
   double phase = motion_phase_from_env();
+  Backend backend = Backend::kCpu;     // where the bed settles
 };
 
 inline double cylinder_scale(int particles) { return std::cbrt(particles / 1000.0); }
@@ -151,7 +152,9 @@ inline std::vector<V3d> settled_bed(const CylinderCase& c, const SettleProtocol&
   CylinderCase settle = c;
   settle.tangential = p.tangential;
   const Scene settle_scene = pmb_cylinder_unsettled(settle, p.dt_factor * kPmbDt);
-  auto solver = ParticleSolver::create(settle_scene);
+  SolverOptions options;
+  options.backend = c.backend;
+  auto solver = ParticleSolver::create(settle_scene, options);
   const double dt = solver->dt(), mass = static_cast<double>(c.particles) * 4.0 / 3.0 * M_PI *
                                                std::pow(0.0015, 3) * 7850;
   auto specific_ke = [&](const KinematicsSource& k) {

@@ -14,15 +14,22 @@ else()
   message(STATUS "pdsim: Cyclone DDS not found - the DDS services will not be built")
 endif()
 
-# The CUDA toolkit is optional: found -> the CUDA backend is built.
+# The CUDA toolkit is optional: found -> the CUDA backend is built (CI compiles it; it runs
+# where a card is). Configure for the card you run on: -DCMAKE_CUDA_ARCHITECTURES=90 (H100/H200).
 set(PDSIM_HAVE_CUDA OFF)
-if(PDSIM_CUDA)
+if(PDSIM_CUDA AND PDSIM_SANITIZE)
+  message(STATUS "pdsim: sanitizer build - the CUDA backend is left out (ASan does not cover device code)")
+elseif(PDSIM_CUDA)
   include(CheckLanguage)
   check_language(CUDA)
   if(CMAKE_CUDA_COMPILER)
+    if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+      set(CMAKE_CUDA_ARCHITECTURES 90)
+    endif()
+    enable_language(CUDA)
+    find_package(CUDAToolkit REQUIRED)
     set(PDSIM_HAVE_CUDA ON)
-    # The CUDA backend (next issue) will be built here; the physics headers are ready for nvcc.
-    message(STATUS "pdsim: CUDA compiler found (${CMAKE_CUDA_COMPILER}) - no CUDA backend in this version yet, building the CPU backend")
+    message(STATUS "pdsim: CUDA backend built with ${CMAKE_CUDA_COMPILER} for sm_${CMAKE_CUDA_ARCHITECTURES}")
   else()
     message(STATUS "pdsim: no CUDA compiler found - building the CPU backend only")
   endif()

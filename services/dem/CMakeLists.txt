@@ -20,12 +20,32 @@ add_library(pdsim_dem STATIC
   core/settling.cc
   core/solver.cc
   core/checkpoint.cc
+  core/guard_report.cc
   cpu/cell_grid.cc
   cpu/cpu_solver.cc
   cpu/cpu_checkpoint.cc)
 target_include_directories(pdsim_dem PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(pdsim_dem PUBLIC pdsim_scene pdsim_messages OpenMP::OpenMP_CXX
   PRIVATE pdsim_warnings)
+
+# The CUDA backend: kernels in .cu files (physics from physics/*.h), host engine in .cc.
+if(PDSIM_HAVE_CUDA)
+  target_sources(pdsim_dem PRIVATE
+    cuda/integrate_kernels.cu
+    cuda/neighbor_kernels.cu
+    cuda/force_kernels.cu
+    cuda/cell_sort.cu
+    cuda/cuda_engine.cc
+    cuda/cuda_engine_run.cc
+    cuda/cuda_engine_io.cc
+    cuda/cuda_solver.cc)
+  target_compile_definitions(pdsim_dem PRIVATE PDSIM_HAVE_CUDA=1)
+  # --fmad=false: the same roundings as the CPU backend, op for op (CPU-vs-GPU parity to 1e-9).
+  target_compile_options(pdsim_dem PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--fmad=false --expt-relaxed-constexpr>)
+  target_link_libraries(pdsim_dem PUBLIC CUDA::cudart PRIVATE spdlog::spdlog)
+else()
+  target_compile_definitions(pdsim_dem PRIVATE PDSIM_HAVE_CUDA=0)
+endif()
 
 # The standalone runner: pdsim-dem run SCENE --out DIR
 add_executable(pdsim-dem

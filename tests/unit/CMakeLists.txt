@@ -9,3 +9,6 @@ pdsim_test(test_determinism unit test_determinism.cc)
 # The command line: messages and exit codes, outputs, restart.
 pdsim_test(test_cli unit test_cli.cc)
 add_dependencies(test_cli pdsim-dem)
+# Restart bit for bit and run-to-run reproducibility, on the CUDA backend too.
+pdsim_gpu_copy(test_checkpoint)
+pdsim_gpu_copy(test_determinism)

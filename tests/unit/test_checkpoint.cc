@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "test_backend.h"
 #include "dem/core/format.h"
 #include "dem/core/motion.h"
 #include "dem/core/solver.h"
@@ -58,7 +59,7 @@ class Checkpoint : public ::testing::TestWithParam<const char*> {};
 TEST_P(Checkpoint, RestartContinuesBitIdentically) {
   const Scene scene = checked_scene(colliding_scene("checkpoint-a", 5, 5, 4, GetParam()));
   const PrescribedMotion motion(scene);
-  auto a = ParticleSolver::create(scene);
+  auto a = test::make_solver(scene);
   ASSERT_EQ(a->precision_name(), std::string(GetParam()) == "FLOAT" ? "float" : "double");
   const double interval = kSteps * a->dt();
   a->advance(interval, motion);
@@ -72,7 +73,7 @@ TEST_P(Checkpoint, RestartContinuesBitIdentically) {
   a->checkpoint(file);
   const IntervalResult ra = a->advance(interval, motion);
 
-  auto b = ParticleSolver::create(scene);
+  auto b = test::make_solver(scene);
   std::istringstream in(file.str());
   b->restore(in);
   EXPECT_EQ(b->steps(), static_cast<uint64_t>(kSteps));
@@ -103,7 +104,7 @@ std::string restore_error(ParticleSolver& solver, const std::string& bytes) {
 class CheckpointRefusal : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto a = ParticleSolver::create(scene);
+    auto a = test::make_solver(scene);
     a->advance(20 * a->dt(), PrescribedMotion(scene));
     std::stringstream out;
     a->checkpoint(out);
@@ -115,19 +116,19 @@ class CheckpointRefusal : public ::testing::Test {
 
 TEST_F(CheckpointRefusal, AnotherSceneIsRefused) {
   // Fewer particles.
-  auto other = ParticleSolver::create(checked_scene(colliding_scene("other-scene", 5, 5, 3, "DOUBLE")));
+  auto other = test::make_solver(checked_scene(colliding_scene("other-scene", 5, 5, 3, "DOUBLE")));
   const std::string msg = restore_error(*other, file);
   EXPECT_EQ(msg,
             "checkpoint: written for scene `checkpoint-a` (100 particles, double), not this one; "
             "restart from a checkpoint of the same scene file");
   // Same name and particle count, one coefficient changed: the scene hash tells them apart.
-  auto changed = ParticleSolver::create(checked_scene(colliding_scene("checkpoint-a", 5, 5, 4, "DOUBLE", 0.3)));
+  auto changed = test::make_solver(checked_scene(colliding_scene("checkpoint-a", 5, 5, 4, "DOUBLE", 0.3)));
   EXPECT_NE(restore_error(*changed, file).find("not this one"), std::string::npos);
   // The same scene in the other precision.
-  auto single = ParticleSolver::create(checked_scene(colliding_scene("checkpoint-a", 5, 5, 4, "FLOAT")));
+  auto single = test::make_solver(checked_scene(colliding_scene("checkpoint-a", 5, 5, 4, "FLOAT")));
   EXPECT_NE(restore_error(*single, file).find("not this one"), std::string::npos);
   // Not a checkpoint at all.
-  auto same = ParticleSolver::create(scene);
+  auto same = test::make_solver(scene);
   EXPECT_EQ(restore_error(*same, "name: \"checkpoint-a\"\n"), "checkpoint: not a pdsim checkpoint (bad magic)");
   // And the genuine file still restores.
   EXPECT_EQ(restore_error(*same, file), "");
@@ -141,7 +142,7 @@ TEST_F(CheckpointRefusal, TruncatedFileIsRefused) {
   for (size_t c = 0; c < 200; ++c) cuts.push_back(c);
   for (size_t c = 200; c + 200 < file.size(); c += 61) cuts.push_back(c);
   for (size_t c = file.size() - 200; c < file.size(); ++c) cuts.push_back(c);
-  auto solver = ParticleSolver::create(scene);
+  auto solver = test::make_solver(scene);
   int refused = 0;
   for (size_t cut : cuts) {
     const std::string msg = restore_error(*solver, file.substr(0, cut));

@@ -3,6 +3,8 @@
 // files; --restart continues a run bit for bit.
 #include <gtest/gtest.h>
 
+#include "dem/core/solver.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -102,8 +104,18 @@ TEST(Cli, FlagWithoutValue) {
 TEST(Cli, UnknownBackend) {
   const Result r = run("run " PDSIM_SOURCE_DIR "/scenarios/hertz-steel-bead.pbtxt --out /tmp/x --backend gpu");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.output.find("--backend gpu: unknown backend; use auto or cpu"), std::string::npos)
+  EXPECT_NE(r.output.find("--backend gpu: unknown backend; use auto, cpu or cuda"), std::string::npos)
       << r.output;
+}
+
+// Where no card is present, asking for CUDA is refused with the reason and the way out.
+TEST(Cli, CudaWithoutDeviceIsRefused) {
+  std::string card;
+  if (pdsim::cuda_device_present(&card)) GTEST_SKIP() << "a CUDA device is present: " << card;
+  const Result r = run("run " PDSIM_SOURCE_DIR "/scenarios/hertz-steel-bead.pbtxt --out /tmp/x --backend cuda");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--backend cuda: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("run with --backend cpu (or auto)"), std::string::npos) << r.output;
 }
 
 TEST(Cli, MissingSceneFileIsNamed) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "test_backend.h"
 #include "dem/core/format.h"
 #include "dem/core/motion.h"
 #include "dem/core/solver.h"
@@ -40,7 +41,7 @@ RunResult run(const Scene& scene, int threads) {
   omp_set_num_threads(threads);
   EXPECT_EQ(omp_get_max_threads(), threads);
   const PrescribedMotion motion(scene);
-  auto solver = ParticleSolver::create(scene);
+  auto solver = test::make_solver(scene);
   RunResult r;
   r.particles = solver->particle_count();
   for (int i = 0; i < 4; ++i) r.intervals.push_back(solver->advance(100 * solver->dt(), motion));

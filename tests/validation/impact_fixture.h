@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "test_backend.h"
 #include "dem/core/kinematics.h"
 #include "dem/core/solver.h"
 #include "dem/scene/scene_io.h"
@@ -213,7 +214,7 @@ inline ImpactRun run_impact(const Scene& scene, size_t max_steps = 200000) {
   // per parallel loop, which on a loaded 2-core machine costs milliseconds a step.
   omp_set_num_threads(1);
   ImpactRun run;
-  std::unique_ptr<ParticleSolver> solver = ParticleSolver::create(scene);
+  std::unique_ptr<ParticleSolver> solver = test::make_solver(scene);
   const AtRest rest;
   run.time_step = solver->time_step();
   const double dt = solver->dt();

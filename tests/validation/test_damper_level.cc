@@ -20,6 +20,7 @@
 
 #include <omp.h>
 
+#include "test_backend.h"
 #include "dem/core/format.h"
 #include "dem/core/motion.h"
 #include "dem/core/solver.h"
@@ -101,7 +102,7 @@ struct CycleEnergy {
 CycleEnergy run_cycles(const ShakenBall& s, int settle, int cycles) {
   omp_set_num_threads(1);
   const Scene scene = checked_scene(shaken_ball_scene(s), "shaken-ball");
-  auto solver = ParticleSolver::create(scene);
+  auto solver = test::make_solver(scene);
   const PrescribedMotion motion(scene);
   const double period = 1.0 / s.frequency;
   solver->advance(settle * period, motion);
@@ -239,7 +240,7 @@ duration: 1
                                 kDensity, kStiffness, omega, hole_x, hole_z, hole_r, r, r_h0, hole_z);
   const Scene scene = checked_scene(text, "spinning-hole");
   omp_set_num_threads(1);
-  auto solver = ParticleSolver::create(scene);
+  auto solver = test::make_solver(scene);
   const PrescribedMotion motion(scene);
   const double dt = solver->dt();
   // Let it settle: 0.02 s is ~160 contact damping times 1/(zeta omega_0) (zeta = 0.26).

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "test_backend.h"
 #include "dem/core/motion.h"
 #include "dem/core/solver.h"
 #include "dem/core/time_step.h"
@@ -68,7 +69,7 @@ BounceResult bounce(double fraction, int wanted_collisions) {
       "gravity { z: -9.81 }\nduration: 1\n";
   const Scene scene = test::scene_from_text(text);
   EXPECT_EQ(problems_text(scene), "");
-  auto solver = ParticleSolver::create(scene);
+  auto solver = test::make_solver(scene);
   const AtRest rest;
   const double mgh = test::particle_mass(7800, r) * kG * h;
 
@@ -153,7 +154,7 @@ BoxResult elastic_box(double fraction, double duration) {
       "duration: 1\n";
   const Scene scene = test::scene_from_text(text);
   EXPECT_EQ(problems_text(scene), "");
-  auto solver = ParticleSolver::create(scene);
+  auto solver = test::make_solver(scene);
   const AtRest rest;
   BoxResult out;
   out.steps_per_contact = solver->time_step().steps_per_contact;
@@ -234,7 +235,7 @@ LedgerRun shaken_box(const std::string& contact, double rolling, double fraction
       "gravity { z: -9.81 }\nduration: 0.1\n";
   const Scene scene = test::scene_from_text(text);
   EXPECT_EQ(problems_text(scene), "");
-  auto solver = ParticleSolver::create(scene);
+  auto solver = test::make_solver(scene);
   const PrescribedMotion motion(scene);
   LedgerRun out;
   out.steps_per_contact = solver->time_step().steps_per_contact;

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "test_backend.h"
 #include "dem/core/motion.h"
 #include "dem/core/format.h"
 #include "dem/core/solver.h"
@@ -100,7 +101,7 @@ TEST(HardCases, DenseStaticPileComesToRestAndDoesNotCreep) {
       "gravity { z: -9.81 }\nduration: 1\n";
   const Scene scene = test::scene_from_text(text);
   ASSERT_EQ(problems_text(scene), "");
-  auto solver = ParticleSolver::create(scene);
+  auto solver = test::make_solver(scene);
   const AtRest rest;
   const double floor_z = -0.025;
   const double mass = count * test::particle_mass(7800, r);
@@ -208,7 +209,7 @@ TEST(HardCases, StiffSteelAtTheLargestStepTheGuardAllows) {
   ASSERT_EQ(problems_text(scene), "");
   std::unique_ptr<ParticleSolver> solver;
   try {
-    solver = ParticleSolver::create(scene);
+    solver = test::make_solver(scene);
   } catch (const SceneError& e) {
     FAIL() << "fraction_of_contact 0.1 (exactly the guard's 10 steps per contact) was refused: " << e.what();
   }
@@ -236,7 +237,7 @@ TEST(HardCases, ShakingAtFiftyGWithTheDefaultStep) {
   const Scene scene = test::scene_from_text(damper_scene(
       amplitude, frequency, "normal: HERTZ tangential: MINDLIN young_scale: 0.01", "", 30));
   ASSERT_EQ(problems_text(scene), "");
-  auto solver = ParticleSolver::create(scene);
+  auto solver = test::make_solver(scene);
   const TimeStepChoice& ts = solver->time_step();
   const double wall_speed = amplitude * w;
   // A free grain meets a wall moving against it at up to twice the wall's peak speed.
@@ -267,7 +268,7 @@ TEST(HardCases, UnsafeStepIsRefusedWithTheFix) {
   const Scene scene = test::scene_from_text(
       damper_scene(0.001, 30, "normal: HERTZ", "fraction_of_contact: 0.5", 20));
   try {
-    ParticleSolver::create(scene);
+    test::make_solver(scene);
     FAIL() << "fraction_of_contact 0.5 (2 steps per contact) was accepted";
   } catch (const SceneError& e) {
     const std::string m = e.what();
@@ -281,7 +282,7 @@ TEST(HardCases, UnsafeStepIsRefusedWithTheFix) {
   Scene unsafe = test::scene_from_text(
       damper_scene(0.001, 30, "normal: HERTZ", "fraction_of_contact: 0.5 allow_unsafe: true", 20));
   std::unique_ptr<ParticleSolver> solver;
-  ASSERT_NO_THROW(solver = ParticleSolver::create(unsafe));
+  ASSERT_NO_THROW(solver = test::make_solver(unsafe));
   EXPECT_NEAR(solver->time_step().steps_per_contact, 2, 1e-9);
   // It runs (grains dropping onto the floor of the shaken cylinder, 0.01 s).
   const PrescribedMotion motion(unsafe);
@@ -332,7 +333,7 @@ TEST(HardCases, InitialOverlapAndParticleOutsideAreReported) {
 
   // The solver does not validate; given the scene anyway, its guards stop it at once. An overlap
   // of 0.5 r is over the overlap guard's 0.1 r (the first step's forces, before anything moved far).
-  auto solver = ParticleSolver::create(test::scene_from_text(text));
+  auto solver = test::make_solver(test::scene_from_text(text));
   try {
     advance_steps(*solver, 1, AtRest());
     ADD_FAILURE() << "the initial overlap ran";
@@ -355,7 +356,7 @@ std::unique_ptr<ParticleSolver> flying_grain(double x0) {
                      {{0, 0, 0}, {0, 0, 0}, {5, 0, 0}},
                      strf("absolute: %.17g allow_unsafe: true", kBigStep)));
   EXPECT_EQ(problems_text(scene), "");
-  return ParticleSolver::create(scene);
+  return test::make_solver(scene);
 }
 
 TEST(HardCases, GrainPushedOutsideTripsEscapeGuard) {
@@ -402,7 +403,7 @@ TEST(HardCases, TooLargeStepBetweenGrainsNamesBoth) {
   const Scene scene = test::scene_from_text(
       explicit_scene({{-0.0026, 0, 0}, {0.0026, 0, 0}, {0, 0.006, 0}}, {{2.5, 0, 0}, {-2.5, 0, 0}, {0, 0, 0}},
                      strf("absolute: %.17g allow_unsafe: true", kBigStep)));
-  auto solver = ParticleSolver::create(scene);
+  auto solver = test::make_solver(scene);
   try {
     advance_steps(*solver, 4, AtRest());
     FAIL() << "a 0.8 r overlap went unnoticed";
@@ -436,7 +437,7 @@ class NanAfter : public KinematicsSource {
 TEST(HardCases, NanKinematicsTripNanGuard) {
   const Scene scene = test::scene_from_text(explicit_scene(
       {{-0.005, -0.005, 0}, {-0.005, 0.005, 0}, {0.005, 0, 0}}, {{0, 0, 0}, {0, 0, 0}, {0.1, 0, 0}}, ""));
-  auto solver = ParticleSolver::create(scene);
+  auto solver = test::make_solver(scene);
   const uint64_t bad_step = 7;
   const NanAfter kinematics((static_cast<double>(bad_step) - 0.5) * solver->dt());
   try {
@@ -461,7 +462,7 @@ TEST(HardCases, NanInitialVelocityIsRefusedAndGuarded) {
   EXPECT_TRUE(contains(problems, "field `particles[0].explicit[2].velocity`")) << problems;
   EXPECT_TRUE(contains(problems, "must have finite components")) << problems;
   // Past the validation (the library does not re-validate), the nan guard stops the first step.
-  auto solver = ParticleSolver::create(scene);
+  auto solver = test::make_solver(scene);
   try {
     advance_steps(*solver, 5, AtRest());
     FAIL() << "a NaN velocity ran on";

@@ -1,5 +1,5 @@
 // pdsim-dem: the particle solver's command line.
-//   pdsim-dem run SCENE.pbtxt --out DIR [--backend auto|cpu] [--restart CHECKPOINT]
+//   pdsim-dem run SCENE.pbtxt --out DIR [--backend auto|cpu|cuda] [--restart CHECKPOINT]
 //                                       [--allow-unsafe-step] [--quiet]
 #include <spdlog/spdlog.h>
 
@@ -12,7 +12,7 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: pdsim-dem run SCENE.pbtxt --out DIR [--backend auto|cpu] [--restart CHECKPOINT]\n"
+    "usage: pdsim-dem run SCENE.pbtxt --out DIR [--backend auto|cpu|cuda] [--restart CHECKPOINT]\n"
     "                 [--allow-unsafe-step] [--quiet]\n";
 
 int usage_error(const std::string& what) {

@@ -74,7 +74,13 @@ void fill_summary(RunSummary* sum, const ParticleSolver& solver, const EnergyLed
 }
 
 int run_loaded(const RunOptions& opt, const Scene& scene) {
-  std::unique_ptr<ParticleSolver> solver = ParticleSolver::create(scene);
+  SolverOptions options;
+  options.backend = parse_backend(opt.backend);
+  std::unique_ptr<ParticleSolver> solver = ParticleSolver::create(scene, options);
+  std::string card;
+  if (solver->backend_name() == "cuda" && cuda_device_present(&card)) spdlog::info("CUDA device: {}", card);
+  if (options.backend == Backend::kAuto && solver->backend_name() == "cpu" && !cuda_device_present(&card))
+    spdlog::info("backend auto: CPU ({})", card);
   const PrescribedMotion motion(scene);
   fs::create_directories(opt.out_dir);
   const std::string dir = opt.out_dir + "/";
@@ -162,8 +168,10 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
 }  // namespace
 
 int run_scene(const RunOptions& opt) {
-  if (opt.backend != "auto" && opt.backend != "cpu") {
-    spdlog::error("--backend {}: unknown backend; use auto or cpu (cuda arrives with the CUDA backend)", opt.backend);
+  try {
+    parse_backend(opt.backend);
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
     return 2;
   }
   try {

@@ -43,3 +43,20 @@ CheckpointHeader read_checkpoint_header(std::istream& in) {
 }
 
 }  // namespace pdsim
+
+namespace pdsim {
+
+void check_checkpoint_header(const CheckpointHeader& h, uint64_t scene_hash, uint64_t particles,
+                             const std::string& precision, const std::string& backend, bool history) {
+  if (h.scene_hash() != scene_hash || h.particles() != particles || h.precision() != precision)
+    throw std::runtime_error("checkpoint: written for scene `" + h.scene_name() + "` (" +
+                             std::to_string(h.particles()) + " particles, " + h.precision() +
+                             "), not this one; restart from a checkpoint of the same scene file");
+  const std::string written = h.backend().empty() ? "cpu" : h.backend();
+  if (history && written != backend)
+    throw std::runtime_error("checkpoint: written by the " + written + " backend, restarting on " +
+                             backend + "; restart with --backend " + written +
+                             " (the contact history is stored per backend)");
+}
+
+}  // namespace pdsim

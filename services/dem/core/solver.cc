@@ -1,14 +1,98 @@
 #include "dem/core/solver.h"
 
 #include "dem/cpu/cpu_solver.h"
+#include "dem/scene/scene_io.h"
+#if PDSIM_HAVE_CUDA
+#include "dem/cuda/cuda_solver.h"
+#endif
 
 namespace pdsim {
+namespace {
+
+bool wants_double(const SceneSetup& setup, const SolverOptions& options) {
+  return setup.scene.precision() != FLOAT || options.force_double;
+}
+
+Backend resolve(Backend backend) {
+  std::string why;
+  if (backend == Backend::kAuto) return cuda_device_present(&why) ? Backend::kCuda : Backend::kCpu;
+  if (backend == Backend::kCuda && !cuda_device_present(&why))
+    throw SceneError("--backend cuda: " + why + "; run with --backend cpu (or auto)");
+  return backend;
+}
+
+// The CPU batch: each scene its own solver, advanced in turn.
+class CpuBatch : public SolverBatch {
+ public:
+  explicit CpuBatch(std::vector<std::unique_ptr<ParticleSolver>> solvers) : solvers_(std::move(solvers)) {}
+  size_t size() const override { return solvers_.size(); }
+  std::vector<IntervalResult> advance(double interval,
+                                      const std::vector<const KinematicsSource*>& kinematics) override {
+    std::vector<IntervalResult> out;
+    for (size_t k = 0; k < solvers_.size(); ++k) out.push_back(solvers_[k]->advance(interval, *kinematics[k]));
+    return out;
+  }
+  EnergyLedger ledger(size_t k, const KinematicsSource& kin) const override { return solvers_[k]->ledger(kin); }
+  ParticleSnapshot snapshot(size_t k) const override { return solvers_[k]->snapshot(); }
+  void checkpoint(size_t k, std::ostream& out) const override { solvers_[k]->checkpoint(out); }
+  double time() const override { return solvers_.front()->time(); }
+  size_t particle_count() const override {
+    size_t n = 0;
+    for (const auto& s : solvers_) n += s->particle_count();
+    return n;
+  }
+  std::string backend_name() const override { return "cpu"; }
+
+ private:
+  std::vector<std::unique_ptr<ParticleSolver>> solvers_;
+};
+
+}  // namespace
+
+Backend parse_backend(const std::string& name) {
+  if (name == "auto") return Backend::kAuto;
+  if (name == "cpu") return Backend::kCpu;
+  if (name == "cuda") return Backend::kCuda;
+  throw std::invalid_argument("--backend " + name + ": unknown backend; use auto, cpu or cuda");
+}
+
+#if !PDSIM_HAVE_CUDA
+bool cuda_device_present(std::string* description) {
+  *description = "this build has no CUDA backend (no CUDA compiler was found at configure time)";
+  return false;
+}
+#endif
+
+std::unique_ptr<ParticleSolver> ParticleSolver::create(std::shared_ptr<const SceneSetup> setup,
+                                                       const SolverOptions& options) {
+  const bool dbl = wants_double(*setup, options);
+#if PDSIM_HAVE_CUDA
+  if (resolve(options.backend) == Backend::kCuda) return make_cuda_solver(setup, dbl);
+#else
+  resolve(options.backend);
+#endif
+  if (!dbl) return std::make_unique<CpuSolver<float>>(setup);
+  return std::make_unique<CpuSolver<double>>(setup);
+}
 
 std::unique_ptr<ParticleSolver> ParticleSolver::create(const Scene& scene, const SolverOptions& options) {
-  auto setup = std::make_shared<const SceneSetup>(scene);
-  if (scene.precision() == FLOAT && !options.force_double)
-    return std::make_unique<CpuSolver<float>>(setup);
-  return std::make_unique<CpuSolver<double>>(setup);
+  return create(std::make_shared<const SceneSetup>(scene), options);
+}
+
+std::unique_ptr<SolverBatch> SolverBatch::create(const std::vector<Scene>& scenes,
+                                                 const SolverOptions& options) {
+  if (scenes.empty()) throw SceneError("batch: no scenes; give at least one");
+  std::vector<std::shared_ptr<const SceneSetup>> setups;
+  for (const Scene& s : scenes) setups.push_back(std::make_shared<const SceneSetup>(s));
+#if PDSIM_HAVE_CUDA
+  if (resolve(options.backend) == Backend::kCuda)
+    return make_cuda_batch(setups, wants_double(*setups.front(), options));
+#else
+  resolve(options.backend);
+#endif
+  std::vector<std::unique_ptr<ParticleSolver>> solvers;
+  for (auto& s : setups) solvers.push_back(ParticleSolver::create(s, SolverOptions{Backend::kCpu, options.force_double}));
+  return std::make_unique<CpuBatch>(std::move(solvers));
 }
 
 }  // namespace pdsim

@@ -16,7 +16,13 @@
 
 namespace pdsim {
 
-enum class Backend { kCpu };
+enum class Backend { kAuto, kCpu, kCuda };
+
+// "auto" | "cpu" | "cuda"; throws std::invalid_argument naming the value and the choices.
+Backend parse_backend(const std::string& name);
+// The CUDA card the backend would use ("NVIDIA H100 80GB HBM3, sm_90, 79 GiB"), or why there is
+// none ("this build has no CUDA backend", "no CUDA device found: ...").
+bool cuda_device_present(std::string* description);
 
 // A guard stopped the run; the solver's state is the one at the offending step.
 class GuardError : public std::runtime_error {
@@ -49,7 +55,7 @@ struct ParticleSnapshot {
 };
 
 struct SolverOptions {
-  Backend backend = Backend::kCpu;
+  Backend backend = Backend::kCpu;  // kAuto: CUDA when a device is present, else the CPU
   bool force_double = false;  // ignore scene.precision
 };
 
@@ -77,12 +83,36 @@ class ParticleSolver {
   virtual size_t particle_count() const = 0;
   virtual std::string backend_name() const = 0;
   virtual std::string precision_name() const = 0;
+  // Builds the solver for an already set-up scene (a batch shares nothing else).
+  static std::unique_ptr<ParticleSolver> create(std::shared_ptr<const SceneSetup> setup,
+                                                const SolverOptions& options);
   const SceneSetup& setup() const { return *setup_; }
   const TimeStepChoice& time_step() const { return setup_->time_step; }
   double dt() const { return setup_->time_step.dt; }
 
  protected:
   std::shared_ptr<const SceneSetup> setup_;
+};
+
+// Several independent scenes advanced together: the cases of a sweep. On CUDA they share every
+// kernel launch (each damper alone is too small to fill a GPU); on the CPU they run in turn.
+class SolverBatch {
+ public:
+  virtual ~SolverBatch() = default;
+  // Throws SceneError for scenes that cannot share a batch (CUDA: same time step and model).
+  static std::unique_ptr<SolverBatch> create(const std::vector<Scene>& scenes,
+                                             const SolverOptions& options = {});
+
+  virtual size_t size() const = 0;
+  // kinematics[k] drives scene k; returns one result per scene.
+  virtual std::vector<IntervalResult> advance(double interval,
+                                              const std::vector<const KinematicsSource*>& kinematics) = 0;
+  virtual EnergyLedger ledger(size_t k, const KinematicsSource& kinematics) const = 0;
+  virtual ParticleSnapshot snapshot(size_t k) const = 0;
+  virtual void checkpoint(size_t k, std::ostream& out) const = 0;
+  virtual double time() const = 0;
+  virtual size_t particle_count() const = 0;  // all scenes
+  virtual std::string backend_name() const = 0;
 };
 
 }  // namespace pdsim

@@ -8,17 +8,10 @@
 #include <cmath>
 #include <vector>
 
+#include "dem/core/grid_geometry.h"
 #include "dem/core/particle_init.h"
 
 namespace pdsim {
-
-struct CavityGrid {
-  V3d lo;
-  double cell = 1;
-  int n[3] = {1, 1, 1};
-  int offset = 0;         // first cell of this cavity in the shared cell arrays
-  bool active = false;    // false for a cavity holding fewer than two particles: no search at all
-};
 
 class CellGrid {
  public:
@@ -33,21 +26,17 @@ class CellGrid {
   template <class T, class Fn>
   void for_each_near(int cavity, const V3<T>& p, Fn&& fn) const;
 
+  // The cavities' grids (the CUDA backend bins with the very same cells).
+  const std::vector<CavityGrid>& grids() const { return grids_; }
+  int cell_count() const { return static_cast<int>(cell_start_.size()) - 1; }
+
   // Particles in cell order (for reordering storage by locality).
   const std::vector<int>& order() const { return order_; }
 
  private:
   template <class T>
-  void cell_coords(const CavityGrid& g, const V3<T>& p, int c[3]) const {
-    const double rel[3] = {static_cast<double>(p.x) - g.lo.x, static_cast<double>(p.y) - g.lo.y,
-                           static_cast<double>(p.z) - g.lo.z};
-    // Clamping keeps close particles in the same or adjacent cells, so strays stay correct.
-    for (int a = 0; a < 3; ++a)
-      c[a] = std::clamp(static_cast<int>(std::floor(rel[a] / g.cell)), 0, g.n[a] - 1);
-  }
-  int cell_index(const CavityGrid& g, const int c[3]) const {
-    return g.offset + c[0] + g.n[0] * (c[1] + g.n[1] * c[2]);
-  }
+  void cell_coords(const CavityGrid& g, const V3<T>& p, int c[3]) const { grid_coords(g, p, c); }
+  int cell_index(const CavityGrid& g, const int c[3]) const { return grid_cell_index(g, c); }
 
   std::vector<CavityGrid> grids_;
   std::vector<int> cell_start_;  // size cells + 1

@@ -15,6 +15,7 @@ void CpuSolver<T>::checkpoint(std::ostream& out) const {
   h.set_particles(p_.size());
   h.set_precision(precision_name());
   h.set_scene_hash(setup_->scene_hash);
+  h.set_backend(backend_name());
   write_checkpoint_header(out, h);
   const double clock[3] = {time_, elastic_, wall_power_};
   write_block(out, clock, sizeof clock);
@@ -35,11 +36,8 @@ void CpuSolver<T>::checkpoint(std::ostream& out) const {
 template <class T>
 void CpuSolver<T>::restore(std::istream& in) {
   const CheckpointHeader h = read_checkpoint_header(in);
-  if (h.scene_hash() != setup_->scene_hash || h.particles() != p_.size() ||
-      h.precision() != precision_name())
-    throw std::runtime_error("checkpoint: written for scene `" + h.scene_name() + "` (" +
-                             std::to_string(h.particles()) + " particles, " + h.precision() +
-                             "), not this one; restart from a checkpoint of the same scene file");
+  check_checkpoint_header(h, setup_->scene_hash, p_.size(), precision_name(), backend_name(),
+                          setup_->needs_history);
   double clock[3];
   read_block(in, clock, sizeof clock, "clock");
   time_ = clock[0]; elastic_ = clock[1]; wall_power_ = clock[2];

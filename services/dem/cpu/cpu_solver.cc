@@ -3,8 +3,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "dem/core/format.h"
 #include <stdexcept>
+
+#include "dem/core/format.h"
+#include "dem/core/particle_ledger.h"
 
 namespace pdsim {
 namespace {
@@ -80,7 +82,7 @@ CpuSolver<T>::CpuSolver(std::shared_ptr<const SceneSetup> setup)
   wrench_.assign(static_cast<size_t>(s.body_count), BodyWrench{});
   const size_t blocks = (n + kBlock - 1) / kBlock;
   block_acc_.assign(blocks * (kBodyBase + 6 * static_cast<size_t>(s.body_count)), 0.0);
-  block_hit_.assign(blocks, GuardHit{});
+  block_hit_.assign(blocks, BlockHit{});
 }
 
 template <class T>
@@ -101,7 +103,7 @@ void CpuSolver<T>::update_frames(const KinematicsSource& kinematics, double t) {
 }
 
 template <class T>
-V3<T>* CpuSolver<T>::history_slot(size_t i, int partner, GuardHit* hit) {
+V3<T>* CpuSolver<T>::history_slot(size_t i, int partner, BlockHit* hit) {
   if (p_.partner.empty()) return nullptr;
   const size_t base = i * kMaxContacts;
   int& count = new_contacts_[i];
@@ -118,7 +120,7 @@ V3<T>* CpuSolver<T>::history_slot(size_t i, int partner, GuardHit* hit) {
 }
 
 template <class T>
-void CpuSolver<T>::wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit) {
+void CpuSolver<T>::wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, BlockHit* hit) {
   const int c = p_.cavity[i];
   const V3<T> xi = p_.x[i];
   const T ri = p_.radius[i];
@@ -153,7 +155,7 @@ void CpuSolver<T>::wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* ac
 }
 
 template <class T>
-void CpuSolver<T>::particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit) {
+void CpuSolver<T>::particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, BlockHit* hit) {
   const V3<T> xi = p_.x[i];
   const T ri = p_.radius[i];
   const T overlap_limit = T(setup_->guards.max_overlap_fraction);
@@ -216,7 +218,7 @@ void CpuSolver<T>::book_released_springs(size_t i, double* acc) {
 }
 
 template <class T>
-void CpuSolver<T>::particle_forces(size_t i, T dt, double* acc, GuardHit* hit) {
+void CpuSolver<T>::particle_forces(size_t i, T dt, double* acc, BlockHit* hit) {
   if (!new_contacts_.empty()) new_contacts_[i] = 0;
   V3<T> f{}, tq{};
   wall_contacts(i, dt, &f, &tq, acc, hit);
@@ -247,30 +249,15 @@ typename CpuSolver<T>::StepTotals CpuSolver<T>::compute_forces(T dt) {
   std::fill(block_acc_.begin(), block_acc_.end(), 0.0);
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (size_t b = 0; b < blocks; ++b) {
-    block_hit_[b] = GuardHit{};
+    block_hit_[b] = BlockHit{};
     for (size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i)
       particle_forces(i, dt, &block_acc_[b * stride], &block_hit_[b]);
   }
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (size_t i = 0; i < n; ++i) gather_reactions(i);
   for (size_t b = 0; b < blocks; ++b) {
-    const GuardHit& h = block_hit_[b];
-    if (h.kind == 0) continue;
-    std::string msg;
-    const int id = p_.id[h.particle];
-    if (h.kind == 1)
-      msg = strf("overlap of %.3g of the radius with %s %d (limit %g): the "
-                    "step is too large for these impact speeds or stiffness; reduce time_step or "
-                    "raise guards.max_overlap_fraction", h.value, h.partner >= 0 ? "particle" : "wall surface",
-                    h.partner >= 0 ? h.partner : -1 - h.partner, setup_->guards.max_overlap_fraction);
-    else if (h.kind == 2)
-      msg = strf("centre %.3g m outside wall surface %d of cavity `%s`: the "
-                    "particle escaped; reduce the time step or check the initial positions",
-                    -h.value, h.partner, setup_->cavities.cavities[p_.cavity[h.particle]].name.c_str());
-    else
-      msg = strf("more than %d simultaneous contacts: the size ratio is too "
-                    "large for the history store", kMaxContacts);
-    trip(h.kind == 1 ? "overlap" : h.kind == 2 ? "escape" : "contacts", id, msg);
+    const BlockHit& h = block_hit_[b];
+    if (h.kind != 0) trip(static_cast<GuardKind>(h.kind), static_cast<size_t>(h.particle), h.value, h.partner);
   }
   StepTotals t;
   t.wall.assign(kin_.size(), BodyWrench{});
@@ -294,16 +281,9 @@ typename CpuSolver<T>::StepTotals CpuSolver<T>::compute_forces(T dt) {
 }
 
 template <class T>
-void CpuSolver<T>::trip(const std::string& guard, int particle, const std::string& message) {
-  GuardEvent e;
-  e.set_guard(guard);
-  e.set_step(step_);
-  e.set_time(time_);
-  e.set_particle(static_cast<uint32_t>(particle));
-  const std::string head = strf("guard `%s` stopped the run at step %llu (t = %.6g s): particle %d: ",
-                guard.c_str(), static_cast<unsigned long long>(step_), time_, particle);
-  e.set_message(head + message);
-  throw GuardError(e);
+void CpuSolver<T>::trip(GuardKind kind, size_t i, double value, int partner) {
+  throw GuardError(guard_event(*setup_, GuardHit{kind, value, partner}, p_.id[i], p_.cavity[i],
+                               step_, time_));
 }
 
 template <class T>
@@ -339,14 +319,8 @@ void CpuSolver<T>::check_motion_guards() {
   const T limit2 = T(setup_->guards.max_speed * setup_->guards.max_speed);
   for (size_t i = 0; i < p_.size(); ++i) {
     const T s2 = norm2(p_.v[i]);
-    if (!std::isfinite(s2) || !std::isfinite(norm2(p_.x[i])))
-      trip("nan", p_.id[i], "position or velocity is not finite; reduce the time step");
-    if (s2 > limit2) {
-      const std::string msg = strf("speed %.4g m/s relative to the body exceeds guards.max_speed "
-                    "= %g m/s; reduce the time step or raise the limit", std::sqrt(static_cast<double>(s2)),
-                    setup_->guards.max_speed);
-      trip("speed", p_.id[i], msg);
-    }
+    if (!std::isfinite(s2) || !std::isfinite(norm2(p_.x[i]))) trip(GuardKind::kNan, i);
+    if (s2 > limit2) trip(GuardKind::kSpeed, i, std::sqrt(static_cast<double>(s2)));
   }
 }
 
@@ -455,27 +429,7 @@ IntervalResult CpuSolver<T>::advance(double interval, const KinematicsSource& ki
 
 template <class T>
 EnergyLedger CpuSolver<T>::ledger(const KinematicsSource& kinematics) const {
-  EnergyLedger l = accumulated_;
-  double kt = 0, kr = 0, pot = 0;
-  for (size_t i = 0; i < p_.size(); ++i) {
-    const int body = cavity_body_[p_.cavity[i]];
-    const BodyKinematics k = kinematics.at(body, time_);
-    const V3d omega = k.rotation.apply_transpose(k.omega);
-    const V3d r(p_.x[i]);
-    const V3d v = k.rotation.apply_transpose(k.velocity) + cross(omega, r) + V3d(p_.v[i]);
-    const double m = static_cast<double>(p_.mass[i]);
-    kt += 0.5 * m * norm2(v);
-    if (setup_->needs_rotation) kr += 0.5 / static_cast<double>(p_.inv_inertia[i]) * norm2(V3d(p_.w[i]) + omega);
-    pot -= m * dot(setup_->gravity, k.position + k.rotation.apply(r));
-  }
-  l.set_kinetic_translation(kt);
-  l.set_kinetic_rotation(kr);
-  l.set_potential_gravity(pot);
-  l.set_elastic(primed_ ? elastic_ : 0.0);
-  const double dissipated = l.normal_damping() + l.tangential_damping() + l.sliding_friction() +
-                            l.rolling() + l.tangential_stiffness();
-  l.set_residual(kt + kr + pot + l.elastic() + dissipated - l.wall_work() - l.initial_total());
-  return l;
+  return particle_ledger(p_, *setup_, kinematics, time_, accumulated_, primed_ ? elastic_ : 0.0);
 }
 
 template <class T>

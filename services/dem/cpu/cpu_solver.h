@@ -6,6 +6,7 @@
 
 #include <memory>
 
+#include "dem/core/guard_report.h"
 #include "dem/core/scene_setup.h"
 #include "dem/core/solver.h"
 #include "dem/cpu/cell_grid.h"
@@ -42,9 +43,9 @@ class CpuSolver : public ParticleSolver {
     double elastic = 0;
     std::vector<BodyWrench> wall;   // body frame: what the particles push on the walls
   };
-  struct GuardHit {
+  struct BlockHit {  // the first guard hit of a reduction block
     int particle = -1;
-    int kind = 0;  // 0 none, 1 overlap, 2 escape, 3 contacts
+    int kind = 0;  // a GuardKind
     double value = 0;
     int partner = 0;
   };
@@ -53,11 +54,11 @@ class CpuSolver : public ParticleSolver {
   void step(const KinematicsSource& kinematics);
   void update_frames(const KinematicsSource& kinematics, double t);
   StepTotals compute_forces(T dt);
-  void particle_forces(size_t i, T dt, double* acc, GuardHit* hit);
+  void particle_forces(size_t i, T dt, double* acc, BlockHit* hit);
   void gather_reactions(size_t i);
-  void wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit);
-  void particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, GuardHit* hit);
-  V3<T>* history_slot(size_t i, int partner, GuardHit* hit);
+  void wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, BlockHit* hit);
+  void particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, BlockHit* hit);
+  V3<T>* history_slot(size_t i, int partner, BlockHit* hit);
   void book_contact(const ContactResult<T>& r, const V3<T>* slot, double share, double* acc);
   void book_released_springs(size_t i, double* acc);
   void kick(T half_dt);
@@ -66,7 +67,7 @@ class CpuSolver : public ParticleSolver {
   void build_neighbors(const std::vector<V3<T>>& x);
   void check_motion_guards();
   void book_step(const StepTotals& totals, double dt);
-  [[noreturn]] void trip(const std::string& guard, int particle, const std::string& message);
+  [[noreturn]] void trip(GuardKind kind, size_t i, double value = 0, int partner = 0);
 
   ContactConfig config_;
   int n_materials_ = 0;
@@ -93,7 +94,7 @@ class CpuSolver : public ParticleSolver {
   double wall_power_ = 0;              // W, at the last force evaluation
   std::vector<BodyWrench> wrench_;     // world frame, at the last force evaluation
   std::vector<double> block_acc_;
-  std::vector<GuardHit> block_hit_;
+  std::vector<BlockHit> block_hit_;
 };
 
 }  // namespace pdsim

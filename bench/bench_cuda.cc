@@ -1,0 +1,136 @@
+// CUDA throughput and latency on the PMB cylinder scaled to N particles, the card's copy
+// bandwidth measured in the same run, and a batch of independent scenes (not a test: numbers
+// go into docs/PERFORMANCE.md with the card named). Usage:
+//   pdsim-bench-cuda [--particles 1000,10000,...] [--steps 2000] [--precision FLOAT|DOUBLE]
+//                    [--batch 64x10000] [--settle-max 100000] [--cpu]
+// N up to --settle-max start from a bed settled on the GPU; larger N from the packer's lattice
+// after a 2000-step collapse (a bed in flight: fewer contacts per grain).
+#include <cuda_runtime_api.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/pmb_cylinder_scaled.h"
+#include "dem/core/motion.h"
+#include "dem/core/solver.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<int> parse_list(const std::string& s) {
+  std::vector<int> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(std::atoi(item.c_str()));
+  return out;
+}
+
+// Device-to-device copy bandwidth, GB/s (read + write counted), best of 10 copies of 1 GiB.
+double copy_bandwidth() {
+  const size_t bytes = size_t(1) << 30;
+  void *a = nullptr, *b = nullptr;
+  if (cudaMalloc(&a, bytes) != cudaSuccess || cudaMalloc(&b, bytes) != cudaSuccess) return 0;
+  cudaEvent_t e0, e1;
+  cudaEventCreate(&e0);
+  cudaEventCreate(&e1);
+  float best = 1e30f;
+  for (int k = 0; k < 10; ++k) {
+    cudaEventRecord(e0);
+    cudaMemcpy(b, a, bytes, cudaMemcpyDeviceToDevice);
+    cudaEventRecord(e1);
+    cudaEventSynchronize(e1);
+    float ms = 0;
+    cudaEventElapsedTime(&ms, e0, e1);
+    best = std::min(best, ms);
+  }
+  cudaFree(a);
+  cudaFree(b);
+  return 2.0 * static_cast<double>(bytes) / (best * 1e-3) / 1e9;
+}
+
+pdsim::Scene scene_for(int n, const std::string& precision, int settle_max, pdsim::Backend backend) {
+  pdsim::bench::CylinderCase c;
+  c.particles = n;
+  c.backend = backend;
+  pdsim::Scene s = n <= settle_max ? pdsim::bench::pmb_cylinder_scene(c)
+                                   : pdsim::bench::pmb_cylinder_unsettled(c);
+  s.set_precision(precision == "FLOAT" ? pdsim::FLOAT : pdsim::DOUBLE);
+  return s;
+}
+
+double time_steps(pdsim::ParticleSolver& solver, const pdsim::KinematicsSource& motion, int steps) {
+  const auto t0 = Clock::now();
+  solver.advance(steps * solver.dt(), motion);
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> sizes{1000, 10000, 100000, 1000000};
+  int steps = 2000, settle_max = 100000, batch = 64, batch_n = 10000;
+  std::string precision = "FLOAT";
+  bool cpu = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i], v = i + 1 < argc ? argv[i + 1] : "";
+    if (a == "--particles") sizes = parse_list(v), ++i;
+    else if (a == "--steps") steps = std::atoi(v.c_str()), ++i;
+    else if (a == "--precision") precision = v, ++i;
+    else if (a == "--settle-max") settle_max = std::atoi(v.c_str()), ++i;
+    else if (a == "--batch") std::sscanf(v.c_str(), "%dx%d", &batch, &batch_n), ++i;
+    else if (a == "--cpu") cpu = true;
+    else { std::fprintf(stderr, "pdsim-bench-cuda: unknown flag %s\n", a.c_str()); return 2; }
+  }
+  std::string card;
+  if (!pdsim::cuda_device_present(&card)) { std::fprintf(stderr, "pdsim-bench-cuda: %s\n", card.c_str()); return 2; }
+  const double bw = copy_bandwidth();
+  std::printf("# card: %s; copy bandwidth %.0f GB/s (D2D, read + write)\n", card.c_str(), bw);
+  std::printf("# PMB cylinder scaled, LSD + COULOMB, %s\n", precision.c_str());
+  std::printf("%9s %8s %10s %14s %12s %10s %10s\n", "N", "bed", "us/step", "particle-steps/s",
+              "B/particle-step", "of copy BW", "cpu ratio");
+  for (int n : sizes) {
+    const pdsim::Scene scene = scene_for(n, precision, settle_max, pdsim::Backend::kCuda);
+    pdsim::SolverOptions o;
+    o.backend = pdsim::Backend::kCuda;
+    auto solver = pdsim::ParticleSolver::create(scene, o);
+    const pdsim::PrescribedMotion motion(scene);
+    time_steps(*solver, motion, n <= settle_max ? 200 : 2000);  // warm-up (graphs, bed collapse)
+    const double wall = time_steps(*solver, motion, steps);
+    const double rate = static_cast<double>(n) * steps / wall;
+    double ratio = 0;
+    if (cpu && n <= 100000) {
+      auto host = pdsim::ParticleSolver::create(scene);
+      time_steps(*host, motion, n <= settle_max ? 200 : 2000);
+      const int host_steps = std::max(50, steps / 20);
+      ratio = rate / (static_cast<double>(n) * host_steps / time_steps(*host, motion, host_steps));
+    }
+    // Bytes: PDSIM_BYTES_PER_PARTICLE_STEP from the kernel's traffic model (docs/PERFORMANCE.md).
+    const double bytes = std::getenv("PDSIM_BYTES") ? std::atof(std::getenv("PDSIM_BYTES")) : 0;
+    std::printf("%9d %8s %10.2f %14.4g %12.0f %9.1f%% %10.3g\n", n, n <= settle_max ? "settled" : "flight",
+                1e6 * wall / steps, rate, bytes, bytes > 0 ? 100 * bytes * rate / (bw * 1e9) : 0.0, ratio);
+    std::fflush(stdout);
+  }
+  if (batch > 0) {
+    std::vector<pdsim::Scene> scenes(static_cast<size_t>(batch), scene_for(batch_n, precision, settle_max, pdsim::Backend::kCuda));
+    pdsim::SolverOptions o;
+    o.backend = pdsim::Backend::kCuda;
+    auto b = pdsim::SolverBatch::create(scenes, o);
+    std::vector<pdsim::PrescribedMotion> motions;
+    for (const auto& s : scenes) motions.emplace_back(s);
+    std::vector<const pdsim::KinematicsSource*> kin;
+    for (const auto& m : motions) kin.push_back(&m);
+    const double dt = pdsim::ParticleSolver::create(scenes[0])->dt();
+    b->advance(200 * dt, kin);
+    const auto t0 = Clock::now();
+    b->advance(steps * dt, kin);
+    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    std::printf("batch %d x %d: %.2f us/step, %.4g particle-steps/s\n", batch, batch_n,
+                1e6 * wall / steps, static_cast<double>(batch) * batch_n * steps / wall);
+  }
+  return 0;
+}

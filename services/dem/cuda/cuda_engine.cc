@@ -1,0 +1,268 @@
+#include "dem/cuda/cuda_engine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "dem/core/format.h"
+#include "dem/core/guard_report.h"
+#include "dem/cpu/cell_grid.h"
+#include "dem/scene/scene_io.h"
+#include "dem/cuda/step_kernels.cuh"
+
+namespace pdsim::cuda {
+namespace {
+
+constexpr double kSkin = 0.2;              // neighbour-list skin, in largest radii (as the CPU)
+constexpr int kPieceSteps = 1024;          // steps whose frames go up in one copy
+
+int padded(int count) { return std::max(1, (count + kBlock - 1) / kBlock) * kBlock; }
+
+template <class T>
+WallSurface<T> to_precision(const WallSurface<double>& s) {
+  return {s.kind, V3<T>(s.origin), V3<T>(s.direction), static_cast<T>(s.radius)};
+}
+
+// Grains of the smallest radius packed at 74% in a cell: an upper bound on one cell's count.
+int cell_capacity(double cell, double r_min) {
+  const double bound = 0.74 * cell * cell * cell / (4.0 / 3.0 * M_PI * r_min * r_min * r_min);
+  return std::max(4, static_cast<int>(std::ceil(bound)) + 2);
+}
+
+// Grains of the smallest radius packed at 74% in the ball a neighbour's centre can reach.
+int neighbour_capacity(double r_max, double r_min, double skin) {
+  const double reach = r_max + 2 * r_min + skin;
+  const double bound = 0.74 * std::pow(reach / r_min, 3.0);
+  return std::max(16, (static_cast<int>(std::ceil(bound)) + 5) / 4 * 4);
+}
+
+}  // namespace
+
+template <class T>
+CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups) {
+  for (auto& s : setups) slots_.push_back(SceneSlot{std::move(s)});
+  check(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking), "creating a stream");
+  build_layout();
+  allocate();
+  upload_initial();
+}
+
+template <class T>
+CudaEngine<T>::~CudaEngine() {
+  for (auto& g : graphs_) cudaGraphExecDestroy(g.second);
+  if (stream_) cudaStreamDestroy(stream_);
+}
+
+template <class T>
+void CudaEngine<T>::build_layout() {
+  const SceneSetup& s0 = *slots_[0].setup;
+  dt_double_ = s0.time_step.dt;
+  dt_ = static_cast<T>(dt_double_);
+  CavitySet merged;
+  std::vector<ParticleInit> particles;
+  int materials = 0, bodies = 0;
+  for (const SceneSlot& slot : slots_) materials += slot.setup->table.size();
+  laws_.assign(static_cast<size_t>(materials) * materials, PairLaw<T>{});
+  for (size_t k = 0; k < slots_.size(); ++k) {
+    SceneSlot& slot = slots_[k];
+    const SceneSetup& s = *slot.setup;
+    const auto same = [&](bool ok, const char* what) {
+      if (!ok) throw SceneError(strf("batch: scene %zu (`%s`) differs from scene 0 in %s; a CUDA "
+                                     "batch advances its scenes with one kernel: give them the same %s",
+                                     k, s.scene.name().c_str(), what, what));
+    };
+    same(s.time_step.dt == dt_double_, "time step");
+    same(s.table.config().normal == s0.table.config().normal &&
+             s.table.config().tangential == s0.table.config().tangential &&
+             s.table.config().rolling == s0.table.config().rolling, "contact model");
+    same(s.needs_rotation == s0.needs_rotation && s.needs_history == s0.needs_history, "friction model");
+    if (s.body_count > kMaxBodiesPerScene)
+      throw SceneError(strf("bodies: %d bodies, the CUDA backend takes at most %d per scene; split "
+                            "the scene or run it on --backend cpu", s.body_count, kMaxBodiesPerScene));
+    slot.first = n_;
+    slot.count = static_cast<int>(s.particles.size());
+    slot.padded = padded(slot.count);
+    slot.first_cavity = static_cast<int>(merged.cavities.size());
+    slot.first_material = k == 0 ? 0 : slots_[k - 1].first_material + slots_[k - 1].setup->table.size();
+    slot.first_body = bodies;
+    const int m = s.table.size();
+    for (int a = 0; a < m; ++a)
+      for (int b = 0; b < m; ++b)
+        laws_[static_cast<size_t>(slot.first_material + a) * materials + slot.first_material + b] =
+            PairLaw<T>(s.table.law(a, b));
+    const int first_surface = static_cast<int>(surfaces_.size());
+    for (const WallSurface<double>& w : s.cavities.surfaces) {
+      surfaces_.push_back(to_precision<T>(w));
+      merged.surfaces.push_back(w);
+    }
+    for (const CavityModel& c : s.cavities.cavities) {
+      CavityModel g = c;
+      g.first_surface += first_surface;
+      g.body += bodies;
+      merged.cavities.push_back(g);
+      cav_first_surface_.push_back(g.first_surface);
+      cav_surface_count_.push_back(c.surface_count);
+      cav_body_.push_back(g.body);
+      cav_local_body_.push_back(c.body);
+      cav_wall_material_.push_back(slot.first_material + c.wall_material);
+      cav_overlap_limit_.push_back(static_cast<T>(s.guards.max_overlap_fraction));
+      cav_speed_limit2_.push_back(static_cast<T>(s.guards.max_speed * s.guards.max_speed));
+    }
+    for (int blk = 0; blk < slot.padded / kBlock; ++blk) block_scene_.push_back(static_cast<int>(k));
+    for (const ParticleInit& q : s.particles) {
+      ParticleInit p = q;
+      p.cavity += slot.first_cavity;
+      particles.push_back(p);
+    }
+    bodies += s.body_count;
+    n_ += slot.padded;
+  }
+  state_.n = n_;
+  state_.blocks = n_ / kBlock;
+  state_.scenes = static_cast<int>(slots_.size());
+  state_.bodies = bodies;
+  state_.n_materials = materials;
+  state_.config = s0.table.config();
+  state_.rotation = s0.needs_rotation;
+  state_.history = s0.needs_history;
+  double r_max = 0, r_min = 1e300;
+  for (const ParticleInit& q : particles) { r_max = std::max(r_max, q.radius); r_min = std::min(r_min, q.radius); }
+  if (particles.empty()) r_max = r_min = 1;
+  state_.skin = kSkin * r_max;
+  state_.half_skin2 = 0.25 * state_.skin * state_.skin;
+  CellGrid grid;
+  grid.configure(merged, particles, state_.skin);
+  grids_ = grid.grids();
+  cells_ = std::max(1, grid.cell_count());
+  double widest = 0;
+  for (const CavityGrid& g : grids_) if (g.active) widest = std::max(widest, g.cell);
+  state_.cells = cells_;
+  state_.cell_cap = cell_capacity(std::max(widest, 2 * r_min), r_min);
+  state_.nbr_cap = neighbour_capacity(r_max, r_min, state_.skin);
+  state_.stride = kSceneFields + 6 * kMaxBodiesPerScene;
+  // Host image of the whole batch, padding (cavity -1) after each scene's particles.
+  ParticleArrays<T>& p = initial_;
+  for (const SceneSlot& slot : slots_) {
+    const SceneSetup& s = *slot.setup;
+    for (int i = 0; i < slot.padded; ++i) {
+      const bool real = i < slot.count;
+      const ParticleInit q = real ? s.particles[static_cast<size_t>(i)] : ParticleInit{};
+      const double r = real ? q.radius : 1.0;
+      const double m = real ? s.table.material(q.material).density() * 4.0 / 3.0 * M_PI * r * r * r : 1.0;
+      p.x.push_back(V3<T>(q.position));
+      p.v.push_back(V3<T>(q.velocity));
+      p.w.push_back(s.needs_rotation ? V3<T>(q.spin) : V3<T>{});
+      p.radius.push_back(static_cast<T>(r));
+      p.mass.push_back(static_cast<T>(m));
+      p.inv_mass.push_back(static_cast<T>(1 / m));
+      p.inv_inertia.push_back(static_cast<T>(1 / (0.4 * m * r * r)));
+      p.material.push_back(real ? slot.first_material + q.material : 0);
+      p.cavity.push_back(real ? slot.first_cavity + q.cavity : -1);
+      p.id.push_back(i);
+      p.probe.push_back(real && q.probe ? 1 : 0);
+    }
+  }
+}
+
+template <class T>
+void CudaEngine<T>::allocate() {
+  const size_t n = static_cast<size_t>(n_);
+  size_t total = 0;
+  const auto take = [&](auto& buffer, size_t count) { buffer.resize(count); total += buffer.bytes(); };
+  for (auto* b : {&x_, &v_, &w_, &a_, &wdot_, &v_pred_, &w_pred_}) take(*b, n);
+  for (auto* b : {&radius_, &mass_, &inv_mass_, &inv_inertia_}) take(*b, n);
+  for (auto* b : {&material_, &cavity_, &id_}) take(*b, n);
+  if (state_.history)
+    for (int q = 0; q < 2; ++q) {
+      take(partner_[q], n * kHistory);
+      take(contacts_[q], n);
+      take(spring_[q], n * kHistory);
+      take(spring_energy_[q], n * kHistory);
+    }
+  take(cell_count_, static_cast<size_t>(cells_));
+  take(cell_slots_, static_cast<size_t>(cells_) * state_.cell_cap);
+  take(nbr_, n * state_.nbr_cap);
+  take(nbr_count_, n);
+  take(x_ref_, n);
+  take(guard_, n);
+  frames_capacity_ = kPieceSteps;
+  take(frames_, static_cast<size_t>(frames_capacity_) * state_.bodies);
+  take(block_sums_, static_cast<size_t>(state_.blocks) * state_.stride);
+  take(body_end_, static_cast<size_t>(state_.bodies) * 6);
+  take(body_impulse_, static_cast<size_t>(state_.bodies) * 6);
+  take(scenes_rec_, slots_.size());
+  take(control_, 1);
+  for (int q = 0; q < 2; ++q) { take(sort_keys_[q], n); take(sort_order_[q], n); }
+  take(sort_temp_, cell_sort_temp_bytes(n_));
+  const size_t widest = state_.history ? kHistory * sizeof(V3<T>) : sizeof(V3d);
+  take(scratch_, n * widest);
+  device_bytes_ = total;
+  d_laws_.resize(laws_.size());
+  d_surfaces_.resize(std::max<size_t>(1, surfaces_.size()));
+  for (auto* b : {&d_cav_first_surface_, &d_cav_surface_count_, &d_cav_body_, &d_cav_local_body_,
+                  &d_cav_wall_material_}) b->resize(cav_body_.size());
+  d_cav_overlap_limit_.resize(cav_body_.size());
+  d_cav_speed_limit2_.resize(cav_body_.size());
+  d_grids_.resize(grids_.size());
+  d_block_scene_.resize(block_scene_.size());
+}
+
+template <class T>
+void CudaEngine<T>::upload_initial() {
+  d_laws_.upload(laws_);
+  d_surfaces_.upload(surfaces_);
+  d_cav_first_surface_.upload(cav_first_surface_);
+  d_cav_surface_count_.upload(cav_surface_count_);
+  d_cav_body_.upload(cav_body_);
+  d_cav_local_body_.upload(cav_local_body_);
+  d_cav_wall_material_.upload(cav_wall_material_);
+  d_cav_overlap_limit_.upload(cav_overlap_limit_);
+  d_cav_speed_limit2_.upload(cav_speed_limit2_);
+  d_grids_.upload(grids_);
+  d_block_scene_.upload(block_scene_);
+  const ParticleArrays<T>& p = initial_;
+  x_.upload(p.x); v_.upload(p.v); w_.upload(p.w);
+  radius_.upload(p.radius); mass_.upload(p.mass); inv_mass_.upload(p.inv_mass);
+  inv_inertia_.upload(p.inv_inertia);
+  material_.upload(p.material); cavity_.upload(p.cavity); id_.upload(p.id);
+  std::vector<SceneRecord> rec(slots_.size(), SceneRecord{});
+  for (size_t k = 0; k < slots_.size(); ++k) {
+    rec[k].first_body = slots_[k].first_body;
+    rec[k].body_count = slots_[k].setup->body_count;
+    rec[k].first_block = slots_[k].first / kBlock;
+    rec[k].block_count = slots_[k].padded / kBlock;
+  }
+  scenes_rec_.upload(rec);
+  Control c{};
+  c.guard_key = kNoGuard;
+  c.rebuild = 1;
+  control_.upload(std::vector<Control>{c});
+
+  DeviceState<T>& s = state_;
+  s.x = x_.get(); s.v = v_.get(); s.w = w_.get(); s.a = a_.get(); s.wdot = wdot_.get();
+  s.v_pred = v_pred_.get(); s.w_pred = w_pred_.get();
+  s.radius = radius_.get(); s.mass = mass_.get(); s.inv_mass = inv_mass_.get();
+  s.inv_inertia = inv_inertia_.get();
+  s.material = material_.get(); s.cavity = cavity_.get(); s.id = id_.get();
+  for (int q = 0; q < 2; ++q) {
+    s.partner[q] = partner_[q].get(); s.contacts[q] = contacts_[q].get();
+    s.spring[q] = spring_[q].get(); s.spring_energy[q] = spring_energy_[q].get();
+  }
+  s.laws = d_laws_.get(); s.surfaces = d_surfaces_.get();
+  s.cav_first_surface = d_cav_first_surface_.get(); s.cav_surface_count = d_cav_surface_count_.get();
+  s.cav_body = d_cav_body_.get(); s.cav_local_body = d_cav_local_body_.get();
+  s.cav_wall_material = d_cav_wall_material_.get();
+  s.cav_overlap_limit = d_cav_overlap_limit_.get(); s.cav_speed_limit2 = d_cav_speed_limit2_.get();
+  s.grids = d_grids_.get();
+  s.cell_count = cell_count_.get(); s.cell_slots = cell_slots_.get();
+  s.nbr = nbr_.get(); s.nbr_count = nbr_count_.get(); s.x_ref = x_ref_.get();
+  s.frames = frames_.get();
+  s.block_sums = block_sums_.get(); s.block_scene = d_block_scene_.get();
+  s.scenes_rec = scenes_rec_.get(); s.body_end = body_end_.get(); s.body_impulse = body_impulse_.get();
+  s.guard = guard_.get(); s.ctl = control_.get();
+}
+
+template class CudaEngine<float>;
+template class CudaEngine<double>;
+
+}  // namespace pdsim::cuda

@@ -1,0 +1,232 @@
+// The CUDA engine's host views: ledger, snapshot, checkpoint and restore of one scene, through
+// a host copy in the CPU backend's layout (the checkpoint file is laid out as the CPU's).
+#include "dem/core/checkpoint.h"
+#include "dem/core/particle_ledger.h"
+#include "dem/cuda/cuda_engine.h"
+#include "dem/cuda/step_kernels.cuh"
+
+namespace pdsim::cuda {
+
+template <class T>
+EnergyLedger CudaEngine<T>::accumulated(size_t k) const {
+  std::vector<SceneRecord> rec;
+  scenes_rec_.download(&rec, k, 1);
+  EnergyLedger l;
+  l.set_normal_damping(rec[0].losses[0]);
+  l.set_tangential_damping(rec[0].losses[1]);
+  l.set_sliding_friction(rec[0].losses[2]);
+  l.set_rolling(rec[0].losses[3]);
+  l.set_tangential_stiffness(rec[0].losses[4]);
+  l.set_wall_work(rec[0].wall_work);
+  l.set_initial_total(slots_[k].initial_total);
+  l.set_elastic(rec[0].elastic);
+  return l;
+}
+
+// Scene k's particles, storage order, in the scene's own cavity and material numbering.
+template <class T>
+void CudaEngine<T>::download(size_t k, ParticleArrays<T>* p, std::vector<V3d>* reference) const {
+  const SceneSlot& s = slots_[k];
+  const size_t first = static_cast<size_t>(s.first), count = static_cast<size_t>(s.count);
+  x_.download(&p->x, first, count); v_.download(&p->v, first, count); w_.download(&p->w, first, count);
+  a_.download(&p->a, first, count); wdot_.download(&p->wdot, first, count);
+  radius_.download(&p->radius, first, count); mass_.download(&p->mass, first, count);
+  inv_mass_.download(&p->inv_mass, first, count); inv_inertia_.download(&p->inv_inertia, first, count);
+  material_.download(&p->material, first, count); cavity_.download(&p->cavity, first, count);
+  id_.download(&p->id, first, count);
+  for (int& m : p->material) m -= s.first_material;
+  for (int& c : p->cavity) c -= s.first_cavity;
+  p->probe.assign(count, 0);
+  for (size_t i = 0; i < count; ++i)
+    p->probe[i] = s.setup->particles[static_cast<size_t>(p->id[i])].probe ? 1 : 0;
+  if (state_.history) {
+    const int cur = evaluations_ & 1;
+    partner_[cur].download(&p->partner, first * kHistory, count * kHistory);
+    spring_[cur].download(&p->spring, first * kHistory, count * kHistory);
+    spring_energy_[cur].download(&p->spring_energy, first * kHistory, count * kHistory);
+    contacts_[cur].download(&p->contacts, first, count);
+  }
+  if (reference) x_ref_.download(reference, first, count);
+}
+
+template <class T>
+void CudaEngine<T>::upload(size_t k, const ParticleArrays<T>& p) {
+  const SceneSlot& s = slots_[k];
+  const size_t first = static_cast<size_t>(s.first);
+  std::vector<int> material = p.material, cavity = p.cavity;
+  for (int& m : material) m += s.first_material;
+  for (int& c : cavity) c += s.first_cavity;
+  x_.upload(p.x, first); v_.upload(p.v, first); w_.upload(p.w, first);
+  a_.upload(p.a, first); wdot_.upload(p.wdot, first);
+  radius_.upload(p.radius, first); mass_.upload(p.mass, first);
+  inv_mass_.upload(p.inv_mass, first); inv_inertia_.upload(p.inv_inertia, first);
+  material_.upload(material, first); cavity_.upload(cavity, first); id_.upload(p.id, first);
+  if (state_.history) {
+    const int cur = evaluations_ & 1;
+    partner_[cur].upload(p.partner, first * kHistory);
+    spring_[cur].upload(p.spring, first * kHistory);
+    spring_energy_[cur].upload(p.spring_energy, first * kHistory);
+    contacts_[cur].upload(p.contacts, first);
+  }
+}
+
+template <class T>
+EnergyLedger CudaEngine<T>::ledger(size_t k, const KinematicsSource& kinematics) const {
+  ParticleArrays<T> p;
+  download(k, &p, nullptr);
+  const EnergyLedger acc = accumulated(k);
+  return particle_ledger(p, *slots_[k].setup, kinematics, time_, acc, primed_ ? acc.elastic() : 0.0);
+}
+
+template <class T>
+ParticleSnapshot CudaEngine<T>::snapshot(size_t k) const {
+  ParticleArrays<T> p;
+  download(k, &p, nullptr);
+  const size_t n = p.size();
+  ParticleSnapshot s;
+  s.position.resize(n); s.velocity.resize(n); s.spin.resize(n);
+  s.radius.resize(n); s.cavity.resize(n); s.probe.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const size_t q = static_cast<size_t>(p.id[i]);
+    s.position[q] = V3d(p.x[i]);
+    s.velocity[q] = V3d(p.v[i]);
+    s.spin[q] = V3d(p.w[i]);
+    s.radius[q] = static_cast<double>(p.radius[i]);
+    s.cavity[q] = p.cavity[i];
+    s.probe[q] = p.probe[i] != 0;
+  }
+  return s;
+}
+
+template <class T>
+void CudaEngine<T>::checkpoint(size_t k, std::ostream& out) const {
+  const SceneSetup& setup = *slots_[k].setup;
+  ParticleArrays<T> p;
+  std::vector<V3d> reference;
+  download(k, &p, &reference);
+  CheckpointHeader h;
+  h.set_version(1);
+  h.set_scene_name(setup.scene.name());
+  h.set_step(steps_);
+  h.set_time(time_);
+  h.set_particles(p.size());
+  h.set_precision(sizeof(T) == sizeof(double) ? "double" : "float");
+  h.set_scene_hash(setup.scene_hash);
+  h.set_backend("cuda");
+  write_checkpoint_header(out, h);
+  std::vector<SceneRecord> rec;
+  scenes_rec_.download(&rec, k, 1);
+  const double clock[3] = {time_, rec[0].elastic, rec[0].wall_power};
+  write_block(out, clock, sizeof clock);
+  write_block(out, &steps_, sizeof steps_);
+  EnergyLedger l = accumulated(k);
+  l.clear_elastic();
+  const std::string ledger = l.SerializeAsString();
+  write_block(out, ledger.data(), ledger.size());
+  std::vector<double> end;
+  body_end_.download(&end, static_cast<size_t>(slots_[k].first_body) * 6, static_cast<size_t>(setup.body_count) * 6);
+  write_block(out, end.data(), end.size() * sizeof(double));
+  for (const auto* v : {&p.x, &p.v, &p.w, &p.a, &p.wdot, &p.spring}) write_vector(out, *v);
+  for (const auto* v : {&p.radius, &p.mass, &p.inv_mass, &p.inv_inertia}) write_vector(out, *v);
+  for (const auto* v : {&p.material, &p.cavity, &p.id, &p.partner, &p.contacts}) write_vector(out, *v);
+  write_vector(out, p.probe);
+  write_vector(out, p.spring_energy);
+  const uint8_t listed = primed_ ? 1 : 0;
+  write_block(out, &listed, 1);
+  if (listed) write_vector(out, reference);
+}
+
+template <class T>
+void CudaEngine<T>::restore(size_t k, std::istream& in) {
+  const SceneSetup& setup = *slots_[k].setup;
+  const size_t n = static_cast<size_t>(slots_[k].count);
+  const CheckpointHeader h = read_checkpoint_header(in);
+  check_checkpoint_header(h, setup.scene_hash, n, sizeof(T) == sizeof(double) ? "double" : "float", "cuda",
+                          setup.needs_history);
+  double clock[3];
+  read_block(in, clock, sizeof clock, "clock");
+  read_block(in, &steps_, sizeof steps_, "step");
+  time_ = clock[0];
+  uint64_t size = 0;
+  in.read(reinterpret_cast<char*>(&size), sizeof size);
+  if (!in || size > (1u << 16)) throw std::runtime_error("checkpoint: ledger block is corrupt");
+  std::string text(size, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  EnergyLedger l;
+  if (!in || !l.ParseFromString(text)) throw std::runtime_error("checkpoint: ledger is corrupt");
+  std::vector<double> end(static_cast<size_t>(setup.body_count) * 6);
+  read_block(in, end.data(), end.size() * sizeof(double), "wrench");
+  ParticleArrays<T> p;
+  for (auto* v : {&p.x, &p.v, &p.w, &p.a, &p.wdot}) v->resize(n);
+  for (auto* v : {&p.radius, &p.mass, &p.inv_mass, &p.inv_inertia}) v->resize(n);
+  for (auto* v : {&p.material, &p.cavity, &p.id}) v->resize(n);
+  p.probe.resize(n);
+  if (state_.history) {
+    p.spring.resize(n * kHistory); p.partner.resize(n * kHistory);
+    p.spring_energy.resize(n * kHistory); p.contacts.resize(n);
+  }
+  for (auto* v : {&p.x, &p.v, &p.w, &p.a, &p.wdot, &p.spring}) read_vector(in, v, "particle vectors");
+  for (auto* v : {&p.radius, &p.mass, &p.inv_mass, &p.inv_inertia}) read_vector(in, v, "particle scalars");
+  for (auto* v : {&p.material, &p.cavity, &p.id, &p.partner, &p.contacts}) read_vector(in, v, "particle ids");
+  read_vector(in, &p.probe, "probes");
+  read_vector(in, &p.spring_energy, "spring energies");
+  uint8_t listed = 0;
+  read_block(in, &listed, 1, "neighbour list flag");
+  std::vector<V3d> reference(n);
+  if (listed) read_vector(in, &reference, "neighbour list reference");
+  // The evaluation parity picks the history buffer: restart on the parity the steps imply.
+  evaluations_ = static_cast<int>((steps_ + 1) & 1);
+  upload(k, p);
+  std::vector<SceneRecord> rec;
+  scenes_rec_.download(&rec, 0, scenes_rec_.size());
+  SceneRecord& r = rec[k];
+  r.losses[0] = l.normal_damping(); r.losses[1] = l.tangential_damping();
+  r.losses[2] = l.sliding_friction(); r.losses[3] = l.rolling();
+  r.losses[4] = l.tangential_stiffness();
+  r.wall_work = l.wall_work();
+  r.elastic = clock[1];
+  r.wall_power = clock[2];
+  scenes_rec_.upload(rec);
+  check(cudaMemcpy(body_end_.get() + static_cast<size_t>(slots_[k].first_body) * 6, end.data(),
+                   end.size() * sizeof(double), cudaMemcpyHostToDevice), "restoring the wrench");
+  slots_[k].initial_total = l.initial_total();
+  Control c = read_control();
+  c.steps = steps_;
+  c.evaluations = evaluations_;
+  c.guard_key = kNoGuard;
+  control_.upload(std::vector<Control>{c});
+  rebuild_from(listed ? reference : std::vector<V3d>(p.x.begin(), p.x.end()), k);
+  primed_ = true;
+}
+
+// Rebuilds the neighbour list as it was built: from the positions of its last build (the
+// list's order fixes the summation order, so a restart continues bit for bit).
+template <class T>
+void CudaEngine<T>::rebuild_from(const std::vector<V3d>& reference, size_t k) {
+  const size_t first = static_cast<size_t>(slots_[k].first);
+  std::vector<V3<T>> now;
+  x_.download(&now, first, reference.size());
+  x_.upload(std::vector<V3<T>>(reference.begin(), reference.end()), first);
+  const int one = 1;
+  write_control_field(offsetof(Control, rebuild), &one, sizeof one);
+  launch_rebuild(state_, stream_);
+  const int zero = 0;
+  check(cudaMemcpyAsync(reinterpret_cast<char*>(control_.get()) + offsetof(Control, rebuild), &zero,
+                        sizeof zero, cudaMemcpyHostToDevice, stream_), "restoring");
+  check(cudaStreamSynchronize(stream_), "rebuilding the neighbour list");
+  x_.upload(now, first);
+}
+
+#define PDSIM_CUDA_ENGINE_IO(T)                                                           \
+  template EnergyLedger CudaEngine<T>::accumulated(size_t) const;                         \
+  template void CudaEngine<T>::download(size_t, ParticleArrays<T>*, std::vector<V3d>*) const; \
+  template void CudaEngine<T>::upload(size_t, const ParticleArrays<T>&);                  \
+  template EnergyLedger CudaEngine<T>::ledger(size_t, const KinematicsSource&) const;     \
+  template ParticleSnapshot CudaEngine<T>::snapshot(size_t) const;                        \
+  template void CudaEngine<T>::checkpoint(size_t, std::ostream&) const;                   \
+  template void CudaEngine<T>::restore(size_t, std::istream&);                            \
+  template void CudaEngine<T>::rebuild_from(const std::vector<V3d>&, size_t);
+PDSIM_CUDA_ENGINE_IO(float)
+PDSIM_CUDA_ENGINE_IO(double)
+
+}  // namespace pdsim::cuda

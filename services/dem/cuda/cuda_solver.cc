@@ -1,0 +1,111 @@
+#include "dem/cuda/cuda_solver.h"
+
+#include <cuda_runtime_api.h>
+
+#include <spdlog/spdlog.h>
+
+#include "dem/core/format.h"
+#include "dem/scene/scene_io.h"
+#include "dem/cuda/cuda_engine.h"
+
+namespace pdsim {
+namespace {
+
+template <class T>
+class CudaSolver : public ParticleSolver {
+ public:
+  explicit CudaSolver(std::shared_ptr<const SceneSetup> setup)
+      : ParticleSolver(setup), engine_(std::vector<std::shared_ptr<const SceneSetup>>{setup}) {}
+
+  IntervalResult advance(double interval, const KinematicsSource& kinematics) override {
+    return engine_.advance(interval, {&kinematics}).front();
+  }
+  EnergyLedger ledger(const KinematicsSource& kinematics) const override { return engine_.ledger(0, kinematics); }
+  void reset_clock(const KinematicsSource& kinematics) override { engine_.reset_clock({&kinematics}); }
+  void checkpoint(std::ostream& out) const override { engine_.checkpoint(0, out); }
+  void restore(std::istream& in) override { engine_.restore(0, in); }
+  ParticleSnapshot snapshot() const override { return engine_.snapshot(0); }
+  double time() const override { return engine_.time(); }
+  uint64_t steps() const override { return engine_.steps(); }
+  size_t particle_count() const override { return setup_->particles.size(); }
+  std::string backend_name() const override { return "cuda"; }
+  std::string precision_name() const override { return sizeof(T) == sizeof(double) ? "double" : "float"; }
+
+ private:
+  cuda::CudaEngine<T> engine_;
+};
+
+template <class T>
+class CudaBatch : public SolverBatch {
+ public:
+  explicit CudaBatch(const std::vector<std::shared_ptr<const SceneSetup>>& setups) : engine_(setups) {}
+  size_t size() const override { return engine_.scenes(); }
+  std::vector<IntervalResult> advance(double interval,
+                                      const std::vector<const KinematicsSource*>& kinematics) override {
+    return engine_.advance(interval, kinematics);
+  }
+  EnergyLedger ledger(size_t k, const KinematicsSource& kin) const override { return engine_.ledger(k, kin); }
+  ParticleSnapshot snapshot(size_t k) const override { return engine_.snapshot(k); }
+  void checkpoint(size_t k, std::ostream& out) const override { engine_.checkpoint(k, out); }
+  double time() const override { return engine_.time(); }
+  size_t particle_count() const override {
+    size_t n = 0;
+    for (size_t k = 0; k < engine_.scenes(); ++k) n += static_cast<size_t>(engine_.slot(k).count);
+    return n;
+  }
+  std::string backend_name() const override { return "cuda"; }
+
+ private:
+  cuda::CudaEngine<T> engine_;
+};
+
+// Device memory the scene will need, from its particle count (refused up front if it won't fit).
+void check_memory(size_t particles, bool dbl, bool history) {
+  size_t free_bytes = 0, total_bytes = 0;
+  cuda::check(cudaMemGetInfo(&free_bytes, &total_bytes), "querying device memory");
+  const size_t real = dbl ? 8 : 4;
+  // state 7 vectors + 4 scalars + 3 ints, list 32 ints, x_ref, guard, grid ~ 12 ints, sort 24 B
+  size_t per = 21 * real + 4 * real + 12 + 33 * 4 + 24 + 16 + 48 + 24;
+  if (history) per += 2 * (cuda::kHistory * (4 + 4 * real) + 4);
+  const size_t need = particles * per + (64u << 20);
+  if (need > free_bytes)
+    throw SceneError(strf("particles: %zu particles need about %.2f GiB of device memory (%zu B per "
+                          "particle), the card has %.2f GiB free; use fewer particles, float "
+                          "precision, or --backend cpu", particles, static_cast<double>(need) / 1073741824.0, per,
+                          static_cast<double>(free_bytes) / 1073741824.0));
+}
+
+}  // namespace
+
+bool cuda_device_present(std::string* description) {
+  int count = 0;
+  const cudaError_t err = cudaGetDeviceCount(&count);
+  if (err != cudaSuccess || count == 0) {
+    *description = std::string("no CUDA device found (") +
+                   (err != cudaSuccess ? cudaGetErrorString(err) : "no device") + ")";
+    return false;
+  }
+  int device = 0;
+  cudaGetDevice(&device);
+  cudaDeviceProp p{};
+  cudaGetDeviceProperties(&p, device);
+  *description = strf("%s, sm_%d%d, %.0f GiB", p.name, p.major, p.minor, static_cast<double>(p.totalGlobalMem) / 1073741824.0);
+  return true;
+}
+
+std::unique_ptr<ParticleSolver> make_cuda_solver(std::shared_ptr<const SceneSetup> setup, bool dbl) {
+  check_memory(setup->particles.size(), dbl, setup->needs_history);
+  if (dbl) return std::make_unique<CudaSolver<double>>(setup);
+  return std::make_unique<CudaSolver<float>>(setup);
+}
+
+std::unique_ptr<SolverBatch> make_cuda_batch(const std::vector<std::shared_ptr<const SceneSetup>>& setups,
+                                             bool dbl) {
+  size_t n = 0;
+  for (const auto& s : setups) n += s->particles.size();
+  check_memory(n, dbl, setups.front()->needs_history);
+  if (dbl) return std::make_unique<CudaBatch<double>>(setups);
+  return std::make_unique<CudaBatch<float>>(setups);
+}
+
+}  // namespace pdsim

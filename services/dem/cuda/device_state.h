@@ -1,0 +1,99 @@
+// The CUDA backend's whole state as plain pointers into device memory, passed by value to every
+// kernel. Host code (cuda_engine.cc) fills it; kernels (step_kernels.cu) read it. Several
+// independent scenes (a batch) share one state: each owns a range of particles padded to whole
+// reduction blocks, so a block's sums belong to one scene.
+#pragma once
+
+#include <cstdint>
+
+#include "dem/core/grid_geometry.h"
+#include "dem/physics/contact.h"
+#include "dem/physics/frame.h"
+#include "dem/physics/walls.h"
+
+namespace pdsim::cuda {
+
+constexpr int kBlock = 256;          // threads per block = particles per reduction block
+constexpr int kHistory = 16;         // Mindlin history slots per particle (as the CPU backend)
+constexpr int kLosses = 5;           // normal, tangential damping, sliding, rolling, stiffness
+constexpr int kSceneFields = kLosses + 1;  // then elastic; then 6 per body (wall F, M)
+constexpr int kMaxBodiesPerScene = 8;
+constexpr unsigned long long kNoGuard = ~0ull;
+
+// Kernel phases: a guard recorded in an earlier phase stops every later kernel, so the state
+// stays at the offending step. Sequence = 8 * completed steps + phase.
+enum Phase : int { kPhaseKick = 0, kPhaseDrift = 1, kPhaseForces = 2, kPhaseBook = 3 };
+
+struct GuardRecord {
+  int kind;      // a GuardKind
+  int partner;
+  double value;
+};
+
+// A body's motion at one step: fictitious accelerations for the particles, world-frame motion
+// for the wall power and the wrench.
+template <class T>
+struct StepFrame {
+  FrameAcceleration<T> accel;
+  Mat3d rotation;  // body -> world
+  V3d velocity;    // m/s, world
+  V3d omega;       // rad/s, world
+};
+
+struct SceneRecord {
+  double losses[kLosses];  // J, since the clock started
+  double wall_work;        // J
+  double elastic;          // J, at the last force evaluation
+  double wall_power;       // W, at the last force evaluation
+  int first_body, body_count, first_block, block_count;
+};
+
+struct Control {
+  unsigned long long steps;      // completed steps since the clock started
+  unsigned long long guard_key;  // (sequence << 24) | storage index of the first hit; kNoGuard
+  int frame;                     // index of the next step's frame
+  int evaluations;               // force evaluations: their parity picks the history buffer
+  int rebuild;                   // 1: rebuild the neighbour list in this step
+  unsigned int books_done;       // blocks of the booking kernel finished (last one advances)
+};
+
+template <class T>
+struct DeviceState {
+  int n = 0, blocks = 0, scenes = 0, bodies = 0, n_materials = 0;
+  ContactConfig config;
+  bool rotation = false, history = false;
+  // particles, storage order; cavity < 0 marks padding
+  V3<T> *x, *v, *w, *a, *wdot, *v_pred, *w_pred;
+  T *radius, *mass, *inv_mass, *inv_inertia;
+  int *material, *cavity, *id;
+  // Mindlin history, double-buffered by evaluation parity; partner: particle id or -1 - surface
+  int* partner[2];
+  int* contacts[2];
+  V3<T>* spring[2];
+  T* spring_energy[2];
+  // materials, walls, cavities
+  const PairLaw<T>* laws;
+  const WallSurface<T>* surfaces;
+  const int *cav_first_surface, *cav_surface_count, *cav_body, *cav_local_body, *cav_wall_material;
+  const T *cav_overlap_limit, *cav_speed_limit2;
+  const CavityGrid* grids;
+  // grid (fixed capacity per cell) and full Verlet list (column-major: nbr[k * n + i])
+  int cells = 0, cell_cap = 0, nbr_cap = 0;
+  int *cell_count, *cell_slots, *nbr, *nbr_count;
+  V3d* x_ref;             // positions at the last list build
+  double half_skin2 = 0;  // (skin / 2)^2
+  double skin = 0;
+  // frames of the steps of the current piece: [frame * bodies + body]
+  const StepFrame<T>* frames;
+  // reductions, in a fixed order
+  double* block_sums;     // [block * stride + field]
+  int stride = 0;         // kSceneFields + 6 * kMaxBodiesPerScene
+  const int* block_scene;
+  SceneRecord* scenes_rec;
+  double* body_end;       // [body * 6]: wall force and moment, world frame, last evaluation
+  double* body_impulse;   // [body * 6]: their time integral over the current interval
+  GuardRecord* guard;     // per particle, written only on a hit
+  Control* ctl;
+};
+
+}  // namespace pdsim::cuda

@@ -1,0 +1,43 @@
+// Guard bookkeeping on the device: the first hit (lowest phase, then lowest storage index) wins,
+// whatever the scheduling, so a stopped run reports the same particle every time.
+#pragma once
+
+#include "dem/core/guard_kind.h"
+#include "dem/cuda/device_state.h"
+
+namespace pdsim::cuda {
+
+__device__ __forceinline__ unsigned long long sequence(const Control* c, int phase) {
+  return 8ull * c->steps + static_cast<unsigned long long>(phase);
+}
+
+// True when a guard tripped in an earlier kernel: later kernels leave the state alone.
+__device__ __forceinline__ bool stopped(const Control* c, unsigned long long seq) {
+  const unsigned long long key = c->guard_key;
+  return key != kNoGuard && (key >> 24) < seq;
+}
+
+template <class T>
+__device__ __forceinline__ void record_guard(const DeviceState<T>& s, int i, unsigned long long seq,
+                                             GuardKind kind, double value, int partner) {
+  s.guard[i] = GuardRecord{static_cast<int>(kind), partner, value};
+  atomicMin(&s.ctl->guard_key, (seq << 24) | static_cast<unsigned long long>(i));
+}
+
+// NaN and speed guards on the state after a kick; true when one tripped.
+template <class T>
+__device__ __forceinline__ bool motion_guard(const DeviceState<T>& s, int i, const V3<T>& x,
+                                             const V3<T>& v, unsigned long long seq) {
+  const T s2 = norm2(v);
+  if (!isfinite(s2) || !isfinite(norm2(x))) {
+    record_guard(s, i, seq, GuardKind::kNan, 0.0, 0);
+    return true;
+  }
+  if (s2 > s.cav_speed_limit2[s.cavity[i]]) {
+    record_guard(s, i, seq, GuardKind::kSpeed, sqrt(static_cast<double>(s2)), 0);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace pdsim::cuda

@@ -1,0 +1,41 @@
+// Driver functions of the CUDA backend's step (HOOMD style: plain functions taking the state,
+// so host code never sees device code). Each enqueues on `stream`; none synchronises.
+#pragma once
+
+#include <cuda_runtime_api.h>
+
+#include "dem/cuda/device_state.h"
+
+namespace pdsim::cuda {
+
+// Second half-kick of the previous step (when `complete_kick`), then the first half-kick, the
+// drift, the predicted velocities, and the neighbour list's staleness check.
+template <class T> void launch_drift(const DeviceState<T>& s, T dt, bool complete_kick, cudaStream_t st);
+// Rebuilds the cell bins and the neighbour list when the drift flagged it (no-ops otherwise).
+template <class T> void launch_rebuild(const DeviceState<T>& s, cudaStream_t st);
+// Contact forces, accelerations, per-block sums of losses, elastic energy and wall wrenches.
+template <class T> void launch_forces(const DeviceState<T>& s, T dt, cudaStream_t st);
+// Per scene: sums the blocks, books wall work, losses and wrenches; the last block advances the
+// clock (when `advance`), the frame and the history parity.
+template <class T> void launch_book(const DeviceState<T>& s, double dt, bool advance, cudaStream_t st);
+// The second half-kick alone (end of a piece), with the motion guards.
+template <class T> void launch_kick(const DeviceState<T>& s, T half_dt, cudaStream_t st);
+
+// Re-sorting storage by cell: keys per particle (scene-major, padding last), then the order.
+template <class T> void launch_sort_keys(const DeviceState<T>& s, unsigned long long* keys,
+                                         int* order, cudaStream_t st);
+// out[k * stride + q] = in[order[k] * stride + q], for `bytes`-sized elements.
+void launch_gather(const void* in, void* out, const int* order, int n, int stride, int bytes,
+                   cudaStream_t st);
+
+}  // namespace pdsim::cuda
+
+namespace pdsim::cuda {
+
+// Stable radix sort of (key, order) pairs (CUB): temporary storage it needs for n pairs.
+size_t cell_sort_temp_bytes(int n);
+void launch_cell_sort(const unsigned long long* keys_in, unsigned long long* keys_out,
+                      const int* order_in, int* order_out, int n, int end_bit, void* temp,
+                      size_t temp_bytes, cudaStream_t st);
+
+}  // namespace pdsim::cuda

@@ -1,0 +1,141 @@
+// The DEM side of the step handshake over DDS (docs/cosim.md):
+//   CouplingSetup (dt) -> settle -> Wrench(0) = settled preload -> Kinematics(0) -> start;
+//   then per step: Kinematics(k+1) -> advance [t_k, t_k+1] -> Wrench(k+1).
+// The calls into DemSide are those CoupledRun makes, in the same order, so the numbers match.
+#include "dem/serve/dem_service.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <memory>
+
+#include "adapters/sdk/registry.h"
+#include "coupling/coupled_run.h"
+#include "coupling/dem_side.h"
+#include "coupling/scenario_io.h"
+#include "cosim/await.h"
+#include "cosim/convert.h"
+#include "cosim/topics.h"
+#include "dem/core/solver.h"
+
+namespace pdsim::cosim {
+namespace {
+
+std::chrono::nanoseconds seconds(double s) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
+}
+
+class DemService {
+ public:
+  explicit DemService(const ServiceArgs& args) : base_(args, wire::PARTICLE_SOLVER) {}
+
+  int run() {
+    base_.status(wire::ServiceStatus::STARTING, 0, "waiting for the case assignment");
+    const wire::CaseAssignment assignment = base_.await_assignment();
+    const Scenario scenario = load_scenario_file(assignment.scene_path());
+    structure_peer_ = structure_service_name(scenario);
+    const double timeout = scenario.coupling().step_timeout() > 0 ? scenario.coupling().step_timeout() : 30;
+    step_timeout_ = seconds(timeout);
+    SolverOptions options;
+    options.backend = parse_backend(base_.args().backend);
+    std::unique_ptr<ParticleSolver> solver = ParticleSolver::create(scenario.scene(), options);
+    const std::unique_ptr<StructuralModel> model = create_structural_model(scenario);
+    const CouplingPlan plan = plan_coupling(scenario, *model, solver->dt());
+    const int bodies = scenario.scene().body_size();
+    transport::Participant& p = base_.participant();
+    transport::Writer<CouplingSetup> setup_writer(p);
+    transport::Writer<wire::Wrench> wrench_writer(p);
+    transport::ReaderOptions only_case;
+    only_case.case_id = base_.args().case_id;
+    transport::Reader<wire::Kinematics> kinematics(p, only_case);
+
+    CouplingSetup setup;
+    *setup.mutable_header() = p.header(base_.args().case_id, 0);
+    setup.set_dem_time_step(solver->dt());
+    setup.set_particles(solver->particle_count());
+    setup_writer.write(setup);
+
+    DemSide dem(*solver, plan.interval);
+    base_.status(wire::ServiceStatus::RUNNING, 0, "settling the packing");
+    WrenchSample preload;
+    preload.mean = dem.settle(scenario.scene());
+    preload.end = preload.mean;
+    if (!wrench_writer.wait_for_readers(1, step_timeout_))
+      throw transport::TimeoutError("no structure subscribed to " + wrench_writer.topic_name());
+    publish(wrench_writer, preload);
+
+    const auto stop = [this] { return base_.stop_requested(); };
+    std::optional<wire::Kinematics> k0 = await_step(kinematics, p.run_id(), structure_peer_,
+                                                    base_.args().case_id, 0, step_timeout_, stop);
+    if (!k0) return done(0);
+    KinematicsSample kin = from_wire(*k0, bodies);
+    dem.start(kin);
+    double energy = particle_energy(dem.ledger());
+    // SERIAL: W(k+1) from Kinematics(k) and (k+1), interpolated. PARALLEL: W(k+1) from
+    // Kinematics(k) alone, extrapolated, while the structure computes Kinematics(k+1).
+    const bool serial = plan.scheme == CouplingSchemeKind::kSerial;
+    for (uint64_t k = 0;; ++k) {
+      KinematicsSample next;
+      if (serial || k > 0) {
+        std::optional<wire::Kinematics> m = await_step(kinematics, p.run_id(), structure_peer_,
+                                                       base_.args().case_id, serial ? k + 1 : k,
+                                                       step_timeout_, stop);
+        if (!m) return done(k);
+        next = from_wire(*m, bodies);
+        if (!serial) kin = std::move(next);
+      }
+      WrenchSample w = dem.step(k, kin, serial ? &next : nullptr);
+      const EnergyLedger now = dem.ledger();
+      w.losses.set_kinetic_translation(now.kinetic_translation());
+      w.losses.set_kinetic_rotation(now.kinetic_rotation());
+      w.losses.set_potential_gravity(now.potential_gravity());
+      w.losses.set_elastic(now.elastic());
+      w.losses.set_initial_total(energy);
+      energy = particle_energy(now);
+      publish(wrench_writer, w);
+      last_step_ = w.step;
+      if (w.step % 64 == 0) base_.status(wire::ServiceStatus::RUNNING, w.step, "");  // progress
+      if (serial) kin = std::move(next);
+    }
+  }
+
+  ServiceBase& base() { return base_; }
+  uint64_t last_step() const { return last_step_; }
+
+ private:
+  void publish(transport::Writer<wire::Wrench>& writer, const WrenchSample& w) {
+    wire::Wrench m;
+    *m.mutable_header() = base_.participant().header(base_.args().case_id, w.step, 0, w.time);
+    to_wire(w, &m);
+    writer.write(m);
+  }
+
+  int done(uint64_t step) {
+    base_.status(wire::ServiceStatus::DONE, step, "stopped by the orchestrator");
+    return 0;
+  }
+
+  ServiceBase base_;
+  std::string structure_peer_;
+  std::chrono::nanoseconds step_timeout_{};
+  uint64_t last_step_ = 0;
+};
+
+}  // namespace
+
+int serve_dem(const ServiceArgs& args) {
+  DemService service(args);
+  try {
+    return service.run();
+  } catch (const GuardError& e) {
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), std::string("guard: ") + e.what());
+    spdlog::error("{}: guard: {}", args.service, e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), e.what());
+    spdlog::error("{}: {}", args.service, e.what());
+    return 1;
+  }
+}
+
+}  // namespace pdsim::cosim

@@ -1,0 +1,2 @@
+# CPU against CUDA on the same scene (label gpu; skipped with the reason where no card is found).
+pdsim_test(test_cpu_cuda_parity gpu test_cpu_cuda_parity.cc)

@@ -1,0 +1,25 @@
+#!/bin/bash
+# Everything the GPU machine checks, in one call from the repo root:
+#   bash tests/gpu/run_on_device.sh [OUT] [tests|bench|all]
+# builds for sm_90, runs every test labelled gpu (the validation suite on CUDA, restart and
+# determinism on CUDA, CPU-vs-CUDA parity) and the CUDA benchmarks, naming the card in OUT/.
+set -uo pipefail
+out=${1:-${OUT:-/tmp/pdsim-gpu}}
+what=${2:-all}
+mkdir -p "$out"
+[ -f .devdeps/unpack.sh ] && source .devdeps/unpack.sh
+nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$out/card.txt"
+targets="pdsim-dem pdsim-bench-cuda test_cpu_cuda_parity test_checkpoint test_determinism
+  test_damper_level test_hertz_seed test_chung_ooi test_energy test_hard_cases"
+cmake -S . -B build-gpu -DCMAKE_BUILD_TYPE=Release -DCMAKE_CUDA_ARCHITECTURES=90 > "$out/configure.log" 2>&1 \
+  || { tail -30 "$out/configure.log"; exit 1; }
+cmake --build build-gpu -j16 --target $targets > "$out/build.log" 2>&1 || { grep -E "error|Error" "$out/build.log" | head -40; exit 1; }
+echo "build ok"
+if [ "$what" != bench ]; then
+  ctest --test-dir build-gpu -L gpu -j4 --output-on-failure --timeout 600 > "$out/ctest-gpu.log" 2>&1
+  tail -40 "$out/ctest-gpu.log"
+  grep -h "double, 1000 steps\|float, " build-gpu/Testing/Temporary/LastTest.log | head
+fi
+if [ "$what" != tests ]; then
+  build-gpu/bench/pdsim-bench-cuda ${PDSIM_BENCH_ARGS:-} 2>&1 | tee "$out/bench-cuda.txt"
+fi

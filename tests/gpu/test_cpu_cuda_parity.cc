@@ -1,0 +1,102 @@
+// CPU against CUDA on scenarios/pmb-cylinder.pbtxt (1000 balls, LSD + Coulomb, 15 Hz / 8.2 g).
+// Double: from one settled state, the trajectories agree to 1e-9 relative over 1000 steps (the
+// backends differ only in summation order, so the gap is rounding amplified by the collisions).
+// Float: the time-averaged wrench and dissipated power over 12 periods agree within 1% (chaos
+// decorrelates float trajectories within a few periods; the averages are what a user reads).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "dem/core/motion.h"
+#include "dem/core/settling.h"
+#include "dem/scene/scene_io.h"
+#include "test_backend.h"
+
+namespace pdsim {
+namespace {
+
+Scene pmb(const char* precision) {
+  Scene s = load_scene_file(PDSIM_SOURCE_DIR "/scenarios/pmb-cylinder.pbtxt");
+  s.set_precision(std::string(precision) == "FLOAT" ? FLOAT : DOUBLE);
+  return s;
+}
+
+std::unique_ptr<ParticleSolver> make(const Scene& s, Backend b) {
+  SolverOptions o;
+  o.backend = b;
+  return ParticleSolver::create(s, o);
+}
+
+class Parity : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string why;
+    if (!cuda_device_present(&why)) GTEST_SKIP() << "CPU-vs-CUDA parity skipped: " << why;
+  }
+};
+
+TEST_F(Parity, DoubleTrajectoriesAgreeOverThousandSteps) {
+  const Scene scene = pmb("DOUBLE");
+  auto cpu = make(scene, Backend::kCpu);
+  settle_packing(*cpu, scene);
+  std::stringstream settled;
+  cpu->checkpoint(settled);
+  auto gpu = make(scene, Backend::kCuda);
+  gpu->restore(settled);  // history-free scene: the CPU's file restarts on CUDA
+  const PrescribedMotion motion(scene);
+  const double interval = 100 * cpu->dt();
+  double worst_x = 0, worst_v = 0, worst_f = 0;
+  for (int k = 0; k < 10; ++k) {
+    const IntervalResult rc = cpu->advance(interval, motion);
+    const IntervalResult rg = gpu->advance(interval, motion);
+    const ParticleSnapshot a = cpu->snapshot(), b = gpu->snapshot();
+    double scale_x = 0, scale_v = 0;
+    for (size_t i = 0; i < a.position.size(); ++i) {
+      scale_x = std::max(scale_x, norm(a.position[i]));
+      scale_v = std::max(scale_v, norm(a.velocity[i]));
+    }
+    for (size_t i = 0; i < a.position.size(); ++i) {
+      worst_x = std::max(worst_x, norm(a.position[i] - b.position[i]) / scale_x);
+      worst_v = std::max(worst_v, norm(a.velocity[i] - b.velocity[i]) / scale_v);
+    }
+    worst_f = std::max(worst_f, norm(rc.mean[0].force - rg.mean[0].force) / norm(rc.mean[0].force));
+  }
+  std::printf("double, 1000 steps: max |dx|/max|x| = %.3g, max |dv|/max|v| = %.3g, "
+              "mean wrench %.3g relative\n", worst_x, worst_v, worst_f);
+  EXPECT_LT(worst_x, 1e-9);
+  EXPECT_LT(worst_v, 1e-9);
+  EXPECT_LT(worst_f, 1e-9);
+}
+
+struct Averages {
+  double power = 0;  // W, dissipated
+  double force = 0;  // N, mean wall force along the axis
+};
+
+Averages shake(Backend b, double seconds) {
+  const Scene scene = pmb("FLOAT");
+  auto solver = make(scene, b);
+  settle_packing(*solver, scene);
+  const PrescribedMotion motion(scene);
+  const IntervalResult r = solver->advance(seconds, motion);
+  const EnergyLedger& l = r.losses;
+  const double lost = l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling() +
+                      l.tangential_stiffness();
+  return {lost / seconds, r.mean[0].force.z};
+}
+
+TEST_F(Parity, FloatAveragesAgreeWithinOnePercent) {
+  const double periods = 12, seconds = periods / 15.0;
+  const double dt = ParticleSolver::create(pmb("FLOAT"))->dt();
+  const double window = std::round(seconds / dt) * dt;
+  const Averages c = shake(Backend::kCpu, window), g = shake(Backend::kCuda, window);
+  std::printf("float, %.0f periods: power cpu %.5g W cuda %.5g W (%+.3g%%); mean Fz cpu %.5g N "
+              "cuda %.5g N (%+.3g%%)\n", periods, c.power, g.power, 100 * (g.power / c.power - 1),
+              c.force, g.force, 100 * (g.force / c.force - 1));
+  EXPECT_NEAR(g.power / c.power, 1.0, 0.01);
+  EXPECT_NEAR(g.force / c.force, 1.0, 0.01);
+}
+
+}  // namespace
+}  // namespace pdsim
