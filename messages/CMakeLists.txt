@@ -1,5 +1,5 @@
 # The protobuf schema: scene files, result summaries, checkpoint headers (and, next, the wire types).
-set(PDSIM_PROTOS scene.proto results.proto)
+set(PDSIM_PROTOS scene.proto results.proto wire.proto scenario.proto)
 protobuf_generate_cpp(PROTO_SRCS PROTO_HDRS ${PDSIM_PROTOS})
 add_library(pdsim_messages STATIC ${PROTO_SRCS} ${PROTO_HDRS})
 target_include_directories(pdsim_messages PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
