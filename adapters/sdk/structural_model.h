@@ -1,0 +1,79 @@
+// The structural side of a co-simulation: a model that moves the scene's bodies under the
+// particles' wrenches. The coupling (services/coupling) drives it one exchange at a time; a DDS
+// adapter process will drive the same interface. Write a new one as one class plus one
+// registration line (registry.h, docs/adapter-sdk.md).
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "dem/core/kinematics.h"
+#include "dem/core/solver.h"
+#include "dem/scene/scene_validate.h"
+
+namespace pdsim {
+
+// A body of the model that carries cavities: which scene body (scene.body[i]) it moves.
+struct StructuralBody {
+  std::string name;    // the scene body's name
+  int scene_body = 0;  // index into scene.body
+};
+
+// A measured output, e.g. the mass's acceleration, that windows report (RMS, first harmonic).
+struct MeasuredOutput {
+  std::string name;  // "acceleration", "displacement", ...
+  std::string unit;  // "m/s^2", "m"
+};
+
+// The sinusoidal excitation the orchestrator controls (amplitude control, frequency sweeps).
+struct Excitation {
+  double amplitude = 0;  // in `unit`
+  double frequency = 0;  // Hz; 0 when the model has no periodic excitation
+  std::string unit;      // "N", "m", "m/s^2"
+};
+
+// Energy bookkeeping of the structure since its start, J. The balance it must close:
+// stored - stored(0) = input - damping + damper_work.
+struct StructureEnergy {
+  double input = 0;        // work of the excitation (force, or the base through spring/dashpot)
+  double damping = 0;      // dissipated by the structure's own damping
+  double damper_work = 0;  // work the particles' wrench did on the structure
+  double stored = 0;       // kinetic + strain energy now
+};
+
+class StructuralModel {
+ public:
+  virtual ~StructuralModel() = default;
+
+  virtual std::vector<StructuralBody> bodies() const = 0;
+  virtual std::vector<MeasuredOutput> outputs() const = 0;
+
+  // Start in static equilibrium under these wrenches (one per body, e.g. the settled damper's
+  // weight). Called at most once, before the first advance. Default: no change.
+  virtual void preload(const std::vector<BodyWrench>& wrenches) { (void)wrenches; }
+
+  // Advance [time(), time() + dt] with the wrenches (per body, world frame, what the particles
+  // push on the walls) held constant; returns the kinematics per body at the new time.
+  virtual std::vector<BodyKinematics> advance(double dt, const std::vector<BodyWrench>& wrenches) = 0;
+
+  virtual double time() const = 0;
+  virtual std::vector<BodyKinematics> kinematics() const = 0;  // per body, at time()
+  virtual std::vector<double> measured() const = 0;            // per output, at time()
+
+  virtual Excitation excitation() const = 0;
+  // Takes effect from the next advance (window boundaries in practice).
+  virtual void set_excitation(double amplitude, double frequency) = 0;
+
+  virtual StructureEnergy energy() const = 0;
+  // The shortest period the structure can respond with (s), for choosing the exchange
+  // interval; 0 when the model does not know (then only the excitation period is used).
+  virtual double shortest_period() const { return 0; }
+
+  // The whole state; restore continues bit-identically. Throws std::runtime_error on a
+  // checkpoint of another model.
+  virtual void checkpoint(std::ostream& out) const = 0;
+  virtual void restore(std::istream& in) = 0;
+};
+
+}  // namespace pdsim

@@ -1,0 +1,150 @@
+#include "coupling/coupled_run.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "adapters/sdk/registry.h"
+#include "coupling/window_stats.h"
+
+namespace pdsim {
+namespace {
+
+// 1000 exchanges per period keep the one-interval lag of the wrench a phase error below
+// pi/1000 rad at that period; 64 steps (one contact duration at the default dt = t_c/64) is
+// enough to amortise an exchange's message latency against the DEM work.
+constexpr double kExchangesPerPeriod = 1000;
+constexpr uint32_t kMaxAutoSteps = 64;
+
+void add_losses(EnergyLedger* sum, const EnergyLedger& l) {
+  sum->set_wall_work(sum->wall_work() + l.wall_work());
+  sum->set_normal_damping(sum->normal_damping() + l.normal_damping());
+  sum->set_tangential_damping(sum->tangential_damping() + l.tangential_damping());
+  sum->set_sliding_friction(sum->sliding_friction() + l.sliding_friction());
+  sum->set_rolling(sum->rolling() + l.rolling());
+  sum->set_tangential_stiffness(sum->tangential_stiffness() + l.tangential_stiffness());
+}
+
+DamperDissipation dissipation(const EnergyLedger& l) {
+  DamperDissipation d;
+  d.set_normal_damping(l.normal_damping());
+  d.set_tangential_damping(l.tangential_damping());
+  d.set_sliding_friction(l.sliding_friction());
+  d.set_rolling(l.rolling());
+  d.set_tangential_stiffness(l.tangential_stiffness());
+  d.set_total(l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling() +
+              l.tangential_stiffness());
+  return d;
+}
+
+double window_length(const Scenario& s, const StructuralModel& model) {
+  const double f = model.excitation().frequency;
+  const uint32_t periods = std::max<uint32_t>(1, s.control().periods_per_window());
+  return f > 0 ? periods / f : s.control().window_duration();
+}
+
+}  // namespace
+
+uint32_t auto_dem_steps_per_exchange(double dem_dt, double shortest_period) {
+  if (!(shortest_period > 0)) return kMaxAutoSteps;
+  const double n = std::floor(shortest_period / (kExchangesPerPeriod * dem_dt));
+  return static_cast<uint32_t>(std::clamp(n, 1.0, static_cast<double>(kMaxAutoSteps)));
+}
+
+CouplingPlan plan_coupling(const Scenario& s, const StructuralModel& model, double dem_dt) {
+  CouplingPlan plan;
+  plan.scheme = s.coupling().scheme() == Coupling::PARALLEL ? CouplingSchemeKind::kParallel
+                                                             : CouplingSchemeKind::kSerial;
+  if (s.coupling().dem_steps_per_exchange() > 0) {
+    plan.dem_steps_per_exchange = s.coupling().dem_steps_per_exchange();
+    plan.reason = "given (coupling.dem_steps_per_exchange)";
+  } else {
+    const double f = model.excitation().frequency;
+    double shortest = model.shortest_period();
+    if (f > 0) shortest = shortest > 0 ? std::min(shortest, 1 / f) : 1 / f;
+    plan.dem_steps_per_exchange = auto_dem_steps_per_exchange(dem_dt, shortest);
+    plan.reason = "automatic: >= 1000 exchanges per shortest period, at most 64 DEM steps";
+  }
+  plan.interval = plan.dem_steps_per_exchange * dem_dt;
+  const double window = window_length(s, model);
+  plan.exchanges_per_window = static_cast<uint64_t>(std::max(1.0, std::round(window / plan.interval)));
+  const double span = static_cast<double>(plan.exchanges_per_window) * plan.interval;
+  if (s.control().length_case() == Control::kWindows)
+    plan.windows = s.control().windows();
+  else {
+    const double duration = s.control().length_case() == Control::kDuration ? s.control().duration()
+                                                                           : s.scene().duration();
+    plan.windows = static_cast<uint32_t>(std::max(1.0, std::ceil(duration / span - 1e-9)));
+  }
+  return plan;
+}
+
+CoupledRun::CoupledRun(const Scenario& scenario, const SolverOptions& options)
+    : solver_(ParticleSolver::create(scenario.scene(), options)) {
+  std::unique_ptr<StructuralModel> model = create_structural_model(scenario);
+  plan_ = plan_coupling(scenario, *model, solver_->dt());
+  structure_ = std::make_unique<StructureSide>(std::move(model), scenario.scene().body_size(), plan_.interval);
+  dem_ = std::make_unique<DemSide>(*solver_, plan_.interval);
+  const std::vector<BodyWrench> settled = dem_->settle(scenario.scene());
+  kin_ = structure_->start(settled);
+  dem_->start(kin_);
+  wrench_.mean = settled;
+  wrench_.end = settled;
+}
+
+double CoupledRun::particle_energy() const {
+  const EnergyLedger l = dem_->ledger();
+  return l.kinetic_translation() + l.kinetic_rotation() + l.potential_gravity() + l.elastic();
+}
+
+void CoupledRun::exchange() {
+  const uint64_t k = kin_.step;
+  KinematicsSample next = structure_->step(k, wrench_.mean);
+  const bool serial = plan_.scheme == CouplingSchemeKind::kSerial;
+  WrenchSample w = dem_->step(k, kin_, serial ? &next : nullptr);
+  add_losses(&losses_, w.losses);
+  const std::vector<double> measured = structure().measured();
+  times_.push_back(next.time);
+  values_.push_back(measured.at(0));
+  if (observer_) {
+    const int body = structure().bodies().at(0).scene_body;
+    observer_({next.step, next.time, measured, next.bodies.at(static_cast<size_t>(body)),
+               w.mean.at(static_cast<size_t>(body))});
+  }
+  kin_ = std::move(next);
+  wrench_ = std::move(w);
+}
+
+WindowSummary CoupledRun::run_window() {
+  const StructureEnergy s0 = structure().energy();
+  const double p0 = particle_energy(), t0 = kin_.time;
+  const Excitation excitation = structure().excitation();
+  losses_ = EnergyLedger();
+  times_.clear();
+  values_.clear();
+  for (uint64_t i = 0; i < plan_.exchanges_per_window; ++i) exchange();
+  const StructureEnergy s1 = structure().energy();
+  const HarmonicFit fit = fit_harmonic(times_, values_, excitation.frequency);
+  WindowSummary w;
+  w.set_index(window_++);
+  w.set_t_start(t0);
+  w.set_t_end(kin_.time);
+  w.set_frequency(excitation.frequency);
+  w.set_excitation_amplitude(excitation.amplitude);
+  w.set_excitation_unit(excitation.unit);
+  w.set_response_rms(fit.rms);
+  w.set_response_amplitude(fit.amplitude);
+  w.set_response_phase(fit.phase);
+  w.set_response_mean(fit.mean);
+  w.set_energy_in(s1.input - s0.input);
+  w.set_structural_damping(s1.damping - s0.damping);
+  *w.mutable_damper() = dissipation(losses_);
+  w.set_damper_work(s1.damper_work - s0.damper_work);
+  w.set_wall_work(losses_.wall_work());
+  w.set_structure_energy_change(s1.stored - s0.stored);
+  w.set_particle_energy_change(particle_energy() - p0);
+  w.set_balance_residual(w.energy_in() - w.structural_damping() - w.damper().total() -
+                         w.structure_energy_change() - w.particle_energy_change());
+  return w;
+}
+
+}  // namespace pdsim

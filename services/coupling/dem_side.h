@@ -1,0 +1,40 @@
+// The particle solver's half of the step handshake: "kinematics of steps k (and k+1)" in,
+// "wrench of step k+1" (interval mean, end value, losses) out. A DDS particle-solver process
+// calls exactly these functions; the in-process CoupledRun does too.
+#pragma once
+
+#include <vector>
+
+#include "coupling/exchange.h"
+#include "coupling/interval_kinematics.h"
+#include "dem/core/solver.h"
+
+namespace pdsim {
+
+class DemSide {
+ public:
+  // `interval` must be a whole number of the solver's time steps.
+  DemSide(ParticleSolver& solver, double interval);
+
+  // Settles the packing at rest (scene's packing.settle) and returns the wrench per scene body
+  // at rest afterwards: the load the structure starts in equilibrium with.
+  std::vector<BodyWrench> settle(const Scene& scene);
+  // Restarts the solver's clock and ledger at the structure's state of step 0.
+  void start(const KinematicsSample& k0);
+  // Advance [t_k, t_k+1]. `kin_k1` given: SERIAL (interpolate between k and k+1); nullptr:
+  // PARALLEL (extrapolate from k). Throws std::logic_error when kin_k is not the solver's step.
+  WrenchSample step(uint64_t k, const KinematicsSample& kin_k, const KinematicsSample* kin_k1);
+
+  // The ledger now (kinetic and potential energy need the body's current motion).
+  EnergyLedger ledger() const { return solver_.ledger(current_); }
+  double interval() const { return interval_; }
+  ParticleSolver& solver() { return solver_; }
+
+ private:
+  ParticleSolver& solver_;
+  double interval_;
+  IntervalKinematics current_;  // the motion of the last interval (or step 0, frozen)
+  uint64_t next_ = 0;
+};
+
+}  // namespace pdsim

@@ -1,0 +1,40 @@
+// pdsim-coupled SCENARIO.pbtxt [--out DIR]: one coupled run in one process (no DDS).
+// Exit codes as pdsim-dem: 0 finished, 2 bad input, 3 a guard stopped the run.
+#include <cstdio>
+#include <string>
+
+#include "coupling/run_coupled.h"
+#include "coupling/scenario_io.h"
+#include "dem/scene/scene_io.h"
+
+int main(int argc, char** argv) {
+  if (argc < 2 || (argc != 2 && (argc != 4 || std::string(argv[2]) != "--out"))) {
+    std::fprintf(stderr, "usage: pdsim-coupled SCENARIO.pbtxt [--out DIR]\n");
+    return 2;
+  }
+  try {
+    const pdsim::Scenario s = pdsim::load_scenario_file(argv[1]);
+    const std::string out = argc == 4 ? argv[3]
+                            : !s.outputs().directory().empty() ? s.outputs().directory()
+                                                               : "runs/" + s.name();
+    const pdsim::ScenarioSummary sum = pdsim::run_coupled(s, out);
+    for (const pdsim::WindowRecord& w : sum.window())
+      std::printf("window %2u  t %.4f-%.4f s  rms %.4g  amplitude %.4g  in %.4g J  damper %.4g J  residual %.2g J\n",
+                  w.index(), w.t_start(), w.t_end(), w.response_rms(), w.response_amplitude(),
+                  w.energy_in(), w.damper().total(), w.balance_residual());
+    std::printf("%llu exchanges of %u DEM steps (%.4g s), %llu particles, %.3g s wall; results in %s\n",
+                static_cast<unsigned long long>(sum.exchanges()), sum.dem_steps_per_exchange(),
+                sum.exchange_interval(), static_cast<unsigned long long>(sum.particles()), sum.wall_time(),
+                out.c_str());
+    return 0;
+  } catch (const pdsim::SceneError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const pdsim::GuardError& e) {
+    std::fprintf(stderr, "guard: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,106 @@
+#include "coupling/run_coupled.h"
+
+#include <google/protobuf/util/json_util.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include "adapters/sdk/registry.h"
+#include "coupling/coupled_run.h"
+
+namespace pdsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::ofstream open_file(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write `" + path + "`; check the run directory");
+  out.precision(10);
+  return out;
+}
+
+void write_window_header(std::ostream& out) {
+  out << "window,t_start,t_end,frequency,excitation_amplitude,response_rms,response_amplitude,"
+         "response_phase,response_mean,energy_in,structural_damping,damper_dissipation,"
+         "normal_damping,tangential_damping,sliding_friction,rolling,damper_work,wall_work,"
+         "structure_energy_change,particle_energy_change,balance_residual\n";
+}
+
+void write_window_row(std::ostream& out, const WindowRecord& w) {
+  const DamperDissipation& d = w.damper();
+  out << w.index() << ',' << w.t_start() << ',' << w.t_end() << ',' << w.frequency() << ','
+      << w.excitation_amplitude() << ',' << w.response_rms() << ',' << w.response_amplitude() << ','
+      << w.response_phase() << ',' << w.response_mean() << ',' << w.energy_in() << ','
+      << w.structural_damping() << ',' << d.total() << ',' << d.normal_damping() << ','
+      << d.tangential_damping() << ',' << d.sliding_friction() << ',' << d.rolling() << ','
+      << w.damper_work() << ',' << w.wall_work() << ',' << w.structure_energy_change() << ','
+      << w.particle_energy_change() << ',' << w.balance_residual() << '\n';
+  out.flush();  // a stopped run keeps every finished window
+}
+
+void write_summary(const std::string& path, const ScenarioSummary& summary) {
+  std::string json;
+  google::protobuf::util::JsonPrintOptions options;
+  options.add_whitespace = true;
+  options.always_print_primitive_fields = true;
+  if (!google::protobuf::util::MessageToJsonString(summary, &json, options).ok())
+    throw std::runtime_error("summary.json: cannot serialise the summary");
+  open_file(path) << json << '\n';
+}
+
+}  // namespace
+
+ScenarioSummary run_coupled(const Scenario& scenario, const std::string& out_dir,
+                            const SolverOptions& options) {
+  fs::create_directories(out_dir);
+  const std::string dir = out_dir + "/";
+  const auto t0 = std::chrono::steady_clock::now();
+  CoupledRun run(scenario, options);
+  ScenarioSummary summary;
+  summary.set_scenario(scenario.name());
+  summary.set_structure_model(structural_model_name(scenario));
+  summary.set_scheme(scheme_name(run.plan().scheme));
+  summary.set_dem_steps_per_exchange(run.plan().dem_steps_per_exchange);
+  summary.set_exchange_interval(run.plan().interval);
+  summary.set_dem_time_step(run.particles().dt());
+  summary.set_particles(run.particles().particle_count());
+  std::ofstream windows = open_file(dir + "windows.csv");
+  write_window_header(windows);
+  std::unique_ptr<std::ofstream> series;
+  if (scenario.outputs().time_series()) {
+    series = std::make_unique<std::ofstream>(open_file(dir + "exchanges.csv"));
+    *series << "step,t,measured,x,y,z,vx,vy,vz,ax,ay,az,fx,fy,fz\n";
+    run.on_exchange([&series](const ExchangeRecord& r) {
+      const BodyKinematics& k = r.body;
+      *series << r.step << ',' << r.time << ',' << r.measured.at(0) << ',' << k.position.x << ','
+              << k.position.y << ',' << k.position.z << ',' << k.velocity.x << ',' << k.velocity.y
+              << ',' << k.velocity.z << ',' << k.acceleration.x << ',' << k.acceleration.y << ','
+              << k.acceleration.z << ',' << r.wrench.force.x << ',' << r.wrench.force.y << ','
+              << r.wrench.force.z << '\n';
+    });
+  }
+  auto finish = [&](bool completed, const std::string& why) {
+    summary.set_exchanges(run.exchanges());
+    summary.set_wall_time(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    summary.set_completed(completed);
+    summary.set_stopped_because(why);
+    write_summary(dir + "summary.json", summary);
+  };
+  try {
+    while (!run.finished()) {
+      *summary.add_window() = run.run_window();
+      write_window_row(windows, summary.window(summary.window_size() - 1));
+    }
+  } catch (const GuardError& e) {
+    finish(false, e.what());
+    throw;
+  }
+  finish(true, "");
+  return summary;
+}
+
+}  // namespace pdsim

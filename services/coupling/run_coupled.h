@@ -1,0 +1,18 @@
+// A coupled run of a whole scenario in one process: windows.csv (one row per window),
+// summary.json (protobuf JSON, ScenarioSummary) and, when outputs.time_series is set,
+// exchanges.csv (one row per exchange). For tests and, later, `pdsim run`.
+#pragma once
+
+#include <string>
+
+#include "dem/core/solver.h"
+#include "scenario.pb.h"
+
+namespace pdsim {
+
+// `scenario` must validate (load_scenario_file). Throws GuardError when a guard stops the
+// particle solver (summary.json is written first, completed: false).
+ScenarioSummary run_coupled(const Scenario& scenario, const std::string& out_dir,
+                            const SolverOptions& options = {});
+
+}  // namespace pdsim

@@ -1,0 +1,24 @@
+// Scenario files (protobuf text format): parse with file:line:column errors, validate with
+// one line per problem (field path from the scenario root, value, what to change), in the
+// style of the scene files (services/dem/scene/scene_io.h). Errors are SceneError.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dem/scene/scene_validate.h"
+#include "scenario.pb.h"
+
+namespace pdsim {
+
+// Throws SceneError "ORIGIN:LINE:COL: message" on a syntax error or unknown field.
+Scenario parse_scenario_text(const std::string& text, const std::string& origin);
+// Every problem: the scene's (paths "scene.<field>"), the structure's (its model's
+// validator), and those of coupling, control and services.
+std::vector<SceneProblem> validate_scenario(const Scenario& scenario);
+// Reads, parses, validates and normalises the scene's directions (as load_scene_file does).
+Scenario load_scenario_file(const std::string& path);
+// Validates and normalises a scenario built in code; throws SceneError naming `origin`.
+Scenario prepared_scenario(Scenario scenario, const std::string& origin);
+
+}  // namespace pdsim

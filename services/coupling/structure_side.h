@@ -1,0 +1,42 @@
+// The structure's half of the step handshake: it owns a StructuralModel and answers
+// "wrench of step k" with "kinematics of step k+1". A DDS adapter process calls exactly these
+// functions, one exchange at a time; the in-process CoupledRun does too.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "adapters/sdk/structural_model.h"
+#include "coupling/exchange.h"
+
+namespace pdsim {
+
+class StructureSide {
+ public:
+  // `scene_bodies`: how many bodies the scene has (the samples are indexed by scene body).
+  StructureSide(std::unique_ptr<StructuralModel> model, int scene_bodies, double interval);
+
+  // Step 0: preload the model with the settled particles' wrench (per scene body) and return
+  // its kinematics at t_0.
+  KinematicsSample start(const std::vector<BodyWrench>& preload);
+  // Advance [t_k, t_k+1] with the wrench of step k held constant -> Kinematics(k+1).
+  // Throws std::logic_error when k is not the next step (a lost or repeated message).
+  KinematicsSample step(uint64_t k, const std::vector<BodyWrench>& wrench_k);
+
+  uint64_t next_step() const { return next_; }
+  double interval() const { return interval_; }
+  StructuralModel& model() { return *model_; }
+  const StructuralModel& model() const { return *model_; }
+
+ private:
+  std::vector<BodyWrench> to_model(const std::vector<BodyWrench>& per_scene_body) const;
+  KinematicsSample sample(uint64_t k, const std::vector<BodyKinematics>& per_model_body) const;
+
+  std::unique_ptr<StructuralModel> model_;
+  std::vector<StructuralBody> bodies_;
+  int scene_bodies_;
+  double interval_;
+  uint64_t next_ = 0;
+};
+
+}  // namespace pdsim
