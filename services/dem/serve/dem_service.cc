@@ -60,13 +60,13 @@ class DemService {
     WrenchSample preload;
     preload.mean = dem.settle(scenario.scene());
     preload.end = preload.mean;
-    if (!wrench_writer.wait_for_readers(1, step_timeout_))
+    if (!wrench_writer.wait_for_readers(1, kStartupTimeout))
       throw transport::TimeoutError("no structure subscribed to " + wrench_writer.topic_name());
     publish(wrench_writer, preload);
 
     const auto stop = [this] { return base_.stop_requested(); };
     std::optional<wire::Kinematics> k0 = await_step(kinematics, p.run_id(), structure_peer_,
-                                                    base_.args().case_id, 0, step_timeout_, stop);
+                                                    base_.args().case_id, 0, kStartupTimeout, stop);
     if (!k0) return done(0);
     KinematicsSample kin = from_wire(*k0, bodies);
     dem.start(kin);
@@ -132,8 +132,8 @@ int serve_dem(const ServiceArgs& args) {
     spdlog::error("{}: guard: {}", args.service, e.what());
     return 3;
   } catch (const std::exception& e) {
-    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), e.what());
     spdlog::error("{}: {}", args.service, e.what());
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), e.what());
     return 1;
   }
 }

@@ -1,0 +1,22 @@
+# The structural side: the adapter SDK (the StructuralModel interface, the model registry,
+# validation helpers) and the built-in models.
+
+add_library(pdsim_adapter_sdk STATIC
+  sdk/registry.cc
+  sdk/problems.cc)
+target_include_directories(pdsim_adapter_sdk PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pdsim_adapter_sdk PUBLIC pdsim_dem pdsim_messages PRIVATE pdsim_warnings)
+
+# The built-in models. They are reached only through their registration lines, so a program
+# must link them whole (a plain static link would drop the unreferenced registrations):
+# link `pdsim_builtin_models`, not this library.
+add_library(pdsim_structural_models STATIC
+  sdof/oscillator.cc
+  sdof/sdof_structure.cc
+  prescribed/prescribed_structure.cc)
+target_link_libraries(pdsim_structural_models PUBLIC pdsim_adapter_sdk PRIVATE pdsim_warnings)
+
+add_library(pdsim_builtin_models INTERFACE)
+target_link_libraries(pdsim_builtin_models INTERFACE
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,pdsim_structural_models>")
+add_subdirectory(host)

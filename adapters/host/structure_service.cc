@@ -1,0 +1,123 @@
+// The structure side over DDS. Step handshake: Wrench(0) = the settled preload -> start ->
+// Kinematics(0); per step Kinematics(k+1) out, Wrench(k+1) in. Window handshake: WindowCommand
+// for the window starting at step k in; WindowResult + WindowReport at the window's end out.
+// The window statistics are computed as CoupledRun::run_window does, in the same order.
+#include "adapters/host/structure_service.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <memory>
+
+#include "adapters/sdk/registry.h"
+#include "coupling/coupled_run.h"
+#include "coupling/scenario_io.h"
+#include "coupling/structure_side.h"
+#include "coupling/window_stats.h"
+#include "cosim/await.h"
+#include "cosim/convert.h"
+#include "cosim/topics.h"
+#include "cosim/window_ledger.h"
+
+namespace pdsim::cosim {
+namespace {
+
+std::chrono::nanoseconds seconds(double s) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
+}
+
+class StructureService {
+ public:
+  explicit StructureService(const ServiceArgs& args) : base_(args, wire::STRUCTURE) {}
+
+  int run() {
+    base_.status(wire::ServiceStatus::STARTING, 0, "waiting for the case assignment");
+    const wire::CaseAssignment assignment = base_.await_assignment();
+    const Scenario scenario = load_scenario_file(assignment.scene_path());
+    step_timeout_ = seconds(scenario.coupling().step_timeout() > 0 ? scenario.coupling().step_timeout() : 30);
+    transport::Participant& p = base_.participant();
+    const uint32_t case_id = base_.args().case_id;
+    transport::ReaderOptions only_case;
+    only_case.case_id = case_id;
+    transport::Reader<CouplingSetup> setups(p, only_case);
+    transport::Reader<wire::Wrench> wrenches(p, only_case);
+    transport::Writer<wire::Kinematics> kinematics_writer(p);
+    transport::Writer<WindowResult> result_writer(p);
+    transport::Writer<wire::WindowReport> report_writer(p);
+
+    const CouplingSetup setup = *await_step(setups, p.run_id(), kDemService, case_id, 0, kStartupTimeout);
+    std::unique_ptr<StructuralModel> model = create_structural_model(scenario);
+    const CouplingPlan plan = plan_coupling(scenario, *model, setup.dem_time_step());
+    const int bodies = scenario.scene().body_size();
+    StructureSide structure(std::move(model), bodies, plan.interval);
+
+    const WrenchSample preload =
+        from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, 0, kStartupTimeout), bodies);
+    KinematicsSample kin = structure.start(preload.mean);
+    WrenchSample wrench = preload;
+    if (!kinematics_writer.wait_for_readers(1, kStartupTimeout))
+      throw transport::TimeoutError("no particle solver subscribed to " + kinematics_writer.topic_name());
+    publish(kinematics_writer, kin, 0);
+    base_.status(wire::ServiceStatus::READY, 0, "");
+
+    double particle_energy_now = 0;  // from the Wrench of the window's first step
+    for (uint32_t window = 0;; ++window) {
+      const std::optional<wire::WindowCommand> command =
+          await_step(base_.commands(), p.run_id(), kOrchestratorService, case_id, kin.step, kStartupTimeout);
+      if (command->action() == wire::WindowCommand::STOP) break;
+      const Excitation current = structure.model().excitation();
+      if (command->amplitude() != current.amplitude || command->frequency() != current.frequency)
+        structure.model().set_excitation(command->amplitude(), command->frequency());
+      base_.status(wire::ServiceStatus::RUNNING, kin.step, "window " + std::to_string(window));
+
+      WindowLedger ledger(structure.model(), kin.time);
+      for (uint64_t i = 0; i < plan.exchanges_per_window; ++i) {
+        KinematicsSample next = structure.step(kin.step, wrench.mean);
+        publish(kinematics_writer, next, window);
+        wrench = from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, next.step, step_timeout_), bodies);
+        if (i == 0) ledger.set_particle_energy_start(wrench.losses.initial_total());
+        particle_energy_now = particle_energy(wrench.losses);
+        ledger.add_exchange(next.time, structure.model().measured().at(0), wrench.losses);
+        last_step_ = next.step;
+        kin = std::move(next);
+      }
+      WindowResult result;
+      *result.mutable_header() = p.header(case_id, kin.step, window, kin.time);
+      *result.mutable_record() = ledger.finish(window, structure.model(), kin.time, particle_energy_now);
+      result_writer.write(result);
+      report_writer.write(window_report(result));
+    }
+    base_.status(wire::ServiceStatus::DONE, kin.step, "stopped by the orchestrator");
+    return 0;
+  }
+
+  ServiceBase& base() { return base_; }
+  uint64_t last_step() const { return last_step_; }
+
+ private:
+  void publish(transport::Writer<wire::Kinematics>& writer, const KinematicsSample& k, uint32_t window) {
+    wire::Kinematics m;
+    *m.mutable_header() = base_.participant().header(base_.args().case_id, k.step, window, k.time);
+    to_wire(k, &m);
+    writer.write(m);
+  }
+
+  ServiceBase base_;
+  std::chrono::nanoseconds step_timeout_{};
+  uint64_t last_step_ = 0;
+};
+
+}  // namespace
+
+int serve_structure(const ServiceArgs& args) {
+  StructureService service(args);
+  try {
+    return service.run();
+  } catch (const std::exception& e) {
+    spdlog::error("{}: {}", args.service, e.what());
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), e.what());
+    return 1;
+  }
+}
+
+}  // namespace pdsim::cosim

@@ -1,0 +1,43 @@
+// The service processes the orchestrator launches: fork/exec of a binary next to its own
+// executable, a non-blocking check for their exit, and a clean stop (wait, then SIGTERM,
+// then SIGKILL) so that no service outlives its run.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pdsim::orchestrator {
+
+struct Child {
+  std::string service;  // "dem-0", "adapter-sdof"
+  pid_t pid = -1;
+  bool exited = false;
+  int status = 0;       // waitpid's
+};
+
+// "exited with status 1", "was killed by signal 9 (Killed)".
+std::string describe_exit(int status);
+
+class Children {
+ public:
+  ~Children();  // stops whatever still runs
+  // The directory of the running executable (where the service binaries are built/installed).
+  static std::string executable_dir();
+  // Starts `program` (a path) with `args`; throws std::runtime_error if it cannot be started.
+  const Child& start(const std::string& service, const std::string& program, const std::vector<std::string>& args);
+  // The first child that exited since the last call (without blocking), if any.
+  std::optional<Child> reap();
+  // Waits up to `grace` for every child to exit by itself, then SIGTERM (+SIGCONT for a
+  // stopped one), then SIGKILL after another second. Returns the services that had to be
+  // signalled.
+  std::vector<std::string> stop(std::chrono::milliseconds grace);
+
+ private:
+  std::vector<Child> children_;
+};
+
+}  // namespace pdsim::orchestrator

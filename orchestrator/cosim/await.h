@@ -1,0 +1,55 @@
+// Waiting for exactly one step (or window) of a peer while also watching for a stop: the
+// services wait in short slices so that a STOP command or a lost peer ends the wait at once,
+// and the timeout's message names the peer, the step and the topic (transport's format).
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "transport/transport.h"
+
+namespace pdsim::cosim {
+
+inline constexpr std::chrono::milliseconds kWaitSlice{100};
+// Waits that are not one coupling step (solver set-up, settling, discovery): the step timeout
+// (coupling.step_timeout, possibly well under a second) would be far too short for them.
+inline constexpr std::chrono::seconds kStartupTimeout{600};
+
+// The message of `peer` with header step `step` (case `case_id`); nullopt when `stop()` became
+// true first. Throws TimeoutError / PeerLostError naming peer and step.
+template <class Msg>
+std::optional<Msg> await_step(transport::Reader<Msg>& reader, const std::string& run_id,
+                              const std::string& peer,
+                              uint32_t case_id, uint64_t step, std::chrono::nanoseconds timeout,
+                              const std::function<bool()>& stop = {}) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto match = [&](const Msg& m) {
+    return m.header().case_id() == case_id && m.header().sender() == peer && m.header().step() == step;
+  };
+  reader.discard_if([&](const Msg& m) {
+    return m.header().case_id() == case_id && m.header().sender() == peer && m.header().step() < step;
+  });
+  transport::WaitContext context =
+      transport::wait_context(peer, Msg::descriptor()->name() + " step " + std::to_string(step), case_id);
+  context.topic = reader.topic_name();
+  context.run_id = run_id;
+  for (;;) {
+    const auto waited = std::chrono::steady_clock::now() - start;
+    const auto left = timeout - waited;
+    if (left <= std::chrono::nanoseconds::zero()) {
+      if (std::optional<Msg> m = reader.wait_for(match, std::chrono::nanoseconds::zero())) return m;
+      throw transport::TimeoutError(transport::timeout_message(context, waited, reader.alive_writers()));
+    }
+    if (std::optional<Msg> m = reader.wait_for(match, std::min<std::chrono::nanoseconds>(left, kWaitSlice)))
+      return m;
+    if (reader.peer_gone()) {
+      const auto lost = reader.lost_writers();
+      throw transport::PeerLostError(transport::peer_lost_message(context, lost.empty() ? peer : lost.back()));
+    }
+    if (stop && stop()) return std::nullopt;
+  }
+}
+
+}  // namespace pdsim::cosim

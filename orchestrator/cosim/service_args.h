@@ -1,0 +1,30 @@
+// The command line every service process takes from the orchestrator (or a user starting one
+// by hand): --run-id R --case N [--service NAME] [--dds-config FILE] [--backend B].
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "scenario.pb.h"
+
+namespace pdsim::cosim {
+
+struct ServiceArgs {
+  std::string run_id;
+  uint32_t case_id = 0;
+  std::string service;     // default: the role's name ("dem-0", "adapter")
+  std::string dds_config;  // empty: transport default (loopback)
+  std::string backend = "auto";
+  double assignment_timeout = 60;  // s to wait for the CaseAssignment
+};
+
+// Throws std::invalid_argument naming the bad flag.
+ServiceArgs parse_service_args(int argc, char** argv, const std::string& default_service);
+
+// The service's status line on the state topic; role/state are wire::ServiceStatus values.
+inline constexpr const char* kDemService = "dem-0";
+inline constexpr const char* kOrchestratorService = "orchestrator";
+// The structural adapter's service name: "adapter-<model>" ("adapter-sdof").
+std::string structure_service_name(const Scenario& scenario);
+
+}  // namespace pdsim::cosim

@@ -1,0 +1,53 @@
+#include "cosim/service_base.h"
+
+#include <chrono>
+
+namespace pdsim::cosim {
+
+namespace {
+transport::ReaderOptions for_case(uint32_t case_id) {
+  transport::ReaderOptions o;
+  o.case_id = case_id;
+  return o;
+}
+// DDS must be configured before the participant exists: the member initialiser's first step.
+std::string configured_run_id(const ServiceArgs& args) {
+  transport::configure_dds(args.dds_config);
+  return args.run_id;
+}
+}  // namespace
+
+ServiceBase::ServiceBase(const ServiceArgs& args, wire::Role role)
+    : args_(args),
+      role_(role),
+      participant_(configured_run_id(args), args.service),
+      status_(participant_),
+      assignments_(participant_, for_case(args.case_id)),
+      commands_(participant_, for_case(args.case_id)) {}
+
+void ServiceBase::status(wire::ServiceStatus::State state, uint64_t step, const std::string& message) {
+  wire::ServiceStatus s;
+  *s.mutable_header() = participant_.header(args_.case_id, step);
+  s.set_role(role_);
+  s.set_state(state);
+  s.set_message(message);
+  status_.write(s);
+}
+
+wire::CaseAssignment ServiceBase::await_assignment() {
+  const auto timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(args_.assignment_timeout));
+  return assignments_.expect([&](const wire::CaseAssignment& a) { return a.service() == args_.service; },
+                             timeout,
+                             transport::wait_context(kOrchestratorService,
+                                                     "CaseAssignment for " + args_.service, args_.case_id));
+}
+
+bool ServiceBase::stop_requested() {
+  if (!stop_)
+    for (const wire::WindowCommand& c : commands_.take())
+      if (c.action() == wire::WindowCommand::STOP) stop_ = true;
+  return stop_;
+}
+
+}  // namespace pdsim::cosim

@@ -1,0 +1,88 @@
+#include "cosim/window_ledger.h"
+
+#include "coupling/window_stats.h"
+
+namespace pdsim::cosim {
+namespace {
+
+// As coupled_run.cc (same field order, same sums).
+void add_losses(EnergyLedger* sum, const EnergyLedger& l) {
+  sum->set_wall_work(sum->wall_work() + l.wall_work());
+  sum->set_normal_damping(sum->normal_damping() + l.normal_damping());
+  sum->set_tangential_damping(sum->tangential_damping() + l.tangential_damping());
+  sum->set_sliding_friction(sum->sliding_friction() + l.sliding_friction());
+  sum->set_rolling(sum->rolling() + l.rolling());
+  sum->set_tangential_stiffness(sum->tangential_stiffness() + l.tangential_stiffness());
+}
+
+DamperDissipation dissipation(const EnergyLedger& l) {
+  DamperDissipation d;
+  d.set_normal_damping(l.normal_damping());
+  d.set_tangential_damping(l.tangential_damping());
+  d.set_sliding_friction(l.sliding_friction());
+  d.set_rolling(l.rolling());
+  d.set_tangential_stiffness(l.tangential_stiffness());
+  d.set_total(l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling() +
+              l.tangential_stiffness());
+  return d;
+}
+
+}  // namespace
+
+WindowLedger::WindowLedger(const StructuralModel& structure, double t_start)
+    : start_(structure.energy()), excitation_(structure.excitation()), t_start_(t_start) {}
+
+void WindowLedger::add_exchange(double time, double measured, const EnergyLedger& interval) {
+  add_losses(&losses_, interval);
+  times_.push_back(time);
+  values_.push_back(measured);
+}
+
+WindowRecord WindowLedger::finish(uint32_t index, const StructuralModel& structure, double t_end,
+                                  double particle_energy_end) const {
+  const StructureEnergy s1 = structure.energy();
+  const HarmonicFit fit = fit_harmonic(times_, values_, excitation_.frequency);
+  WindowRecord w;
+  w.set_index(index);
+  w.set_t_start(t_start_);
+  w.set_t_end(t_end);
+  w.set_frequency(excitation_.frequency);
+  w.set_excitation_amplitude(excitation_.amplitude);
+  w.set_excitation_unit(excitation_.unit);
+  w.set_response_rms(fit.rms);
+  w.set_response_amplitude(fit.amplitude);
+  w.set_response_phase(fit.phase);
+  w.set_response_mean(fit.mean);
+  w.set_energy_in(s1.input - start_.input);
+  w.set_structural_damping(s1.damping - start_.damping);
+  *w.mutable_damper() = dissipation(losses_);
+  w.set_damper_work(s1.damper_work - start_.damper_work);
+  w.set_wall_work(losses_.wall_work());
+  w.set_structure_energy_change(s1.stored - start_.stored);
+  w.set_particle_energy_change(particle_energy_end - particle_start_);
+  w.set_balance_residual(w.energy_in() - w.structural_damping() - w.damper().total() -
+                         w.structure_energy_change() - w.particle_energy_change());
+  return w;
+}
+
+wire::WindowReport window_report(const WindowResult& result) {
+  const WindowRecord& w = result.record();
+  wire::WindowReport r;
+  *r.mutable_header() = result.header();
+  r.set_response_rms(w.response_rms());
+  r.set_response_amplitude(w.response_amplitude());
+  r.set_response_phase(w.response_phase());
+  r.set_force_amplitude(w.excitation_amplitude());
+  r.set_frequency(w.frequency());
+  r.set_energy_in(w.energy_in());
+  EnergyLedger* d = r.mutable_dissipated();
+  d->set_normal_damping(w.damper().normal_damping());
+  d->set_tangential_damping(w.damper().tangential_damping());
+  d->set_sliding_friction(w.damper().sliding_friction());
+  d->set_rolling(w.damper().rolling());
+  d->set_tangential_stiffness(w.damper().tangential_stiffness());
+  d->set_wall_work(w.wall_work());
+  return r;
+}
+
+}  // namespace pdsim::cosim

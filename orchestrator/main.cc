@@ -1,0 +1,43 @@
+// pdsim: the co-simulation orchestrator's command line.
+//   pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda]
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "run_command.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda]\n";
+
+int usage_error(const std::string& what) {
+  std::fprintf(stderr, "pdsim: %s\n%s", what.c_str(), kUsage);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (std::strcmp(argv[1], "run") != 0) return usage_error(std::string("unknown command `") + argv[1] + "`");
+  pdsim::orchestrator::RunOptions opt;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out" || a == "--dds-config" || a == "--backend") {
+      if (i + 1 >= argc) return usage_error(a + " needs a value");
+      (a == "--out" ? opt.out_dir : a == "--dds-config" ? opt.dds_config : opt.backend) = argv[++i];
+    } else if (!a.empty() && a[0] == '-') {
+      return usage_error("unknown flag `" + a + "`");
+    } else if (opt.scenario_path.empty()) {
+      opt.scenario_path = a;
+    } else {
+      return usage_error("unexpected argument `" + a + "`");
+    }
+  }
+  if (opt.scenario_path.empty()) return usage_error("missing the scenario file");
+  return pdsim::orchestrator::run_scenario(opt);
+}

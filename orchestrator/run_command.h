@@ -1,0 +1,20 @@
+// `pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend B]`: one co-simulation
+// over DDS, with the services launched as child processes (docs/cosim.md).
+#pragma once
+
+#include <string>
+
+namespace pdsim::orchestrator {
+
+struct RunOptions {
+  std::string scenario_path;
+  std::string out_dir;     // default: the scenario's outputs.directory, else runs/<name>
+  std::string dds_config;  // default: loopback (transport)
+  std::string backend = "auto";
+};
+
+// Exit codes: 0 finished, 1 the run failed (a service died, failed or timed out), 2 bad input
+// (nothing was started), 3 a guard stopped the particle solver.
+int run_scenario(const RunOptions& options);
+
+}  // namespace pdsim::orchestrator

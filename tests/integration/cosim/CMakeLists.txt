@@ -1,0 +1,19 @@
+# Co-simulation process tests (docs/cosim.md): `pdsim run` with its two services over the
+# loopback DDS config. Label integration; each bounded by a TIMEOUT well under 120 s.
+add_executable(cosim_compare_summaries compare_summaries.cc)
+target_link_libraries(cosim_compare_summaries PRIVATE pdsim_messages pdsim_warnings)
+
+# pdsim_cosim_test(NAME SCRIPT TIMEOUT): bash SCRIPT PDSIM PDSIM_COUPLED COMPARE SOURCE_DIR WORK_DIR
+function(pdsim_cosim_test name script timeout)
+  add_test(NAME ${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:pdsim> $<TARGET_FILE:pdsim-coupled>
+            $<TARGET_FILE:cosim_compare_summaries> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT ${timeout})
+endfunction()
+
+pdsim_cosim_test(cosim_dds_equals_in_process dds_equals_in_process.sh 120)
+pdsim_cosim_test(cosim_kill_dem kill_dem.sh 90)
+pdsim_cosim_test(cosim_sigstop_timeout sigstop_timeout.sh 90)
+pdsim_cosim_test(cosim_two_runs two_runs.sh 120)
+pdsim_cosim_test(cosim_parallel_equals_in_process parallel_equals_in_process.sh 120)
+pdsim_cosim_test(cosim_bad_scenario bad_scenario.sh 30)

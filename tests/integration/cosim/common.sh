@@ -1,0 +1,26 @@
+# Shared by the cosim test scripts: arguments, a fresh work dir, helpers. Sourced.
+set -euo pipefail
+PDSIM=$1 PDSIM_COUPLED=$2 COMPARE=$3 SRC=$4 WORK=$5
+rm -rf "$WORK" && mkdir -p "$WORK"
+SCENARIO=$SRC/scenarios/sdof-damper.pbtxt
+
+fail() { echo "FAIL: $*"; exit 1; }
+
+# wait_rows CSV N SECONDS: until CSV has N data rows (fails after SECONDS).
+wait_rows() {
+  local deadline=$((SECONDS + $3))
+  while [ "$(($(wc -l < "$1" 2>/dev/null || echo 0) - 1))" -lt "$2" ]; do
+    [ $SECONDS -lt $deadline ] || fail "$1 never reached $2 rows"
+    sleep 0.1
+  done
+}
+
+# child_pid LOG SERVICE: the pid `pdsim run` printed for SERVICE ("started dem-0 (pid 123)").
+child_pid() {
+  local deadline=$((SECONDS + 30))
+  until grep -q "started $2 (pid" "$1" 2>/dev/null; do
+    [ $SECONDS -lt $deadline ] || fail "$2 was never started"
+    sleep 0.1
+  done
+  sed -n "s/^started $2 (pid \([0-9]*\)).*/\1/p" "$1"
+}

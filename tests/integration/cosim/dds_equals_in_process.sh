@@ -1,0 +1,12 @@
+# (a) scenarios/sdof-damper.pbtxt over DDS (3 processes) equals the in-process coupling
+# (pdsim-coupled, the coupling core's driver) window by window to 1e-12 relative.
+source "$(dirname "$0")/common.sh"
+"$PDSIM_COUPLED" "$SCENARIO" --out "$WORK/in-process" > "$WORK/in-process.log" 2>&1 &
+inproc=$!
+"$PDSIM" run "$SCENARIO" --out "$WORK/dds" > "$WORK/dds.log" 2>&1 || { cat "$WORK/dds.log"; fail "pdsim run failed"; }
+wait $inproc || { cat "$WORK/in-process.log"; fail "pdsim-coupled failed"; }
+cat "$WORK/dds.log"
+"$COMPARE" "$WORK/in-process/summary.json" "$WORK/dds/summary.json" 1e-12
+[ "$(wc -l < "$WORK/dds/windows.csv")" -eq 11 ] || fail "windows.csv should have 10 rows"
+grep -q '"completed": true' "$WORK/dds/summary.json" || fail "summary.json not completed"
+echo PASS
