@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine (as root) and for every later run:
-#   bash deploy/setup.sh run [SCENE] [OUT]   install what is missing, build (Release), run a scene
+#   bash deploy/setup.sh run [SCENARIO] [OUT] install what is missing, build (Release), run a scenario
 #   bash deploy/setup.sh test [--sanitize]   install what is missing, build, run the test suite
 # Both are idempotent: installed packages and an up-to-date build are not redone.
 set -euo pipefail
@@ -38,10 +38,16 @@ case "$cmd" in
   run)
     install_missing
     configure_and_build "$build"
-    scene=${1:-$root/scenarios/pmb-cylinder.pbtxt}
-    out=${2:-$root/runs/$(basename "$scene" .pbtxt)}
-    "$build/services/dem/pdsim-dem" run "$scene" --out "$out"
-    echo "setup: results in $out (summary.json, wrench.csv, energy.csv, particles.csv, vtk/)"
+    scenario=${1:-$root/scenarios/sdof-damper.pbtxt}
+    out=${2:-$root/runs/$(basename "$scenario" .pbtxt)}
+    # A co-simulation scenario (structure + coupling) runs over DDS; a bare scene standalone.
+    if grep -qE '^[[:space:]]*(structure|coupling)[[:space:]]*[{:]' "$scenario"; then
+      "$build/bin/pdsim" run "$scenario" --out "$out"
+      echo "setup: results in $out (summary.json, windows.csv)"
+    else
+      "$build/services/dem/pdsim-dem" run "$scenario" --out "$out"
+      echo "setup: results in $out (summary.json, wrench.csv, energy.csv, particles.csv, vtk/)"
+    fi
     ;;
   test)
     install_missing

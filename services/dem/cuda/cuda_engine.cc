@@ -23,10 +23,11 @@ WallSurface<T> to_precision(const WallSurface<double>& s) {
   return {s.kind, V3<T>(s.origin), V3<T>(s.direction), static_cast<T>(s.radius)};
 }
 
-// Grains of the smallest radius packed at 74% in a cell: an upper bound on one cell's count.
+// Centres at least one (slightly overlapped) smallest diameter apart: along each axis of a
+// cell at most floor(cell / spacing) + 1 of them (a cell of 1.1 diameters holds 8, at corners).
 int cell_capacity(double cell, double r_min) {
-  const double bound = 0.74 * cell * cell * cell / (4.0 / 3.0 * M_PI * r_min * r_min * r_min);
-  return std::max(4, static_cast<int>(std::ceil(bound)) + 2);
+  const int per_axis = static_cast<int>(std::floor(cell / (2 * r_min * 0.8))) + 1;
+  return std::max(8, per_axis * per_axis * per_axis);
 }
 
 // Grains of the smallest radius packed at 74% in the ball a neighbour's centre can reach.
