@@ -1,0 +1,102 @@
+// Shared types of pdsim-speed-vs-error: one row per run (wall time, steps, measured quantities
+// and their relative errors against a converged reference) and the reference rows.
+#pragma once
+
+#include <time.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "dem/core/solver.h"
+
+namespace pdsim::accuracy {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Every quantity either case measures; a case leaves the others NaN (empty in the CSV).
+enum Quantity { kFmax, kContactTime, kRestitution, kPower, kWrenchRms, kQuantityCount };
+inline const char* quantity_name(int q) {
+  static const char* names[] = {"fmax_N", "tc_s", "restitution", "power_W", "wrench_rms_N"};
+  return names[q];
+}
+
+// Wall and CPU time since construction. CPU time is reported next to wall time because the
+// machine may be shared: under load the wall time grows, the process' CPU time much less.
+class Stopwatch {
+ public:
+  Stopwatch() : wall0_(std::chrono::steady_clock::now()), cpu0_(cpu_now()) {}
+  double wall() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+  }
+  double cpu() const { return cpu_now() - cpu0_; }
+
+ private:
+  static double cpu_now() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+  std::chrono::steady_clock::time_point wall0_;
+  double cpu0_;
+};
+
+struct Values {
+  std::array<double, kQuantityCount> q;
+  Values() { q.fill(kNaN); }
+};
+
+// (x - ref) / ref per quantity; NaN where either is missing.
+Values relative_difference(const Values& x, const Values& ref);
+// The largest |relative error| over the quantities present (NaN if none).
+double worst(const Values& err);
+
+struct Row {
+  std::string case_name, config, family;
+  std::string role = "sweep";  // sweep | reference | seed2 | perturbed
+  std::string backend, precision, normal, tangential;
+  double young_scale = 1, lsd_stiffness = kNaN;  // lsd_stiffness only for LSD
+  double steps_per_contact = 0, dt = 0;           // nominal 1/fraction, and the step used
+  int seed = 0;                                   // PMB packing seed (0: none)
+  double wall_s = kNaN, cpu_s = kNaN;
+  uint64_t steps = 0;
+  std::string status = "ok", reference;  // reference: the config the errors are against
+  Values value, error;
+};
+
+// reference.csv: converged values, and differences between references (kind says which).
+struct ReferenceRow {
+  std::string kind;  // reference | closed_form | model_difference | seed_spread | perturbation_spread
+  std::string case_name, config, versus, note;
+  Values value, difference;  // difference: (config - versus) / versus
+};
+
+struct SweepOptions {
+  SolverOptions solver;
+  std::vector<double> steps_per_contact{16, 32, 64, 128, 256};
+  double hertz_reference = 1024;  // steps per contact of the impact's converged references
+  int hertz_repeat = 3;           // best wall time of this many identical impacts
+  std::string pmb_scene;          // scenarios/pmb-cylinder.pbtxt
+  double pmb_periods = 1;         // excited window, in periods of the motion
+  double pmb_settle = 0.2;        // s, the scenario's settling (once per seed, cached)
+  double pmb_max_steps = 1.5e6;   // runs needing more steps are skipped (cost cap)
+  bool pmb_noise = true;          // second seed and a perturbed bed
+  std::string out_dir;
+};
+
+struct SweepResult {
+  std::vector<Row> rows;
+  std::vector<ReferenceRow> references;
+};
+
+SweepResult run_hertz_case(const SweepOptions& options);
+SweepResult run_pmb_case(const SweepOptions& options);
+
+void write_rows_csv(const std::string& path, const std::vector<Row>& rows);
+void write_references_csv(const std::string& path, const std::vector<ReferenceRow>& refs);
+
+}  // namespace pdsim::accuracy
