@@ -6,10 +6,13 @@ add_library(pdsim_cosim STATIC
   cosim/convert.cc
   cosim/service_args.cc
   cosim/service_base.cc
+  cosim/telemetry.cc
   cosim/window_ledger.cc)
 target_include_directories(pdsim_cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(pdsim_cosim PUBLIC pdsim_coupling pdsim_transport PRIVATE pdsim_warnings)
 
-add_executable(pdsim main.cc run_command.cc children.cc results_files.cc)
-target_link_libraries(pdsim PRIVATE pdsim_cosim pdsim_warnings)
+add_executable(pdsim main.cc run_command.cc children.cc results_files.cc
+  monitor/monitor_command.cc monitor/run_tap.cc)
+# pdsim_envelope: the monitor reads envelopes with its own wildcard-partition subscriber.
+target_link_libraries(pdsim PRIVATE pdsim_cosim pdsim_envelope pdsim_warnings)
 set_target_properties(pdsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,19 +1,46 @@
 // pdsim: the co-simulation orchestrator's command line.
 //   pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda]
+//   pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
+#include "monitor/monitor_command.h"
 #include "run_command.h"
 
 namespace {
 
 constexpr const char* kUsage =
-    "usage: pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda]\n";
+    "usage: pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda]\n"
+    "       pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]\n";
 
 int usage_error(const std::string& what) {
   std::fprintf(stderr, "pdsim: %s\n%s", what.c_str(), kUsage);
   return 2;
+}
+
+// pdsim monitor's flags; without --run it watches every run.
+int monitor_main(int argc, char** argv) {
+  pdsim::monitor::MonitorOptions opt;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a != "--run" && a != "--csv" && a != "--timeout" && a != "--dds-config")
+      return usage_error("unknown monitor argument `" + a + "`");
+    if (i + 1 >= argc) return usage_error(a + " needs a value");
+    const std::string v = argv[++i];
+    if (a == "--run") opt.run_id = v;
+    else if (a == "--csv") opt.csv_path = v;
+    else if (a == "--dds-config") opt.dds_config = v;
+    else {
+      char* end = nullptr;
+      opt.timeout = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(opt.timeout > 0)) return usage_error("--timeout needs seconds > 0");
+    }
+  }
+  // The run id becomes the subscriber's partition, where '*' and '?' would be patterns.
+  if (opt.run_id.find_first_of("*?[]\\") != std::string::npos) return usage_error("--run takes one run id, not a pattern");
+  return pdsim::monitor::run_monitor(opt);
 }
 
 }  // namespace
@@ -23,6 +50,7 @@ int main(int argc, char** argv) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
   }
+  if (std::strcmp(argv[1], "monitor") == 0) return monitor_main(argc, argv);
   if (std::strcmp(argv[1], "run") != 0) return usage_error(std::string("unknown command `") + argv[1] + "`");
   pdsim::orchestrator::RunOptions opt;
   for (int i = 2; i < argc; ++i) {

@@ -61,6 +61,7 @@ class Orchestrator {
         participant_(run_id_, cosim::kOrchestratorService),
         assignments_(participant_),
         commands_(participant_),
+        status_(participant_),
         statuses_(participant_),
         setups_(participant_),
         results_(participant_),
@@ -68,6 +69,7 @@ class Orchestrator {
 
   int run(ResultsFiles& files) {
     std::printf("run %s: scenario %s, results in %s\n", run_id_.c_str(), scenario_path_.c_str(), files.dir().c_str());
+    status(wire::ServiceStatus::RUNNING, 0, "");
     launch();
     assign(cosim::kDemService, wire::PARTICLE_SOLVER);
     assign(structure_service_, wire::STRUCTURE);
@@ -114,6 +116,11 @@ class Orchestrator {
 
   void fail(ResultsFiles* files, const std::string& why) {
     children_.stop(0ms);
+    try {
+      status(wire::ServiceStatus::FAILED, summary_.exchanges(), why);
+    } catch (const std::exception& e) {  // called from a handler: the run's failure comes first
+      std::fprintf(stderr, "pdsim: could not publish the FAILED status: %s\n", e.what());
+    }
     summary_.set_completed(false);
     summary_.set_stopped_because(why);
     if (files) files->write_summary(summary_);
@@ -122,6 +129,7 @@ class Orchestrator {
     summary_.set_completed(true);
     summary_.set_wall_time(wall);
     files.write_summary(summary_);
+    status(wire::ServiceStatus::DONE, summary_.exchanges(), "");
   }
   ScenarioSummary& summary() { return summary_; }
 
@@ -146,6 +154,16 @@ class Orchestrator {
       std::printf("started %s (pid %d)\n", c.service.c_str(), static_cast<int>(c.pid));
     }
     std::fflush(stdout);
+  }
+
+  // The run's own state, for `pdsim monitor`: DONE or FAILED here ends the run for it.
+  void status(wire::ServiceStatus::State state, uint64_t step, const std::string& message) {
+    wire::ServiceStatus s;
+    *s.mutable_header() = participant_.header(0, step);
+    s.set_role(wire::ORCHESTRATOR);
+    s.set_state(state);
+    s.set_message(message);
+    status_.write(s);
   }
 
   void assign(const std::string& service, wire::Role role) {
@@ -213,6 +231,7 @@ class Orchestrator {
   transport::Participant participant_;
   transport::Writer<wire::CaseAssignment> assignments_;
   transport::Writer<wire::WindowCommand> commands_;
+  transport::Writer<wire::ServiceStatus> status_;
   transport::Reader<wire::ServiceStatus> statuses_;
   transport::Reader<cosim::CouplingSetup> setups_;
   transport::Reader<cosim::WindowResult> results_;

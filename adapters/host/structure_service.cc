@@ -16,6 +16,7 @@
 #include "coupling/window_stats.h"
 #include "cosim/await.h"
 #include "cosim/convert.h"
+#include "cosim/telemetry.h"
 #include "cosim/topics.h"
 #include "cosim/window_ledger.h"
 
@@ -59,6 +60,8 @@ class StructureService {
       throw transport::TimeoutError("no particle solver subscribed to " + kinematics_writer.topic_name());
     publish(kinematics_writer, kin, 0);
     base_.status(wire::ServiceStatus::READY, 0, "");
+    TelemetryPublisher telemetry(p, case_id, plan.windows * plan.exchanges_per_window, 1);
+    TelemetryValues progress;  // response and dissipation as of the last finished window
 
     double particle_energy_now = 0;  // from the Wrench of the window's first step
     for (uint32_t window = 0;; ++window) {
@@ -69,6 +72,7 @@ class StructureService {
       if (command->amplitude() != current.amplitude || command->frequency() != current.frequency)
         structure.model().set_excitation(command->amplitude(), command->frequency());
       base_.status(wire::ServiceStatus::RUNNING, kin.step, "window " + std::to_string(window));
+      progress.force_amplitude = command->amplitude();
 
       WindowLedger ledger(structure.model(), kin.time);
       for (uint64_t i = 0; i < plan.exchanges_per_window; ++i) {
@@ -80,12 +84,16 @@ class StructureService {
         ledger.add_exchange(next.time, structure.model().measured().at(0), wrench.losses);
         last_step_ = next.step;
         kin = std::move(next);
+        telemetry.offer(kin.step, window, kin.time, progress);
       }
       WindowResult result;
       *result.mutable_header() = p.header(case_id, kin.step, window, kin.time);
       *result.mutable_record() = ledger.finish(window, structure.model(), kin.time, particle_energy_now);
       result_writer.write(result);
       report_writer.write(window_report(result));
+      progress.response_rms = result.record().response_rms();
+      progress.dissipated_energy += result.record().damper().total();
+      telemetry.publish(kin.step, window, kin.time, progress);
     }
     base_.status(wire::ServiceStatus::DONE, kin.step, "stopped by the orchestrator");
     return 0;

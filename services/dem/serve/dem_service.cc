@@ -15,11 +15,18 @@
 #include "coupling/scenario_io.h"
 #include "cosim/await.h"
 #include "cosim/convert.h"
+#include "cosim/telemetry.h"
 #include "cosim/topics.h"
 #include "dem/core/solver.h"
 
 namespace pdsim::cosim {
 namespace {
+
+// Everything the particles lost so far (the mechanisms DamperDissipation sums).
+double dissipated(const EnergyLedger& l) {
+  return l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling() +
+         l.tangential_stiffness();
+}
 
 std::chrono::nanoseconds seconds(double s) {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
@@ -48,6 +55,8 @@ class DemService {
     transport::ReaderOptions only_case;
     only_case.case_id = base_.args().case_id;
     transport::Reader<wire::Kinematics> kinematics(p, only_case);
+    TelemetryPublisher telemetry(p, base_.args().case_id, plan.windows * plan.exchanges_per_window,
+                                 plan.dem_steps_per_exchange);
 
     CouplingSetup setup;
     *setup.mutable_header() = p.header(base_.args().case_id, 0);
@@ -94,6 +103,11 @@ class DemService {
       energy = particle_energy(now);
       publish(wrench_writer, w);
       last_step_ = w.step;
+      // The DEM knows neither response nor force: only its rate and the damper's dissipation.
+      const bool window_end = w.step % plan.exchanges_per_window == 0;
+      if (window_end || telemetry.due())
+        telemetry.publish(w.step, static_cast<uint32_t>(w.step / plan.exchanges_per_window), w.time,
+                          TelemetryValues{0, 0, dissipated(now)});
       if (w.step % 64 == 0) base_.status(wire::ServiceStatus::RUNNING, w.step, "");  // progress
       if (serial) kin = std::move(next);
     }
