@@ -12,7 +12,7 @@ endfunction()
 function(pdsim_gpu_copy name)
   if(PDSIM_HAVE_CUDA)
     gtest_discover_tests(${name} TEST_PREFIX "cuda." PROPERTIES LABELS gpu
-      ENVIRONMENT PDSIM_TEST_BACKEND=cuda DISCOVERY_TIMEOUT 60)
+      ENVIRONMENT PDSIM_TEST_BACKEND=cuda SKIP_RETURN_CODE 77 DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()
 include(GoogleTest)

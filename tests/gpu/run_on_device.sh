@@ -16,10 +16,12 @@ cmake -S . -B build-gpu -DCMAKE_BUILD_TYPE=Release -DCMAKE_CUDA_ARCHITECTURES=90
 cmake --build build-gpu -j16 --target $targets > "$out/build.log" 2>&1 || { grep -E "error|Error" "$out/build.log" | head -40; exit 1; }
 echo "build ok"
 if [ "$what" != bench ]; then
-  ctest --test-dir build-gpu -L gpu -j4 --output-on-failure --timeout 600 > "$out/ctest-gpu.log" 2>&1
+  timeout ${PDSIM_GPU_TEST_BUDGET:-240} ctest --test-dir build-gpu -L gpu -j4 --output-on-failure \
+    --timeout 120 > "$out/ctest-gpu.log" 2>&1
   tail -40 "$out/ctest-gpu.log"
-  grep -h "double, 1000 steps\|float, " build-gpu/Testing/Temporary/LastTest.log | head
+  grep -h "double, 1000 steps\|float, " build-gpu/Testing/Temporary/LastTest*.log | head
 fi
 if [ "$what" != tests ]; then
-  build-gpu/bench/pdsim-bench-cuda ${PDSIM_BENCH_ARGS:-} 2>&1 | tee "$out/bench-cuda.txt"
+  timeout ${PDSIM_GPU_BENCH_BUDGET:-180} build-gpu/bench/pdsim-bench-cuda ${PDSIM_BENCH_ARGS:-} 2>&1 \
+    | tee "$out/bench-cuda.txt"
 fi
