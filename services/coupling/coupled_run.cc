@@ -84,6 +84,7 @@ CoupledRun::CoupledRun(const Scenario& scenario, const SolverOptions& options)
   plan_ = plan_coupling(scenario, *model, solver_->dt());
   structure_ = std::make_unique<StructureSide>(std::move(model), scenario.scene().body_size(), plan_.interval);
   dem_ = std::make_unique<DemSide>(*solver_, plan_.interval);
+  if (scenario.structure().has_prescribed()) dem_->follow_scene_motion(scenario.scene());
   const std::vector<BodyWrench> settled = dem_->settle(scenario.scene());
   kin_ = structure_->start(settled);
   dem_->start(kin_);

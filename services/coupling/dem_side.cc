@@ -12,15 +12,34 @@ DemSide::DemSide(ParticleSolver& solver, double interval)
     : solver_(solver), interval_(interval), current_(IntervalKinematics::frozen({})) {}
 
 std::vector<BodyWrench> DemSide::settle(const Scene& scene) {
-  settle_packing(solver_, scene);
-  // One step at rest measures the settled bed's wrench (the solver reports wrenches only from
-  // advance); reset_clock in start() then discards its clock and ledger.
+  // The settling's last step gives the settled bed's wrench, leaving the particles exactly as
+  // `pdsim-dem run` leaves them. Without settling, one step at rest measures it (the solver
+  // reports wrenches only from advance); reset_clock in start() then discards clock and ledger.
+  std::vector<BodyWrench> settled;
+  if (settle_packing(solver_, scene, &settled) > 0) return settled;
   return solver_.advance(solver_.dt(), AtRest()).end;
+}
+
+void DemSide::follow_scene_motion(const Scene& scene) { exact_ = std::make_unique<PrescribedMotion>(scene); }
+
+// The structure's samples must be the scene's motion (to round-off in its own clock t_k = k dt_c
+// against the sample time): a model that changed the motion (set_excitation) would silently
+// be ignored otherwise.
+void DemSide::check_exact(const KinematicsSample& k) const {
+  for (size_t b = 0; b < k.bodies.size(); ++b) {
+    const BodyKinematics e = exact_->at(static_cast<int>(b), k.time), &g = k.bodies[b];
+    const double scale = 1e-9 * (1 + norm(e.position) + norm(e.velocity) + norm(e.acceleration));
+    if (norm(e.position - g.position) + norm(e.velocity - g.velocity) + norm(e.acceleration - g.acceleration) > scale)
+      throw std::logic_error("particle solver: structure `prescribed` sent kinematics of step " +
+                             std::to_string(k.step) + " that are not the scene's motion of body " +
+                             std::to_string(b) + " (the particle solver follows the scene motion exactly)");
+  }
 }
 
 void DemSide::start(const KinematicsSample& k0) {
   current_ = IntervalKinematics::frozen(k0);
-  solver_.reset_clock(current_);
+  if (exact_) check_exact(k0);
+  solver_.reset_clock(motion());
   next_ = k0.step;
 }
 
@@ -32,7 +51,8 @@ WrenchSample DemSide::step(uint64_t k, const KinematicsSample& kin_k, const Kine
   const double t1 = kin_k.time + interval_;
   current_ = kin_k1 != nullptr ? IntervalKinematics::interpolated(kin_k, *kin_k1)
                                : IntervalKinematics::extrapolated(kin_k, t1);
-  const IntervalResult r = solver_.advance(interval_, current_);
+  if (exact_) check_exact(kin_k1 != nullptr ? *kin_k1 : kin_k);
+  const IntervalResult r = solver_.advance(interval_, motion());
   ++next_;
   WrenchSample w;
   w.step = next_;

@@ -3,10 +3,12 @@
 // calls exactly these functions; the in-process CoupledRun does too.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "coupling/exchange.h"
 #include "coupling/interval_kinematics.h"
+#include "dem/core/motion.h"
 #include "dem/core/solver.h"
 
 namespace pdsim {
@@ -17,8 +19,14 @@ class DemSide {
   DemSide(ParticleSolver& solver, double interval);
 
   // Settles the packing at rest (scene's packing.settle) and returns the wrench per scene body
-  // at rest afterwards: the load the structure starts in equilibrium with.
+  // at the settling's last step: the load the structure starts in equilibrium with.
   std::vector<BodyWrench> settle(const Scene& scene);
+  // Structure `prescribed`: the body motion is imposed, so the particle solver may follow the
+  // scene's own PrescribedMotion exactly instead of the Hermite interpolation between exchanges
+  // (its acceleration is off by ~(omega dt_c)^2 / 8, which the bed amplifies chaotically); the
+  // numbers then equal the standalone `pdsim-dem run`.
+  // step() checks that the structure's kinematics still are that motion.
+  void follow_scene_motion(const Scene& scene);
   // Restarts the solver's clock and ledger at the structure's state of step 0.
   void start(const KinematicsSample& k0);
   // Advance [t_k, t_k+1]. `kin_k1` given: SERIAL (interpolate between k and k+1); nullptr:
@@ -26,15 +34,21 @@ class DemSide {
   WrenchSample step(uint64_t k, const KinematicsSample& kin_k, const KinematicsSample* kin_k1);
 
   // The ledger now (kinetic and potential energy need the body's current motion).
-  EnergyLedger ledger() const { return solver_.ledger(current_); }
+  EnergyLedger ledger() const { return solver_.ledger(motion()); }
   double interval() const { return interval_; }
   ParticleSolver& solver() { return solver_; }
 
  private:
+  const KinematicsSource& motion() const {
+    return exact_ ? static_cast<const KinematicsSource&>(*exact_) : current_;
+  }
+  void check_exact(const KinematicsSample& k) const;
+
   ParticleSolver& solver_;
   double interval_;
   IntervalKinematics current_;  // the motion of the last interval (or step 0, frozen)
   uint64_t next_ = 0;
+  std::unique_ptr<PrescribedMotion> exact_;  // follow_scene_motion, else null
 };
 
 }  // namespace pdsim

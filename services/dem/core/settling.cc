@@ -7,7 +7,7 @@
 
 namespace pdsim {
 
-double settle_packing(ParticleSolver& solver, const Scene& scene) {
+double settle_packing(ParticleSolver& solver, const Scene& scene, std::vector<BodyWrench>* end_wrench) {
   double settle_time = 0;
   bool wanted = false;
   for (const ParticleSet& s : scene.particles())
@@ -22,7 +22,8 @@ double settle_packing(ParticleSolver& solver, const Scene& scene) {
   double t = 0;
   while (t < limit - 0.5 * solver.dt()) {
     const double span = std::min(chunk, std::max(solver.dt(), std::round((limit - t) / solver.dt()) * solver.dt()));
-    solver.advance(span, rest);
+    IntervalResult r = solver.advance(span, rest);
+    if (end_wrench != nullptr) *end_wrench = std::move(r.end);
     t += span;
     const EnergyLedger l = solver.ledger(rest);
     // Without a given time: still means kinetic energy below 1e-6 of the potential in play.

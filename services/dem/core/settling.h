@@ -1,6 +1,8 @@
 // Settling of a fresh packing under gravity before the excitation starts.
 #pragma once
 
+#include <vector>
+
 #include "dem/core/solver.h"
 
 namespace pdsim {
@@ -8,6 +10,9 @@ namespace pdsim {
 // If any particle set asks for it (packing.settle), advance with every body at rest for the
 // longest settle_time given (or until the grains are still, at most 2 s), then restart the
 // clock and the ledger under the scene's motion. Returns the settling time (0: none).
-double settle_packing(ParticleSolver& solver, const Scene& scene);
+// `end_wrench` (when settling ran): the wrench per body at the settling's last step, so that a
+// caller needing the settled load does not have to advance the settled bed once more.
+double settle_packing(ParticleSolver& solver, const Scene& scene,
+                      std::vector<BodyWrench>* end_wrench = nullptr);
 
 }  // namespace pdsim

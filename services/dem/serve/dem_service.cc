@@ -65,6 +65,7 @@ class DemService {
     setup_writer.write(setup);
 
     DemSide dem(*solver, plan.interval);
+    if (scenario.structure().has_prescribed()) dem.follow_scene_motion(scenario.scene());  // as CoupledRun
     base_.status(wire::ServiceStatus::RUNNING, 0, "settling the packing");
     WrenchSample preload;
     preload.mean = dem.settle(scenario.scene());

@@ -3,11 +3,12 @@
 add_executable(cosim_compare_summaries compare_summaries.cc)
 target_link_libraries(cosim_compare_summaries PRIVATE pdsim_messages pdsim_warnings)
 
-# pdsim_cosim_test(NAME SCRIPT TIMEOUT): bash SCRIPT PDSIM PDSIM_COUPLED COMPARE SOURCE_DIR WORK_DIR
+# pdsim_cosim_test(NAME SCRIPT TIMEOUT [EXTRA...]):
+#   bash SCRIPT PDSIM PDSIM_COUPLED COMPARE SOURCE_DIR WORK_DIR [EXTRA...]
 function(pdsim_cosim_test name script timeout)
   add_test(NAME ${name}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:pdsim> $<TARGET_FILE:pdsim-coupled>
-            $<TARGET_FILE:cosim_compare_summaries> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${name})
+            $<TARGET_FILE:cosim_compare_summaries> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${name} ${ARGN})
   set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT ${timeout})
 endfunction()
 
@@ -18,3 +19,7 @@ pdsim_cosim_test(cosim_two_runs two_runs.sh 120)
 pdsim_cosim_test(cosim_parallel_equals_in_process parallel_equals_in_process.sh 120)
 pdsim_cosim_test(cosim_bad_scenario bad_scenario.sh 30)
 pdsim_cosim_test(cosim_monitor_attach monitor_attach.sh 120)
+
+pdsim_cosim_test(cosim_kill_adapter kill_dem.sh 90 adapter-sdof)  # same script, the other victim
+# The prescribed structure over DDS against the standalone particle solver (pdsim-dem).
+pdsim_cosim_test(cosim_prescribed_equals_standalone prescribed_equals_standalone.sh 60 $<TARGET_FILE:pdsim-dem>)

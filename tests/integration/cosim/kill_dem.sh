@@ -1,23 +1,26 @@
-# (b) kill -9 of the particle-solver service mid-run: pdsim exits non-zero within about two
-# liveliness leases, naming the service and the step, and the finished windows stay on disk.
+# (b) kill -9 of a service mid-run (argument 6: its service name, default dem-0, the particle
+# solver; cosim_kill_adapter passes adapter-sdof): pdsim exits non-zero within about two
+# liveliness leases, naming the service and its last step, and the finished windows stay on disk.
 source "$(dirname "$0")/common.sh"
+VICTIM=${6:-dem-0}
 "$PDSIM" run "$SCENARIO" --out "$WORK/run" > "$WORK/run.log" 2>&1 &
 orchestrator=$!
-dem=$(child_pid "$WORK/run.log" dem-0)
+dem=$(child_pid "$WORK/run.log" "$VICTIM")
 wait_rows "$WORK/run/windows.csv" 2 60
 kill -9 "$dem"
 killed_at=$SECONDS
 rc=0; wait $orchestrator || rc=$?
 elapsed=$((SECONDS - killed_at))
 cat "$WORK/run.log"
-[ $rc -ne 0 ] || fail "pdsim exited 0 after its DEM service was killed"
+[ $rc -ne 0 ] || fail "pdsim exited 0 after $VICTIM was killed"
 [ $elapsed -le 4 ] || fail "pdsim took ${elapsed} s to notice (2 leases: 2 s)"
-grep -q "dem-0 (pid $dem) was killed by signal 9" "$WORK/run.log" || fail "no message naming dem-0"
-grep -Eq "step [0-9]+" "$WORK/run.log" || fail "no step named"
+grep -q "$VICTIM (pid $dem) was killed by signal 9" "$WORK/run.log" || fail "no message naming $VICTIM"
+grep -Eq "$VICTIM \(pid $dem\) was killed by signal 9 \(Killed\); its last reported step: [0-9]+" "$WORK/run.log" \
+  || fail "no last step of $VICTIM named"
 rows=$(($(wc -l < "$WORK/run/windows.csv") - 1))
 [ $rows -ge 2 ] || fail "finished windows lost ($rows rows)"
 grep -q '"completed": false' "$WORK/run/summary.json" || fail "summary.json should say completed: false"
 python3 -c "import json,sys; s=json.load(open('$WORK/run/summary.json')); sys.exit(len(s['window']) != $rows)" \
   || fail "summary.json and windows.csv disagree on the finished windows"
-! kill -0 "$dem" 2>/dev/null || fail "dem-0 still running"
+! kill -0 "$dem" 2>/dev/null || fail "$VICTIM still running"
 echo "PASS ($rows windows kept, noticed after ${elapsed} s)"
