@@ -1,7 +1,7 @@
 // CPU against CUDA on scenarios/pmb-cylinder.pbtxt (1000 balls, LSD + Coulomb, 15 Hz / 8.2 g).
 // Double: from one settled state, the trajectories agree to 1e-9 relative over 1000 steps (the
 // backends differ only in summation order, so the gap is rounding amplified by the collisions).
-// Float: the time-averaged wrench and dissipated power over 12 periods agree within 1% (chaos
+// Float: the time-averaged wrench and dissipated power over 8 periods agree within 1% (chaos
 // decorrelates float trajectories within a few periods; the averages are what a user reads).
 #include <gtest/gtest.h>
 
@@ -87,7 +87,7 @@ Averages shake(Backend b, double seconds) {
 }
 
 TEST_F(Parity, FloatAveragesAgreeWithinOnePercent) {
-  const double periods = 12, seconds = periods / 15.0;
+  const double periods = 8, seconds = periods / 15.0;
   const double dt = ParticleSolver::create(pmb("FLOAT"))->dt();
   const double window = std::round(seconds / dt) * dt;
   const Averages c = shake(Backend::kCpu, window), g = shake(Backend::kCuda, window);

@@ -217,10 +217,11 @@ __global__ void __launch_bounds__(kBlock) book_kernel(DeviceState<T> s, double d
   if (threadIdx.x != 0) return;
   __threadfence();
   if (atomicAdd(&s.ctl->books_done, 1u) != gridDim.x - 1) return;
-  // The last scene's block: every block has read the clock, so it may move.
+  // The last scene's block: every block has read the clock, so it may move. It moves even
+  // after a guard tripped (nothing was booked): the phase sequence must keep growing, or the
+  // closing half-kick would rank before the guard and run on the offending forces.
   s.ctl->books_done = 0;
   s.ctl->rebuild = 0;
-  if (halt) return;
   if (advance) ++s.ctl->steps;
   ++s.ctl->frame;
   ++s.ctl->evaluations;
