@@ -1,33 +1,9 @@
 #include "cosim/window_ledger.h"
 
+#include "coupling/damper_losses.h"
 #include "coupling/window_stats.h"
 
 namespace pdsim::cosim {
-namespace {
-
-// As coupled_run.cc (same field order, same sums).
-void add_losses(EnergyLedger* sum, const EnergyLedger& l) {
-  sum->set_wall_work(sum->wall_work() + l.wall_work());
-  sum->set_normal_damping(sum->normal_damping() + l.normal_damping());
-  sum->set_tangential_damping(sum->tangential_damping() + l.tangential_damping());
-  sum->set_sliding_friction(sum->sliding_friction() + l.sliding_friction());
-  sum->set_rolling(sum->rolling() + l.rolling());
-  sum->set_tangential_stiffness(sum->tangential_stiffness() + l.tangential_stiffness());
-}
-
-DamperDissipation dissipation(const EnergyLedger& l) {
-  DamperDissipation d;
-  d.set_normal_damping(l.normal_damping());
-  d.set_tangential_damping(l.tangential_damping());
-  d.set_sliding_friction(l.sliding_friction());
-  d.set_rolling(l.rolling());
-  d.set_tangential_stiffness(l.tangential_stiffness());
-  d.set_total(l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling() +
-              l.tangential_stiffness());
-  return d;
-}
-
-}  // namespace
 
 WindowLedger::WindowLedger(const StructuralModel& structure, double t_start)
     : start_(structure.energy()), excitation_(structure.excitation()), t_start_(t_start) {}

@@ -6,6 +6,8 @@ add_library(pdsim_coupling STATIC
   structure_side.cc
   dem_side.cc
   window_stats.cc
+  damper_losses.cc
+  window_files.cc
   coupled_run.cc
   scenario_io.cc
   run_coupled.cc)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "adapters/sdk/registry.h"
+#include "coupling/damper_losses.h"
 #include "coupling/window_stats.h"
 
 namespace pdsim {
@@ -14,27 +15,6 @@ namespace {
 // enough to amortise an exchange's message latency against the DEM work.
 constexpr double kExchangesPerPeriod = 1000;
 constexpr uint32_t kMaxAutoSteps = 64;
-
-void add_losses(EnergyLedger* sum, const EnergyLedger& l) {
-  sum->set_wall_work(sum->wall_work() + l.wall_work());
-  sum->set_normal_damping(sum->normal_damping() + l.normal_damping());
-  sum->set_tangential_damping(sum->tangential_damping() + l.tangential_damping());
-  sum->set_sliding_friction(sum->sliding_friction() + l.sliding_friction());
-  sum->set_rolling(sum->rolling() + l.rolling());
-  sum->set_tangential_stiffness(sum->tangential_stiffness() + l.tangential_stiffness());
-}
-
-DamperDissipation dissipation(const EnergyLedger& l) {
-  DamperDissipation d;
-  d.set_normal_damping(l.normal_damping());
-  d.set_tangential_damping(l.tangential_damping());
-  d.set_sliding_friction(l.sliding_friction());
-  d.set_rolling(l.rolling());
-  d.set_tangential_stiffness(l.tangential_stiffness());
-  d.set_total(l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling() +
-              l.tangential_stiffness());
-  return d;
-}
 
 double window_length(const Scenario& s, const StructuralModel& model) {
   const double f = model.excitation().frequency;

@@ -10,6 +10,7 @@
 
 #include "adapters/sdk/registry.h"
 #include "coupling/coupled_run.h"
+#include "coupling/window_files.h"
 
 namespace pdsim {
 namespace {
@@ -21,35 +22,6 @@ std::ofstream open_file(const std::string& path) {
   if (!out) throw std::runtime_error("cannot write `" + path + "`; check the run directory");
   out.precision(10);
   return out;
-}
-
-void write_window_header(std::ostream& out) {
-  out << "window,t_start,t_end,frequency,excitation_amplitude,response_rms,response_amplitude,"
-         "response_phase,response_mean,energy_in,structural_damping,damper_dissipation,"
-         "normal_damping,tangential_damping,sliding_friction,rolling,damper_work,wall_work,"
-         "structure_energy_change,particle_energy_change,balance_residual\n";
-}
-
-void write_window_row(std::ostream& out, const WindowRecord& w) {
-  const DamperDissipation& d = w.damper();
-  out << w.index() << ',' << w.t_start() << ',' << w.t_end() << ',' << w.frequency() << ','
-      << w.excitation_amplitude() << ',' << w.response_rms() << ',' << w.response_amplitude() << ','
-      << w.response_phase() << ',' << w.response_mean() << ',' << w.energy_in() << ','
-      << w.structural_damping() << ',' << d.total() << ',' << d.normal_damping() << ','
-      << d.tangential_damping() << ',' << d.sliding_friction() << ',' << d.rolling() << ','
-      << w.damper_work() << ',' << w.wall_work() << ',' << w.structure_energy_change() << ','
-      << w.particle_energy_change() << ',' << w.balance_residual() << '\n';
-  out.flush();  // a stopped run keeps every finished window
-}
-
-void write_summary(const std::string& path, const ScenarioSummary& summary) {
-  std::string json;
-  google::protobuf::util::JsonPrintOptions options;
-  options.add_whitespace = true;
-  options.always_print_primitive_fields = true;
-  if (!google::protobuf::util::MessageToJsonString(summary, &json, options).ok())
-    throw std::runtime_error("summary.json: cannot serialise the summary");
-  open_file(path) << json << '\n';
 }
 
 }  // namespace
@@ -88,7 +60,7 @@ ScenarioSummary run_coupled(const Scenario& scenario, const std::string& out_dir
     summary.set_wall_time(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     summary.set_completed(completed);
     summary.set_stopped_because(why);
-    write_summary(dir + "summary.json", summary);
+    write_summary_json(dir + "summary.json", summary);
   };
   try {
     while (!run.finished()) {

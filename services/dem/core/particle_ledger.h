@@ -1,10 +1,11 @@
-// The energy ledger of a particle state: kinetic and potential energy need the body's motion at
-// the instant; the losses and wall work come accumulated from the backend. Every backend (the
-// CUDA one on its host copy) books the same sums the same way.
+// Views of a particle state that every backend (the CUDA one on its host copy) derives the same
+// way: the energy ledger (kinetic and potential energy need the body's motion at the instant;
+// losses and wall work come accumulated from the backend) and the snapshot in scene order.
 #pragma once
 
 #include "dem/core/kinematics.h"
 #include "dem/core/scene_setup.h"
+#include "dem/core/solver.h"
 #include "dem/cpu/particle_arrays.h"
 #include "results.pb.h"
 
@@ -36,6 +37,24 @@ EnergyLedger particle_ledger(const ParticleArrays<T>& p, const SceneSetup& setup
                             l.rolling() + l.tangential_stiffness();
   l.set_residual(kt + kr + pot + l.elastic() + dissipated - l.wall_work() - l.initial_total());
   return l;
+}
+
+template <class T>
+ParticleSnapshot particle_snapshot(const ParticleArrays<T>& p) {
+  const size_t n = p.size();
+  ParticleSnapshot s;
+  s.position.resize(n); s.velocity.resize(n); s.spin.resize(n);
+  s.radius.resize(n); s.cavity.resize(n); s.probe.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(p.id[i]);
+    s.position[k] = V3d(p.x[i]);
+    s.velocity[k] = V3d(p.v[i]);
+    s.spin[k] = V3d(p.w[i]);
+    s.radius[k] = static_cast<double>(p.radius[i]);
+    s.cavity[k] = p.cavity[i];
+    s.probe[k] = p.probe[i] != 0;
+  }
+  return s;
 }
 
 }  // namespace pdsim

@@ -444,20 +444,7 @@ void CpuSolver<T>::reset_clock(const KinematicsSource& kinematics) {
 
 template <class T>
 ParticleSnapshot CpuSolver<T>::snapshot() const {
-  const size_t n = p_.size();
-  ParticleSnapshot s;
-  s.position.resize(n); s.velocity.resize(n); s.spin.resize(n);
-  s.radius.resize(n); s.cavity.resize(n); s.probe.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    const size_t k = static_cast<size_t>(p_.id[i]);
-    s.position[k] = V3d(p_.x[i]);
-    s.velocity[k] = V3d(p_.v[i]);
-    s.spin[k] = V3d(p_.w[i]);
-    s.radius[k] = static_cast<double>(p_.radius[i]);
-    s.cavity[k] = p_.cavity[i];
-    s.probe[k] = p_.probe[i] != 0;
-  }
-  return s;
+  return particle_snapshot(p_);
 }
 
 template class CpuSolver<float>;

@@ -82,20 +82,7 @@ template <class T>
 ParticleSnapshot CudaEngine<T>::snapshot(size_t k) const {
   ParticleArrays<T> p;
   download(k, &p, nullptr);
-  const size_t n = p.size();
-  ParticleSnapshot s;
-  s.position.resize(n); s.velocity.resize(n); s.spin.resize(n);
-  s.radius.resize(n); s.cavity.resize(n); s.probe.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    const size_t q = static_cast<size_t>(p.id[i]);
-    s.position[q] = V3d(p.x[i]);
-    s.velocity[q] = V3d(p.v[i]);
-    s.spin[q] = V3d(p.w[i]);
-    s.radius[q] = static_cast<double>(p.radius[i]);
-    s.cavity[q] = p.cavity[i];
-    s.probe[q] = p.probe[i] != 0;
-  }
-  return s;
+  return particle_snapshot(p);
 }
 
 template <class T>
