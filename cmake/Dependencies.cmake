@@ -6,13 +6,9 @@ find_package(GTest REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
 
-# Cyclone DDS is needed by the co-simulation services (next issues); report it now.
-find_package(CycloneDDS QUIET)
-if(CycloneDDS_FOUND)
-  message(STATUS "pdsim: Cyclone DDS found (${CycloneDDS_VERSION})")
-else()
-  message(STATUS "pdsim: Cyclone DDS not found - the DDS services will not be built")
-endif()
+# Cyclone DDS (C API, Debian's 0.10) carries the co-simulation's messages (services/transport).
+find_package(CycloneDDS REQUIRED)
+message(STATUS "pdsim: Cyclone DDS found (${CycloneDDS_VERSION})")
 
 # The CUDA toolkit is optional: found -> the CUDA backend is built (CI compiles it; it runs
 # where a card is). Configure for the card you run on: -DCMAKE_CUDA_ARCHITECTURES=90 (H100/H200).

@@ -1,4 +1,4 @@
-# The protobuf schema: scene files, result summaries, checkpoint headers (and, next, the wire types).
+# The protobuf schema: scene and scenario files, result summaries, checkpoint headers, wire types.
 set(PDSIM_PROTOS scene.proto results.proto wire.proto scenario.proto)
 protobuf_generate_cpp(PROTO_SRCS PROTO_HDRS ${PDSIM_PROTOS})
 add_library(pdsim_messages STATIC ${PROTO_SRCS} ${PROTO_HDRS})
