@@ -5,6 +5,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "adapters/sdk/binary_io.h"
 #include "adapters/sdk/registry.h"
 #include "dem/core/cavity_model.h"
 
@@ -12,15 +13,6 @@ namespace pdsim {
 namespace {
 
 constexpr char kMagic[] = "pdsim-prescribed-checkpoint-1";
-
-template <class T>
-void put(std::ostream& out, const T& v) {
-  out.write(reinterpret_cast<const char*>(&v), sizeof v);
-}
-template <class T>
-void get(std::istream& in, T* v) {
-  in.read(reinterpret_cast<char*>(v), sizeof *v);
-}
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "adapters/sdk/binary_io.h"
 #include "adapters/sdk/problems.h"
 #include "adapters/sdk/registry.h"
 #include "dem/core/cavity_model.h"
@@ -49,15 +50,6 @@ double gauss5(double h, const F& f) {
   double sum = 0;
   for (int i = 0; i < 5; ++i) sum += w[i] * f(0.5 * h * (x[i] + 1));
   return 0.5 * h * sum;
-}
-
-template <class T>
-void put(std::ostream& out, const T& v) {
-  out.write(reinterpret_cast<const char*>(&v), sizeof v);
-}
-template <class T>
-void get(std::istream& in, T* v) {
-  in.read(reinterpret_cast<char*>(v), sizeof *v);
 }
 
 // ---- Validation ----------------------------------------------------------------------------

@@ -8,6 +8,7 @@ add_library(pdsim_coupling STATIC
   window_stats.cc
   damper_losses.cc
   window_files.cc
+  window_ledger.cc
   coupled_run.cc
   scenario_io.cc
   run_coupled.cc)

@@ -4,8 +4,6 @@
 #include <cmath>
 
 #include "adapters/sdk/registry.h"
-#include "coupling/damper_losses.h"
-#include "coupling/window_stats.h"
 
 namespace pdsim {
 namespace {
@@ -82,10 +80,8 @@ void CoupledRun::exchange() {
   KinematicsSample next = structure_->step(k, wrench_.mean);
   const bool serial = plan_.scheme == CouplingSchemeKind::kSerial;
   WrenchSample w = dem_->step(k, kin_, serial ? &next : nullptr);
-  add_losses(&losses_, w.losses);
   const std::vector<double> measured = structure().measured();
-  times_.push_back(next.time);
-  values_.push_back(measured.at(0));
+  ledger_->add_exchange(next.time, measured.at(0), w.losses);
   if (observer_) {
     const int body = structure().bodies().at(0).scene_body;
     observer_({next.step, next.time, measured, next.bodies.at(static_cast<size_t>(body)),
@@ -96,35 +92,11 @@ void CoupledRun::exchange() {
 }
 
 WindowSummary CoupledRun::run_window() {
-  const StructureEnergy s0 = structure().energy();
-  const double p0 = particle_energy(), t0 = kin_.time;
-  const Excitation excitation = structure().excitation();
-  losses_ = EnergyLedger();
-  times_.clear();
-  values_.clear();
+  ledger_ = std::make_unique<WindowLedger>(structure(), kin_.time);
+  ledger_->set_particle_energy_start(particle_energy());
   for (uint64_t i = 0; i < plan_.exchanges_per_window; ++i) exchange();
-  const StructureEnergy s1 = structure().energy();
-  const HarmonicFit fit = fit_harmonic(times_, values_, excitation.frequency);
-  WindowSummary w;
-  w.set_index(window_++);
-  w.set_t_start(t0);
-  w.set_t_end(kin_.time);
-  w.set_frequency(excitation.frequency);
-  w.set_excitation_amplitude(excitation.amplitude);
-  w.set_excitation_unit(excitation.unit);
-  w.set_response_rms(fit.rms);
-  w.set_response_amplitude(fit.amplitude);
-  w.set_response_phase(fit.phase);
-  w.set_response_mean(fit.mean);
-  w.set_energy_in(s1.input - s0.input);
-  w.set_structural_damping(s1.damping - s0.damping);
-  *w.mutable_damper() = dissipation(losses_);
-  w.set_damper_work(s1.damper_work - s0.damper_work);
-  w.set_wall_work(losses_.wall_work());
-  w.set_structure_energy_change(s1.stored - s0.stored);
-  w.set_particle_energy_change(particle_energy() - p0);
-  w.set_balance_residual(w.energy_in() - w.structural_damping() - w.damper().total() -
-                         w.structure_energy_change() - w.particle_energy_change());
+  const WindowSummary w = ledger_->finish(window_++, structure(), kin_.time, particle_energy());
+  ledger_.reset();
   return w;
 }
 

@@ -12,6 +12,7 @@
 
 #include "coupling/dem_side.h"
 #include "coupling/structure_side.h"
+#include "coupling/window_ledger.h"
 #include "scenario.pb.h"
 
 namespace pdsim {
@@ -72,8 +73,7 @@ class CoupledRun {
   WrenchSample wrench_;    // step k (the interval ending at t_k)
   uint32_t window_ = 0;
   // Accumulated over the current window:
-  EnergyLedger losses_;
-  std::vector<double> times_, values_;
+  std::unique_ptr<WindowLedger> ledger_;  // the window being run
   std::function<void(const ExchangeRecord&)> observer_;
 };
 

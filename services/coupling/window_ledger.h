@@ -1,0 +1,34 @@
+// One window's statistics, fed exchange by exchange: losses by mechanism (summed in exchange
+// order), the measured response's RMS and first harmonic, the structure's energy terms and the
+// balance residual. The in-process run and the DDS adapter both use it, so they agree bit for bit.
+#pragma once
+
+#include <vector>
+
+#include "adapters/sdk/structural_model.h"
+#include "results.pb.h"
+#include "scenario.pb.h"
+
+namespace pdsim {
+
+class WindowLedger {
+ public:
+  // At the window's start: the structure's energy and excitation now, t_start.
+  WindowLedger(const StructuralModel& structure, double t_start);
+
+  void set_particle_energy_start(double energy) { particle_start_ = energy; }
+  // One exchange: t_k+1, the first measured output at t_k+1, the Wrench(k+1) ledger.
+  void add_exchange(double time, double measured, const EnergyLedger& interval);
+  WindowRecord finish(uint32_t index, const StructuralModel& structure, double t_end,
+                      double particle_energy_end) const;
+
+ private:
+  StructureEnergy start_;
+  Excitation excitation_;
+  double t_start_;
+  double particle_start_ = 0;
+  EnergyLedger losses_;
+  std::vector<double> times_, values_;
+};
+
+}  // namespace pdsim
