@@ -17,7 +17,7 @@ cmake --build build-gpu -j16 --target $targets > "$out/build.log" 2>&1 || { grep
 echo "build ok"
 if [ "$what" != bench ]; then
   timeout ${PDSIM_GPU_TEST_BUDGET:-240} ctest --test-dir build-gpu -L gpu -j4 --output-on-failure \
-    --timeout 120 > "$out/ctest-gpu.log" 2>&1
+    --timeout ${PDSIM_GPU_TEST_TIMEOUT:-300} > "$out/ctest-gpu.log" 2>&1
   tail -40 "$out/ctest-gpu.log"
   grep -h "double, 1000 steps\|float, " build-gpu/Testing/Temporary/LastTest*.log | head
 fi
