@@ -13,7 +13,17 @@ target_link_libraries(pdsim_adapter_sdk PUBLIC pdsim_dem pdsim_messages PRIVATE 
 add_library(pdsim_structural_models STATIC
   sdof/oscillator.cc
   sdof/sdof_structure.cc
-  prescribed/prescribed_structure.cc)
+  prescribed/prescribed_structure.cc
+  modal/cantilever.cc
+  modal/modal_basis.cc
+  modal/modal_structure.cc
+  modal/modal_validate.cc
+  mbdyn/mbc_codec.cc
+  mbdyn/mbdyn_input.cc
+  mbdyn/mbdyn_process.cc
+  mbdyn/mbdyn_structure.cc
+  mbdyn/mbdyn_validate.cc)
+target_link_libraries(pdsim_structural_models PRIVATE spdlog::spdlog)  # mbdyn: start/stop messages
 target_link_libraries(pdsim_structural_models PUBLIC pdsim_adapter_sdk PRIVATE pdsim_warnings)
 
 add_library(pdsim_builtin_models INTERFACE)

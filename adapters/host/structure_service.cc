@@ -34,7 +34,7 @@ class StructureService {
   int run() {
     base_.status(wire::ServiceStatus::STARTING, 0, "waiting for the case assignment");
     const wire::CaseAssignment assignment = base_.await_assignment();
-    const Scenario scenario = load_scenario_file(assignment.scene_path());
+    const Scenario scenario = load_case_scenario(assignment.scene_path(), base_.args().case_id);
     step_timeout_ = seconds(scenario.coupling().step_timeout() > 0 ? scenario.coupling().step_timeout() : 30);
     transport::Participant& p = base_.participant();
     const uint32_t case_id = base_.args().case_id;
@@ -75,13 +75,14 @@ class StructureService {
       progress.force_amplitude = command->amplitude();
 
       WindowLedger ledger(structure.model(), kin.time);
-      for (uint64_t i = 0; i < plan.exchanges_per_window; ++i) {
+      const uint64_t exchanges = command->exchanges() > 0 ? command->exchanges() : plan.exchanges_per_window;
+      for (uint64_t i = 0; i < exchanges; ++i) {
         KinematicsSample next = structure.step(kin.step, wrench.mean);
         publish(kinematics_writer, next, window);
         wrench = from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, next.step, step_timeout_), bodies);
         if (i == 0) ledger.set_particle_energy_start(wrench.losses.initial_total());
         particle_energy_now = particle_energy(wrench.losses);
-        ledger.add_exchange(next.time, structure.model().measured().at(0), wrench.losses);
+        ledger.add_exchange(next.time, structure.model(), wrench.losses);
         last_step_ = next.step;
         kin = std::move(next);
         telemetry.offer(kin.step, window, kin.time, progress);

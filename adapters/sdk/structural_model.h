@@ -31,6 +31,7 @@ struct Excitation {
   double amplitude = 0;  // in `unit`
   double frequency = 0;  // Hz; 0 when the model has no periodic excitation
   std::string unit;      // "N", "m", "m/s^2"
+  double phase = 0;      // rad: amplitude sin(2 pi frequency t + phase), t the model's time
 };
 
 // Energy bookkeeping of the structure since its start, J. The balance it must close:
@@ -66,6 +67,9 @@ class StructuralModel {
   virtual void set_excitation(double amplitude, double frequency) = 0;
 
   virtual StructureEnergy energy() const = 0;
+  // Strain energy of the primary system now, J (its peak over a cycle is the denominator of the
+  // equivalent damping ratio); 0 when the model does not know it.
+  virtual double strain_energy() const { return 0; }
   // The shortest period the structure can respond with (s), for choosing the exchange
   // interval; 0 when the model does not know (then only the excitation period is used).
   virtual double shortest_period() const { return 0; }

@@ -305,10 +305,15 @@ std::vector<double> SdofStructure::measured() const {
 }
 
 Excitation SdofStructure::excitation() const {
-  return {amplitude_, frequency_, base_ ? (amplitude_is_accel_ ? "m/s^2" : "m") : "N"};
+  return {amplitude_, frequency_, base_ ? (amplitude_is_accel_ ? "m/s^2" : "m") : "N", phase_};
 }
 
+double SdofStructure::strain_energy() const { return 0.5 * osc_.stiffness() * state_.q * state_.q; }
+
 void SdofStructure::set_excitation(double amplitude, double frequency) {
+  // A new frequency keeps the sine's phase continuous at t_ (no jump of the force that would
+  // start a free vibration a sweep then has to wait out).
+  phase_ = std::remainder(phase_ + kTwoPi * (frequency_ - frequency) * t_, kTwoPi);
   amplitude_ = amplitude;
   frequency_ = frequency;
 }

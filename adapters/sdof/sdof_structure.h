@@ -28,6 +28,7 @@ class SdofStructure : public StructuralModel {
   Excitation excitation() const override;
   void set_excitation(double amplitude, double frequency) override;
   StructureEnergy energy() const override;
+  double strain_energy() const override;
   double shortest_period() const override;
   void checkpoint(std::ostream& out) const override;
   void restore(std::istream& in) override;

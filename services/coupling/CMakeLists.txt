@@ -13,7 +13,7 @@ add_library(pdsim_coupling STATIC
   scenario_io.cc
   run_coupled.cc)
 target_include_directories(pdsim_coupling PUBLIC ${PROJECT_SOURCE_DIR}/services)
-target_link_libraries(pdsim_coupling PUBLIC pdsim_adapter_sdk pdsim_builtin_models pdsim_dem
+target_link_libraries(pdsim_coupling PUBLIC pdsim_control pdsim_adapter_sdk pdsim_builtin_models pdsim_dem
   PRIVATE pdsim_warnings)
 
 # pdsim-coupled SCENARIO [--out DIR]: the in-process runner (until `pdsim run` wraps it).

@@ -20,6 +20,15 @@ double window_length(const Scenario& s, const StructuralModel& model) {
   return f > 0 ? periods / f : s.control().window_duration();
 }
 
+// The excitation frequency, or the sweep's highest: the exchange interval is fixed for a run.
+double highest_frequency(const Scenario& s, const StructuralModel& model) {
+  double f = model.excitation().frequency;
+  const FrequencySweep& sweep = s.control().sweep();
+  if (sweep.has_range()) f = std::max({f, sweep.range().start(), sweep.range().stop()});
+  for (double hz : sweep.list().hz()) f = std::max(f, hz);
+  return f;
+}
+
 }  // namespace
 
 uint32_t auto_dem_steps_per_exchange(double dem_dt, double shortest_period) {
@@ -36,7 +45,7 @@ CouplingPlan plan_coupling(const Scenario& s, const StructuralModel& model, doub
     plan.dem_steps_per_exchange = s.coupling().dem_steps_per_exchange();
     plan.reason = "given (coupling.dem_steps_per_exchange)";
   } else {
-    const double f = model.excitation().frequency;
+    const double f = highest_frequency(s, model);
     double shortest = model.shortest_period();
     if (f > 0) shortest = shortest > 0 ? std::min(shortest, 1 / f) : 1 / f;
     plan.dem_steps_per_exchange = auto_dem_steps_per_exchange(dem_dt, shortest);
@@ -81,7 +90,7 @@ void CoupledRun::exchange() {
   const bool serial = plan_.scheme == CouplingSchemeKind::kSerial;
   WrenchSample w = dem_->step(k, kin_, serial ? &next : nullptr);
   const std::vector<double> measured = structure().measured();
-  ledger_->add_exchange(next.time, measured.at(0), w.losses);
+  ledger_->add_exchange(next.time, structure(), w.losses);
   if (observer_) {
     const int body = structure().bodies().at(0).scene_body;
     observer_({next.step, next.time, measured, next.bodies.at(static_cast<size_t>(body)),
@@ -91,10 +100,19 @@ void CoupledRun::exchange() {
   wrench_ = std::move(w);
 }
 
-WindowSummary CoupledRun::run_window() {
+WindowSummary CoupledRun::run_window() { return run_window(plan_.exchanges_per_window); }
+
+WindowSummary CoupledRun::run_window(const WindowRequest& request) {
+  const Excitation now = structure().excitation();
+  if (request.amplitude != now.amplitude || request.frequency != now.frequency)
+    structure().set_excitation(request.amplitude, request.frequency);
+  return run_window(request.exchanges);
+}
+
+WindowSummary CoupledRun::run_window(uint64_t exchanges) {
   ledger_ = std::make_unique<WindowLedger>(structure(), kin_.time);
   ledger_->set_particle_energy_start(particle_energy());
-  for (uint64_t i = 0; i < plan_.exchanges_per_window; ++i) exchange();
+  for (uint64_t i = 0; i < exchanges; ++i) exchange();
   const WindowSummary w = ledger_->finish(window_++, structure(), kin_.time, particle_energy());
   ledger_.reset();
   return w;

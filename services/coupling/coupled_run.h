@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "control/case_driver.h"
 #include "coupling/dem_side.h"
 #include "coupling/structure_side.h"
 #include "coupling/window_ledger.h"
@@ -49,8 +50,10 @@ class CoupledRun {
   // structure with the settled wrench and primes the solver at the structure's step 0.
   explicit CoupledRun(const Scenario& scenario, const SolverOptions& options = {});
 
-  // Runs the next window with the current excitation; returns its summary.
+  // Runs the next window with the current excitation (the plan's length); returns its summary.
   WindowSummary run_window();
+  // Runs the next window with this excitation and length (the case driver's request).
+  WindowSummary run_window(const WindowRequest& request);
   bool finished() const { return window_ >= plan_.windows; }
 
   // Called after every exchange (time series, tests).
@@ -62,6 +65,7 @@ class CoupledRun {
   uint64_t exchanges() const { return structure_->next_step(); }
 
  private:
+  WindowSummary run_window(uint64_t exchanges);
   void exchange();  // one coupling step, k -> k+1
   double particle_energy() const;
 

@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "adapters/sdk/registry.h"
+#include "control/case_list.h"
+#include "control/case_results.h"
 #include "coupling/coupled_run.h"
 #include "coupling/window_files.h"
 
@@ -27,7 +29,7 @@ std::ofstream open_file(const std::string& path) {
 }  // namespace
 
 ScenarioSummary run_coupled(const Scenario& scenario, const std::string& out_dir,
-                            const SolverOptions& options) {
+                            const SolverOptions& options, const CaseSpec& spec) {
   fs::create_directories(out_dir);
   const std::string dir = out_dir + "/";
   const auto t0 = std::chrono::steady_clock::now();
@@ -62,16 +64,24 @@ ScenarioSummary run_coupled(const Scenario& scenario, const std::string& out_dir
     summary.set_stopped_because(why);
     write_summary_json(dir + "summary.json", summary);
   };
+  CaseDriver driver(case_settings(scenario, run.structure(), run.plan().interval, run.plan().windows));
+  const std::string excitation_unit = run.structure().excitation().unit;
+  const std::string output_unit = run.structure().outputs().at(0).unit;
   try {
-    while (!run.finished()) {
-      *summary.add_window() = run.run_window();
-      write_window_row(windows, summary.window(summary.window_size() - 1));
+    while (!driver.done()) {
+      const WindowRecord w = run.run_window(driver.next());
+      driver.record(w);
+      *summary.add_window() = w;
+      write_window_row(windows, w);
+      record_case_results(driver, spec, excitation_unit, output_unit, &summary);
+      write_summary_json(dir + "summary.json", summary);
     }
   } catch (const GuardError& e) {
     finish(false, e.what());
     throw;
   }
-  finish(true, "");
+  record_case_results(driver, spec, excitation_unit, output_unit, &summary);
+  finish(driver.failure().empty(), summary.stopped_because());
   return summary;
 }
 

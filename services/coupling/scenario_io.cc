@@ -1,8 +1,11 @@
 #include "coupling/scenario_io.h"
 
+#include "control/case_list.h"
+
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -11,6 +14,7 @@
 
 #include "adapters/sdk/problems.h"
 #include "adapters/sdk/registry.h"
+#include "control/case_list.h"
 #include "dem/scene/scene_io.h"
 
 namespace pdsim {
@@ -62,6 +66,76 @@ void check_coupling(const Coupling& c, ProblemList* p) {
                   "give the seconds a side waits for its peer, e.g. step_timeout: 30 (0: default)");
 }
 
+void check_amplitude_control(const AmplitudeControl& a, ProblemList* p) {
+  const std::string at = "control.amplitude_control.";
+  for (int i = 0; i < a.level().values_size(); ++i)
+    p->positive(at + "level.values[" + std::to_string(i) + "]", a.level().values(i),
+                "give the target RMS, e.g. values: [0.5, 1, 2] (in g unless unit: OUTPUT_UNIT)");
+  if (!ResponseLevel::Unit_IsValid(a.level().unit()))
+    p->add(at + "level.unit", std::to_string(a.level().unit()), "unknown unit; use G or OUTPUT_UNIT");
+  if (a.tolerance() != 0) p->in_range(at + "tolerance", a.tolerance(), 1e-9, 1, "give a relative tolerance, e.g. tolerance: 0.01");
+  if (a.steady_tolerance() != 0)
+    p->in_range(at + "steady_tolerance", a.steady_tolerance(), 1e-12, 1, "give a relative change, e.g. steady_tolerance: 0.01");
+  p->non_negative(at + "min_amplitude", a.min_amplitude(), "give the smallest excitation amplitude, e.g. min_amplitude: 0");
+  p->non_negative(at + "max_amplitude", a.max_amplitude(), "give the largest excitation amplitude, e.g. max_amplitude: 100");
+  if (a.max_amplitude() > 0 && a.max_amplitude() < a.min_amplitude())
+    p->add(at + "max_amplitude", number_text(a.max_amplitude()),
+           "max_amplitude is below min_amplitude " + number_text(a.min_amplitude()) + "; swap or widen them");
+}
+
+void check_sweep(const FrequencySweep& s, ProblemList* p) {
+  const std::string at = "control.sweep.";
+  if (s.has_range()) {
+    const auto& r = s.range();
+    if (p->positive(at + "range.start", r.start(), "give the first frequency in Hz, e.g. start: 15") &&
+        !(r.stop() > r.start()))
+      p->add(at + "range.stop", number_text(r.stop()),
+             "stop must be > start (" + number_text(r.start()) + " Hz); the direction is `direction: DOWN`");
+    if (r.count() < 2) p->add(at + "range.count", std::to_string(r.count()), "a range needs count >= 2, e.g. count: 9");
+    if (!FrequencySweep::Spacing_IsValid(r.spacing()))
+      p->add(at + "range.spacing", std::to_string(r.spacing()), "unknown spacing; use LINEAR or LOGARITHMIC");
+  }
+  if (s.has_list() && s.list().hz_size() == 0) p->add(at + "list.hz", "[]", "give the frequencies, e.g. hz: [18, 20, 22]");
+  for (int i = 0; i < s.list().hz_size(); ++i)
+    p->positive(at + "list.hz[" + std::to_string(i) + "]", s.list().hz(i), "give a frequency in Hz, e.g. 20");
+  if (!FrequencySweep::Direction_IsValid(s.direction()))
+    p->add(at + "direction", std::to_string(s.direction()), "unknown direction; use UP or DOWN");
+}
+
+void check_study(const ParameterStudy& s, ProblemList* p) {
+  const std::string at = "control.study.";
+  if (!ParameterStudy::Parameter_IsValid(s.parameter()))
+    p->add(at + "parameter", std::to_string(s.parameter()),
+           "unknown parameter; use PARTICLE_RADIUS, FRICTION, RESTITUTION, FILL_FRACTION or TANGENTIAL_MODEL");
+  const bool set = s.values_size() > 0 || s.models_size() > 0;
+  if (s.parameter() == ParameterStudy::PARAMETER_UNSPECIFIED) {
+    if (set) p->add(at + "parameter", "unset", "values are given but no parameter; add e.g. parameter: FRICTION");
+    return;
+  }
+  const bool models = s.parameter() == ParameterStudy::TANGENTIAL_MODEL;
+  if (models ? s.models_size() == 0 : s.values_size() == 0)
+    p->add(at + (models ? "models" : "values"), "[]",
+           models ? "give the models, e.g. models: [COULOMB, MINDLIN]" : "give the values, e.g. values: [0.1, 0.3, 0.5]");
+  for (int i = 0; i < s.models_size(); ++i)
+    if (s.models(i) != COULOMB && s.models(i) != MINDLIN)
+      p->add(at + "models[" + std::to_string(i) + "]", std::to_string(s.models(i)), "use COULOMB or MINDLIN");
+  for (int i = 0; i < s.values_size(); ++i) {
+    const std::string f = at + "values[" + std::to_string(i) + "]";
+    const double v = s.values(i);
+    switch (s.parameter()) {
+      case ParameterStudy::PARTICLE_RADIUS: p->positive(f, v, "give a radius in m, e.g. 0.0015"); break;
+      case ParameterStudy::FRICTION: p->non_negative(f, v, "give a friction coefficient >= 0, e.g. 0.3"); break;
+      case ParameterStudy::RESTITUTION:
+        if (!(v > 0 && v <= 1)) p->add(f, number_text(v), "restitution must be in (0, 1], e.g. 0.6");
+        break;
+      case ParameterStudy::FILL_FRACTION:
+        if (!(v > 0 && v <= 0.6)) p->add(f, number_text(v), "a fill fraction must be in (0, 0.6], e.g. 0.3");
+        break;
+      default: break;
+    }
+  }
+}
+
 void check_control(const Scenario& s, ProblemList* p) {
   const Control& c = s.control();
   p->non_negative("control.window_duration", c.window_duration(),
@@ -70,12 +144,36 @@ void check_control(const Scenario& s, ProblemList* p) {
     p->add("control.windows", "0", "windows must be > 0; give the number of windows, e.g. windows: 10");
   if (c.length_case() == Control::kDuration)
     p->positive("control.duration", c.duration(), "give the coupled simulated time in s, e.g. duration: 1");
+  check_amplitude_control(c.amplitude_control(), p);
+  check_sweep(c.sweep(), p);
+  check_study(c.study(), p);
+}
+
+// Only once the structure is valid: what amplitude control and sweeps need of the model.
+void check_control_against_model(const Scenario& s, const StructuralModel& model, ProblemList* p) {
+  const Control& c = s.control();
+  const Excitation e = model.excitation();
+  const bool controlled = c.amplitude_control().level().values_size() > 0;
+  if ((controlled || c.has_sweep()) && !(e.frequency > 0))
+    p->add(c.has_sweep() ? "control.sweep" : "control.amplitude_control", "set",
+           "the structure has no sinusoidal excitation to control or sweep; give it one (e.g. structure.sdof.force)");
+  if (controlled && !(e.amplitude > 0))
+    p->add("control.amplitude_control", "set",
+           "amplitude control starts from the structure's excitation amplitude, which is " + number_text(e.amplitude) +
+               "; give a starting amplitude > 0 (e.g. force { amplitude: 1 ... })");
+  const std::string unit = model.outputs().empty() ? "" : model.outputs()[0].unit;
+  if (controlled && c.amplitude_control().level().unit() != ResponseLevel::OUTPUT_UNIT && unit != "m/s^2")
+    p->add("control.amplitude_control.level.unit", "G",
+           "levels in g need an acceleration output, but the structure's first output is in `" + unit +
+               "`; measure acceleration or use unit: OUTPUT_UNIT");
 }
 
 // Only once the structure is valid: a window needs a period (or an explicit duration).
 void check_window_basis(const Scenario& s, ProblemList* p) {
+  const std::unique_ptr<StructuralModel> model = create_structural_model(s);
+  check_control_against_model(s, *model, p);
   if (s.control().window_duration() > 0) return;
-  if (create_structural_model(s)->excitation().frequency > 0) return;
+  if (model->excitation().frequency > 0) return;
   p->add("control.window_duration", "0",
          "the structure has no excitation frequency to cut windows by; give window_duration: 0.05 "
          "(s) or a sine translation in the scene's motion");
@@ -116,7 +214,13 @@ Scenario parse_scenario_text(const std::string& text, const std::string& origin)
 
 std::vector<SceneProblem> validate_scenario(const Scenario& s) {
   ProblemList p;
-  p.append(validate_scene(s.scene()), "scene.");
+  // A structure may run with an empty damper (no particle sets): its own damping, the
+  // controller's reference case. Every other scene rule still holds.
+  std::vector<SceneProblem> scene = validate_scene(s.scene());
+  scene.erase(std::remove_if(scene.begin(), scene.end(),
+                             [](const SceneProblem& q) { return q.field == "particles" && q.value == "(none)"; }),
+              scene.end());
+  p.append(scene, "scene.");
   const std::vector<SceneProblem> structure = validate_structure(s);
   p.append(structure, "");
   check_coupling(s.coupling(), &p);
@@ -135,6 +239,15 @@ Scenario prepared_scenario(Scenario s, const std::string& origin) {
 
 Scenario load_scenario_file(const std::string& path) {
   return prepared_scenario(parse_scenario_text(read_file(path), path), path);
+}
+
+Scenario load_case_scenario(const std::string& path, uint32_t case_index) {
+  const Scenario all = load_scenario_file(path);
+  const size_t cases = case_specs(all).size();
+  if (case_index >= cases)
+    throw SceneError(path + ": case " + std::to_string(case_index) + " asked for, but the scenario has " +
+                     std::to_string(cases) + " case(s) (levels x study values); check --case");
+  return prepared_scenario(case_scenario(all, case_index), path + " (case " + std::to_string(case_index) + ")");
 }
 
 }  // namespace pdsim

@@ -18,6 +18,9 @@ Scenario parse_scenario_text(const std::string& text, const std::string& origin)
 std::vector<SceneProblem> validate_scenario(const Scenario& scenario);
 // Reads, parses, validates and normalises the scene's directions (as load_scene_file does).
 Scenario load_scenario_file(const std::string& path);
+// The scenario of case `case_index` of the file (control/case_list.h); throws SceneError when
+// the file has fewer cases.
+Scenario load_case_scenario(const std::string& path, uint32_t case_index);
 // Validates and normalises a scenario built in code; throws SceneError naming `origin`.
 Scenario prepared_scenario(Scenario scenario, const std::string& origin);
 

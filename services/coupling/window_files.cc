@@ -28,13 +28,15 @@ void write_window_row(std::ostream& out, const WindowRecord& w) {
   out.flush();
 }
 
-void write_summary_json(const std::string& path, const ScenarioSummary& summary) {
+namespace {
+
+void write_json(const std::string& path, const google::protobuf::Message& message) {
   std::string json;
   google::protobuf::util::JsonPrintOptions options;
   options.add_whitespace = true;
   options.always_print_primitive_fields = true;
-  if (!google::protobuf::util::MessageToJsonString(summary, &json, options).ok())
-    throw std::runtime_error("summary.json: cannot serialise the summary");
+  if (!google::protobuf::util::MessageToJsonString(message, &json, options).ok())
+    throw std::runtime_error(path + ": cannot serialise the summary");
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
@@ -44,5 +46,10 @@ void write_summary_json(const std::string& path, const ScenarioSummary& summary)
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
     throw std::runtime_error("cannot rename `" + tmp + "` to `" + path + "`");
 }
+
+}  // namespace
+
+void write_summary_json(const std::string& path, const ScenarioSummary& summary) { write_json(path, summary); }
+void write_cases_summary_json(const std::string& path, const CasesSummary& summary) { write_json(path, summary); }
 
 }  // namespace pdsim

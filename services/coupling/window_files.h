@@ -13,5 +13,6 @@ void write_window_header(std::ostream& out);
 void write_window_row(std::ostream& out, const WindowRecord& w);  // flushes: nothing finished is lost
 // Written aside and renamed, so a reader (or a crash) never sees half a file.
 void write_summary_json(const std::string& path, const ScenarioSummary& summary);
+void write_cases_summary_json(const std::string& path, const CasesSummary& summary);
 
 }  // namespace pdsim

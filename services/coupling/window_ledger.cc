@@ -3,15 +3,18 @@
 #include "coupling/damper_losses.h"
 #include "coupling/window_stats.h"
 
+#include <algorithm>
+
 namespace pdsim {
 
 WindowLedger::WindowLedger(const StructuralModel& structure, double t_start)
     : start_(structure.energy()), excitation_(structure.excitation()), t_start_(t_start) {}
 
-void WindowLedger::add_exchange(double time, double measured, const EnergyLedger& interval) {
+void WindowLedger::add_exchange(double time, const StructuralModel& structure, const EnergyLedger& interval) {
   add_losses(&losses_, interval);
   times_.push_back(time);
-  values_.push_back(measured);
+  values_.push_back(structure.measured().at(0));
+  peak_strain_ = std::max(peak_strain_, structure.strain_energy());
 }
 
 WindowRecord WindowLedger::finish(uint32_t index, const StructuralModel& structure, double t_end,
@@ -36,6 +39,9 @@ WindowRecord WindowLedger::finish(uint32_t index, const StructuralModel& structu
   w.set_wall_work(losses_.wall_work());
   w.set_structure_energy_change(s1.stored - start_.stored);
   w.set_particle_energy_change(particle_energy_end - particle_start_);
+  w.set_peak_strain_energy(peak_strain_);
+  w.set_excitation_phase(excitation_.phase);
+  w.set_periods(excitation_.frequency * (t_end - t_start_));
   w.set_balance_residual(w.energy_in() - w.structural_damping() - w.damper().total() -
                          w.structure_energy_change() - w.particle_energy_change());
   return w;

@@ -17,8 +17,9 @@ class WindowLedger {
   WindowLedger(const StructuralModel& structure, double t_start);
 
   void set_particle_energy_start(double energy) { particle_start_ = energy; }
-  // One exchange: t_k+1, the first measured output at t_k+1, the Wrench(k+1) ledger.
-  void add_exchange(double time, double measured, const EnergyLedger& interval);
+  // One exchange: t_k+1, the structure at t_k+1 (its first measured output and strain energy),
+  // the Wrench(k+1) ledger.
+  void add_exchange(double time, const StructuralModel& structure, const EnergyLedger& interval);
   WindowRecord finish(uint32_t index, const StructuralModel& structure, double t_end,
                       double particle_energy_end) const;
 
@@ -29,6 +30,7 @@ class WindowLedger {
   double particle_start_ = 0;
   EnergyLedger losses_;
   std::vector<double> times_, values_;
+  double peak_strain_ = 0;
 };
 
 }  // namespace pdsim

@@ -12,3 +12,9 @@ pdsim_coupling_test(test_coupling_parts unit test_coupling_parts.cc)
 pdsim_coupling_test(test_scenario_errors unit test_scenario_errors.cc)
 # The coupled run against closed forms and converged runs.
 pdsim_coupling_test(test_coupled_physics validation test_coupled_physics.cc)
+# The modal model: cantilever modes against Euler-Bernoulli, one mode against sdof, steady
+# state, energy, checkpoints; its validation messages.
+pdsim_coupling_test(test_modal_structure unit test_modal_structure.cc)
+pdsim_coupling_test(test_modal_errors unit test_modal_errors.cc)
+# The modal model coupled: one mode equals the sdof run, the energy balance with a turning box.
+pdsim_coupling_test(test_modal_coupled validation test_modal_coupled.cc)

@@ -12,3 +12,6 @@ add_dependencies(test_cli pdsim-dem)
 # Restart bit for bit and run-to-run reproducibility, on the CUDA backend too.
 pdsim_gpu_copy(test_checkpoint)
 pdsim_gpu_copy(test_determinism)
+# The MBDyn socket protocol against a scripted peer (no MBDyn needed).
+pdsim_test(test_mbc_codec unit test_mbc_codec.cc)
+target_link_libraries(test_mbc_codec PRIVATE pdsim_builtin_models)

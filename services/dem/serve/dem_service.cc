@@ -39,7 +39,7 @@ class DemService {
   int run() {
     base_.status(wire::ServiceStatus::STARTING, 0, "waiting for the case assignment");
     const wire::CaseAssignment assignment = base_.await_assignment();
-    const Scenario scenario = load_scenario_file(assignment.scene_path());
+    const Scenario scenario = load_case_scenario(assignment.scene_path(), base_.args().case_id);
     structure_peer_ = structure_service_name(scenario);
     const double timeout = scenario.coupling().step_timeout() > 0 ? scenario.coupling().step_timeout() : 30;
     step_timeout_ = seconds(timeout);

@@ -1,0 +1,371 @@
+#include "adapters/mbdyn/mbdyn_structure.h"
+
+#include <spdlog/spdlog.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <ostream>
+#include <stdexcept>
+
+#include "adapters/mbdyn/mbdyn_input.h"
+#include "adapters/mbdyn/mbdyn_scenario.h"
+#include "adapters/sdk/binary_io.h"
+#include "adapters/sdk/problems.h"
+#include "adapters/sdk/registry.h"
+#include "dem/core/cavity_model.h"
+
+namespace pdsim {
+namespace {
+
+namespace fs = std::filesystem;
+using mbdyn::MbcCode;
+constexpr double kTwoPi = 6.283185307179586476925;
+constexpr char kMagic[] = "pdsim-mbdyn-checkpoint-1";
+
+V3d at3(const std::vector<double>& v, size_t i) { return {v[3 * i], v[3 * i + 1], v[3 * i + 2]}; }
+void put3(std::vector<double>* v, size_t i, const V3d& x) {
+  (*v)[3 * i] += x.x;
+  (*v)[3 * i + 1] += x.y;
+  (*v)[3 * i + 2] += x.z;
+}
+
+Mat3d multiply(const Mat3d& a, const Mat3d& b, bool transpose_b) {
+  Mat3d c;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      c.m[i][j] = 0;
+      for (int k = 0; k < 3; ++k) c.m[i][j] += a.m[i][k] * (transpose_b ? b.m[j][k] : b.m[k][j]);
+    }
+  return c;
+}
+
+// The rotation vector of a (small) rotation matrix, for the moment's work over one step.
+V3d rotation_vector(const Mat3d& r) {
+  const V3d axis2{r.m[2][1] - r.m[1][2], r.m[0][2] - r.m[2][0], r.m[1][0] - r.m[0][1]};  // 2 sin(phi) n
+  const double s = 0.5 * norm(axis2), c = 0.5 * (r.m[0][0] + r.m[1][1] + r.m[2][2] - 1);
+  const double phi = std::atan2(s, c);
+  return s < 1e-300 ? axis2 * 0.5 : axis2 * (0.5 * phi / s);
+}
+
+// A unix socket left by an earlier run: remove it when nobody listens, refuse otherwise.
+void clear_stale_socket(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) return;
+  if (!S_ISSOCK(st.st_mode))
+    throw std::runtime_error("`" + path + "` (MBDyn's socket path) exists and is not a socket; remove it or choose another path");
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  std::strncpy(addr.sun_path, path.c_str(), sizeof addr.sun_path - 1);
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  const bool live = fd >= 0 && ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+  if (fd >= 0) ::close(fd);
+  if (live)
+    throw std::runtime_error("another program (an MBDyn of another run?) is listening on `" + path +
+                             "`; stop it or give this run another socket path in the MBDyn input");
+  spdlog::warn("mbdyn: removing the socket `{}` left by an earlier run (nobody listens on it)", path);
+  fs::remove(path);
+}
+
+bool close_enough(const std::vector<double>& a, const std::vector<double>& b, double rtol) {
+  double scale = 0, diff = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    scale = std::max({scale, std::fabs(a[i]), std::fabs(b[i])});
+    diff = std::max(diff, std::fabs(a[i] - b[i]));
+  }
+  return diff <= rtol * scale;
+}
+
+bool same_kinematics(const mbdyn::NodalKinematics& a, const mbdyn::NodalKinematics& b, double rtol) {
+  return close_enough(a.x, b.x, rtol) && close_enough(a.rotation, b.rotation, rtol) && close_enough(a.v, b.v, rtol) &&
+         close_enough(a.omega, b.omega, rtol) && close_enough(a.a, b.a, rtol) &&
+         close_enough(a.omega_dot, b.omega_dot, rtol);
+}
+
+}  // namespace
+
+BodyKinematics point_kinematics(const MbdynNodeState& n, const V3d& offset) {
+  const V3d r = n.R.apply(offset);
+  BodyKinematics k;
+  k.position = n.x + r;
+  k.velocity = n.v + cross(n.omega, r);
+  k.acceleration = n.a + cross(n.omega_dot, r) + cross(n.omega, cross(n.omega, r));
+  k.rotation = n.R;
+  k.omega = n.omega;
+  k.alpha = n.omega_dot;
+  return k;
+}
+
+std::vector<SceneProblem> MbdynStructure::validate(const Scenario& s) { return mbdyn::validate_mbdyn(s); }
+
+MbdynStructure::MbdynStructure(const Scenario& s) {
+  const MbdynModel& m = s.structure().mbdyn();
+  tight_ = m.coupling() == MbdynModel::TIGHT;
+  time_step_ = m.time_step();
+  if (m.tight_tolerance() > 0) tolerance_ = m.tight_tolerance();
+  if (m.tight_max_iterations() > 0) max_iterations_ = m.tight_max_iterations();
+  labels_ = mbdyn::node_labels(m);
+  auto index = [&](uint32_t label) {
+    return static_cast<size_t>(std::find(labels_.begin(), labels_.end(), label) - labels_.begin());
+  };
+  for (const MbdynBodyNode& d : m.damper()) {
+    int b = 0;
+    while (s.scene().body(b).name() != d.body()) ++b;
+    dampers_.push_back({d.body(), b, index(d.node()), to_v3(d.offset())});
+  }
+  for (const uint32_t n : m.excitation().node()) excitation_nodes_.push_back(index(n));
+  excitation_direction_ = unit(to_v3(m.excitation().direction()));
+  amplitude_ = m.excitation().amplitude();
+  frequency_ = m.excitation().frequency();
+  phase_ = m.excitation().phase();
+  measurement_node_ = index(m.measurement().node());
+  measurement_offset_ = to_v3(m.measurement().offset());
+  measurement_direction_ = unit(to_v3(m.measurement().direction()));
+  input_ = mbdyn::input_path(m);
+  prefix_ = mbdyn::output_prefix(s);
+  log_ = prefix_ + ".log";
+  connect_only_ = m.connect_only();
+  connect_timeout_ = m.connect_timeout() > 0 ? m.connect_timeout() : 60;
+  socket_ = m.socket_path();
+}
+
+// MBDyn starts at the first call that needs it (preload or advance): the orchestrator and the
+// validator build models too, only to ask for their bodies, outputs and excitation.
+void MbdynStructure::start() {
+  if (started_) return;
+  if (process_ || channel_) fail("MBDyn failed to start earlier in this run");
+  MbdynModel m;
+  m.set_input_file(input_);
+  m.set_socket_path(socket_);
+  const std::string socket = mbdyn::socket_path(m, mbdyn::scan_mbdyn_input(input_).force.path);
+  if (!connect_only_) {
+    clear_stale_socket(socket);
+    process_ = std::make_unique<mbdyn::MbdynProcess>(input_, prefix_, fs::path(input_).parent_path().string());
+    spdlog::info("mbdyn: started {} -f {} (log {})", process_->executable(), input_, log_);
+  }
+  try {
+    channel_ = std::make_unique<mbdyn::MbcChannel>(mbdyn::connect_unix(socket, connect_timeout_, [this] { alive(); }),
+                                                   [this] { alive(); });
+    mbdyn::MbcLayout layout;
+    layout.nodes = static_cast<uint32_t>(labels_.size());
+    channel_->negotiate(layout);
+  } catch (const std::exception& e) {
+    fail(e.what());
+  }
+  receive_expecting_data("the initial kinematics");
+  // MBDyn lists the nodes in its input's order; pdsim finds each by label.
+  for (const uint32_t label : labels_) {
+    const auto it = std::find(last_.labels.begin(), last_.labels.end(), label);
+    if (it == last_.labels.end())
+      fail("MBDyn's external structural force does not list node " + std::to_string(label) +
+           " that the scenario names; list exactly the nodes of structure.mbdyn (dampers, excitation, measurement)");
+    wire_index_.push_back(static_cast<size_t>(it - last_.labels.begin()));
+  }
+  now_ = start_ = states(last_);
+  started_ = true;
+}
+
+MbdynStructure::~MbdynStructure() {
+  try {
+    if (channel_ && owe_reply_) channel_->reply(MbcCode::kAbort);  // stop at the end of this step
+    channel_.reset();  // MBDyn sees the socket close after its last step
+    if (process_ && !process_->wait_exit(10))
+      spdlog::warn("mbdyn: MBDyn did not exit within 10 s of the end; stopped it ({})", log_);
+  } catch (const std::exception& e) {
+    spdlog::warn("mbdyn: while ending MBDyn: {}", e.what());
+  }
+}
+
+void MbdynStructure::alive() {
+  if (process_) process_->check_running();
+}
+
+void MbdynStructure::fail(const std::string& what) const {
+  std::string msg = what.rfind("mbdyn: ", 0) == 0 ? what : "mbdyn: " + what;
+  if (process_ && msg.find(process_->log_path()) == std::string::npos) msg += "; " + process_->where_to_look();
+  if (!process_) msg += " (input " + input_ + "; MBDyn was started outside pdsim: see its own log)";
+  throw std::runtime_error(msg);
+}
+
+void MbdynStructure::receive_expecting_data(const char* when) {
+  MbcCode code;
+  try {
+    code = channel_->receive(&last_);
+  } catch (const std::exception& e) {
+    fail(std::string(e.what()) + " (waiting for " + when + " at t = " + number_text(t_) + " s)");
+  }
+  if (code == MbcCode::kAbort)
+    fail("MBDyn ended its simulation at t = " + number_text(t_) + " s while pdsim waited for " + when +
+         "; if it reached its `final time`, set `final time: forever;` (pdsim ends it) or a later time");
+  owe_reply_ = true;
+}
+
+std::vector<MbdynNodeState> MbdynStructure::states(const mbdyn::NodalKinematics& k) const {
+  std::vector<MbdynNodeState> out;
+  for (size_t i = 0; i < labels_.size(); ++i) {
+    const size_t w = wire_index_.empty() ? i : wire_index_[i];
+    MbdynNodeState n;
+    n.x = at3(k.x, w);
+    n.v = at3(k.v, w);
+    n.a = at3(k.a, w);
+    n.omega = at3(k.omega, w);
+    n.omega_dot = at3(k.omega_dot, w);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) n.R.m[r][c] = k.rotation[9 * w + static_cast<size_t>(r + 3 * c)];  // column-major
+    out.push_back(n);
+  }
+  return out;
+}
+
+V3d MbdynStructure::excitation_force(double t) const {
+  return excitation_direction_ * (amplitude_ * std::sin(kTwoPi * frequency_ * t + phase_));
+}
+
+mbdyn::NodalForces MbdynStructure::forces(const std::vector<BodyWrench>& w, double t) const {
+  mbdyn::NodalForces f;
+  f.labels = last_.labels;
+  f.f.assign(3 * labels_.size(), 0.0);
+  f.m.assign(3 * labels_.size(), 0.0);
+  for (size_t d = 0; d < dampers_.size(); ++d) {
+    const size_t wi = wire_index_[dampers_[d].node];
+    const V3d r = now_[dampers_[d].node].R.apply(dampers_[d].offset);
+    put3(&f.f, wi, w.at(d).force);
+    put3(&f.m, wi, w.at(d).moment + cross(r, w.at(d).force));  // about the node
+  }
+  for (const size_t n : excitation_nodes_) put3(&f.f, wire_index_[n], excitation_force(t));
+  return f;
+}
+
+// TIGHT: reply "not converged" with the same forces until two successive MBDyn iterates agree,
+// then "converged": the last iterate is the converged state.
+void MbdynStructure::iterate_tight(const mbdyn::NodalForces& f, const char* when) {
+  for (uint32_t it = 0;; ++it) {
+    const mbdyn::NodalKinematics previous = last_;
+    channel_->reply(MbcCode::kRegularData, f);
+    owe_reply_ = false;
+    receive_expecting_data(when);
+    if (same_kinematics(previous, last_, tolerance_)) {
+      channel_->reply(MbcCode::kRegularDataAndGotoNextStep, f);
+      owe_reply_ = false;
+      return;
+    }
+    if (it + 1 >= max_iterations_)
+      fail("MBDyn's iterates did not settle within " + std::to_string(max_iterations_) + " iterations at t = " +
+           number_text(t_) + " s (structure.mbdyn.tight_tolerance " + number_text(tolerance_) +
+           "); raise tight_max_iterations or the tolerance, or check the model");
+  }
+}
+
+void MbdynStructure::settle_initial(const std::vector<BodyWrench>& w) {
+  if (initial_done_) return;
+  initial_done_ = true;
+  const mbdyn::NodalForces f = forces(w, t_);
+  if (tight_) {
+    iterate_tight(f, "the initial-derivatives iterations");
+  } else {
+    channel_->reply(MbcCode::kRegularDataAndGotoNextStep, f);  // LOOSE: always "converged"
+    owe_reply_ = false;
+  }
+}
+
+void MbdynStructure::preload(const std::vector<BodyWrench>& wrenches) {
+  start();
+  settle_initial(wrenches);
+}
+
+std::vector<BodyKinematics> MbdynStructure::advance(double dt, const std::vector<BodyWrench>& w) {
+  if (std::fabs(dt - time_step_) > 1e-9 * time_step_)
+    fail("the coupling advances by " + number_text(dt) + " s but MBDyn's time step (" + input_ + ") is " +
+         number_text(time_step_) + " s; make structure.mbdyn.time_step = scene.time_step.absolute x coupling.dem_steps_per_exchange");
+  start();
+  if (!initial_done_) settle_initial(w);
+  const std::vector<MbdynNodeState> before = now_;
+  const double t0 = t_;
+  if (tight_) {
+    // The step [t, t + dt] with the wrench held, the sine at the step's end (MBDyn's residual).
+    receive_if_needed();
+    iterate_tight(forces(w, t_ + dt), "the next step's iterations");
+  } else {
+    // LOOSE: MBDyn waits with its prediction for t; the wrench of the interval ending at t
+    // acts on its step to t; it then predicts t + dt.
+    if (owe_reply_) {
+      channel_->reply(MbcCode::kRegularDataAndGotoNextStep, forces(w, t_));
+      owe_reply_ = false;
+      book_energy(w, prev_, now_, t_ - dt, t_);
+    }
+    receive_expecting_data("the predicted kinematics of the next step");
+  }
+  prev_ = before;
+  t_ += dt;
+  now_ = states(last_);
+  if (tight_) book_energy(w, before, now_, t0, t_);
+  return kinematics();
+}
+
+void MbdynStructure::receive_if_needed() {
+  if (!owe_reply_) receive_expecting_data("the next step's prediction");
+}
+
+void MbdynStructure::book_energy(const std::vector<BodyWrench>& w, const std::vector<MbdynNodeState>& a,
+                                 const std::vector<MbdynNodeState>& b, double t0, double t1) {
+  if (a.empty() || b.empty()) return;
+  for (size_t d = 0; d < dampers_.size(); ++d) {
+    const Damper& dm = dampers_[d];
+    const BodyKinematics ka = point_kinematics(a[dm.node], dm.offset), kb = point_kinematics(b[dm.node], dm.offset);
+    const V3d turn = rotation_vector(multiply(kb.rotation, ka.rotation, true));
+    energy_.damper_work += dot(w.at(d).force, kb.position - ka.position) + dot(w.at(d).moment, turn);
+  }
+  for (const size_t n : excitation_nodes_)
+    energy_.input += 0.5 * (t1 - t0) * (dot(excitation_force(t0), a[n].v) + dot(excitation_force(t1), b[n].v));
+}
+
+std::vector<StructuralBody> MbdynStructure::bodies() const {
+  std::vector<StructuralBody> out;
+  for (const Damper& d : dampers_) out.push_back({d.body, d.scene_body});
+  return out;
+}
+
+// Each body's frame is the world frame at t = 0 and turns with its node; positions are
+// displacements from t = 0.
+std::vector<BodyKinematics> MbdynStructure::kinematics() const {
+  std::vector<BodyKinematics> out;
+  if (now_.empty()) return std::vector<BodyKinematics>(dampers_.size());  // MBDyn not started yet
+  for (const Damper& d : dampers_) {
+    BodyKinematics k = point_kinematics(now_[d.node], d.offset);
+    const BodyKinematics k0 = point_kinematics(start_[d.node], d.offset);
+    k.position = k.position - k0.position;
+    k.rotation = multiply(k.rotation, k0.rotation, true);
+    out.push_back(k);
+  }
+  return out;
+}
+
+std::vector<double> MbdynStructure::measured() const {
+  if (now_.empty()) return {0.0};
+  return {dot(point_kinematics(now_[measurement_node_], measurement_offset_).acceleration, measurement_direction_)};
+}
+
+void MbdynStructure::set_excitation(double amplitude, double frequency) {
+  amplitude_ = amplitude;
+  frequency_ = frequency;
+}
+
+void MbdynStructure::checkpoint(std::ostream& out) const {
+  out.write(kMagic, sizeof kMagic);
+  for (double v : {t_, amplitude_, frequency_, energy_.input, energy_.damper_work}) put(out, v);
+}
+
+void MbdynStructure::restore(std::istream&) {
+  throw std::runtime_error("mbdyn: an MBDyn run cannot be restored from a checkpoint (MBDyn's state does not "
+                           "travel over its socket); run the scenario again from the start");
+}
+
+PDSIM_REGISTER_STRUCTURAL_MODEL("mbdyn", MbdynStructure)
+
+}  // namespace pdsim

@@ -1,0 +1,221 @@
+#include "case_runner.h"
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+
+#include "adapters/sdk/registry.h"
+#include "control/case_driver.h"
+#include "control/case_results.h"
+#include "coupling/coupled_run.h"
+#include "cosim/await.h"
+#include "cosim/service_args.h"
+
+namespace pdsim::orchestrator {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+std::atomic<int> g_signal{0};
+std::mutex g_console;
+
+transport::ReaderOptions only(uint32_t case_id) {
+  transport::ReaderOptions o;
+  o.case_id = case_id;
+  return o;
+}
+
+}  // namespace
+
+bool interrupted() { return g_signal != 0; }
+void note_interrupt(int signal) { g_signal = signal; }
+
+CaseRunner::CaseRunner(const Scenario& case_scenario, const CaseSpec& spec, const CaseContext& context,
+                       transport::Participant& participant)
+    : scenario_(case_scenario),
+      spec_(spec),
+      context_(context),
+      structure_service_(cosim::structure_service_name(case_scenario)),
+      participant_(participant),
+      assignments_(participant),
+      commands_(participant),
+      statuses_(participant, only(spec.index)),
+      setups_(participant, only(spec.index)),
+      results_(participant, only(spec.index)),
+      files_(context.dir) {
+  summary_.set_case_label(spec.label);
+  summary_.set_case_index(spec.index);
+}
+
+void CaseRunner::say(const std::string& line) const {
+  const std::lock_guard<std::mutex> lock(g_console);
+  std::printf("%s%s\n", context_.tag_lines ? ("[case " + std::to_string(spec_.index) + "] ").c_str() : "", line.c_str());
+  std::fflush(stdout);
+}
+
+void CaseRunner::run() {
+  launch();
+  assign(cosim::kDemService, wire::PARTICLE_SOLVER);
+  assign(structure_service_, wire::STRUCTURE);
+  const cosim::CouplingSetup setup = await(setups_, cosim::kDemService, 0, 600s, "the particle solver's setup");
+  std::unique_ptr<StructuralModel> model = create_structural_model(scenario_);
+  const CouplingPlan plan = plan_coupling(scenario_, *model, setup.dem_time_step());
+  summary_.set_scenario(scenario_.name());
+  summary_.set_structure_model(structural_model_name(scenario_));
+  summary_.set_scheme(scheme_name(plan.scheme));
+  summary_.set_dem_steps_per_exchange(plan.dem_steps_per_exchange);
+  summary_.set_exchange_interval(plan.interval);
+  summary_.set_dem_time_step(setup.dem_time_step());
+  summary_.set_particles(setup.particles());
+  char line[512];
+  std::snprintf(line, sizeof line, "%s: %llu particles, dt %.4g s, %u DEM steps per exchange (%s), %llu exchanges per window%s",
+                spec_.label.c_str(), static_cast<unsigned long long>(setup.particles()), setup.dem_time_step(),
+                plan.dem_steps_per_exchange, scheme_name(plan.scheme).c_str(),
+                static_cast<unsigned long long>(plan.exchanges_per_window),
+                scenario_.control().has_amplitude_control() || scenario_.control().has_sweep()
+                    ? " (first frequency)" : (", " + std::to_string(plan.windows) + " windows").c_str());
+  say(line);
+  files_.write_summary(summary_);
+
+  // Both services read commands (the DEM only for STOP): a volatile command written before
+  // they subscribed would reach no one.
+  // Other cases' services count as readers too: wait for this case's structure to be READY
+  // (it subscribed to commands when it started, long before; the DEM before its setup).
+  await_ready(structure_service_);
+  if (!commands_.wait_for_readers(2, 60s)) throw RunFailed("the services never subscribed to WindowCommand", 1);
+  CaseDriver driver(case_settings(scenario_, *model, plan.interval, plan.windows));
+  const std::string excitation_unit = model->excitation().unit, output_unit = model->outputs().at(0).unit;
+  uint64_t step = 0;
+  uint32_t window = 0;
+  while (!driver.done()) {
+    const WindowRequest request = driver.next();
+    command(wire::WindowCommand::CONTINUE, step, window, request);
+    const cosim::WindowResult result =
+        await(results_, structure_service_, step + request.exchanges, 3600s, "the end of window " + std::to_string(window));
+    const WindowRecord& w = result.record();
+    driver.record(w);
+    *summary_.add_window() = w;
+    summary_.set_exchanges(result.header().step());
+    record_case_results(driver, spec_, excitation_unit, output_unit, &summary_);
+    files_.add_window(w);
+    files_.write_summary(summary_);
+    std::snprintf(line, sizeof line, "window %2u  t %.4f-%.4f s  f %.4g Hz  excitation %.4g %s  rms %.5g  in %.4g J  damper %.4g J  residual %.2g J%s",
+                  w.index(), w.t_start(), w.t_end(), w.frequency(), w.excitation_amplitude(), excitation_unit.c_str(),
+                  w.response_rms(), w.energy_in(), w.damper().total(), w.balance_residual(),
+                  summary_.control_size() > 0 && summary_.control(summary_.control_size() - 1).action() == "ACCEPT" ? "  accepted" : "");
+    say(line);
+    step += request.exchanges;
+    ++window;
+  }
+  command(wire::WindowCommand::STOP, step, window, WindowRequest{});
+  for (const std::string& s : children_.stop(10s)) say(s + " did not stop by itself; signalled");
+  for (int i = 0; i < summary_.point_size(); ++i) say(point_line(summary_.point(i), static_cast<size_t>(i)));
+  if (!driver.failure().empty()) {
+    summary_.set_completed(false);
+    files_.write_summary(summary_);
+    throw RunFailed("amplitude control: " + driver.failure(), 1);
+  }
+  summary_.set_completed(true);
+  files_.write_summary(summary_);
+}
+
+void CaseRunner::fail(const std::string& why) {
+  children_.stop(0ms);
+  summary_.set_completed(false);
+  summary_.set_stopped_because(why);
+  files_.write_summary(summary_);
+}
+
+void CaseRunner::launch() {
+  const std::string dir = Children::executable_dir();
+  std::vector<std::string> common{"--run-id", context_.run_id, "--case", std::to_string(spec_.index)};
+  if (!context_.options->dds_config.empty()) {
+    common.push_back("--dds-config");
+    common.push_back(fs::absolute(context_.options->dds_config).string());
+  }
+  if (scenario_.services().dem().mode() == ServiceLaunch::LOCAL) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), {"--service", cosim::kDemService, "--backend", context_.options->backend});
+    const Child& c = children_.start(cosim::kDemService, dir + "/pdsim-dem-serve", args);
+    say("started " + c.service + " (pid " + std::to_string(c.pid) + ")");
+  }
+  if (scenario_.services().structure().mode() == ServiceLaunch::LOCAL) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), {"--service", structure_service_});
+    const Child& c = children_.start(structure_service_, dir + "/pdsim-adapter", args);
+    say("started " + c.service + " (pid " + std::to_string(c.pid) + ")");
+  }
+}
+
+void CaseRunner::assign(const std::string& service, wire::Role role) {
+  wire::CaseAssignment a;
+  *a.mutable_header() = participant_.header(spec_.index, 0);
+  a.set_role(role);
+  a.set_service(service);
+  a.set_scene_path(context_.scenario_path);
+  assignments_.write(a);
+}
+
+void CaseRunner::command(wire::WindowCommand::Action action, uint64_t step, uint32_t window, const WindowRequest& r) {
+  wire::WindowCommand c;
+  *c.mutable_header() = participant_.header(spec_.index, step, window);
+  c.set_action(action);
+  c.set_amplitude(r.amplitude);
+  c.set_frequency(r.frequency);
+  c.set_exchanges(r.exchanges);
+  commands_.write(c);
+}
+
+void CaseRunner::await_ready(const std::string& service) {
+  const auto until = std::chrono::steady_clock::now() + cosim::kStartupTimeout;
+  while (std::chrono::steady_clock::now() < until) {
+    watch();
+    const auto it = last_status_.find(service);
+    if (it != last_status_.end() && it->second.state() == wire::ServiceStatus::READY) return;
+    statuses_.wait_until(std::chrono::steady_clock::now() + 50ms);
+  }
+  throw RunFailed(service + " never reported READY", 1);
+}
+
+// Ends the case if a child died or a service reported FAILED (naming it and its step).
+void CaseRunner::watch() {
+  if (interrupted()) throw RunFailed("interrupted by signal " + std::to_string(g_signal.load()), 1);
+  for (const wire::ServiceStatus& s : statuses_.take()) last_status_[s.header().sender()] = s;
+  for (const auto& [service, s] : last_status_)
+    if (s.state() == wire::ServiceStatus::FAILED) {
+      const bool guard = s.message().rfind("guard:", 0) == 0;
+      throw RunFailed(service + " failed at step " + std::to_string(s.header().step()) + ": " + s.message(), guard ? 3 : 1);
+    }
+  if (std::optional<Child> dead = children_.reap()) {
+    std::string why = dead->service + " (pid " + std::to_string(dead->pid) + ") " + describe_exit(dead->status);
+    const auto it = last_status_.find(dead->service);
+    if (it != last_status_.end()) why += "; its last reported step: " + std::to_string(it->second.header().step());
+    // The surviving peer sees the loss within a liveliness lease and says which step it was
+    // waiting for: give it two leases to say so.
+    const auto until = std::chrono::steady_clock::now() + 2 * transport::kLivelinessLease;
+    while (std::chrono::steady_clock::now() < until) {
+      for (const wire::ServiceStatus& s : statuses_.take()) last_status_[s.header().sender()] = s;
+      for (const auto& [service, s] : last_status_)
+        if (service != dead->service && s.state() == wire::ServiceStatus::FAILED)
+          throw RunFailed(why + "; " + service + " at step " + std::to_string(s.header().step()) + ": " + s.message(), 1);
+      statuses_.wait_until(std::chrono::steady_clock::now() + 50ms);
+    }
+    throw RunFailed(why, 1);
+  }
+}
+
+template <class Msg>
+Msg CaseRunner::await(transport::Reader<Msg>& reader, const std::string& peer, uint64_t step,
+                      std::chrono::seconds timeout, const std::string& what) {
+  std::optional<Msg> m = cosim::await_step(reader, context_.run_id, peer, spec_.index, step, timeout, [&] {
+    watch();  // throws on a failure
+    return false;
+  });
+  if (!m) throw RunFailed("stopped while waiting for " + what, 1);
+  return *m;
+}
+
+}  // namespace pdsim::orchestrator

@@ -1,0 +1,76 @@
+// One case of a run over DDS: launch its particle solver and structure service (`--case k`),
+// assign the case, drive the window handshake as the case driver decides (amplitude control,
+// sweep), write the case's results as they come, stop the services. Several CaseRunners run at
+// once in one orchestrator (one thread each), sharing its DDS participant; every reader takes
+// only its own case.
+#pragma once
+
+#include <chrono>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "children.h"
+#include "control/case_list.h"
+#include "cosim/topics.h"
+#include "results_files.h"
+#include "run_command.h"
+#include "scenario.pb.h"
+
+namespace pdsim::orchestrator {
+
+// An error that ends a case (or, before any case starts, the run); `code` is the exit code.
+struct RunFailed : std::runtime_error {
+  RunFailed(const std::string& what, int exit_code) : std::runtime_error(what), code(exit_code) {}
+  int code;
+};
+
+// Set from the signal handler: every case stops at its next wait slice.
+bool interrupted();
+void note_interrupt(int signal);
+
+struct CaseContext {
+  const RunOptions* options = nullptr;
+  std::string scenario_path;  // absolute: what the services load
+  std::string run_id;
+  std::string dir;            // the case's results directory
+  bool tag_lines = false;     // prefix console lines with the case (several at once)
+};
+
+class CaseRunner {
+ public:
+  CaseRunner(const Scenario& case_scenario, const CaseSpec& spec, const CaseContext& context,
+             transport::Participant& participant);
+  // Runs the case to its end; throws RunFailed (the services are stopped, the summary says why).
+  void run();
+  void fail(const std::string& why);
+  ScenarioSummary& summary() { return summary_; }
+
+ private:
+  void launch();
+  void assign(const std::string& service, wire::Role role);
+  void command(wire::WindowCommand::Action action, uint64_t step, uint32_t window, const WindowRequest& r);
+  void watch();
+  void await_ready(const std::string& service);
+  template <class Msg>
+  Msg await(transport::Reader<Msg>& reader, const std::string& peer, uint64_t step,
+            std::chrono::seconds timeout, const std::string& what);
+  void say(const std::string& line) const;
+
+  Scenario scenario_;
+  CaseSpec spec_;
+  CaseContext context_;
+  std::string structure_service_;
+  transport::Participant& participant_;
+  transport::Writer<wire::CaseAssignment> assignments_;
+  transport::Writer<wire::WindowCommand> commands_;
+  transport::Reader<wire::ServiceStatus> statuses_;
+  transport::Reader<cosim::CouplingSetup> setups_;
+  transport::Reader<cosim::WindowResult> results_;
+  Children children_;
+  std::map<std::string, wire::ServiceStatus> last_status_;
+  ResultsFiles files_;
+  ScenarioSummary summary_;
+};
+
+}  // namespace pdsim::orchestrator

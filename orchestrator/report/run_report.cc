@@ -1,0 +1,192 @@
+#include "report/run_report.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace pdsim::orchestrator {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string num(double v, const char* format = "%.4g") {
+  char b[48];
+  std::snprintf(b, sizeof b, format, v);
+  return b;
+}
+
+std::string zeta(double z) { return z > 0 ? num(z, "%.5f") : "—"; }
+
+std::string status(const ScenarioSummary& c) {
+  if (c.completed()) return "done";
+  return c.stopped_because().empty() ? "not run" : "FAILED";
+}
+
+std::ofstream open(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write `" + path + "`; check the run directory");
+  out.precision(10);
+  return out;
+}
+
+// One block per case (gnuplot `index`): f, |H|, phase (deg), rms, amplitude.
+void write_points(const CasesSummary& run, const std::string& path) {
+  std::ofstream out = open(path);
+  for (const ScenarioSummary& c : run.cases()) {
+    out << "# " << c.case_label() << "\n";
+    for (const OperatingPoint& p : c.point())
+      out << p.frequency() << ' ' << p.frf_magnitude() << ' ' << p.frf_phase() * 180 / M_PI << ' '
+          << p.response_rms() << ' ' << p.excitation_amplitude() << ' ' << p.damping_ratio_energy() << "\n";
+    out << "\n\n";
+  }
+}
+
+// One block per case: window, rms / target, amplitude.
+void write_control(const CasesSummary& run, const std::string& path) {
+  std::ofstream out = open(path);
+  for (const ScenarioSummary& c : run.cases()) {
+    out << "# " << c.case_label() << "\n";
+    for (const ControlStep& s : c.control())
+      out << s.window() << ' ' << (c.target_rms() > 0 ? s.response_rms() / c.target_rms() : s.response_rms()) << ' '
+          << s.amplitude() << "\n";
+    out << "\n\n";
+  }
+}
+
+// Per case at its peak point: level (or case index), per-cycle losses by mechanism, zetas.
+void write_levels(const CasesSummary& run, const std::string& path) {
+  std::ofstream out = open(path);
+  out << "# x label normal tangential sliding rolling zeta_energy zeta_half_power zeta_fit\n";
+  for (const ScenarioSummary& c : run.cases()) {
+    const Identification& id = c.identification();
+    const OperatingPoint* peak = nullptr;
+    for (const OperatingPoint& p : c.point())
+      if (p.frequency() == id.peak_frequency()) peak = &p;
+    const double x = c.target_rms() > 0 ? c.target_rms() / (run.level_unit() == "g" ? 9.80665 : 1) : c.case_index();
+    const DamperDissipation d = peak ? peak->damper_per_cycle() : DamperDissipation{};
+    out << x << " \"" << c.case_label() << "\" " << d.normal_damping() << ' ' << d.tangential_damping() << ' '
+        << d.sliding_friction() << ' ' << d.rolling() << ' ' << id.energy_damping_ratio() << ' '
+        << id.half_power_damping_ratio() << ' ' << id.fit_damping_ratio() << "\n";
+  }
+}
+
+// "plot 'file' index 0 using U title 'case 0', '' index 1 ...": one clause per case.
+std::string per_case(const CasesSummary& run, const std::string& file, const std::string& using_style) {
+  std::string clauses;
+  for (int i = 0; i < run.cases_size(); ++i) {
+    std::string label = run.cases(i).case_label();
+    for (char& ch : label) ch = ch == '\'' ? ' ' : ch;
+    clauses += std::string(i ? ", " : "plot ") + (i ? "''" : "'" + file + "'") + " index " + std::to_string(i) + " using " +
+               using_style + " title '" + label + "'";
+  }
+  return clauses + "\n";
+}
+
+std::string plot_script(const CasesSummary& run, const std::string& dir, bool several) {
+  std::ostringstream g;
+  const std::string d = dir + "/plots/";
+  g << "set terminal pngcairo size 1000,700 noenhanced\nset grid\nset key outside right\n";
+  g << "set output '" << dir << "/frf.png'\nset multiplot layout 2,1 title 'FRF at controlled amplitude'\n"
+    << "set ylabel '|H| (response / excitation)'\n" << per_case(run, d + "points.dat", "1:2 with linespoints")
+    << "set xlabel 'frequency (Hz)'\nset ylabel 'phase (deg)'\n" << per_case(run, d + "points.dat", "1:3 with linespoints")
+    << "unset multiplot\nunset xlabel\n";
+  g << "set output '" << dir << "/control.png'\nset multiplot layout 2,1 title 'amplitude control, window by window'\n"
+    << "set ylabel 'RMS / target'\n" << per_case(run, d + "control.dat", "1:2 with lines")
+    << "set xlabel 'window'\nset ylabel 'excitation amplitude'\n" << per_case(run, d + "control.dat", "1:3 with lines")
+    << "unset multiplot\nunset xlabel\n";
+  g << "set output '" << dir << "/damping.png'\nset title 'damping ratio against level'\nset xlabel '"
+    << (several ? "level (or case)" : "case") << "'\nset ylabel 'damping ratio'\n"
+    << "plot '" << d << "levels.dat' using 1:7 with linespoints title 'energy (at the peak)', '' using 1:8 "
+    << "with linespoints title 'half-power', '' using 1:9 with linespoints title 'SDOF fit'\n";
+  g << "set output '" << dir << "/energy.png'\nset title 'energy dissipated per cycle in the damper, by mechanism (at the peak)'\n"
+    << "set ylabel 'J per cycle'\nset style data histograms\nset style histogram rowstacked\nset style fill solid 0.8\n"
+    << "set xtics rotate by -30\nplot '" << d << "levels.dat' using 3:xtic(2) title 'normal damping', '' using 4 "
+    << "title 'tangential damping', '' using 5 title 'sliding friction', '' using 6 title 'rolling'\n";
+  return g.str();
+}
+
+// Runs gnuplot; "" on success, else why the plots are missing.
+std::string make_plots(const CasesSummary& run, const std::string& dir, bool several) {
+  const std::string script = dir + "/plots/report.gp";
+  open(script) << plot_script(run, dir, several);
+  const std::string log = dir + "/plots/gnuplot.log";
+  const std::string cmd = "gnuplot '" + script + "' > '" + log + "' 2>&1";
+  if (std::system(cmd.c_str()) != 0)
+    return "gnuplot failed or is not installed (apt-get install gnuplot-nox); see " + log;
+  return "";
+}
+
+void case_section(const ScenarioSummary& c, std::ostream& md) {
+  md << "\n## " << c.case_label() << " — " << status(c) << "\n\n";
+  if (!c.stopped_because().empty()) md << "**Stopped:** " << c.stopped_because() << "\n\n";
+  md << c.particles() << " particles, " << c.dem_steps_per_exchange() << " DEM steps of " << num(c.dem_time_step())
+     << " s per exchange, " << c.window_size() << " windows, " << c.exchanges() << " exchanges";
+  if (c.target_rms() > 0) md << "; target RMS " << num(c.target_rms()) << " " << c.output_unit();
+  md << ".\n\n| f (Hz) | excitation | RMS | |H| | phase (deg) | E/cycle (J) | damper E/cycle (J) | ζ energy | ζ damper | windows | updates | converged |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const OperatingPoint& p : c.point())
+    md << "| " << num(p.frequency()) << " | " << num(p.excitation_amplitude()) << " " << p.excitation_unit() << " | "
+       << num(p.response_rms(), "%.5g") << " | " << num(p.frf_magnitude()) << " | " << num(p.frf_phase() * 180 / M_PI, "%.1f")
+       << " | " << num(p.energy_per_cycle()) << " | " << num(p.damper_per_cycle().total()) << " | "
+       << zeta(p.damping_ratio_energy()) << " | " << zeta(p.damper_damping_ratio_energy()) << " | " << p.first_window()
+       << "–" << p.last_window() << " | " << p.updates() << " | " << (p.converged() ? "yes" : "no: " + p.failure()) << " |\n";
+  const Identification& id = c.identification();
+  md << "\nIdentified: peak at " << num(id.peak_frequency()) << " Hz; ζ half-power " << zeta(id.half_power_damping_ratio());
+  if (!id.half_power_note().empty()) md << " (" << id.half_power_note() << ")";
+  md << "; SDOF fit f_n " << num(id.fit_natural_frequency()) << " Hz, ζ " << zeta(id.fit_damping_ratio()) << ", mass "
+     << num(id.fit_mass()) << " kg (misfit " << num(id.fit_residual()) << "); ζ from energy at the peak "
+     << zeta(id.energy_damping_ratio()) << " (damper alone " << zeta(id.energy_damper_damping_ratio()) << ").\n";
+}
+
+}  // namespace
+
+std::string damping_table_markdown(const CasesSummary& run) {
+  std::ostringstream md;
+  md << "| case | status | f peak (Hz) | ζ energy | ζ damper (energy) | ζ half-power | ζ SDOF fit |\n|---|---|---|---|---|---|---|\n";
+  for (const ScenarioSummary& c : run.cases()) {
+    const Identification& id = c.identification();
+    md << "| " << c.case_label() << " | " << status(c) << " | " << num(id.peak_frequency()) << " | "
+       << zeta(id.energy_damping_ratio()) << " | " << zeta(id.energy_damper_damping_ratio()) << " | "
+       << zeta(id.half_power_damping_ratio()) << " | " << zeta(id.fit_damping_ratio()) << " |\n";
+  }
+  return md.str();
+}
+
+void print_damping_table(const CasesSummary& run, std::FILE* out) {
+  std::fprintf(out, "\ndamping ratio by case (energy: dissipated per cycle / (4 pi peak strain energy), at the FRF peak)\n");
+  std::fprintf(out, "%-32s %-7s %10s %10s %10s %11s %10s\n", "case", "status", "f_peak/Hz", "zeta_E", "zeta_damper",
+               "zeta_halfP", "zeta_fit");
+  for (const ScenarioSummary& c : run.cases()) {
+    const Identification& id = c.identification();
+    std::fprintf(out, "%-32s %-7s %10.4g %10s %10s %11s %10s\n", c.case_label().c_str(), status(c).c_str(),
+                 id.peak_frequency(), zeta(id.energy_damping_ratio()).c_str(), zeta(id.energy_damper_damping_ratio()).c_str(),
+                 zeta(id.half_power_damping_ratio()).c_str(), zeta(id.fit_damping_ratio()).c_str());
+  }
+  std::fflush(out);
+}
+
+void write_run_report(const CasesSummary& run, const std::string& dir, bool several) {
+  fs::create_directories(dir + "/plots");
+  write_points(run, dir + "/plots/points.dat");
+  write_control(run, dir + "/plots/control.dat");
+  write_levels(run, dir + "/plots/levels.dat");
+  const std::string plots = make_plots(run, dir, several);
+  std::ofstream md = open(dir + "/report.md");
+  md << "# " << run.scenario() << " — pdsim report\n\n" << run.cases_size() << " case(s)";
+  if (!run.study_parameter().empty()) md << ", study of " << run.study_parameter();
+  md << ", " << num(run.wall_time(), "%.1f") << " s wall. Every number here is in `summary.json`"
+     << (several ? " (and per case in `cases/NNN/summary.json`)" : "") << ".\n\n## Damping ratio by case\n\n"
+     << damping_table_markdown(run) << "\n";
+  if (plots.empty())
+    md << "![damping ratio against level](damping.png)\n\n![FRF](frf.png)\n\n![energy by mechanism](energy.png)\n\n"
+       << "![controller convergence](control.png)\n";
+  else
+    md << "Plots not made: " << plots << "\n";
+  for (const ScenarioSummary& c : run.cases()) case_section(c, md);
+  if (!md) throw std::runtime_error("cannot write `" + dir + "/report.md`");
+}
+
+}  // namespace pdsim::orchestrator

@@ -1,0 +1,40 @@
+// The cases of a run: one per response level (control.amplitude_control.level.values) times one
+// per study value (control.study), level-major; a scenario without either has one case. Every
+// process derives a case's scenario from the scenario file and the case index alone, so the
+// services of case k need nothing but the file path and k.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "adapters/sdk/structural_model.h"
+#include "control/case_driver.h"
+#include "scenario.pb.h"
+
+namespace pdsim {
+
+constexpr double kStandardGravity = 9.80665;  // m/s^2 per g
+
+struct CaseSpec {
+  uint32_t index = 0;
+  std::string label;     // "level 1 g, friction 0.3"
+  double level = 0;      // in the level's unit; 0 without amplitude control
+  bool studied = false;  // has a study value
+  double value = 0;      // the study value (TANGENTIAL_MODEL: the enum number)
+};
+
+std::vector<CaseSpec> case_specs(const Scenario& scenario);
+// Where case `index` of a run of several cases writes: <run dir>/cases/NNN.
+std::string case_directory(const std::string& run_dir, uint32_t index);
+// The scenario of case `index`: the study value applied to the scene, one level left.
+Scenario case_scenario(const Scenario& scenario, uint32_t index);
+std::string study_parameter_name(ParameterStudy::Parameter p);
+std::string level_unit_name(const Scenario& scenario);
+
+// The target RMS in the output's unit for one case scenario (0: no control).
+double target_rms(const Scenario& case_scenario);
+// Everything the case driver needs, defaults filled in (scenario-reference.md lists them).
+CaseSettings case_settings(const Scenario& case_scenario, const StructuralModel& model, double interval,
+                           unsigned fixed_windows);
+
+}  // namespace pdsim

@@ -1,0 +1,18 @@
+# Co-simulation with a real MBDyn (docs/mbdyn.md): label integration. Each test finds `mbdyn` on
+# PATH or through $MBDYN and exits 77 (skipped, with the reason) when neither is there.
+# pdsim_mbdyn_test(NAME SCRIPT TIMEOUT): bash SCRIPT PDSIM SOURCE_DIR WORK_DIR
+function(pdsim_mbdyn_test name script timeout)
+  add_test(NAME ${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:pdsim> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT ${timeout} SKIP_RETURN_CODE 77)
+endfunction()
+
+# scenarios/mbdyn/sdof-damper.pbtxt against the built-in sdof model: window RMS and damper
+# dissipation within 1%.
+pdsim_mbdyn_test(mbdyn_sdof_equals_builtin sdof_equals_builtin.sh 300)
+# MBDyn failing (bad input, node-count mismatch, final time reached), a leftover socket, a
+# time-step mismatch: clear messages naming the MBDyn log, non-zero exit, nothing left running.
+pdsim_mbdyn_test(mbdyn_faults faults.sh 180)
+# The flexible cantilever (scenarios/mbdyn/cantilever-damper.pbtxt) runs two windows.
+pdsim_mbdyn_test(mbdyn_cantilever_runs cantilever_runs.sh 300)
