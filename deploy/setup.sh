@@ -38,7 +38,7 @@ case "$cmd" in
   run)
     install_missing
     configure_and_build "$build"
-    scenario=${1:-$root/scenarios/sdof-damper.pbtxt}
+    scenario=${1:-$root/scenarios/saeki-horizontal-short.pbtxt}
     out=${2:-$root/runs/$(basename "$scenario" .pbtxt)}
     # A co-simulation scenario (structure + coupling) runs over DDS; a bare scene standalone.
     if grep -qE '^[[:space:]]*(structure|coupling)[[:space:]]*[{:]' "$scenario"; then

@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <mutex>
 #include <optional>
+#include <thread>
 
 #include "adapters/sdk/registry.h"
 #include "control/case_driver.h"
 #include "control/case_results.h"
 #include "coupling/coupled_run.h"
 #include "cosim/await.h"
+#include "cosim/checkpoint_io.h"
 #include "cosim/service_args.h"
 
 namespace pdsim::orchestrator {
@@ -34,18 +36,29 @@ bool interrupted() { return g_signal != 0; }
 void note_interrupt(int signal) { g_signal = signal; }
 
 CaseRunner::CaseRunner(const Scenario& case_scenario, const CaseSpec& spec, const CaseContext& context,
-                       transport::Participant& participant)
+                       transport::Participant& participant, RunWriters& writers)
     : scenario_(case_scenario),
       spec_(spec),
       context_(context),
       structure_service_(cosim::structure_service_name(case_scenario)),
       participant_(participant),
-      assignments_(participant),
-      commands_(participant),
+      assignments_(writers.assignments),
+      commands_(writers.commands),
+      write_mutex_(writers.write_mutex),
       statuses_(participant, only(spec.index)),
       setups_(participant, only(spec.index)),
       results_(participant, only(spec.index)),
       files_(context.dir) {
+  checkpoint_every_ = std::max(1u, case_scenario.control().checkpoint_every());
+  // A fresh case starts without checkpoints (an old run's in this directory would not match).
+  // A resumed one keeps only the checkpoint it starts from: a file of a later window left by
+  // the interrupted run would otherwise pass for one the new services wrote.
+  if (!context.resume) {
+    std::error_code ec;
+    fs::remove_all(fs::path(context.dir) / "checkpoints", ec);
+  } else {
+    remove_checkpoints_except(static_cast<uint32_t>(context.resume->summary.window_size()));
+  }
   summary_.set_case_label(spec.label);
   summary_.set_case_index(spec.index);
 }
@@ -80,8 +93,8 @@ void CaseRunner::run() {
   say(line);
   files_.write_summary(summary_);
 
-  // Both services read commands (the DEM only for STOP): a volatile command written before
-  // they subscribed would reach no one.
+  // Both services read commands (the DEM for each window's length, its checkpoint and STOP):
+  // a volatile command written before they subscribed would reach no one.
   // Other cases' services count as readers too: wait for this case's structure to be READY
   // (it subscribed to commands when it started, long before; the DEM before its setup).
   await_ready(structure_service_);
@@ -90,9 +103,34 @@ void CaseRunner::run() {
   const std::string excitation_unit = model->excitation().unit, output_unit = model->outputs().at(0).unit;
   uint64_t step = 0;
   uint32_t window = 0;
+  if (context_.resume) {
+    // The windows before the checkpoint: their rows again, and the driver replayed through
+    // them (deterministic), which must give back the controller state the summary recorded.
+    const ScenarioSummary& before = context_.resume->summary;
+    if (before.dem_steps_per_exchange() != plan.dem_steps_per_exchange || before.exchange_interval() != plan.interval)
+      throw RunFailed("resume: the checkpoint was made with another coupling plan (" +
+                      std::to_string(before.dem_steps_per_exchange()) + " DEM steps per exchange, now " +
+                      std::to_string(plan.dem_steps_per_exchange) + ")", 2);
+    for (const WindowRecord& w : before.window()) {
+      driver.record(w);
+      files_.add_window(w);
+    }
+    ScenarioSummary replayed = summary_;
+    *replayed.mutable_window() = before.window();
+    replayed.set_exchanges(before.exchanges());
+    record_case_results(driver, spec_, excitation_unit, output_unit, &replayed);
+    if (replayed.SerializeAsString() != before.SerializeAsString())
+      throw RunFailed("resume: replaying the " + std::to_string(before.window_size()) +
+                      " recorded windows does not give the controller state of the checkpoint", 1);
+    summary_ = replayed;
+    step = before.exchanges();
+    window = static_cast<uint32_t>(before.window_size());
+    files_.write_summary(summary_);
+    say("resumed at window " + std::to_string(window) + " (step " + std::to_string(step) + ") from " + context_.resume->prefix);
+  }
+  if (!driver.done()) start_window(window, step, driver.next());
   while (!driver.done()) {
     const WindowRequest request = driver.next();
-    command(wire::WindowCommand::CONTINUE, step, window, request);
     const cosim::WindowResult result =
         await(results_, structure_service_, step + request.exchanges, 3600s, "the end of window " + std::to_string(window));
     const WindowRecord& w = result.record();
@@ -100,6 +138,11 @@ void CaseRunner::run() {
     *summary_.add_window() = w;
     summary_.set_exchanges(result.header().step());
     record_case_results(driver, spec_, excitation_unit, output_unit, &summary_);
+    step += request.exchanges;
+    ++window;
+    // The next window (and its checkpoint, committed with this window's record) before this
+    // window's files: a window in summary.json always has the checkpoint after it.
+    if (!driver.done()) start_window(window, step, driver.next());
     files_.add_window(w);
     files_.write_summary(summary_);
     std::snprintf(line, sizeof line, "window %2u  t %.4f-%.4f s  f %.4g Hz  excitation %.4g %s  rms %.5g  in %.4g J  damper %.4g J  residual %.2g J%s",
@@ -107,12 +150,13 @@ void CaseRunner::run() {
                   w.response_rms(), w.energy_in(), w.damper().total(), w.balance_residual(),
                   summary_.control_size() > 0 && summary_.control(summary_.control_size() - 1).action() == "ACCEPT" ? "  accepted" : "");
     say(line);
-    step += request.exchanges;
-    ++window;
   }
   command(wire::WindowCommand::STOP, step, window, WindowRequest{});
   for (const std::string& s : children_.stop(10s)) say(s + " did not stop by itself; signalled");
   for (int i = 0; i < summary_.point_size(); ++i) say(point_line(summary_.point(i), static_cast<size_t>(i)));
+  // The case has ended (as it would again): its checkpoints are of no more use.
+  std::error_code ec;
+  fs::remove_all(fs::path(context_.dir) / "checkpoints", ec);
   if (!driver.failure().empty()) {
     summary_.set_completed(false);
     files_.write_summary(summary_);
@@ -139,12 +183,14 @@ void CaseRunner::launch() {
   if (scenario_.services().dem().mode() == ServiceLaunch::LOCAL) {
     std::vector<std::string> args = common;
     args.insert(args.end(), {"--service", cosim::kDemService, "--backend", context_.options->backend});
+    if (context_.resume) args.insert(args.end(), {"--restore", context_.resume->prefix});
     const Child& c = children_.start(cosim::kDemService, dir + "/pdsim-dem-serve", args);
     say("started " + c.service + " (pid " + std::to_string(c.pid) + ")");
   }
   if (scenario_.services().structure().mode() == ServiceLaunch::LOCAL) {
     std::vector<std::string> args = common;
     args.insert(args.end(), {"--service", structure_service_});
+    if (context_.resume) args.insert(args.end(), {"--restore", context_.resume->prefix});
     const Child& c = children_.start(structure_service_, dir + "/pdsim-adapter", args);
     say("started " + c.service + " (pid " + std::to_string(c.pid) + ")");
   }
@@ -156,17 +202,75 @@ void CaseRunner::assign(const std::string& service, wire::Role role) {
   a.set_role(role);
   a.set_service(service);
   a.set_scene_path(context_.scenario_path);
+  const std::lock_guard<std::mutex> lock(write_mutex_);
   assignments_.write(a);
 }
 
-void CaseRunner::command(wire::WindowCommand::Action action, uint64_t step, uint32_t window, const WindowRequest& r) {
+void CaseRunner::command(wire::WindowCommand::Action action, uint64_t step, uint32_t window, const WindowRequest& r,
+                         const std::string& checkpoint) {
   wire::WindowCommand c;
   *c.mutable_header() = participant_.header(spec_.index, step, window);
   c.set_action(action);
   c.set_amplitude(r.amplitude);
   c.set_frequency(r.frequency);
   c.set_exchanges(r.exchanges);
+  c.set_checkpoint(checkpoint);
+  const std::lock_guard<std::mutex> lock(write_mutex_);
   commands_.write(c);
+}
+
+// Checkpoints need both services' files on this host: only for services this run launched.
+bool CaseRunner::checkpoints_enabled() const {
+  return scenario_.services().dem().mode() == ServiceLaunch::LOCAL &&
+         scenario_.services().structure().mode() == ServiceLaunch::LOCAL;
+}
+
+void CaseRunner::start_window(uint32_t window, uint64_t step, const WindowRequest& request) {
+  const bool resumed_here = context_.resume && window == static_cast<uint32_t>(context_.resume->summary.window_size());
+  if (!checkpoints_enabled() || window % checkpoint_every_ != 0 || resumed_here) {
+    command(wire::WindowCommand::CONTINUE, step, window, request);
+    return;
+  }
+  const std::string prefix = checkpoint_prefix(context_.dir, window);
+  command(wire::WindowCommand::CONTINUE, step, window, request, prefix);
+  // Each service writes its file aside and renames it: a file of that name is whole. The
+  // commit (the summary so far) is what makes the checkpoint count for --resume.
+  const std::string files[] = {cosim::checkpoint_path(prefix, cosim::kDemService),
+                               cosim::checkpoint_path(prefix, structure_service_)};
+  const auto until = std::chrono::steady_clock::now() + cosim::kStartupTimeout;
+  for (;;) {
+    watch();  // throws when a service died or failed
+    bool all = true;
+    for (const std::string& f : files) all = all && fs::exists(f);
+    if (all) break;
+    if (std::chrono::steady_clock::now() > until) throw RunFailed("the services never wrote the checkpoint " + prefix, 1);
+    std::this_thread::sleep_for(5ms);
+  }
+  ScenarioSummary before = summary_;
+  before.set_exchanges(step);
+  cosim::write_checkpoint_file(cosim::checkpoint_path(prefix, kCheckpointCommit), [&](std::ostream& out) {
+    cosim::put_head(out, cosim::CheckpointHead{kCheckpointCommit, step, window});
+    cosim::put_proto(out, before);
+  });
+  remove_checkpoints_except(window);
+}
+
+// Keeps one checkpoint (window `keep`'s); the older ones and any half-written file go.
+void CaseRunner::remove_checkpoints_except(uint32_t keep) const {
+  const fs::path dir = fs::path(context_.dir) / "checkpoints";
+  const std::string mine = fs::path(checkpoint_prefix(context_.dir, keep)).filename().string() + ".";
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(mine, 0) == 0 && name.find(".part") == std::string::npos) continue;
+    fs::remove(e.path(), ec);
+  }
+}
+
+std::string checkpoint_prefix(const std::string& case_dir, uint32_t window) {
+  char name[32];
+  std::snprintf(name, sizeof name, "w%05u", window);
+  return (fs::absolute(case_dir) / "checkpoints" / name).string();
 }
 
 void CaseRunner::await_ready(const std::string& service) {

@@ -7,6 +7,8 @@
 
 #include <chrono>
 #include <map>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -29,18 +31,42 @@ struct RunFailed : std::runtime_error {
 bool interrupted();
 void note_interrupt(int signal);
 
+// Where a resumed case starts (`pdsim run --resume`): the committed checkpoint of a window's
+// first step and the case's summary as it was then (the windows before it).
+struct CaseResume {
+  std::string prefix;      // <case dir>/checkpoints/wNNNNN
+  ScenarioSummary summary;
+};
+
+// <case dir>/checkpoints/wNNNNN: the checkpoint of window `window`'s first step.
+std::string checkpoint_prefix(const std::string& case_dir, uint32_t window);
+// The orchestrator's own file of a checkpoint, written once both services' files exist: a
+// checkpoint counts only with it (run_command.cc reads it back).
+inline constexpr const char* kCheckpointCommit = "orchestrator";
+
 struct CaseContext {
   const RunOptions* options = nullptr;
   std::string scenario_path;  // absolute: what the services load
   std::string run_id;
   std::string dir;            // the case's results directory
   bool tag_lines = false;     // prefix console lines with the case (several at once)
+  std::optional<CaseResume> resume;  // set: continue from this checkpoint
+};
+
+// The run's writers, shared by its cases for the whole run: a writer deleted when its case ends
+// would look, to the other cases' services, like the orchestrator losing liveliness.
+struct RunWriters {
+  explicit RunWriters(transport::Participant& p) : assignments(p), commands(p) {}
+  transport::Writer<wire::CaseAssignment> assignments;
+  transport::Writer<wire::WindowCommand> commands;
+  // Writer::write serialises into the writer's one buffer: cases write from their own threads.
+  std::mutex write_mutex;
 };
 
 class CaseRunner {
  public:
   CaseRunner(const Scenario& case_scenario, const CaseSpec& spec, const CaseContext& context,
-             transport::Participant& participant);
+             transport::Participant& participant, RunWriters& writers);
   // Runs the case to its end; throws RunFailed (the services are stopped, the summary says why).
   void run();
   void fail(const std::string& why);
@@ -49,7 +75,13 @@ class CaseRunner {
  private:
   void launch();
   void assign(const std::string& service, wire::Role role);
-  void command(wire::WindowCommand::Action action, uint64_t step, uint32_t window, const WindowRequest& r);
+  void command(wire::WindowCommand::Action action, uint64_t step, uint32_t window, const WindowRequest& r,
+               const std::string& checkpoint = "");
+  // Starts window `window` at `step`: the command, with a checkpoint when one is due, then
+  // (checkpoint) waits for both services' files and commits it with the summary so far.
+  void start_window(uint32_t window, uint64_t step, const WindowRequest& request);
+  bool checkpoints_enabled() const;
+  void remove_checkpoints_except(uint32_t keep) const;
   void watch();
   void await_ready(const std::string& service);
   template <class Msg>
@@ -62,14 +94,16 @@ class CaseRunner {
   CaseContext context_;
   std::string structure_service_;
   transport::Participant& participant_;
-  transport::Writer<wire::CaseAssignment> assignments_;
-  transport::Writer<wire::WindowCommand> commands_;
+  transport::Writer<wire::CaseAssignment>& assignments_;
+  transport::Writer<wire::WindowCommand>& commands_;
+  std::mutex& write_mutex_;  // RunWriters'; held for each write
   transport::Reader<wire::ServiceStatus> statuses_;
   transport::Reader<cosim::CouplingSetup> setups_;
   transport::Reader<cosim::WindowResult> results_;
   Children children_;
   std::map<std::string, wire::ServiceStatus> last_status_;
   ResultsFiles files_;
+  uint32_t checkpoint_every_ = 1;
   ScenarioSummary summary_;
 };
 

@@ -1,5 +1,6 @@
 // pdsim: the co-simulation orchestrator's command line.
 //   pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda]
+//   pdsim run --resume DIR [--dds-config FILE]
 //   pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda]\n"
+    "       pdsim run --resume DIR [--dds-config FILE]\n"
     "       pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]\n";
 
 int usage_error(const std::string& what) {
@@ -53,11 +55,14 @@ int main(int argc, char** argv) {
   if (std::strcmp(argv[1], "monitor") == 0) return monitor_main(argc, argv);
   if (std::strcmp(argv[1], "run") != 0) return usage_error(std::string("unknown command `") + argv[1] + "`");
   pdsim::orchestrator::RunOptions opt;
+  bool backend_given = false;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--out" || a == "--dds-config" || a == "--backend") {
+    if (a == "--out" || a == "--dds-config" || a == "--backend" || a == "--resume") {
       if (i + 1 >= argc) return usage_error(a + " needs a value");
-      (a == "--out" ? opt.out_dir : a == "--dds-config" ? opt.dds_config : opt.backend) = argv[++i];
+      (a == "--out" ? opt.out_dir : a == "--dds-config" ? opt.dds_config : a == "--backend" ? opt.backend : opt.resume_dir) =
+          argv[++i];
+      if (a == "--backend") backend_given = true;
     } else if (!a.empty() && a[0] == '-') {
       return usage_error("unknown flag `" + a + "`");
     } else if (opt.scenario_path.empty()) {
@@ -65,6 +70,13 @@ int main(int argc, char** argv) {
     } else {
       return usage_error("unexpected argument `" + a + "`");
     }
+  }
+  if (!opt.resume_dir.empty()) {
+    // The run directory says what ran: another scenario, directory or backend would not
+    // continue the same numbers.
+    if (!opt.scenario_path.empty() || !opt.out_dir.empty() || backend_given)
+      return usage_error("--resume DIR takes the scenario, --out and --backend from DIR/run.json; give only --dds-config");
+    return pdsim::orchestrator::resume_run(opt);
   }
   if (opt.scenario_path.empty()) return usage_error("missing the scenario file");
   return pdsim::orchestrator::run_scenario(opt);

@@ -12,14 +12,24 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
+#include <sstream>
 #include <random>
 #include <thread>
 
+#include <google/protobuf/struct.pb.h>
+#include <google/protobuf/util/json_util.h>
+
 #include "case_runner.h"
+#include "adapters/sdk/registry.h"
+#include "control/case_driver.h"
 #include "control/case_list.h"
+#include "control/case_results.h"
+#include "coupling/coupled_run.h"
 #include "coupling/scenario_io.h"
 #include "coupling/window_files.h"
+#include "cosim/checkpoint_io.h"
 #include "cosim/service_args.h"
 #include "cosim/topics.h"
 #include "dem/scene/scene_io.h"
@@ -39,6 +49,87 @@ std::string make_run_id(const std::string& scenario_name) {
   char suffix[32];
   std::snprintf(suffix, sizeof suffix, "-%d-%08x", static_cast<int>(getpid()), random());
   return id + suffix;
+}
+
+// The scenario file's bytes (FNV-1a 64): --resume refuses a scenario edited since the run began.
+std::string file_checksum(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read `" + path + "`");
+  uint64_t h = 1469598103934665603ull;
+  for (char c; in.get(c);) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char text[24];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+constexpr const char* kRunFile = "run.json";
+
+// DIR/run.json: what `pdsim run --resume DIR` needs to run the same again.
+void write_run_file(const std::string& out, const RunOptions& o, const std::string& run_id, size_t cases) {
+  google::protobuf::Struct run;
+  auto& f = *run.mutable_fields();
+  const std::string scenario = fs::absolute(o.scenario_path).string();
+  f["scenario"].set_string_value(scenario);
+  f["scenario_checksum"].set_string_value(file_checksum(scenario));
+  f["backend"].set_string_value(o.backend);
+  f["dds_config"].set_string_value(o.dds_config.empty() ? "" : fs::absolute(o.dds_config).string());
+  f["run_id"].set_string_value(run_id);
+  f["cases"].set_number_value(static_cast<double>(cases));
+  std::string text;
+  google::protobuf::util::JsonPrintOptions print;
+  print.add_whitespace = true;
+  (void)google::protobuf::util::MessageToJsonString(run, &text, print);
+  const std::string path = out + "/" + kRunFile, aside = path + ".part";
+  {
+    std::ofstream file(aside);
+    file << text;
+    if (!file) throw std::runtime_error("cannot write `" + aside + "`");
+  }
+  fs::rename(aside, path);
+}
+
+bool read_json(const std::string& path, google::protobuf::Message* m) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::stringstream text;
+  text << in.rdbuf();
+  google::protobuf::util::JsonParseOptions parse;
+  parse.ignore_unknown_fields = true;
+  return google::protobuf::util::JsonStringToMessage(text.str(), m, parse).ok();
+}
+
+// The case's latest committed checkpoint (its orchestrator file, and both services' files).
+std::optional<CaseResume> latest_checkpoint(const std::string& case_dir, const std::vector<std::string>& services) {
+  std::vector<uint32_t> windows;
+  std::error_code ec;
+  const std::string suffix = std::string(".") + kCheckpointCommit + ".ckpt";
+  for (const fs::directory_entry& e : fs::directory_iterator(fs::path(case_dir) / "checkpoints", ec)) {
+    const std::string name = e.path().filename().string();
+    unsigned w = 0;
+    char tail[64] = {};
+    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+        std::sscanf(name.c_str(), "w%5u%63s", &w, tail) == 2 && suffix == tail)
+      windows.push_back(w);
+  }
+  std::sort(windows.rbegin(), windows.rend());
+  for (uint32_t w : windows) {
+    CaseResume r;
+    r.prefix = checkpoint_prefix(case_dir, w);
+    bool complete = true;
+    for (const std::string& s : services) complete = complete && fs::exists(cosim::checkpoint_path(r.prefix, s));
+    if (!complete) continue;
+    try {
+      const std::string path = cosim::checkpoint_path(r.prefix, kCheckpointCommit);
+      std::ifstream in(path, std::ios::binary);
+      const cosim::CheckpointHead head = cosim::get_head(in, kCheckpointCommit, path);
+      cosim::get_proto(in, &r.summary);
+      if (head.window != w || static_cast<uint32_t>(r.summary.window_size()) != w) continue;
+      return r;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "pdsim: checkpoint %s not used: %s\n", r.prefix.c_str(), e.what());
+    }
+  }
+  return std::nullopt;
 }
 
 unsigned concurrency(const Scenario& s, size_t cases) {
@@ -72,7 +163,7 @@ struct CaseOutcome {
 
 class Run {
  public:
-  Run(const Scenario& scenario, const RunOptions& options, const std::string& out)
+  Run(const Scenario& scenario, const RunOptions& options, const std::string& out, bool resume)
       : scenario_(scenario),
         options_(options),
         out_(out),
@@ -80,12 +171,27 @@ class Run {
         run_id_(make_run_id(scenario.name())),
         participant_(run_id_, cosim::kOrchestratorService),
         status_(participant_),
-        outcomes_(cases_.size()) {}
+        writers_(participant_),
+        outcomes_(cases_.size()),
+        kept_(cases_.size(), false),
+        resumes_(cases_.size()) {
+    if (resume) plan_resume();
+  }
 
   int run() {
     const auto t0 = std::chrono::steady_clock::now();
     fs::create_directories(out_);
-    const unsigned workers = concurrency(scenario_, cases_.size());
+    if (!options_.resume_dir.empty()) {
+      std::printf("resuming %s: %zu case(s) finished before, %zu from a checkpoint, %zu from the start\n",
+                  out_.c_str(), static_cast<size_t>(std::count(kept_.begin(), kept_.end(), true)),
+                  static_cast<size_t>(std::count_if(resumes_.begin(), resumes_.end(), [](const auto& r) { return r.has_value(); })),
+                  static_cast<size_t>(cases_.size() - std::count(kept_.begin(), kept_.end(), true) -
+                                      std::count_if(resumes_.begin(), resumes_.end(), [](const auto& r) { return r.has_value(); })));
+    } else {
+      write_run_file(out_, options_, run_id_, cases_.size());
+    }
+    const size_t to_run = cases_.size() - static_cast<size_t>(std::count(kept_.begin(), kept_.end(), true));
+    const unsigned workers = to_run == 0 ? 0 : concurrency(scenario_, to_run);
     std::printf("run %s: scenario %s, %zu case(s), %u at once, results in %s\n", run_id_.c_str(),
                 options_.scenario_path.c_str(), cases_.size(), workers, out_.c_str());
     std::fflush(stdout);
@@ -98,8 +204,63 @@ class Run {
   }
 
  private:
+  // --resume: a case whose summary says it ended (completed, or failed by amplitude control,
+  // which would fail the same again) is kept as it is; the others continue from their latest
+  // committed checkpoint, or start again without one.
+  void plan_resume() {
+    for (const CaseSpec& spec : cases_) {
+      const std::string dir = several() ? case_directory(out_, spec.index) : out_;
+      ScenarioSummary before;
+      if (read_json(dir + "/summary.json", &before) &&
+          (before.completed() || before.stopped_because().rfind("amplitude control:", 0) == 0)) {
+        kept_[spec.index] = true;
+        outcomes_[spec.index].summary = before;
+        outcomes_[spec.index].code = before.completed() ? 0 : 1;
+        std::printf("%s%s: finished before (%d windows), kept\n", several() ? "case " : "run",
+                    several() ? std::to_string(spec.index).c_str() : "", before.window_size());
+        continue;
+      }
+      const Scenario cs = case_scenario(scenario_, spec.index);
+      if (before.window_size() > 0 && all_windows_done(cs, spec, dir, &before)) {
+        kept_[spec.index] = true;
+        outcomes_[spec.index].summary = before;
+        outcomes_[spec.index].code = before.completed() ? 0 : 1;
+        std::printf("%s%s: all %d windows were finished, kept\n", several() ? "case " : "run",
+                    several() ? std::to_string(spec.index).c_str() : "", before.window_size());
+        continue;
+      }
+      resumes_[spec.index] = latest_checkpoint(dir, {cosim::kDemService, cosim::structure_service_name(cs)});
+      if (!resumes_[spec.index])
+        std::printf("%s%s: no checkpoint, runs from the start\n", several() ? "case " : "run",
+                    several() ? std::to_string(spec.index).c_str() : "");
+    }
+  }
+
+  // A case interrupted after its last window but before its summary said so (the services were
+  // being stopped): the recorded windows, replayed through the case driver, end the case. Then
+  // the summary is completed here and nothing runs again.
+  bool all_windows_done(const Scenario& cs, const CaseSpec& spec, const std::string& dir, ScenarioSummary* s) {
+    const std::unique_ptr<StructuralModel> model = create_structural_model(cs);
+    const CouplingPlan plan = plan_coupling(cs, *model, s->dem_time_step());
+    CaseDriver driver(case_settings(cs, *model, plan.interval, plan.windows));
+    for (const WindowRecord& w : s->window()) {
+      if (driver.done()) return false;  // more windows than the case has: not this run's
+      driver.record(w);
+    }
+    if (!driver.done()) return false;
+    record_case_results(driver, spec, model->excitation().unit, model->outputs().at(0).unit, s);
+    s->set_completed(driver.failure().empty());
+    std::error_code ec;
+    fs::remove_all(fs::path(dir) / "checkpoints", ec);
+    ResultsFiles files(dir);  // windows.csv again, whole
+    for (const WindowRecord& w : s->window()) files.add_window(w);
+    files.write_summary(*s);
+    return true;
+  }
+
   void work() {
     for (size_t k = next_++; k < cases_.size(); k = next_++) {
+      if (kept_[k]) continue;
       if (interrupted()) {
         outcomes_[k].code = 1;
         outcomes_[k].summary.set_stopped_because("not started: interrupted");
@@ -116,10 +277,11 @@ class Run {
     c.run_id = run_id_;
     c.dir = several() ? case_directory(out_, spec.index) : out_;
     c.tag_lines = several();
+    c.resume = resumes_[spec.index];
     CaseOutcome& outcome = outcomes_[spec.index];
     std::unique_ptr<CaseRunner> runner;
     try {
-      runner = std::make_unique<CaseRunner>(case_scenario(scenario_, spec.index), spec, c, participant_);
+      runner = std::make_unique<CaseRunner>(case_scenario(scenario_, spec.index), spec, c, participant_, writers_);
       runner->run();
       outcome.summary = runner->summary();
     } catch (const RunFailed& e) {
@@ -179,14 +341,19 @@ class Run {
   std::string run_id_;
   transport::Participant participant_;
   RunStatus status_;
+  RunWriters writers_;
   std::vector<CaseOutcome> outcomes_;
+  std::vector<bool> kept_;                        // --resume: finished before
+  std::vector<std::optional<CaseResume>> resumes_;  // --resume: the checkpoint to start from
   std::atomic<size_t> next_{0};
   double wall_ = 0;
 };
 
 }  // namespace
 
-int run_scenario(const RunOptions& options) {
+namespace {
+
+int start(const RunOptions& options, bool resume) {
   // Validation first: a bad scenario starts nothing.
   Scenario scenario;
   try {
@@ -208,12 +375,51 @@ int run_scenario(const RunOptions& options) {
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   try {
-    Run run(scenario, options, out);
+    Run run(scenario, options, out, resume);
     return run.run();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pdsim: run failed: %s\n", e.what());
     return 1;
   }
+}
+
+}  // namespace
+
+int run_scenario(const RunOptions& options) {
+  RunOptions o = options;
+  o.resume_dir.clear();
+  return start(o, false);
+}
+
+int resume_run(const RunOptions& options) {
+  const std::string dir = options.resume_dir;
+  const auto bad = [](const std::string& why) {
+    std::fprintf(stderr, "pdsim run --resume: %s\n", why.c_str());
+    return 2;
+  };
+  if (!fs::is_directory(dir)) return bad("`" + dir + "` does not exist (or is not a directory); give the results directory of an interrupted `pdsim run`");
+  const std::string run_file = dir + "/" + kRunFile;
+  if (!fs::exists(run_file))
+    return bad("`" + run_file + "` not found: `" + dir + "` is not the results directory of a `pdsim run` (it writes run.json when it starts)");
+  google::protobuf::Struct run;
+  if (!read_json(run_file, &run)) return bad("`" + run_file + "` is not valid JSON; it is what `pdsim run` wrote when the run started");
+  const auto field = [&](const std::string& name) {
+    const auto it = run.fields().find(name);
+    return it == run.fields().end() ? std::string() : it->second.string_value();
+  };
+  RunOptions o;
+  o.scenario_path = field("scenario");
+  o.backend = field("backend").empty() ? "auto" : field("backend");
+  o.dds_config = !options.dds_config.empty() ? options.dds_config : field("dds_config");
+  o.out_dir = dir;
+  o.resume_dir = dir;
+  if (o.scenario_path.empty()) return bad("`" + run_file + "` names no scenario");
+  if (!fs::exists(o.scenario_path))
+    return bad("the run's scenario `" + o.scenario_path + "` (named in " + run_file + ") does not exist any more");
+  if (file_checksum(o.scenario_path) != field("scenario_checksum"))
+    return bad("the scenario `" + o.scenario_path + "` changed since the run started (" + run_file +
+               " has another checksum): its checkpoints would not continue the same run; start it afresh with `pdsim run`");
+  return start(o, true);
 }
 
 }  // namespace pdsim::orchestrator

@@ -1,5 +1,6 @@
 // `pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend B]`: one co-simulation
 // over DDS, with the services launched as child processes (docs/cosim.md).
+// `pdsim run --resume DIR [--dds-config FILE]`: continues the run in DIR from its checkpoints.
 #pragma once
 
 #include <string>
@@ -11,10 +12,13 @@ struct RunOptions {
   std::string out_dir;     // default: the scenario's outputs.directory, else runs/<name>
   std::string dds_config;  // default: loopback (transport)
   std::string backend = "auto";
+  std::string resume_dir;  // set: resume that run (scenario, out and backend from DIR/run.json)
 };
 
 // Exit codes: 0 finished, 1 the run failed (a service died, failed or timed out), 2 bad input
 // (nothing was started), 3 a guard stopped the particle solver.
 int run_scenario(const RunOptions& options);
+// The same exit codes; 2 also when DIR is not a run directory or its scenario changed.
+int resume_run(const RunOptions& options);
 
 }  // namespace pdsim::orchestrator

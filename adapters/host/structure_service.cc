@@ -7,6 +7,8 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cstring>
+#include <fstream>
 #include <memory>
 
 #include "adapters/sdk/registry.h"
@@ -15,6 +17,7 @@
 #include "coupling/structure_side.h"
 #include "coupling/window_stats.h"
 #include "cosim/await.h"
+#include "cosim/checkpoint_io.h"
 #include "cosim/convert.h"
 #include "cosim/telemetry.h"
 #include "cosim/topics.h"
@@ -52,22 +55,61 @@ class StructureService {
     const int bodies = scenario.scene().body_size();
     StructureSide structure(std::move(model), bodies, plan.interval);
 
-    const WrenchSample preload =
-        from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, 0, kStartupTimeout), bodies);
-    KinematicsSample kin = structure.start(preload.mean);
-    WrenchSample wrench = preload;
+    KinematicsSample kin;
+    WrenchSample wrench;
+    uint32_t first_window = 0;
+    TelemetryValues progress;  // response and dissipation as of the last finished window
+    const bool restoring = !base_.args().restore.empty();
+    if (restoring) {
+      // The state at a window's first step s (written below): the model, Kinematics(s) and the
+      // wrench W(s) it advances with next. The DEM restores the same step and sends W(s) again.
+      const std::string path = checkpoint_path(base_.args().restore, base_.args().service);
+      std::ifstream in(path, std::ios::binary);
+      if (!in) throw std::runtime_error("cannot read the checkpoint `" + path + "`");
+      const CheckpointHead head = get_head(in, base_.args().service, path);
+      structure.restore(in);
+      kin = get_kinematics_sample(in);
+      wrench = get_wrench_sample(in);
+      get(in, &progress.dissipated_energy);
+      get(in, &progress.response_rms);
+      if (!in || kin.step != head.step || structure.next_step() != head.step)
+        throw std::runtime_error("`" + path + "` is truncated or inconsistent");
+      first_window = head.window;
+      last_step_ = kin.step;
+      base_.status(wire::ServiceStatus::STARTING, kin.step, "restored window " + std::to_string(first_window) + " from " + path);
+      const WrenchSample again =
+          from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, kin.step, kStartupTimeout), bodies);
+      if (again.mean.size() != wrench.mean.size() ||
+          std::memcmp(again.mean.data(), wrench.mean.data(), wrench.mean.size() * sizeof(BodyWrench)) != 0)
+        throw std::runtime_error("the particle solver's checkpoint of step " + std::to_string(kin.step) +
+                                 " does not match this one (" + path + "): checkpoints of different runs?");
+    } else {
+      const WrenchSample preload =
+          from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, 0, kStartupTimeout), bodies);
+      kin = structure.start(preload.mean);
+      wrench = preload;
+    }
     if (!kinematics_writer.wait_for_readers(1, kStartupTimeout))
       throw transport::TimeoutError("no particle solver subscribed to " + kinematics_writer.topic_name());
-    publish(kinematics_writer, kin, 0);
-    base_.status(wire::ServiceStatus::READY, 0, "");
+    publish(kinematics_writer, kin, first_window > 0 ? first_window - 1 : 0);
+    base_.status(wire::ServiceStatus::READY, kin.step, "");
     TelemetryPublisher telemetry(p, case_id, plan.windows * plan.exchanges_per_window, 1);
-    TelemetryValues progress;  // response and dissipation as of the last finished window
 
     double particle_energy_now = 0;  // from the Wrench of the window's first step
-    for (uint32_t window = 0;; ++window) {
+    // A service whose orchestrator vanished (kill -9: its writers lose liveliness) stops at the
+    // next exchange instead of running on as an orphan.
+    const auto orchestrator_gone = [this] {
+      if (base_.commands().peer_gone())
+        throw transport::PeerLostError("the orchestrator is gone (its WindowCommand writer lost liveliness)");
+      return false;
+    };
+    for (uint32_t window = first_window;; ++window) {
       const std::optional<wire::WindowCommand> command =
           await_step(base_.commands(), p.run_id(), kOrchestratorService, case_id, kin.step, kStartupTimeout);
       if (command->action() == wire::WindowCommand::STOP) break;
+      // Before the window's excitation is set: the state a resumed run starts the window from.
+      if (!command->checkpoint().empty())
+        write_checkpoint(command->checkpoint(), structure, kin, wrench, window, progress);
       const Excitation current = structure.model().excitation();
       if (command->amplitude() != current.amplitude || command->frequency() != current.frequency)
         structure.model().set_excitation(command->amplitude(), command->frequency());
@@ -79,7 +121,10 @@ class StructureService {
       for (uint64_t i = 0; i < exchanges; ++i) {
         KinematicsSample next = structure.step(kin.step, wrench.mean);
         publish(kinematics_writer, next, window);
-        wrench = from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, next.step, step_timeout_), bodies);
+        orchestrator_gone();
+        wrench = from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, next.step, step_timeout_,
+                                       orchestrator_gone),
+                           bodies);
         if (i == 0) ledger.set_particle_energy_start(wrench.losses.initial_total());
         particle_energy_now = particle_energy(wrench.losses);
         ledger.add_exchange(next.time, structure.model(), wrench.losses);
@@ -104,6 +149,18 @@ class StructureService {
   uint64_t last_step() const { return last_step_; }
 
  private:
+  void write_checkpoint(const std::string& prefix, const StructureSide& structure, const KinematicsSample& kin,
+                        const WrenchSample& wrench, uint32_t window, const TelemetryValues& progress) {
+    write_checkpoint_file(checkpoint_path(prefix, base_.args().service), [&](std::ostream& out) {
+      put_head(out, CheckpointHead{base_.args().service, kin.step, window});
+      structure.checkpoint(out);
+      put_sample(out, kin);
+      put_sample(out, wrench);
+      put(out, progress.dissipated_energy);
+      put(out, progress.response_rms);
+    });
+  }
+
   void publish(transport::Writer<wire::Kinematics>& writer, const KinematicsSample& k, uint32_t window) {
     wire::Kinematics m;
     *m.mutable_header() = base_.participant().header(base_.args().case_id, k.step, window, k.time);

@@ -14,6 +14,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "adapters/sdk/excitation_phase.h"
 #include "adapters/mbdyn/mbdyn_input.h"
 #include "adapters/mbdyn/mbdyn_scenario.h"
 #include "adapters/sdk/binary_io.h"
@@ -173,6 +174,10 @@ void MbdynStructure::start() {
 
 MbdynStructure::~MbdynStructure() {
   try {
+    if (channel_ && started_ && !owe_reply_) {  // TIGHT: MBDyn is about to send the next prediction
+      mbdyn::NodalKinematics next;
+      owe_reply_ = channel_->receive(&next) != MbcCode::kAbort;
+    }
     if (channel_ && owe_reply_) channel_->reply(MbcCode::kAbort);  // stop at the end of this step
     channel_.reset();  // MBDyn sees the socket close after its last step
     if (process_ && !process_->wait_exit(10))
@@ -352,6 +357,7 @@ std::vector<double> MbdynStructure::measured() const {
 }
 
 void MbdynStructure::set_excitation(double amplitude, double frequency) {
+  phase_ = continuous_phase(phase_, frequency_, frequency, t_);
   amplitude_ = amplitude;
   frequency_ = frequency;
 }

@@ -8,6 +8,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "adapters/sdk/excitation_phase.h"
 #include "adapters/modal/gauss_legendre.h"
 #include "adapters/sdk/binary_io.h"
 #include "adapters/sdk/registry.h"
@@ -141,6 +142,7 @@ std::vector<double> ModalStructure::measured() const {
 }
 
 void ModalStructure::set_excitation(double amplitude, double frequency) {
+  phase_ = continuous_phase(phase_, frequency_, frequency, t_);
   amplitude_ = amplitude;
   frequency_ = frequency;
 }

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "adapters/sdk/excitation_phase.h"
 #include "adapters/sdk/binary_io.h"
 #include "adapters/sdk/problems.h"
 #include "adapters/sdk/registry.h"
@@ -311,9 +312,7 @@ Excitation SdofStructure::excitation() const {
 double SdofStructure::strain_energy() const { return 0.5 * osc_.stiffness() * state_.q * state_.q; }
 
 void SdofStructure::set_excitation(double amplitude, double frequency) {
-  // A new frequency keeps the sine's phase continuous at t_ (no jump of the force that would
-  // start a free vibration a sweep then has to wait out).
-  phase_ = std::remainder(phase_ + kTwoPi * (frequency_ - frequency) * t_, kTwoPi);
+  phase_ = continuous_phase(phase_, frequency_, frequency, t_);
   amplitude_ = amplitude;
   frequency_ = frequency;
 }

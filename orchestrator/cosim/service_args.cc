@@ -19,6 +19,7 @@ ServiceArgs parse_service_args(int argc, char** argv, const std::string& default
     else if (flag == "--dds-config") a.dds_config = v;
     else if (flag == "--backend") a.backend = v;
     else if (flag == "--assignment-timeout") a.assignment_timeout = std::stod(v);
+    else if (flag == "--restore") a.restore = v;
     else throw std::invalid_argument("unknown flag `" + flag + "`");
   }
   if (a.run_id.empty()) throw std::invalid_argument("missing --run-id (the orchestrator's run)");

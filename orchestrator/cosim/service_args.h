@@ -1,5 +1,6 @@
 // The command line every service process takes from the orchestrator (or a user starting one
-// by hand): --run-id R --case N [--service NAME] [--dds-config FILE] [--backend B].
+// by hand): --run-id R --case N [--service NAME] [--dds-config FILE] [--backend B]
+// [--restore PREFIX].
 #pragma once
 
 #include <cstdint>
@@ -16,6 +17,9 @@ struct ServiceArgs {
   std::string dds_config;  // empty: transport default (loopback)
   std::string backend = "auto";
   double assignment_timeout = 60;  // s to wait for the CaseAssignment
+  // Start from the checkpoint <restore>.<service>.ckpt (a window's first step) instead of step 0
+  // (`pdsim run --resume`, docs/cosim.md).
+  std::string restore;
 };
 
 // Throws std::invalid_argument naming the bad flag.

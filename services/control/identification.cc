@@ -26,9 +26,9 @@ void half_power(std::vector<OperatingPoint> p, size_t peak, Identification* id) 
     id->set_half_power_damping_ratio((f2 - f1) / (2 * p[peak].frequency()));
     return;
   }
-  id->set_half_power_note(std::string("the sweep does not reach peak/sqrt(2) on the ") +
+  id->set_half_power_note(std::string("the sweep does not reach peak/sqrt(2) on ") + (f1 == 0 && f2 == 0 ? "" : "the ") +
                           (f1 == 0 && f2 == 0 ? "either side" : f1 == 0 ? "low side" : "high side") +
-                          " of the peak; widen control.sweep");
+                          (f1 == 0 && f2 == 0 ? "" : " of the peak") + "; widen control.sweep");
 }
 
 void sdof_fit(const std::vector<OperatingPoint>& p, bool acceleration, Identification* id) {

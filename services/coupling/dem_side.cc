@@ -1,9 +1,12 @@
 #include "coupling/dem_side.h"
 
 #include <cmath>
+#include <istream>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 
+#include "adapters/sdk/binary_io.h"
 #include "dem/core/settling.h"
 
 namespace pdsim {
@@ -62,6 +65,27 @@ WrenchSample DemSide::step(uint64_t k, const KinematicsSample& kin_k, const Kine
   w.losses = r.losses;
   w.dem_steps = r.steps;
   return w;
+}
+
+void DemSide::checkpoint(std::ostream& out) const {
+  put(out, next_);
+  solver_.checkpoint(out);
+}
+
+void DemSide::restore(std::istream& in) {
+  get(in, &next_);
+  if (!in) throw std::runtime_error("particle solver restore: the checkpoint is truncated");
+  solver_.restore(in);
+}
+
+// The interval's motion is set by the next step(); until then the body holds the state of step
+// k (which is where the last interval ended: Hermite ends match the samples).
+void DemSide::resume(const KinematicsSample& k) {
+  if (k.step != next_)
+    throw std::logic_error("particle solver: restored at step " + std::to_string(next_) +
+                           " but the structure resumes at step " + std::to_string(k.step));
+  current_ = IntervalKinematics::frozen(k);
+  if (exact_) check_exact(k);
 }
 
 }  // namespace pdsim

@@ -3,6 +3,7 @@
 // calls exactly these functions; the in-process CoupledRun does too.
 #pragma once
 
+#include <iosfwd>
 #include <memory>
 #include <vector>
 
@@ -32,6 +33,13 @@ class DemSide {
   // Advance [t_k, t_k+1]. `kin_k1` given: SERIAL (interpolate between k and k+1); nullptr:
   // PARALLEL (extrapolate from k). Throws std::logic_error when kin_k is not the solver's step.
   WrenchSample step(uint64_t k, const KinematicsSample& kin_k, const KinematicsSample* kin_k1);
+
+  // The solver's whole state and the step it is at (`pdsim run --resume`). After restore,
+  // resume(k) with the structure's kinematics of that step takes the place of start().
+  void checkpoint(std::ostream& out) const;
+  void restore(std::istream& in);
+  void resume(const KinematicsSample& k);
+  uint64_t next_step() const { return next_; }
 
   // The ledger now (kinetic and potential energy need the body's current motion).
   EnergyLedger ledger() const { return solver_.ledger(motion()); }

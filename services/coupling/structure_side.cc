@@ -1,5 +1,9 @@
 #include "coupling/structure_side.h"
 
+#include "adapters/sdk/binary_io.h"
+
+#include <istream>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 
@@ -36,6 +40,17 @@ KinematicsSample StructureSide::step(uint64_t k, const std::vector<BodyWrench>& 
   const std::vector<BodyKinematics> kin = model_->advance(interval_, to_model(wrench_k));
   ++next_;
   return sample(next_, kin);
+}
+
+void StructureSide::checkpoint(std::ostream& out) const {
+  put(out, next_);
+  model_->checkpoint(out);
+}
+
+void StructureSide::restore(std::istream& in) {
+  get(in, &next_);
+  if (!in) throw std::runtime_error("structure restore: the checkpoint is truncated");
+  model_->restore(in);
 }
 
 }  // namespace pdsim

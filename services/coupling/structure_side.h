@@ -3,6 +3,7 @@
 // functions, one exchange at a time; the in-process CoupledRun does too.
 #pragma once
 
+#include <iosfwd>
 #include <memory>
 #include <vector>
 
@@ -22,6 +23,11 @@ class StructureSide {
   // Advance [t_k, t_k+1] with the wrench of step k held constant -> Kinematics(k+1).
   // Throws std::logic_error when k is not the next step (a lost or repeated message).
   KinematicsSample step(uint64_t k, const std::vector<BodyWrench>& wrench_k);
+
+  // The model's whole state and the step it is at (`pdsim run --resume`): restore continues
+  // bit-identically. restore throws std::runtime_error on a checkpoint of another model.
+  void checkpoint(std::ostream& out) const;
+  void restore(std::istream& in);
 
   uint64_t next_step() const { return next_; }
   double interval() const { return interval_; }

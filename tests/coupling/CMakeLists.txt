@@ -18,3 +18,7 @@ pdsim_coupling_test(test_modal_structure unit test_modal_structure.cc)
 pdsim_coupling_test(test_modal_errors unit test_modal_errors.cc)
 # The modal model coupled: one mode equals the sdof run, the energy balance with a turning box.
 pdsim_coupling_test(test_modal_coupled validation test_modal_coupled.cc)
+# Amplitude control, sweeps, cases and identification as logic (no solver).
+pdsim_coupling_test(test_control unit test_control.cc)
+# The shipped control scenarios against REFERENCES.md §4 (sdof-linear, sdof-impact-damper).
+pdsim_coupling_test(test_control_scenarios validation test_control_scenarios.cc)

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <fstream>
 #include <memory>
 
 #include "adapters/sdk/registry.h"
@@ -14,6 +15,7 @@
 #include "coupling/dem_side.h"
 #include "coupling/scenario_io.h"
 #include "cosim/await.h"
+#include "cosim/checkpoint_io.h"
 #include "cosim/convert.h"
 #include "cosim/telemetry.h"
 #include "cosim/topics.h"
@@ -66,31 +68,73 @@ class DemService {
 
     DemSide dem(*solver, plan.interval);
     if (scenario.structure().has_prescribed()) dem.follow_scene_motion(scenario.scene());  // as CoupledRun
-    base_.status(wire::ServiceStatus::RUNNING, 0, "settling the packing");
-    WrenchSample preload;
-    preload.mean = dem.settle(scenario.scene());
-    preload.end = preload.mean;
+    const uint32_t case_id = base_.args().case_id;
+    // A service whose orchestrator vanished (kill -9: its writers lose liveliness) stops at the
+    // next exchange instead of running on as an orphan.
+    const auto orchestrator_gone = [this] {
+      if (base_.commands().peer_gone())
+        throw transport::PeerLostError("the orchestrator is gone (its WindowCommand writer lost liveliness)");
+      return false;
+    };
+    double energy = 0;  // the particles' energy at the current step (Wrench initial_total)
+    WrenchSample first;  // Wrench(s) of the starting step s: the settled preload, or restored
+    if (!base_.args().restore.empty()) {
+      const std::string path = checkpoint_path(base_.args().restore, base_.args().service);
+      std::ifstream in(path, std::ios::binary);
+      if (!in) throw std::runtime_error("cannot read the checkpoint `" + path + "`");
+      const CheckpointHead head = get_head(in, base_.args().service, path);
+      first = get_wrench_sample(in);
+      get(in, &energy);
+      dem.restore(in);
+      if (!in || dem.next_step() != head.step || first.step != head.step)
+        throw std::runtime_error("`" + path + "` is truncated or inconsistent");
+      base_.status(wire::ServiceStatus::RUNNING, head.step, "restored from " + path);
+    } else {
+      base_.status(wire::ServiceStatus::RUNNING, 0, "settling the packing");
+      first.mean = dem.settle(scenario.scene());
+      first.end = first.mean;
+    }
     if (!wrench_writer.wait_for_readers(1, kStartupTimeout))
       throw transport::TimeoutError("no structure subscribed to " + wrench_writer.topic_name());
-    publish(wrench_writer, preload);
+    publish(wrench_writer, first);
 
-    const auto stop = [this] { return base_.stop_requested(); };
-    std::optional<wire::Kinematics> k0 = await_step(kinematics, p.run_id(), structure_peer_,
-                                                    base_.args().case_id, 0, kStartupTimeout, stop);
-    if (!k0) return done(0);
+    std::optional<wire::Kinematics> k0 = await_step(kinematics, p.run_id(), structure_peer_, case_id,
+                                                    first.step, kStartupTimeout, orchestrator_gone);
     KinematicsSample kin = from_wire(*k0, bodies);
-    dem.start(kin);
-    double energy = particle_energy(dem.ledger());
+    if (base_.args().restore.empty()) {
+      dem.start(kin);
+      energy = particle_energy(dem.ledger());
+    } else {
+      dem.resume(kin);
+    }
+    last_step_ = first.step;
     // SERIAL: W(k+1) from Kinematics(k) and (k+1), interpolated. PARALLEL: W(k+1) from
     // Kinematics(k) alone, extrapolated, while the structure computes Kinematics(k+1).
     const bool serial = plan.scheme == CouplingSchemeKind::kSerial;
-    for (uint64_t k = 0;; ++k) {
+    // Window starts: the DEM takes each WindowCommand (its length gives the next start) and,
+    // when it asks for one, writes its checkpoint at exactly the step the structure does, before
+    // stepping on. In SERIAL the structure's Kinematics(s+1) follows the command anyway; in
+    // PARALLEL waiting for it costs one orchestrator round trip per window.
+    uint64_t window_start = first.step;
+    for (uint64_t k = first.step;; ++k) {
+      if (k == window_start) {
+        std::optional<wire::WindowCommand> command =
+            await_step(base_.commands(), p.run_id(), kOrchestratorService, case_id, k, kStartupTimeout);
+        if (command->action() == wire::WindowCommand::STOP) return done(k);
+        window_start = k + (command->exchanges() > 0 ? command->exchanges() : plan.exchanges_per_window);
+        if (!command->checkpoint().empty())
+          write_checkpoint_file(checkpoint_path(command->checkpoint(), base_.args().service), [&](std::ostream& out) {
+            put_head(out, CheckpointHead{base_.args().service, k, command->header().window()});
+            put_sample(out, last_wrench_);
+            put(out, energy);
+            dem.checkpoint(out);
+          });
+      }
+      orchestrator_gone();
       KinematicsSample next;
-      if (serial || k > 0) {
-        std::optional<wire::Kinematics> m = await_step(kinematics, p.run_id(), structure_peer_,
-                                                       base_.args().case_id, serial ? k + 1 : k,
-                                                       step_timeout_, stop);
-        if (!m) return done(k);
+      if (serial || k > first.step) {
+        std::optional<wire::Kinematics> m = await_step(kinematics, p.run_id(), structure_peer_, case_id,
+                                                       serial ? k + 1 : k, step_timeout_, orchestrator_gone);
         next = from_wire(*m, bodies);
         if (!serial) kin = std::move(next);
       }
@@ -105,7 +149,7 @@ class DemService {
       publish(wrench_writer, w);
       last_step_ = w.step;
       // The DEM knows neither response nor force: only its rate and the damper's dissipation.
-      const bool window_end = w.step % plan.exchanges_per_window == 0;
+      const bool window_end = w.step == window_start;
       if (window_end || telemetry.due())
         telemetry.publish(w.step, static_cast<uint32_t>(w.step / plan.exchanges_per_window), w.time,
                           TelemetryValues{0, 0, dissipated(now)});
@@ -119,6 +163,7 @@ class DemService {
 
  private:
   void publish(transport::Writer<wire::Wrench>& writer, const WrenchSample& w) {
+    last_wrench_ = w;  // what a checkpoint at the next window start repeats on restore
     wire::Wrench m;
     *m.mutable_header() = base_.participant().header(base_.args().case_id, w.step, 0, w.time);
     to_wire(w, &m);
@@ -134,6 +179,7 @@ class DemService {
   std::string structure_peer_;
   std::chrono::nanoseconds step_timeout_{};
   uint64_t last_step_ = 0;
+  WrenchSample last_wrench_;
 };
 
 }  // namespace

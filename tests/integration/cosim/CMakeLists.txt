@@ -23,3 +23,7 @@ pdsim_cosim_test(cosim_monitor_attach monitor_attach.sh 120)
 pdsim_cosim_test(cosim_kill_adapter kill_dem.sh 90 adapter-sdof)  # same script, the other victim
 # The prescribed structure over DDS against the standalone particle solver (pdsim-dem).
 pdsim_cosim_test(cosim_prescribed_equals_standalone prescribed_equals_standalone.sh 60 $<TARGET_FILE:pdsim-dem>)
+# Amplitude control + sweep over DDS, two cases at once, against the in-process driver.
+pdsim_cosim_test(cosim_controlled_cases controlled_cases.sh 240)
+# pdsim run --resume after kill -9 of the orchestrator: the same windows bit for bit, none redone.
+pdsim_cosim_test(cosim_resume resume.sh 120)

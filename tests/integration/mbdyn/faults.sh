@@ -24,7 +24,7 @@ run_case bad-input 1 "MBDyn \(.*\) exited with status" "mbdyn-bad-input/mbdyn.lo
 # 2. Node-count mismatch found at negotiation (the count is a variable the scanner cannot read).
 mbdyn_copy "$SRC/scenarios/mbdyn/sdof.mbd" "$WORK/node-count.mbd"
 sed -i -e 's|^begin: data;|set: const integer NN = 1;\nbegin: data;|' -e 's|^    1,$|    NN,|' "$WORK/node-count.mbd"
-sed -e 's|measurement { node: 1|measurement { node: 0|' "$BASE" > "$WORK/node-count.tmp"
+sed -e "s|excitation { node: 1|excitation { node: 0|" "$BASE" > "$WORK/node-count.tmp"
 scenario_copy "$WORK/node-count.tmp" "$WORK/node-count.pbtxt" "$WORK/node-count.mbd"
 run_case node-count 1 "refused the negotiation \(2 nodes" "mbdyn-node-count/mbdyn.log"
 

@@ -1,0 +1,242 @@
+// The control library on its own (no solver): the amplitude controller against plants with a
+// known RMS(amplitude), the case driver's sequencing, the case list, and the identification
+// against exact SDOF FRFs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <functional>
+
+#include "control/amplitude_controller.h"
+#include "control/case_driver.h"
+#include "control/case_list.h"
+#include "control/identification.h"
+
+namespace pdsim {
+namespace {
+
+// Drives a controller on a plant whose RMS after each window relaxes towards rms_of(amplitude)
+// by the factor `memory` (a transient decaying window by window). Returns the final decision.
+ControlDecision drive(AmplitudeController& c, const std::function<double(double)>& rms_of, double memory,
+                      int max_windows = 500) {
+  double rms = 0;
+  ControlDecision d;
+  for (int w = 0; w < max_windows; ++w) {
+    rms = memory * rms + (1 - memory) * rms_of(c.amplitude());
+    d = c.observe(rms);
+    if (d.action == ControlAction::kAccept || d.action == ControlAction::kFail) return d;
+  }
+  return d;
+}
+
+ControlSettings settings(double target) {
+  ControlSettings s;
+  s.target = target;
+  s.tolerance = 1e-3;
+  s.steady_tolerance = 1e-4;
+  return s;
+}
+
+TEST(AmplitudeController, LinearPlantTakesOneProportionalStep) {
+  AmplitudeController c(settings(9.80665), 1.0);
+  const ControlDecision d = drive(c, [](double a) { return 3.7 * a; }, 0.5);
+  ASSERT_EQ(d.action, ControlAction::kAccept) << d.failure;
+  EXPECT_EQ(c.updates(), 1u);  // RMS ~ amplitude: the first (proportional) step lands on it
+  EXPECT_NEAR(3.7 * c.amplitude() / 9.80665, 1.0, 1e-3);
+}
+
+TEST(AmplitudeController, SecantConvergesOnANonlinearPlant) {
+  AmplitudeController c(settings(2.0), 0.1);
+  // A damper that stiffens the response: RMS grows like amplitude^0.6.
+  const ControlDecision d = drive(c, [](double a) { return 1.3 * std::pow(a, 0.6); }, 0.3);
+  ASSERT_EQ(d.action, ControlAction::kAccept) << d.failure;
+  EXPECT_NEAR(1.3 * std::pow(c.amplitude(), 0.6) / 2.0, 1.0, 1.1e-3);
+  EXPECT_LE(c.updates(), 6u);
+}
+
+TEST(AmplitudeController, WaitsUntilSteady) {
+  ControlSettings s = settings(1.0);
+  s.steady_windows = 3;
+  AmplitudeController c(s, 1.0);
+  // On target but still settling: no decision before 3 changes in a row fall below 1e-4.
+  for (double r : {0.5, 0.9, 0.99}) EXPECT_EQ(c.observe(r).action, ControlAction::kWait) << r;
+  EXPECT_EQ(c.observe(1.0).action, ControlAction::kWait);     // change 1e-2
+  EXPECT_EQ(c.observe(1.00001).action, ControlAction::kWait); // 1e-5: 1 change below
+  EXPECT_EQ(c.observe(1.0).action, ControlAction::kWait);     // 2
+  EXPECT_EQ(c.observe(1.0).action, ControlAction::kAccept);   // 3
+}
+
+TEST(AmplitudeController, FailsWhenNeverSteady) {
+  ControlSettings s = settings(1.0);
+  s.max_windows = 20;
+  AmplitudeController c(s, 1.0);
+  ControlDecision d;
+  for (int w = 0; w < 20; ++w) d = c.observe(w % 2 ? 1.0 : 1.2);  // a response that beats
+  ASSERT_EQ(d.action, ControlAction::kFail);
+  EXPECT_NE(d.failure.find("response not steady: 20 windows (control.amplitude_control.max_windows)"), std::string::npos)
+      << d.failure;
+}
+
+TEST(AmplitudeController, FailsWhenTheTargetNeedsMoreThanMaxAmplitude) {
+  ControlSettings s = settings(10.0);
+  s.max_amplitude = 2.0;
+  AmplitudeController c(s, 1.0);
+  const ControlDecision d = drive(c, [](double a) { return std::min(a, 1.5); }, 0.0);  // saturates
+  ASSERT_EQ(d.action, ControlAction::kFail);
+  EXPECT_NE(d.failure.find("amplitude out of range: the target needs more than max_amplitude 2"), std::string::npos)
+      << d.failure;
+}
+
+TEST(AmplitudeController, FailsAtTheUpdateLimit) {
+  ControlSettings s = settings(1.0);
+  s.max_updates = 2;
+  AmplitudeController c(s, 1.0);
+  // A plant whose RMS wiggles with the amplitude: neither step lands within 1e-3.
+  const ControlDecision d = drive(c, [](double a) { return std::sqrt(a) * (1 + 0.3 * std::sin(40 * a)); }, 0.0);
+  ASSERT_EQ(d.action, ControlAction::kFail);
+  EXPECT_NE(d.failure.find("limit reached: 2 amplitude updates (control.amplitude_control.max_updates)"), std::string::npos)
+      << d.failure;
+}
+
+// ---- case driver -------------------------------------------------------------------------
+
+WindowRecord window_at(uint32_t index, const WindowRequest& r, double rms) {
+  WindowRecord w;
+  w.set_index(index);
+  w.set_frequency(r.frequency);
+  w.set_excitation_amplitude(r.amplitude);
+  w.set_excitation_unit("N");
+  w.set_response_rms(rms);
+  w.set_response_amplitude(rms * std::sqrt(2.0));
+  w.set_periods(2);
+  w.set_peak_strain_energy(0.5);
+  w.set_structural_damping(0.4 * M_PI);  // 0.2 pi J per cycle: zeta = 0.2 pi / (4 pi 0.5 J) = 0.1
+  return w;
+}
+
+TEST(CaseDriver, SweepsFrequenciesInOrderContinuingTheAmplitude) {
+  CaseSettings s;
+  s.controlled = true;
+  s.control = settings(1.0);
+  s.frequencies = {30, 20, 10};
+  s.start_amplitude = 1;
+  s.periods_per_window = 2;
+  s.interval = 1e-3;
+  CaseDriver d(s);
+  uint32_t index = 0;
+  std::vector<double> seen;
+  while (!d.done() && index < 200) {
+    const WindowRequest r = d.next();
+    EXPECT_EQ(r.exchanges, static_cast<uint64_t>(std::round(2 / r.frequency / 1e-3)));
+    if (seen.empty() || seen.back() != r.frequency) seen.push_back(r.frequency);
+    d.record(window_at(index++, r, 0.5 * r.amplitude));  // linear plant, no transient
+  }
+  ASSERT_TRUE(d.failure().empty()) << d.failure();
+  EXPECT_EQ(seen, (std::vector<double>{30, 20, 10}));
+  ASSERT_EQ(d.points().size(), 3u);
+  for (const OperatingPoint& p : d.points()) {
+    EXPECT_TRUE(p.converged());
+    EXPECT_NEAR(p.response_rms(), 1.0, 1e-3);
+    EXPECT_NEAR(p.excitation_amplitude(), 2.0, 2e-3);
+    EXPECT_NEAR(p.damping_ratio_energy(), 0.1, 1e-12);  // 0.4 pi J over 2 periods / (4 pi 0.5 J)
+  }
+  EXPECT_EQ(d.points()[1].updates(), 0u);  // the second frequency starts at the found amplitude
+  EXPECT_EQ(d.history().size(), index);
+}
+
+TEST(CaseDriver, AControlFailureEndsTheCaseWithTheFrequency) {
+  CaseSettings s;
+  s.controlled = true;
+  s.control = settings(1.0);
+  s.control.max_windows = 5;
+  s.frequencies = {10, 20};
+  s.start_amplitude = 1;
+  s.interval = 1e-3;
+  CaseDriver d(s);
+  for (uint32_t i = 0; !d.done(); ++i) d.record(window_at(i, d.next(), i % 2 ? 1.0 : 2.0));
+  EXPECT_EQ(d.failure().rfind("at 10 Hz: response not steady", 0), 0u) << d.failure();
+  ASSERT_EQ(d.points().size(), 1u);
+  EXPECT_FALSE(d.points()[0].converged());
+}
+
+// ---- cases ---------------------------------------------------------------------------------
+
+TEST(CaseList, LevelsTimesStudyValuesLevelMajor) {
+  Scenario s;
+  s.mutable_scene()->add_interaction()->set_friction(0.3);
+  auto* level = s.mutable_control()->mutable_amplitude_control()->mutable_level();
+  level->add_values(0.5);
+  level->add_values(1);
+  auto* study = s.mutable_control()->mutable_study();
+  study->set_parameter(ParameterStudy::FRICTION);
+  study->add_values(0.1);
+  study->add_values(0.5);
+  const std::vector<CaseSpec> cases = case_specs(s);
+  ASSERT_EQ(cases.size(), 4u);
+  EXPECT_EQ(cases[0].label, "level 0.5 g, friction 0.1");
+  EXPECT_EQ(cases[3].label, "level 1 g, friction 0.5");
+  const Scenario c2 = case_scenario(s, 2);
+  EXPECT_EQ(c2.scene().interaction(0).friction(), 0.1);
+  ASSERT_EQ(c2.control().amplitude_control().level().values_size(), 1);
+  EXPECT_EQ(c2.control().amplitude_control().level().values(0), 1);
+  EXPECT_FALSE(c2.control().has_study());
+  EXPECT_NEAR(target_rms(c2), kStandardGravity, 1e-15);
+}
+
+TEST(CaseList, TangentialModelStudy) {
+  Scenario s;
+  auto* study = s.mutable_control()->mutable_study();
+  study->set_parameter(ParameterStudy::TANGENTIAL_MODEL);
+  study->add_models(COULOMB);
+  study->add_models(MINDLIN);
+  const std::vector<CaseSpec> cases = case_specs(s);
+  ASSERT_EQ(cases.size(), 2u);
+  EXPECT_EQ(cases[1].label, "tangential MINDLIN");
+  EXPECT_EQ(case_scenario(s, 1).scene().contact().tangential(), MINDLIN);
+}
+
+// ---- identification -------------------------------------------------------------------------
+
+// Exact accelerance of m x'' + c x' + k x = F: H = -w^2 / (k - m w^2 + i c w).
+OperatingPoint exact_point(double f, double m, double fn, double zeta) {
+  const double w = 2 * M_PI * f, wn = 2 * M_PI * fn, k = m * wn * wn, c = 2 * zeta * std::sqrt(k * m);
+  const std::complex<double> h = -w * w / std::complex<double>(k - m * w * w, c * w);
+  OperatingPoint p;
+  p.set_frequency(f);
+  p.set_frf_magnitude(std::abs(h));
+  p.set_frf_phase(std::arg(h));
+  p.set_converged(true);
+  return p;
+}
+
+TEST(Identification, SdofFitIsExactOnAnSdofFrf) {
+  std::vector<OperatingPoint> points;
+  for (double f = 17; f <= 23; f += 0.5) points.push_back(exact_point(f, 1.7, 20, 0.013));
+  const Identification id = identify(points, "N", "m/s^2");
+  EXPECT_NEAR(id.fit_natural_frequency(), 20, 1e-9);
+  EXPECT_NEAR(id.fit_damping_ratio(), 0.013, 1e-11);
+  EXPECT_NEAR(id.fit_mass(), 1.7, 1e-9);
+  EXPECT_LT(id.fit_residual(), 1e-10);
+}
+
+TEST(Identification, HalfPowerOnADenseSweep) {
+  std::vector<OperatingPoint> points;
+  for (double f = 18; f <= 22; f += 0.02) points.push_back(exact_point(f, 1, 20, 0.02));
+  const Identification id = identify(points, "N", "m/s^2");
+  // Half-power of an accelerance is zeta (1 + O(zeta^2)) for light damping; the linear
+  // interpolation between points 0.02 Hz apart adds < 0.1%.
+  EXPECT_NEAR(id.half_power_damping_ratio() / 0.02, 1.0, 5e-3);
+  EXPECT_NEAR(id.peak_frequency(), 20, 0.02);
+  EXPECT_TRUE(id.half_power_note().empty());
+}
+
+TEST(Identification, SaysWhenTheSweepMissesTheHalfPowerPoints) {
+  std::vector<OperatingPoint> points;
+  for (int k = 0; k <= 6; ++k) points.push_back(exact_point(19.9 + 0.1 * k, 1, 20, 0.02));  // 19.9 .. 20.5
+  const Identification id = identify(points, "N", "m/s^2");
+  EXPECT_EQ(id.half_power_damping_ratio(), 0);
+  EXPECT_EQ(id.half_power_note(), "the sweep does not reach peak/sqrt(2) on the low side of the peak; widen control.sweep");
+}
+
+}  // namespace
+}  // namespace pdsim
