@@ -45,6 +45,7 @@ CaseRunner::CaseRunner(const Scenario& case_scenario, const CaseSpec& spec, cons
       assignments_(writers.assignments),
       commands_(writers.commands),
       write_mutex_(writers.write_mutex),
+      live_cases_(writers.live_cases),
       statuses_(participant, only(spec.index)),
       setups_(participant, only(spec.index)),
       results_(participant, only(spec.index)),
@@ -71,6 +72,11 @@ void CaseRunner::say(const std::string& line) const {
 
 void CaseRunner::run() {
   launch();
+  ++live_cases_;
+  struct Live {  // until this case's services have been stopped (or the case failed)
+    std::atomic<int>& n;
+    ~Live() { --n; }
+  } live{live_cases_};
   assign(cosim::kDemService, wire::PARTICLE_SOLVER);
   assign(structure_service_, wire::STRUCTURE);
   const cosim::CouplingSetup setup = await(setups_, cosim::kDemService, 0, 600s, "the particle solver's setup");
@@ -98,7 +104,8 @@ void CaseRunner::run() {
   // Other cases' services count as readers too: wait for this case's structure to be READY
   // (it subscribed to commands when it started, long before; the DEM before its setup).
   await_ready(structure_service_);
-  if (!commands_.wait_for_readers(2, 60s)) throw RunFailed("the services never subscribed to WindowCommand", 1);
+  if (!commands_.wait_for_readers(2 * live_cases_.load(), 60s))
+    throw RunFailed("the services never subscribed to WindowCommand", 1);
   CaseDriver driver(case_settings(scenario_, *model, plan.interval, plan.windows));
   const std::string excitation_unit = model->excitation().unit, output_unit = model->outputs().at(0).unit;
   uint64_t step = 0;
@@ -217,6 +224,19 @@ void CaseRunner::command(wire::WindowCommand::Action action, uint64_t step, uint
   c.set_checkpoint(checkpoint);
   const std::lock_guard<std::mutex> lock(write_mutex_);
   commands_.write(c);
+  last_command_ = c;
+  last_sent_ = std::chrono::steady_clock::now();
+}
+
+// Commands are volatile: one written in the instant before this case's services matched the
+// (shared) writer reaches neither. Until the window's result arrives the command is written
+// again every second; the services take one command per step and drop the repeats.
+void CaseRunner::repeat_command() {
+  if (!last_command_ || last_command_->action() != wire::WindowCommand::CONTINUE) return;
+  if (std::chrono::steady_clock::now() - last_sent_ < 1s) return;
+  const std::lock_guard<std::mutex> lock(write_mutex_);
+  commands_.write(*last_command_);
+  last_sent_ = std::chrono::steady_clock::now();
 }
 
 // Checkpoints need both services' files on this host: only for services this run launched.
@@ -287,6 +307,7 @@ void CaseRunner::await_ready(const std::string& service) {
 // Ends the case if a child died or a service reported FAILED (naming it and its step).
 void CaseRunner::watch() {
   if (interrupted()) throw RunFailed("interrupted by signal " + std::to_string(g_signal.load()), 1);
+  repeat_command();
   for (const wire::ServiceStatus& s : statuses_.take()) last_status_[s.header().sender()] = s;
   for (const auto& [service, s] : last_status_)
     if (s.state() == wire::ServiceStatus::FAILED) {

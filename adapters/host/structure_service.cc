@@ -103,9 +103,21 @@ class StructureService {
         throw transport::PeerLostError("the orchestrator is gone (its WindowCommand writer lost liveliness)");
       return false;
     };
+    // As the DEM repeats its first Wrench: the first Kinematics may have gone out before this
+    // case's particle solver matched the writer (another case's reader counts too). Repeat it
+    // every second while waiting for the first command; the DEM drops the repeats.
+    auto sent = std::chrono::steady_clock::now();
+    const auto repeat_first = [&] {
+      if (std::chrono::steady_clock::now() - sent >= std::chrono::seconds(1)) {
+        publish(kinematics_writer, kin, first_window > 0 ? first_window - 1 : 0);
+        sent = std::chrono::steady_clock::now();
+      }
+      return false;
+    };
     for (uint32_t window = first_window;; ++window) {
       const std::optional<wire::WindowCommand> command =
-          await_step(base_.commands(), p.run_id(), kOrchestratorService, case_id, kin.step, kStartupTimeout);
+          await_step(base_.commands(), p.run_id(), kOrchestratorService, case_id, kin.step, kStartupTimeout,
+                     window == first_window ? std::function<bool()>(repeat_first) : std::function<bool()>());
       if (command->action() == wire::WindowCommand::STOP) break;
       // Before the window's excitation is set: the state a resumed run starts the window from.
       if (!command->checkpoint().empty())

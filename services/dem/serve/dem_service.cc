@@ -97,9 +97,21 @@ class DemService {
     if (!wrench_writer.wait_for_readers(1, kStartupTimeout))
       throw transport::TimeoutError("no structure subscribed to " + wrench_writer.topic_name());
     publish(wrench_writer, first);
-
+    // Another case's structure satisfies wait_for_readers too (same run, same topic): the first
+    // Wrench may have gone out before this case's structure matched the writer, and step
+    // messages are volatile. Repeat it every second until its Kinematics comes (the structure
+    // takes one Wrench per step and drops the repeats).
+    auto sent = std::chrono::steady_clock::now();
+    const auto repeat_first = [&] {
+      orchestrator_gone();
+      if (std::chrono::steady_clock::now() - sent >= std::chrono::seconds(1)) {
+        publish(wrench_writer, first);
+        sent = std::chrono::steady_clock::now();
+      }
+      return false;
+    };
     std::optional<wire::Kinematics> k0 = await_step(kinematics, p.run_id(), structure_peer_, case_id,
-                                                    first.step, kStartupTimeout, orchestrator_gone);
+                                                    first.step, kStartupTimeout, repeat_first);
     KinematicsSample kin = from_wire(*k0, bodies);
     if (base_.args().restore.empty()) {
       dem.start(kin);

@@ -16,6 +16,6 @@ pdsim_mbdyn_test(mbdyn_sdof_equals_builtin sdof_equals_builtin.sh 300)
 pdsim_mbdyn_test(mbdyn_faults faults.sh 180)
 # The flexible cantilever (scenarios/mbdyn/cantilever-damper.pbtxt) runs two windows.
 pdsim_mbdyn_test(mbdyn_cantilever_runs cantilever_runs.sh 300)
-# The same scenario under amplitude control (sweep 19-21 Hz at 1 g) with sdof and with MBDyn:
+# The same scenario under amplitude control (sweep 18-22 Hz at 0.5 g, zeta 0.05) with sdof and with MBDyn:
 # controlled RMS and identified damping ratio within 1%.
 pdsim_mbdyn_test(mbdyn_damping_ratio_equals_builtin damping_ratio_equals_builtin.sh 900)
