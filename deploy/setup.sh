@@ -43,7 +43,7 @@ case "$cmd" in
     # A co-simulation scenario (structure + coupling) runs over DDS; a bare scene standalone.
     if grep -qE '^[[:space:]]*(structure|coupling)[[:space:]]*[{:]' "$scenario"; then
       "$build/bin/pdsim" run "$scenario" --out "$out"
-      echo "setup: results in $out (summary.json, windows.csv)"
+      echo "setup: results in $out (summary.json, windows.csv, report.md and its plots; cases/NNN per case)"
     else
       "$build/services/dem/pdsim-dem" run "$scenario" --out "$out"
       echo "setup: results in $out (summary.json, wrench.csv, energy.csv, particles.csv, vtk/)"
