@@ -2,7 +2,7 @@
 // bandwidth measured in the same run, and a batch of independent scenes (not a test: numbers
 // go into docs/PERFORMANCE.md with the card named). Usage:
 //   pdsim-bench-cuda [--particles 1000,10000,...] [--steps 2000] [--precision FLOAT|DOUBLE]
-//                    [--batch 64x10000] [--settle-max 100000] [--cpu]
+//                    [--batch 64x10000] [--settle-max 100000] [--cpu] [--lanes 1,4]
 // N up to --settle-max start from a bed settled on the GPU; larger N from the packer's lattice
 // after a 2000-step collapse (a bed in flight: fewer contacts per grain).
 #include <cuda_runtime_api.h>
@@ -69,6 +69,24 @@ double time_steps(pdsim::ParticleSolver& solver, const pdsim::KinematicsSource& 
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// Seconds for `steps` CUDA steps after a warm-up (graphs; an unsettled bed's lattice collapse).
+double cuda_wall(const pdsim::Scene& scene, int steps, bool settled) {
+  pdsim::SolverOptions o;
+  o.backend = pdsim::Backend::kCuda;
+  auto solver = pdsim::ParticleSolver::create(scene, o);
+  const pdsim::PrescribedMotion motion(scene);
+  time_steps(*solver, motion, settled ? 200 : 2000);
+  return time_steps(*solver, motion, steps);
+}
+
+// Particle-steps per second of the CPU backend on the same scene (all host threads).
+double cpu_rate(const pdsim::Scene& scene, int n, int steps, bool settled) {
+  auto host = pdsim::ParticleSolver::create(scene);
+  const pdsim::PrescribedMotion motion(scene);
+  time_steps(*host, motion, settled ? 200 : 2000);
+  return static_cast<double>(n) * steps / time_steps(*host, motion, steps);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -76,6 +94,7 @@ int main(int argc, char** argv) {
   int steps = 2000, settle_max = 100000, batch = 64, batch_n = 10000;
   std::string precision = "FLOAT";
   bool cpu = false;
+  std::vector<int> lanes{0};  // threads per particle to try (PDSIM_CUDA_LANES); 0: the backend's choice
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i], v = i + 1 < argc ? argv[i + 1] : "";
     if (a == "--particles") sizes = parse_list(v), ++i;
@@ -84,6 +103,7 @@ int main(int argc, char** argv) {
     else if (a == "--settle-max") settle_max = std::atoi(v.c_str()), ++i;
     else if (a == "--batch") std::sscanf(v.c_str(), "%dx%d", &batch, &batch_n), ++i;
     else if (a == "--cpu") cpu = true;
+    else if (a == "--lanes") lanes = parse_list(v), ++i;
     else { std::fprintf(stderr, "pdsim-bench-cuda: unknown flag %s\n", a.c_str()); return 2; }
   }
   std::string card;
@@ -91,30 +111,26 @@ int main(int argc, char** argv) {
   const double bw = copy_bandwidth();
   std::printf("# card: %s; copy bandwidth %.0f GB/s (D2D, read + write)\n", card.c_str(), bw);
   std::printf("# PMB cylinder scaled, LSD + COULOMB, %s\n", precision.c_str());
-  std::printf("%9s %8s %10s %14s %12s %10s %10s\n", "N", "bed", "us/step", "particle-steps/s",
+  std::printf("%9s %5s %8s %10s %14s %12s %10s %10s\n", "N", "lanes", "bed", "us/step", "particle-steps/s",
               "B/particle-step", "of copy BW", "cpu ratio");
   for (int n : sizes) {
     const pdsim::Scene scene = scene_for(n, precision, settle_max, pdsim::Backend::kCuda);
-    pdsim::SolverOptions o;
-    o.backend = pdsim::Backend::kCuda;
-    auto solver = pdsim::ParticleSolver::create(scene, o);
-    const pdsim::PrescribedMotion motion(scene);
-    time_steps(*solver, motion, n <= settle_max ? 200 : 2000);  // warm-up (graphs, bed collapse)
-    const double wall = time_steps(*solver, motion, steps);
-    const double rate = static_cast<double>(n) * steps / wall;
-    double ratio = 0;
-    if (cpu && n <= 100000) {
-      auto host = pdsim::ParticleSolver::create(scene);
-      time_steps(*host, motion, n <= settle_max ? 200 : 2000);
-      const int host_steps = std::max(50, steps / 20);
-      ratio = rate / (static_cast<double>(n) * host_steps / time_steps(*host, motion, host_steps));
+    const bool settled = n <= settle_max;
+    for (int lane_count : lanes) {
+      if (lane_count > 0) setenv("PDSIM_CUDA_LANES", std::to_string(lane_count).c_str(), 1);
+      else unsetenv("PDSIM_CUDA_LANES");
+      const double rate = static_cast<double>(n) * steps / cuda_wall(scene, steps, settled);
+      const bool compare = cpu && n <= 100000 && lane_count == lanes.front();
+      const double ratio = compare ? rate / cpu_rate(scene, n, std::max(50, steps / 20), settled) : 0;
+      // Bytes: PDSIM_BYTES, the kernels' traffic model per particle-step (docs/PERFORMANCE.md).
+      const double bytes = std::getenv("PDSIM_BYTES") ? std::atof(std::getenv("PDSIM_BYTES")) : 0;
+      std::printf("%9d %5s %8s %10.2f %14.4g %12.0f %9.1f%% %10.3g\n", n,
+                  lane_count > 0 ? std::to_string(lane_count).c_str() : "auto", settled ? "settled" : "flight",
+                  1e6 * n / rate, rate, bytes, bytes > 0 ? 100 * bytes * rate / (bw * 1e9) : 0.0, ratio);
+      std::fflush(stdout);
     }
-    // Bytes: PDSIM_BYTES_PER_PARTICLE_STEP from the kernel's traffic model (docs/PERFORMANCE.md).
-    const double bytes = std::getenv("PDSIM_BYTES") ? std::atof(std::getenv("PDSIM_BYTES")) : 0;
-    std::printf("%9d %8s %10.2f %14.4g %12.0f %9.1f%% %10.3g\n", n, n <= settle_max ? "settled" : "flight",
-                1e6 * wall / steps, rate, bytes, bytes > 0 ? 100 * bytes * rate / (bw * 1e9) : 0.0, ratio);
-    std::fflush(stdout);
   }
+  unsetenv("PDSIM_CUDA_LANES");
   if (batch > 0) {
     std::vector<pdsim::Scene> scenes(static_cast<size_t>(batch), scene_for(batch_n, precision, settle_max, pdsim::Backend::kCuda));
     pdsim::SolverOptions o;

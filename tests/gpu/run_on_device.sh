@@ -1,6 +1,7 @@
 #!/bin/bash
 # Everything the GPU machine checks, in one call from the repo root:
 #   bash tests/gpu/run_on_device.sh [OUT] [tests|bench|all]
+# (PDSIM_PROFILE_SIZES="10000 1000000" adds the per-kernel split of bench/profile_cuda.sh)
 # builds for sm_90, runs every test labelled gpu (the validation suite on CUDA, restart and
 # determinism on CUDA, CPU-vs-CUDA parity) and the CUDA benchmarks, naming the card in OUT/.
 set -uo pipefail
@@ -24,4 +25,7 @@ fi
 if [ "$what" != tests ]; then
   timeout ${PDSIM_GPU_BENCH_BUDGET:-180} build-gpu/bench/pdsim-bench-cuda ${PDSIM_BENCH_ARGS:-} 2>&1 \
     | tee "$out/bench-cuda.txt"
+fi
+if [ -n "${PDSIM_PROFILE_SIZES:-}" ]; then
+  timeout ${PDSIM_PROFILE_BUDGET:-120} bash bench/profile_cuda.sh "$out/profile" $PDSIM_PROFILE_SIZES
 fi

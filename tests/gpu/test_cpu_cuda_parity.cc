@@ -1,12 +1,15 @@
 // CPU against CUDA on scenarios/pmb-cylinder.pbtxt (1000 balls, LSD + Coulomb, 15 Hz / 8.2 g).
 // Double: from one settled state, the trajectories agree to 1e-9 relative over 1000 steps (the
 // backends differ only in summation order, so the gap is rounding amplified by the collisions).
-// Float: the time-averaged wrench and dissipated power over 8 periods agree within 1% (chaos
-// decorrelates float trajectories within a few periods; the averages are what a user reads).
+// Float: from one settled bed, after 2 periods of spin-up, the wrench and dissipated power
+// averaged over 16 periods agree within 1% (chaos decorrelates float trajectories within a few
+// periods, so only averages can agree; the per-period scatter is printed to show what 1% is
+// against the noise: its standard error over 16 periods is a few tenths of a percent).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "dem/core/motion.h"
 #include "dem/core/settling.h"
@@ -70,30 +73,48 @@ TEST_F(Parity, DoubleTrajectoriesAgreeOverThousandSteps) {
 }
 
 struct Averages {
-  double power = 0;  // W, dissipated
-  double force = 0;  // N, mean wall force along the axis
+  double power = 0;     // W, dissipated
+  double force = 0;     // N, mean wall force along the axis
+  double power_se = 0;  // W, standard error of the mean over the periods
 };
 
-Averages shake(Backend b, double seconds) {
-  const Scene scene = pmb("FLOAT");
-  auto solver = make(scene, b);
-  settle_packing(*solver, scene);
+double dissipated(const EnergyLedger& l) {
+  return l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling() +
+         l.tangential_stiffness();
+}
+
+Averages shake(ParticleSolver& solver, const Scene& scene, double period, int spin_up, int periods) {
   const PrescribedMotion motion(scene);
-  const IntervalResult r = solver->advance(seconds, motion);
-  const EnergyLedger& l = r.losses;
-  const double lost = l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling() +
-                      l.tangential_stiffness();
-  return {lost / seconds, r.mean[0].force.z};
+  solver.advance(spin_up * period, motion);
+  std::vector<double> power;
+  Averages a;
+  for (int k = 0; k < periods; ++k) {
+    const IntervalResult r = solver.advance(period, motion);
+    power.push_back(dissipated(r.losses) / period);
+    a.power += power.back() / periods;
+    a.force += r.mean[0].force.z / periods;
+  }
+  double var = 0;
+  for (double p : power) var += (p - a.power) * (p - a.power) / (periods - 1);
+  a.power_se = std::sqrt(var / periods);
+  return a;
 }
 
 TEST_F(Parity, FloatAveragesAgreeWithinOnePercent) {
-  const double periods = 8, seconds = periods / 15.0;
-  const double dt = ParticleSolver::create(pmb("FLOAT"))->dt();
-  const double window = std::round(seconds / dt) * dt;
-  const Averages c = shake(Backend::kCpu, window), g = shake(Backend::kCuda, window);
-  std::printf("float, %.0f periods: power cpu %.5g W cuda %.5g W (%+.3g%%); mean Fz cpu %.5g N "
-              "cuda %.5g N (%+.3g%%)\n", periods, c.power, g.power, 100 * (g.power / c.power - 1),
-              c.force, g.force, 100 * (g.force / c.force - 1));
+  const Scene scene = pmb("FLOAT");
+  auto cpu = make(scene, Backend::kCpu);
+  settle_packing(*cpu, scene);
+  std::stringstream settled;
+  cpu->checkpoint(settled);
+  auto gpu = make(scene, Backend::kCuda);
+  gpu->restore(settled);
+  const double period = std::round(1 / 15.0 / cpu->dt()) * cpu->dt();  // whole steps
+  const int spin_up = 2, periods = 16;
+  const Averages c = shake(*cpu, scene, period, spin_up, periods);
+  const Averages g = shake(*gpu, scene, period, spin_up, periods);
+  std::printf("float, %d periods after %d: power cpu %.5g +- %.2g W cuda %.5g +- %.2g W (%+.3g%%); "
+              "mean Fz cpu %.5g N cuda %.5g N (%+.3g%%)\n", periods, spin_up, c.power, c.power_se, g.power,
+              g.power_se, 100 * (g.power / c.power - 1), c.force, g.force, 100 * (g.force / c.force - 1));
   EXPECT_NEAR(g.power / c.power, 1.0, 0.01);
   EXPECT_NEAR(g.force / c.force, 1.0, 0.01);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
 
 #include "dem/core/format.h"
 #include "dem/core/guard_report.h"
@@ -15,6 +16,22 @@ namespace {
 
 constexpr double kSkin = 0.2;              // neighbour-list skin, in largest radii (as the CPU)
 constexpr int kPieceSteps = 1024;          // steps whose frames go up in one copy
+
+// Threads per particle in the force kernel. A small scene is a few blocks of serial neighbour
+// walks, so splitting each list over lanes shortens the chain; a large one already fills the
+// card. Mindlin history fills its slots in contact order, so it keeps one lane.
+// PDSIM_CUDA_LANES (1, 2, 4 or 8) overrides the choice for benchmarks.
+int force_lanes(int n, bool history) {
+  if (history) return 1;
+  if (const char* env = std::getenv("PDSIM_CUDA_LANES")) {
+    const int lanes = std::atoi(env);
+    if (lanes == 1 || lanes == 2 || lanes == 4 || lanes == 8) return lanes;
+    throw SceneError(strf("PDSIM_CUDA_LANES=%s: threads per particle must be 1, 2, 4 or 8; unset it "
+                          "to let the backend choose", env));
+  }
+  // Measured on an H100 (docs/PERFORMANCE.md): 8 lanes best at 10^3, 2 at 10^4, 1 from 10^5.
+  return n <= 4096 ? 8 : n <= 32768 ? 2 : 1;
+}
 
 int padded(int count) { return std::max(1, (count + kBlock - 1) / kBlock) * kBlock; }
 
@@ -126,6 +143,7 @@ void CudaEngine<T>::build_layout() {
   state_.config = s0.table.config();
   state_.rotation = s0.needs_rotation;
   state_.history = s0.needs_history;
+  state_.lanes = force_lanes(n_, state_.history);
   double r_max = 0, r_min = 1e300;
   for (const ParticleInit& q : particles) { r_max = std::max(r_max, q.radius); r_min = std::min(r_min, q.radius); }
   if (particles.empty()) r_max = r_min = 1;
@@ -188,7 +206,7 @@ void CudaEngine<T>::allocate() {
   take(guard_, n);
   frames_capacity_ = kPieceSteps;
   take(frames_, static_cast<size_t>(frames_capacity_) * state_.bodies);
-  take(block_sums_, static_cast<size_t>(state_.blocks) * state_.stride);
+  take(block_sums_, static_cast<size_t>(state_.blocks) * state_.lanes * state_.stride);
   take(body_end_, static_cast<size_t>(state_.bodies) * 6);
   take(body_impulse_, static_cast<size_t>(state_.bodies) * 6);
   take(scenes_rec_, slots_.size());

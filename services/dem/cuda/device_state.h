@@ -18,6 +18,7 @@ constexpr int kHistory = 16;         // Mindlin history slots per particle (as t
 constexpr int kLosses = 5;           // normal, tangential damping, sliding, rolling, stiffness
 constexpr int kSceneFields = kLosses + 1;  // then elastic; then 6 per body (wall F, M)
 constexpr int kMaxBodiesPerScene = 8;
+constexpr int kMaxFields = kSceneFields + 6 * kMaxBodiesPerScene;  // per reduction block
 constexpr unsigned long long kNoGuard = ~0ull;
 
 // Kernel phases: a guard recorded in an earlier phase stops every later kernel, so the state
@@ -62,6 +63,9 @@ struct DeviceState {
   int n = 0, blocks = 0, scenes = 0, bodies = 0, n_materials = 0;
   ContactConfig config;
   bool rotation = false, history = false;
+  // Threads per particle in the force kernel (1, 2, 4 or 8; 1 with Mindlin
+  // history, whose slots are filled in contact order). The force grid has blocks * lanes blocks.
+  int lanes = 1;
   // particles, storage order; cavity < 0 marks padding
   V3<T> *x, *v, *w, *a, *wdot, *v_pred, *w_pred;
   T *radius, *mass, *inv_mass, *inv_inertia;
@@ -86,7 +90,7 @@ struct DeviceState {
   // frames of the steps of the current piece: [frame * bodies + body]
   const StepFrame<T>* frames;
   // reductions, in a fixed order
-  double* block_sums;     // [block * stride + field]
+  double* block_sums;     // [force block * stride + field], blocks * lanes force blocks
   int stride = 0;         // kSceneFields + 6 * kMaxBodiesPerScene
   const int* block_scene;
   SceneRecord* scenes_rec;

@@ -1,6 +1,10 @@
-// Contact forces on the device: one thread per particle walks its walls and its full neighbour
-// list and calls the same evaluate_contact as the CPU backend. Each pair is evaluated from both
-// sides (no atomics, no reaction pass); each side books half of the pair's energies.
+// Contact forces on the device: `lanes` threads per particle (one with Mindlin history) walk
+// its walls and its full neighbour list and call the same evaluate_contact as the CPU backend.
+// Each pair is evaluated from both sides (no atomics, no reaction pass); each side books half of
+// the pair's energies. A particle's lanes split its list (lane q takes entries q, q + lanes, ...)
+// and sum their forces in a fixed butterfly, so small scenes are not one long serial chain.
+#include <climits>
+
 #include "dem/cuda/step_guards.cuh"
 #include "dem/cuda/step_kernels.cuh"
 
@@ -8,20 +12,48 @@ namespace pdsim::cuda {
 namespace {
 
 constexpr int kOwnFields = kSceneFields + 6;  // losses, elastic, then this particle's wall F, M
+constexpr int kNeighbourOrder = 1 << 16;     // guard order: walls first, then list entries
+
+template <class T>
+__device__ T group_sum(T v, int lanes) {
+  for (int off = lanes / 2; off > 0; off /= 2) v += __shfl_xor_sync(0xffffffffu, v, off, lanes);
+  return v;
+}
+
+template <class T>
+__device__ V3<T> group_sum(V3<T> v, int lanes) {
+  return V3<T>{group_sum(v.x, lanes), group_sum(v.y, lanes), group_sum(v.z, lanes)};
+}
 
 template <class T>
 struct ParticleWork {
   const DeviceState<T>& s;
-  int i, cur, nxt, count = 0;
+  int i, lane, lanes, cur, nxt, count = 0;
   unsigned long long seq;
-  bool hit = false;
   double acc[kOwnFields] = {};
   V3<T> f{}, tq{};
+  // The first guard this lane hit, in the CPU's order (walls, then list entries); the group's
+  // earliest is recorded, so the report does not depend on how the list was split.
+  int order = 0, guard_order = INT_MAX, guard_partner = 0;
+  GuardKind guard_kind{};
+  double guard_value = 0;
 
   __device__ void guard(GuardKind kind, double value, int partner) {
-    if (hit) return;
-    hit = true;
-    record_guard(s, i, seq, kind, value, partner);
+    if (guard_order != INT_MAX) return;
+    guard_order = order;
+    guard_kind = kind;
+    guard_value = value;
+    guard_partner = partner;
+  }
+
+  // Every thread of the warp calls this (the shuffles need the whole group).
+  __device__ void settle_group() {
+    f = group_sum(f, lanes);
+    tq = group_sum(tq, lanes);
+    int first = guard_order;
+    for (int off = lanes / 2; off > 0; off /= 2) first = min(first, __shfl_xor_sync(0xffffffffu, first, off, lanes));
+    if (guard_order != INT_MAX && guard_order == first)
+      record_guard(s, i, seq, guard_kind, guard_value, guard_partner);
   }
 
   // The slot carrying the pair's tangential spring (Mindlin only), keyed by the partner's id.
@@ -56,6 +88,7 @@ struct ParticleWork {
     const T ri = s.radius[i];
     V3<T> fw{}, tw{};
     for (int w = s.cav_first_surface[c]; w < s.cav_first_surface[c] + s.cav_surface_count[c]; ++w) {
+      order = w - s.cav_first_surface[c];
       ContactGeometry<T> g;
       const T d = surface_distance(s.surfaces[w], xi, &g.n);
       if (d >= ri) continue;
@@ -85,7 +118,8 @@ struct ParticleWork {
     const V3<T> xi = s.x[i];
     const T ri = s.radius[i];
     const T overlap_limit = s.cav_overlap_limit[s.cavity[i]];
-    for (int k = 0; k < s.nbr_count[i]; ++k) {
+    for (int k = lane; k < s.nbr_count[i]; k += lanes) {
+      order = kNeighbourOrder + k;
       const int j = s.nbr[k * s.n + i];
       const V3<T> d = xi - s.x[j];
       const T rj = s.radius[j];
@@ -133,44 +167,51 @@ struct ParticleWork {
   }
 };
 
-// Sums `value` over the block in a fixed tree (warp shuffles, then the warps in order).
-__device__ double block_sum(double value, double* warp_sums) {
-  for (int off = 16; off > 0; off /= 2) value += __shfl_down_sync(0xffffffffu, value, off);
+// Sums every thread's fields [0, count) over the block in a fixed tree (warp shuffles, then the
+// warps in order) and writes field q's total to out[q]. All fields share one barrier.
+template <class Value>
+__device__ void write_block_sums(Value value, int count, double* out) {
+  __shared__ double warp_sums[kBlock / 32][kMaxFields];
   const int warp = threadIdx.x / 32, lane = threadIdx.x % 32;
+  for (int q = 0; q < count; ++q) {
+    double v = value(q);
+    for (int off = 16; off > 0; off /= 2) v += __shfl_down_sync(0xffffffffu, v, off);
+    if (lane == 0) warp_sums[warp][q] = v;
+  }
   __syncthreads();
-  if (lane == 0) warp_sums[warp] = value;
-  __syncthreads();
-  double total = 0;
-  for (int w = 0; w < kBlock / 32; ++w) total += warp_sums[w];
-  return total;
+  if (static_cast<int>(threadIdx.x) < count) {
+    double total = 0;
+    for (int w = 0; w < kBlock / 32; ++w) total += warp_sums[w][threadIdx.x];
+    out[threadIdx.x] = total;
+  }
 }
 
 template <class T>
 __global__ void __launch_bounds__(kBlock) forces_kernel(DeviceState<T> s, T dt) {
-  __shared__ double warp_sums[kBlock / 32];
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
   const unsigned long long seq = sequence(s.ctl, kPhaseForces);
   if (stopped(s.ctl, seq)) return;  // uniform: earlier kernels wrote the key
+  const int lanes = s.lanes, particle_block = blockIdx.x / lanes;
+  const int i = particle_block * kBlock + (blockIdx.x % lanes) * (kBlock / lanes) + threadIdx.x / lanes;
   const int parity = s.ctl->evaluations & 1;
-  ParticleWork<T> p{s, i, parity, 1 - parity, 0, seq};
-  int body = -1;
-  if (i < s.n && s.cavity[i] >= 0) {
-    p.walls(dt);
+  ParticleWork<T> p{s, i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
+  const bool live = s.cavity[i] >= 0;  // i < n: the grid covers the padded storage exactly
+  if (live) {
+    if (p.lane == 0) p.walls(dt);
     p.particles(dt);
+  }
+  p.settle_group();
+  int body = -1;
+  if (live && p.lane == 0) {
     if (s.history) p.released_springs();
     p.accelerations();
-    body = s.cav_local_body[s.cavity[i]];
   }
-  const SceneRecord& rec = s.scenes_rec[s.block_scene[blockIdx.x]];
-  const int fields = kSceneFields + 6 * rec.body_count;
-  double* out = s.block_sums + static_cast<size_t>(blockIdx.x) * s.stride;
-  for (int field = 0; field < fields; ++field) {
-    double v = 0;
-    if (field < kSceneFields) v = p.acc[field];
-    else if ((field - kSceneFields) / 6 == body) v = p.acc[kSceneFields + (field - kSceneFields) % 6];
-    const double total = block_sum(v, warp_sums);
-    if (threadIdx.x == 0) out[field] = total;
-  }
+  if (live) body = s.cav_local_body[s.cavity[i]];
+  const SceneRecord& rec = s.scenes_rec[s.block_scene[particle_block]];
+  const auto value = [&](int field) {
+    if (field < kSceneFields) return p.acc[field];
+    return (field - kSceneFields) / 6 == body ? p.acc[kSceneFields + (field - kSceneFields) % 6] : 0.0;
+  };
+  write_block_sums(value, kSceneFields + 6 * rec.body_count, s.block_sums + static_cast<size_t>(blockIdx.x) * s.stride);
 }
 
 template <class T>
@@ -199,19 +240,18 @@ __device__ void book_scene(const DeviceState<T>& s, SceneRecord& rec, const doub
 
 template <class T>
 __global__ void __launch_bounds__(kBlock) book_kernel(DeviceState<T> s, double dt, bool advance) {
-  __shared__ double warp_sums[kBlock / 32];
-  __shared__ double total[kSceneFields + 6 * kMaxBodiesPerScene];
+  __shared__ double total[kMaxFields];
   SceneRecord& rec = s.scenes_rec[blockIdx.x];
   const bool halt = stopped(s.ctl, sequence(s.ctl, kPhaseBook));
   if (!halt) {
+    // Thread t sums force blocks t, t + kBlock, ... for every field, then the block sums those.
     const int fields = kSceneFields + 6 * rec.body_count;
-    for (int field = 0; field < fields; ++field) {
-      double v = 0;
-      for (int b = static_cast<int>(threadIdx.x); b < rec.block_count; b += kBlock)
-        v += s.block_sums[static_cast<size_t>(rec.first_block + b) * s.stride + field];
-      const double sum = block_sum(v, warp_sums);
-      if (threadIdx.x == 0) total[field] = sum;
-    }
+    const int first = rec.first_block * s.lanes, count = rec.block_count * s.lanes;
+    double mine[kMaxFields] = {};
+    for (int b = static_cast<int>(threadIdx.x); b < count; b += kBlock)
+      for (int q = 0; q < fields; ++q) mine[q] += s.block_sums[static_cast<size_t>(first + b) * s.stride + q];
+    write_block_sums([&](int q) { return mine[q]; }, fields, total);
+    __syncthreads();
     if (threadIdx.x == 0) book_scene(s, rec, total, dt);
   }
   if (threadIdx.x != 0) return;
@@ -233,7 +273,7 @@ int grid_of(int n) { return (n + kBlock - 1) / kBlock; }
 
 template <class T>
 void launch_forces(const DeviceState<T>& s, T dt, cudaStream_t st) {
-  forces_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s, dt);
+  forces_kernel<T><<<grid_of(s.n) * s.lanes, kBlock, 0, st>>>(s, dt);
 }
 
 template <class T>
