@@ -77,10 +77,7 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
   SolverOptions options;
   options.backend = parse_backend(opt.backend);
   std::unique_ptr<ParticleSolver> solver = ParticleSolver::create(scene, options);
-  std::string card;
-  if (solver->backend_name() == "cuda" && cuda_device_present(&card)) spdlog::info("CUDA device: {}", card);
-  if (options.backend == Backend::kAuto && solver->backend_name() == "cpu" && !cuda_device_present(&card))
-    spdlog::info("backend auto: CPU ({})", card);
+  spdlog::info("backend {}", backend_description(solver->backend_name(), options.backend));
   const PrescribedMotion motion(scene);
   fs::create_directories(opt.out_dir);
   const std::string dir = opt.out_dir + "/";

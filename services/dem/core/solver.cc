@@ -1,5 +1,7 @@
 #include "dem/core/solver.h"
 
+#include <cstdlib>
+
 #include "dem/cpu/cpu_solver.h"
 #include "dem/scene/scene_io.h"
 #if PDSIM_HAVE_CUDA
@@ -61,7 +63,27 @@ bool cuda_device_present(std::string* description) {
   *description = "this build has no CUDA backend (no CUDA compiler was found at configure time)";
   return false;
 }
+
+int cuda_device_count(std::string* why) {
+  cuda_device_present(why);
+  return -1;
+}
 #endif
+
+std::string backend_description(const std::string& backend_used, Backend requested) {
+  const char* env = std::getenv("CUDA_VISIBLE_DEVICES");
+  const std::string visible = env ? std::string("CUDA_VISIBLE_DEVICES=") + env : "";
+  std::string card;  // or why there is none; asked only when it is said (it starts CUDA)
+  if (backend_used == "cuda") {
+    cuda_device_present(&card);
+    return "cuda on " + card + (env ? " (" + visible + ")" : "");
+  }
+  std::string line = backend_used;
+  if (requested == Backend::kAuto && !cuda_device_present(&card)) line += " (auto: " + card + ")";
+  // Placement gave this service a GPU, but the CPU backend does not use one: say so.
+  if (env) line += "; " + visible + " is not used by the CPU backend";
+  return line;
+}
 
 std::unique_ptr<ParticleSolver> ParticleSolver::create(std::shared_ptr<const SceneSetup> setup,
                                                        const SolverOptions& options) {

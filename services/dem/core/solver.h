@@ -23,6 +23,14 @@ Backend parse_backend(const std::string& name);
 // The CUDA card the backend would use ("NVIDIA H100 80GB HBM3, sm_90, 79 GiB"), or why there is
 // none ("this build has no CUDA backend", "no CUDA device found: ...").
 bool cuda_device_present(std::string* description);
+// How many CUDA devices this process sees (after its CUDA_VISIBLE_DEVICES): 0 when none, with
+// `why`; -1 when this build has no CUDA backend (the count is unknown). `pdsim run --devices`
+// checks device indices against it.
+int cuda_device_count(std::string* why);
+// The backend a solver uses and the device it was given, for the log: "cuda on NVIDIA H100 80GB
+// HBM3, sm_90, 79 GiB (CUDA_VISIBLE_DEVICES=1)", "cpu (auto: no CUDA device found (...))",
+// "cpu; CUDA_VISIBLE_DEVICES=1 is not used by the CPU backend".
+std::string backend_description(const std::string& backend_used, Backend requested);
 
 // A guard stopped the run; the solver's state is the one at the offending step.
 class GuardError : public std::runtime_error {

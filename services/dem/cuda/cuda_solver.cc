@@ -93,6 +93,14 @@ bool cuda_device_present(std::string* description) {
   return true;
 }
 
+int cuda_device_count(std::string* why) {
+  int count = 0;
+  const cudaError_t err = cudaGetDeviceCount(&count);
+  if (err == cudaSuccess && count > 0) return count;
+  *why = std::string("no CUDA device found (") + (err != cudaSuccess ? cudaGetErrorString(err) : "no device") + ")";
+  return 0;
+}
+
 std::unique_ptr<ParticleSolver> make_cuda_solver(std::shared_ptr<const SceneSetup> setup, bool dbl) {
   check_memory(setup->particles.size(), dbl, setup->needs_history);
   if (dbl) return std::make_unique<CudaSolver<double>>(setup);

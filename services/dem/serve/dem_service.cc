@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <memory>
 
@@ -34,6 +35,16 @@ std::chrono::nanoseconds seconds(double s) {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
 }
 
+// Where the solver runs, for the orchestrator's records: the backend, the CUDA_VISIBLE_DEVICES
+// placement gave this process, and the card (CUDA only).
+void describe_device(const std::string& backend, CouplingSetup* setup) {
+  setup->set_backend(backend);
+  const char* visible = std::getenv("CUDA_VISIBLE_DEVICES");
+  setup->set_visible_devices(visible ? visible : "");
+  std::string card;
+  if (backend == "cuda" && cuda_device_present(&card)) setup->set_card(card);
+}
+
 class DemService {
  public:
   explicit DemService(const ServiceArgs& args) : base_(args, wire::PARTICLE_SOLVER) {}
@@ -48,6 +59,9 @@ class DemService {
     SolverOptions options;
     options.backend = parse_backend(base_.args().backend);
     std::unique_ptr<ParticleSolver> solver = ParticleSolver::create(scenario.scene(), options);
+    // Which backend and device this case landed on (device placement, docs/cosim.md "Devices").
+    spdlog::info("{} case {}: backend {}", base_.args().service, base_.args().case_id,
+                 backend_description(solver->backend_name(), options.backend));
     const std::unique_ptr<StructuralModel> model = create_structural_model(scenario);
     const CouplingPlan plan = plan_coupling(scenario, *model, solver->dt());
     const int bodies = scenario.scene().body_size();
@@ -64,6 +78,7 @@ class DemService {
     *setup.mutable_header() = p.header(base_.args().case_id, 0);
     setup.set_dem_time_step(solver->dt());
     setup.set_particles(solver->particle_count());
+    describe_device(solver->backend_name(), &setup);
     setup_writer.write(setup);
 
     DemSide dem(*solver, plan.interval);
