@@ -15,6 +15,7 @@
 #include "adapters/sdk/problems.h"
 #include "adapters/sdk/registry.h"
 #include "control/case_list.h"
+#include "control/device_placement.h"
 #include "dem/scene/scene_io.h"
 
 namespace pdsim {
@@ -147,6 +148,8 @@ void check_control(const Scenario& s, ProblemList* p) {
   check_amplitude_control(c.amplitude_control(), p);
   check_sweep(c.sweep(), p);
   check_study(c.study(), p);
+  // Negative and repeated indices here; the device count only `pdsim run` knows (it asks CUDA).
+  p->append(device_problems({c.devices().begin(), c.devices().end()}, scenario_devices()), "");
 }
 
 // Only once the structure is valid: what amplitude control and sweeps need of the model.
