@@ -62,6 +62,23 @@ CaseRunner::CaseRunner(const Scenario& case_scenario, const CaseSpec& spec, cons
   }
   summary_.set_case_label(spec.label);
   summary_.set_case_index(spec.index);
+  if (context.device >= 0) placement_.set_device(context.device);
+}
+
+ScenarioSummary CaseRunner::summary() const {
+  ScenarioSummary s = summary_;
+  s.MergeFrom(placement_);
+  s.set_wall_time(std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count());
+  return s;
+}
+
+void CaseRunner::write_summary() { files_.write_summary(summary()); }
+
+// Where the particle solver says it runs: the run's records of the placement.
+void CaseRunner::record_setup(const cosim::CouplingSetup& setup) {
+  placement_.set_dem_backend(setup.backend());
+  placement_.set_dem_visible_devices(setup.visible_devices());
+  placement_.set_dem_card(setup.card());
 }
 
 void CaseRunner::say(const std::string& line) const {
@@ -80,6 +97,7 @@ void CaseRunner::run() {
   assign(cosim::kDemService, wire::PARTICLE_SOLVER);
   assign(structure_service_, wire::STRUCTURE);
   const cosim::CouplingSetup setup = await(setups_, cosim::kDemService, 0, 600s, "the particle solver's setup");
+  record_setup(setup);
   std::unique_ptr<StructuralModel> model = create_structural_model(scenario_);
   const CouplingPlan plan = plan_coupling(scenario_, *model, setup.dem_time_step());
   summary_.set_scenario(scenario_.name());
@@ -97,7 +115,7 @@ void CaseRunner::run() {
                 scenario_.control().has_amplitude_control() || scenario_.control().has_sweep()
                     ? " (first frequency)" : (", " + std::to_string(plan.windows) + " windows").c_str());
   say(line);
-  files_.write_summary(summary_);
+  write_summary();
 
   // Both services read commands (the DEM for each window's length, its checkpoint and STOP):
   // a volatile command written before they subscribed would reach no one.
@@ -132,7 +150,7 @@ void CaseRunner::run() {
     summary_ = replayed;
     step = before.exchanges();
     window = static_cast<uint32_t>(before.window_size());
-    files_.write_summary(summary_);
+    write_summary();
     say("resumed at window " + std::to_string(window) + " (step " + std::to_string(step) + ") from " + context_.resume->prefix);
   }
   if (!driver.done()) start_window(window, step, driver.next());
@@ -151,7 +169,7 @@ void CaseRunner::run() {
     // window's files: a window in summary.json always has the checkpoint after it.
     if (!driver.done()) start_window(window, step, driver.next());
     files_.add_window(w);
-    files_.write_summary(summary_);
+    write_summary();
     std::snprintf(line, sizeof line, "window %2u  t %.4f-%.4f s  f %.4g Hz  excitation %.4g %s  rms %.5g  in %.4g J  damper %.4g J  residual %.2g J%s",
                   w.index(), w.t_start(), w.t_end(), w.frequency(), w.excitation_amplitude(), excitation_unit.c_str(),
                   w.response_rms(), w.energy_in(), w.damper().total(), w.balance_residual(),
@@ -166,18 +184,18 @@ void CaseRunner::run() {
   fs::remove_all(fs::path(context_.dir) / "checkpoints", ec);
   if (!driver.failure().empty()) {
     summary_.set_completed(false);
-    files_.write_summary(summary_);
+    write_summary();
     throw RunFailed("amplitude control: " + driver.failure(), 1);
   }
   summary_.set_completed(true);
-  files_.write_summary(summary_);
+  write_summary();
 }
 
 void CaseRunner::fail(const std::string& why) {
   children_.stop(0ms);
   summary_.set_completed(false);
   summary_.set_stopped_because(why);
-  files_.write_summary(summary_);
+  write_summary();
 }
 
 void CaseRunner::launch() {
@@ -191,8 +209,13 @@ void CaseRunner::launch() {
     std::vector<std::string> args = common;
     args.insert(args.end(), {"--service", cosim::kDemService, "--backend", context_.options->backend});
     if (context_.resume) args.insert(args.end(), {"--restore", context_.resume->prefix});
-    const Child& c = children_.start(cosim::kDemService, dir + "/pdsim-dem-serve", args);
-    say("started " + c.service + " (pid " + std::to_string(c.pid) + ")");
+    std::vector<std::pair<std::string, std::string>> env;
+    if (context_.device >= 0) env.emplace_back("CUDA_VISIBLE_DEVICES", context_.visible_devices);
+    const Child& c = children_.start(cosim::kDemService, dir + "/pdsim-dem-serve", args, env);
+    say("started " + c.service + " (pid " + std::to_string(c.pid) + ")" +
+        (context_.device >= 0 ? " on device " + std::to_string(context_.device) + " (CUDA_VISIBLE_DEVICES=" +
+                                    context_.visible_devices + ")"
+                              : ""));
   }
   if (scenario_.services().structure().mode() == ServiceLaunch::LOCAL) {
     std::vector<std::string> args = common;

@@ -52,6 +52,8 @@ struct CaseContext {
   std::string dir;            // the case's results directory
   bool tag_lines = false;     // prefix console lines with the case (several at once)
   std::optional<CaseResume> resume;  // set: continue from this checkpoint
+  int device = -1;              // placement: the device of this case's particle solver (-1: none)
+  std::string visible_devices;  // and the CUDA_VISIBLE_DEVICES it gets for it
 };
 
 // The run's writers, shared by its cases for the whole run: a writer deleted when its case ends
@@ -75,7 +77,9 @@ class CaseRunner {
   // Runs the case to its end; throws RunFailed (the services are stopped, the summary says why).
   void run();
   void fail(const std::string& why);
-  ScenarioSummary& summary() { return summary_; }
+  // The case's record as summary.json has it: the windows and results, the wall time so far and
+  // where the particle solver ran.
+  ScenarioSummary summary() const;
 
  private:
   void launch();
@@ -94,6 +98,8 @@ class CaseRunner {
   Msg await(transport::Reader<Msg>& reader, const std::string& peer, uint64_t step,
             std::chrono::seconds timeout, const std::string& what);
   void say(const std::string& line) const;
+  void record_setup(const cosim::CouplingSetup& setup);
+  void write_summary();  // with the wall time so far
 
   Scenario scenario_;
   CaseSpec spec_;
@@ -113,7 +119,12 @@ class CaseRunner {
   std::map<std::string, wire::ServiceStatus> last_status_;
   ResultsFiles files_;
   uint32_t checkpoint_every_ = 1;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  // The windows and results: what a checkpoint commits and a resume replays, so it holds
+  // nothing that differs between the run and its resumption (wall time, devices)...
   ScenarioSummary summary_;
+  // ...which are here: device and dem_* fields only, merged into summary().
+  ScenarioSummary placement_;
 };
 
 }  // namespace pdsim::orchestrator

@@ -25,20 +25,46 @@ std::string Children::executable_dir() {
   return std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
 }
 
+namespace {
+
+// This process's environment with `env` set on top, as execve takes it. Built before fork: a
+// child of a threaded process may call only async-signal-safe functions (no setenv) before exec.
+std::vector<std::string> child_environment(const std::vector<std::pair<std::string, std::string>>& env) {
+  std::vector<std::string> out;
+  for (char** e = environ; *e; ++e) {
+    const std::string entry = *e;
+    bool replaced = false;
+    for (const auto& [name, value] : env) replaced |= entry.rfind(name + "=", 0) == 0;
+    if (!replaced) out.push_back(entry);
+  }
+  for (const auto& [name, value] : env) out.push_back(name + "=" + value);
+  return out;
+}
+
+std::vector<char*> pointers(std::vector<std::string>& strings) {
+  std::vector<char*> out;
+  for (std::string& s : strings) out.push_back(s.data());
+  out.push_back(nullptr);
+  return out;
+}
+
+}  // namespace
+
 const Child& Children::start(const std::string& service, const std::string& program,
-                             const std::vector<std::string>& args) {
+                             const std::vector<std::string>& args,
+                             const std::vector<std::pair<std::string, std::string>>& env) {
   if (access(program.c_str(), X_OK) != 0)
     throw std::runtime_error("cannot start " + service + ": `" + program +
                              "` is not an executable (build it, or install it next to pdsim)");
   std::vector<std::string> argv_storage{program};
   argv_storage.insert(argv_storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : argv_storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  const std::vector<char*> argv = pointers(argv_storage);
+  std::vector<std::string> env_storage = child_environment(env);
+  const std::vector<char*> envp = pointers(env_storage);
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("cannot start " + service + ": fork: " + std::strerror(errno));
   if (pid == 0) {
-    execv(program.c_str(), argv.data());
+    execve(program.c_str(), argv.data(), envp.data());
     _exit(127);  // exec failed; the parent reports the exit status
   }
   children_.push_back({service, pid, false, 0});

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pdsim::orchestrator {
@@ -27,8 +28,11 @@ class Children {
   ~Children();  // stops whatever still runs
   // The directory of the running executable (where the service binaries are built/installed).
   static std::string executable_dir();
-  // Starts `program` (a path) with `args`; throws std::runtime_error if it cannot be started.
-  const Child& start(const std::string& service, const std::string& program, const std::vector<std::string>& args);
+  // Starts `program` (a path) with `args` and this process's environment, `env` (NAME, value)
+  // set on top (device placement: CUDA_VISIBLE_DEVICES); throws std::runtime_error if it
+  // cannot be started.
+  const Child& start(const std::string& service, const std::string& program, const std::vector<std::string>& args,
+                     const std::vector<std::pair<std::string, std::string>>& env = {});
   // The first child that exited since the last call (without blocking), if any.
   std::optional<Child> reap();
   // Waits up to `grace` for every child to exit by itself, then SIGTERM (+SIGCONT for a

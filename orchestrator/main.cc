@@ -1,6 +1,6 @@
 // pdsim: the co-simulation orchestrator's command line.
-//   pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda]
-//   pdsim run --resume DIR [--dds-config FILE]
+//   pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda] [--devices LIST|auto|none]
+//   pdsim run --resume DIR [--dds-config FILE] [--devices LIST|auto|none]
 //   pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]
 #include <cstdio>
 #include <cstdlib>
@@ -14,7 +14,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda]\n"
-    "       pdsim run --resume DIR [--dds-config FILE]\n"
+    "                [--devices 0,1,...|0-3|auto|none]\n"
+    "       pdsim run --resume DIR [--dds-config FILE] [--devices ...]\n"
     "       pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]\n";
 
 int usage_error(const std::string& what) {
@@ -58,10 +59,14 @@ int main(int argc, char** argv) {
   bool backend_given = false;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--out" || a == "--dds-config" || a == "--backend" || a == "--resume") {
+    if (a == "--out" || a == "--dds-config" || a == "--backend" || a == "--resume" || a == "--devices") {
       if (i + 1 >= argc) return usage_error(a + " needs a value");
-      (a == "--out" ? opt.out_dir : a == "--dds-config" ? opt.dds_config : a == "--backend" ? opt.backend : opt.resume_dir) =
-          argv[++i];
+      (a == "--out"          ? opt.out_dir
+       : a == "--dds-config" ? opt.dds_config
+       : a == "--backend"    ? opt.backend
+       : a == "--devices"    ? opt.devices
+                             : opt.resume_dir) = argv[++i];
+      if (a == "--devices" && opt.devices.empty()) return usage_error("--devices needs a value: 0,1,... or 0-3, auto or none");
       if (a == "--backend") backend_given = true;
     } else if (!a.empty() && a[0] == '-') {
       return usage_error("unknown flag `" + a + "`");
@@ -75,7 +80,8 @@ int main(int argc, char** argv) {
     // The run directory says what ran: another scenario, directory or backend would not
     // continue the same numbers.
     if (!opt.scenario_path.empty() || !opt.out_dir.empty() || backend_given)
-      return usage_error("--resume DIR takes the scenario, --out and --backend from DIR/run.json; give only --dds-config");
+      return usage_error("--resume DIR takes the scenario, --out and --backend from DIR/run.json; give only --dds-config "
+                         "(and --devices)");
     return pdsim::orchestrator::resume_run(opt);
   }
   if (opt.scenario_path.empty()) return usage_error("missing the scenario file");

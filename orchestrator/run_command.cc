@@ -22,10 +22,12 @@
 #include <google/protobuf/util/json_util.h>
 
 #include "case_runner.h"
+#include "device_choice.h"
 #include "adapters/sdk/registry.h"
 #include "control/case_driver.h"
 #include "control/case_list.h"
 #include "control/case_results.h"
+#include "control/device_placement.h"
 #include "coupling/coupled_run.h"
 #include "coupling/scenario_io.h"
 #include "coupling/window_files.h"
@@ -72,6 +74,7 @@ void write_run_file(const std::string& out, const RunOptions& o, const std::stri
   f["scenario"].set_string_value(scenario);
   f["scenario_checksum"].set_string_value(file_checksum(scenario));
   f["backend"].set_string_value(o.backend);
+  f["devices"].set_string_value(o.devices);
   f["dds_config"].set_string_value(o.dds_config.empty() ? "" : fs::absolute(o.dds_config).string());
   f["run_id"].set_string_value(run_id);
   f["cases"].set_number_value(static_cast<double>(cases));
@@ -132,9 +135,11 @@ std::optional<CaseResume> latest_checkpoint(const std::string& case_dir, const s
   return std::nullopt;
 }
 
-unsigned concurrency(const Scenario& s, size_t cases) {
-  const unsigned want = s.control().concurrent_cases() > 0 ? s.control().concurrent_cases()
-                                                           : std::max(1u, std::thread::hardware_concurrency());
+// control.concurrent_cases, else one case per placed device (one particle solver per GPU: two
+// processes on one GPU time-slice it), else one per core.
+unsigned concurrency(const Scenario& s, size_t cases, size_t devices) {
+  unsigned want = s.control().concurrent_cases();
+  if (want == 0) want = devices > 0 ? static_cast<unsigned>(devices) : std::max(1u, std::thread::hardware_concurrency());
   return static_cast<unsigned>(std::min<size_t>(want, cases));
 }
 
@@ -163,9 +168,10 @@ struct CaseOutcome {
 
 class Run {
  public:
-  Run(const Scenario& scenario, const RunOptions& options, const std::string& out, bool resume)
+  Run(const Scenario& scenario, const RunOptions& options, const std::string& out, bool resume, Placement placement)
       : scenario_(scenario),
         options_(options),
+        placement_(std::move(placement)),
         out_(out),
         cases_(case_specs(scenario)),
         run_id_(make_run_id(scenario.name())),
@@ -176,6 +182,7 @@ class Run {
         kept_(cases_.size(), false),
         resumes_(cases_.size()) {
     if (resume) plan_resume();
+    if (placement_.on()) pool_.emplace(placement_.devices);
   }
 
   int run() {
@@ -191,9 +198,10 @@ class Run {
       write_run_file(out_, options_, run_id_, cases_.size());
     }
     const size_t to_run = cases_.size() - static_cast<size_t>(std::count(kept_.begin(), kept_.end(), true));
-    const unsigned workers = to_run == 0 ? 0 : concurrency(scenario_, to_run);
+    const unsigned workers = to_run == 0 ? 0 : concurrency(scenario_, to_run, placement_.devices.size());
     std::printf("run %s: scenario %s, %zu case(s), %u at once, results in %s\n", run_id_.c_str(),
                 options_.scenario_path.c_str(), cases_.size(), workers, out_.c_str());
+    if (!placement_.note.empty()) std::printf("%s\n", placement_.note.c_str());
     std::fflush(stdout);
     status_.publish(wire::ServiceStatus::RUNNING, 0, "");
     std::vector<std::thread> pool;
@@ -258,19 +266,37 @@ class Run {
     return true;
   }
 
+  struct Slot {
+    size_t k;
+    int device;  // -1: no placement
+  };
+  // The next case to run and its device, taken under one lock: cases start on the devices in
+  // list order, and a device freed by a case that ended is the next one taken.
+  std::optional<Slot> take_case() {
+    const std::lock_guard<std::mutex> lock(take_mutex_);
+    while (next_ < cases_.size() && kept_[next_]) ++next_;
+    if (next_ >= cases_.size()) return std::nullopt;
+    return Slot{next_++, pool_ ? pool_->acquire() : -1};
+  }
+
+  void release(int device) {
+    const std::lock_guard<std::mutex> lock(take_mutex_);
+    if (pool_) pool_->release(device);
+  }
+
   void work() {
-    for (size_t k = next_++; k < cases_.size(); k = next_++) {
-      if (kept_[k]) continue;
+    while (const std::optional<Slot> slot = take_case()) {
       if (interrupted()) {
-        outcomes_[k].code = 1;
-        outcomes_[k].summary.set_stopped_because("not started: interrupted");
-        continue;
+        outcomes_[slot->k].code = 1;
+        outcomes_[slot->k].summary.set_stopped_because("not started: interrupted");
+      } else {
+        run_case(cases_[slot->k], slot->device);
       }
-      run_case(cases_[k]);
+      release(slot->device);
     }
   }
 
-  void run_case(const CaseSpec& spec) {
+  void run_case(const CaseSpec& spec, int device) {
     CaseContext c;
     c.options = &options_;
     c.scenario_path = fs::absolute(options_.scenario_path).string();
@@ -278,6 +304,11 @@ class Run {
     c.dir = several() ? case_directory(out_, spec.index) : out_;
     c.tag_lines = several();
     c.resume = resumes_[spec.index];
+    // Only a particle solver this run launches can be placed (not one started elsewhere).
+    if (device >= 0 && scenario_.services().dem().mode() == ServiceLaunch::LOCAL) {
+      c.device = device;
+      c.visible_devices = placement_.visible_for(device);
+    }
     CaseOutcome& outcome = outcomes_[spec.index];
     std::unique_ptr<CaseRunner> runner;
     try {
@@ -312,6 +343,7 @@ class Run {
     all.set_level_unit(level_unit_name(scenario_));
     all.set_study_parameter(study_parameter_name(scenario_.control().study().parameter()));
     all.set_wall_time(wall_);
+    for (int d : placement_.devices) all.add_devices(d);
     for (const CaseOutcome& o : outcomes_) {
       *all.add_cases() = o.summary;
       if (o.code != 0) ++failed, code = code == 0 ? o.code : code;
@@ -336,6 +368,7 @@ class Run {
 
   Scenario scenario_;
   RunOptions options_;
+  Placement placement_;
   std::string out_;
   std::vector<CaseSpec> cases_;
   std::string run_id_;
@@ -345,7 +378,9 @@ class Run {
   std::vector<CaseOutcome> outcomes_;
   std::vector<bool> kept_;                        // --resume: finished before
   std::vector<std::optional<CaseResume>> resumes_;  // --resume: the checkpoint to start from
-  std::atomic<size_t> next_{0};
+  std::optional<DevicePool> pool_;  // with placement: the devices' loads
+  std::mutex take_mutex_;           // next_ and pool_
+  size_t next_ = 0;
   double wall_ = 0;
 };
 
@@ -356,9 +391,11 @@ namespace {
 int start(const RunOptions& options, bool resume) {
   // Validation first: a bad scenario starts nothing.
   Scenario scenario;
+  Placement placement;
   try {
     scenario = load_scenario_file(options.scenario_path);
     (void)parse_backend(options.backend);
+    placement = choose_devices(options.devices, scenario, options.scenario_path, options.backend);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
@@ -375,7 +412,7 @@ int start(const RunOptions& options, bool resume) {
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   try {
-    Run run(scenario, options, out, resume);
+    Run run(scenario, options, out, resume, std::move(placement));
     return run.run();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pdsim: run failed: %s\n", e.what());
@@ -410,6 +447,8 @@ int resume_run(const RunOptions& options) {
   RunOptions o;
   o.scenario_path = field("scenario");
   o.backend = field("backend").empty() ? "auto" : field("backend");
+  // The devices may change (another host, fewer free GPUs): they place, they do not compute.
+  o.devices = !options.devices.empty() ? options.devices : field("devices");
   o.dds_config = !options.dds_config.empty() ? options.dds_config : field("dds_config");
   o.out_dir = dir;
   o.resume_dir = dir;

@@ -1,6 +1,7 @@
-// `pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend B]`: one co-simulation
-// over DDS, with the services launched as child processes (docs/cosim.md).
-// `pdsim run --resume DIR [--dds-config FILE]`: continues the run in DIR from its checkpoints.
+// `pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend B] [--devices D]`: one
+// co-simulation over DDS, with the services launched as child processes (docs/cosim.md).
+// `pdsim run --resume DIR [--dds-config FILE] [--devices D]`: continues the run in DIR from its
+// checkpoints.
 #pragma once
 
 #include <string>
@@ -13,6 +14,7 @@ struct RunOptions {
   std::string dds_config;  // default: loopback (transport)
   std::string backend = "auto";
   std::string resume_dir;  // set: resume that run (scenario, out and backend from DIR/run.json)
+  std::string devices;     // --devices: "0,1", "0-3", "auto", "none"; "": the scenario's control.devices
 };
 
 // Exit codes: 0 finished, 1 the run failed (a service died, failed or timed out), 2 bad input

@@ -119,13 +119,25 @@ std::string make_plots(const CasesSummary& run, const std::string& dir, bool sev
   return "";
 }
 
+// " Particle solver: cuda on <card>, device 1 (CUDA_VISIBLE_DEVICES=1)." (placement, issue 7).
+std::string where_it_ran(const ScenarioSummary& c) {
+  if (c.dem_backend().empty() && !c.has_device()) return "";
+  std::string s = " Particle solver: " + (c.dem_backend().empty() ? std::string("?") : c.dem_backend());
+  if (!c.dem_card().empty()) s += " on " + c.dem_card();
+  if (c.has_device()) s += ", device " + std::to_string(c.device());
+  if (!c.dem_visible_devices().empty()) s += " (CUDA_VISIBLE_DEVICES=" + c.dem_visible_devices() + ")";
+  return s + ".";
+}
+
 void case_section(const ScenarioSummary& c, std::ostream& md) {
   md << "\n## " << c.case_label() << " — " << status(c) << "\n\n";
   if (!c.stopped_because().empty()) md << "**Stopped:** " << c.stopped_because() << "\n\n";
   md << c.particles() << " particles, " << c.dem_steps_per_exchange() << " DEM steps of " << num(c.dem_time_step())
      << " s per exchange, " << c.window_size() << " windows, " << c.exchanges() << " exchanges";
   if (c.target_rms() > 0) md << "; target RMS " << num(c.target_rms()) << " " << c.output_unit();
-  md << ".\n\n| f (Hz) | excitation | RMS | |H| | phase (deg) | E/cycle (J) | damper E/cycle (J) | ζ energy | ζ damper | windows | updates | converged |\n"
+  md << ".";
+  if (c.wall_time() > 0) md << " " << num(c.wall_time(), "%.1f") << " s wall.";
+  md << where_it_ran(c) << "\n\n| f (Hz) | excitation | RMS | |H| | phase (deg) | E/cycle (J) | damper E/cycle (J) | ζ energy | ζ damper | windows | updates | converged |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const OperatingPoint& p : c.point())
     md << "| " << num(p.frequency()) << " | " << num(p.excitation_amplitude()) << " " << p.excitation_unit() << " | "
@@ -177,7 +189,12 @@ void write_run_report(const CasesSummary& run, const std::string& dir, bool seve
   std::ofstream md = open(dir + "/report.md");
   md << "# " << run.scenario() << " — pdsim report\n\n" << run.cases_size() << " case(s)";
   if (!run.study_parameter().empty()) md << ", study of " << run.study_parameter();
-  md << ", " << num(run.wall_time(), "%.1f") << " s wall. Every number here is in `summary.json`"
+  md << ", " << num(run.wall_time(), "%.1f") << " s wall";
+  if (run.devices_size() > 0) {
+    md << ", particle solvers placed on device(s)";
+    for (int i = 0; i < run.devices_size(); ++i) md << (i ? ", " : " ") << run.devices(i);
+  }
+  md << ". Every number here is in `summary.json`"
      << (several ? " (and per case in `cases/NNN/summary.json`)" : "") << ".\n\n## Damping ratio by case\n\n"
      << damping_table_markdown(run) << "\n";
   if (plots.empty())
