@@ -27,3 +27,5 @@ pdsim_cosim_test(cosim_prescribed_equals_standalone prescribed_equals_standalone
 pdsim_cosim_test(cosim_controlled_cases controlled_cases.sh 240)
 # pdsim run --resume after kill -9 of the orchestrator: the same windows bit for bit, none redone.
 pdsim_cosim_test(cosim_resume resume.sh 120)
+# Device placement: four cases over --devices 0,1 on CPU particle solvers, and bad device lists.
+pdsim_cosim_test(cosim_device_placement device_placement.sh 90)
