@@ -7,8 +7,12 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
+
+#include "cosim/service_args.h"
 
 namespace pdsim::orchestrator {
 
@@ -26,6 +30,21 @@ std::string Children::executable_dir() {
 }
 
 namespace {
+
+// The services of every started child not yet reaped, over all cases of the run.
+std::mutex g_running_mutex;
+std::multiset<std::string> g_running;
+
+void mark_running(const std::string& service) {
+  std::lock_guard<std::mutex> lock(g_running_mutex);
+  g_running.insert(service);
+}
+
+void mark_ended(const std::string& service) {
+  std::lock_guard<std::mutex> lock(g_running_mutex);
+  const auto it = g_running.find(service);
+  if (it != g_running.end()) g_running.erase(it);
+}
 
 // This process's environment with `env` set on top, as execve takes it. Built before fork: a
 // child of a threaded process may call only async-signal-safe functions (no setenv) before exec.
@@ -50,6 +69,11 @@ std::vector<char*> pointers(std::vector<std::string>& strings) {
 
 }  // namespace
 
+bool child_running(const std::string& service) {
+  std::lock_guard<std::mutex> lock(g_running_mutex);
+  return g_running.count(service) > 0;
+}
+
 const Child& Children::start(const std::string& service, const std::string& program,
                              const std::vector<std::string>& args,
                              const std::vector<std::pair<std::string, std::string>>& env) {
@@ -59,7 +83,10 @@ const Child& Children::start(const std::string& service, const std::string& prog
   std::vector<std::string> argv_storage{program};
   argv_storage.insert(argv_storage.end(), args.begin(), args.end());
   const std::vector<char*> argv = pointers(argv_storage);
-  std::vector<std::string> env_storage = child_environment(env);
+  // The child trusts a lapsed lease of a peer only once this process is gone (peer_check.h).
+  auto with_parent = env;
+  with_parent.emplace_back(cosim::kOrchestratorPidVariable, std::to_string(getpid()));
+  std::vector<std::string> env_storage = child_environment(with_parent);
   const std::vector<char*> envp = pointers(env_storage);
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("cannot start " + service + ": fork: " + std::strerror(errno));
@@ -68,6 +95,7 @@ const Child& Children::start(const std::string& service, const std::string& prog
     _exit(127);  // exec failed; the parent reports the exit status
   }
   children_.push_back({service, pid, false, 0});
+  mark_running(service);
   return children_.back();
 }
 
@@ -78,6 +106,7 @@ std::optional<Child> Children::reap() {
     if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
       c.exited = true;
       c.status = status;
+      mark_ended(c.service);
       return c;
     }
   }

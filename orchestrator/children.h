@@ -20,6 +20,10 @@ struct Child {
   int status = 0;       // waitpid's
 };
 
+// True while a child started for `service` (in any case of this run) has not been reaped: its
+// writers' lapsed lease is then load, not death (a death is seen by waitpid in reap()).
+bool child_running(const std::string& service);
+
 // "exited with status 1", "was killed by signal 9 (Killed)".
 std::string describe_exit(int status);
 

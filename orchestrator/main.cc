@@ -7,7 +7,9 @@
 #include <cstring>
 #include <string>
 
+#include "children.h"
 #include "monitor/monitor_command.h"
+#include "transport/peer_check.h"
 #include "run_command.h"
 
 namespace {
@@ -55,6 +57,8 @@ int main(int argc, char** argv) {
   }
   if (std::strcmp(argv[1], "monitor") == 0) return monitor_main(argc, argv);
   if (std::strcmp(argv[1], "run") != 0) return usage_error(std::string("unknown command `") + argv[1] + "`");
+  // A child's lapsed lease is load, not death, while waitpid has not reported it.
+  pdsim::transport::set_peer_running_check(pdsim::orchestrator::child_running);
   pdsim::orchestrator::RunOptions opt;
   bool backend_given = false;
   for (int i = 2; i < argc; ++i) {

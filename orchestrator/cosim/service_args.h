@@ -10,6 +10,10 @@
 
 namespace pdsim::cosim {
 
+// Set by the orchestrator in every service it starts: its own pid. While that process runs,
+// a service does not take a peer's lapsed liveliness lease for its death (transport/peer_check.h).
+inline constexpr const char* kOrchestratorPidVariable = "PDSIM_ORCHESTRATOR_PID";
+
 struct ServiceArgs {
   std::string run_id;
   uint32_t case_id = 0;

@@ -1,6 +1,10 @@
 #include "cosim/service_base.h"
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdlib>
+#include <string>
 
 namespace pdsim::cosim {
 
@@ -10,9 +14,21 @@ transport::ReaderOptions for_case(uint32_t case_id) {
   o.case_id = case_id;
   return o;
 }
+// Started by `pdsim run`: a peer counts as running while the orchestrator does, since the
+// orchestrator sees a real death through waitpid and ends the case (its parent changes the
+// moment it dies, even before anyone reaps it).
+void trust_orchestrator_for_peers() {
+  const char* pid = std::getenv(kOrchestratorPidVariable);
+  if (!pid) return;
+  const pid_t orchestrator = static_cast<pid_t>(std::atol(pid));
+  if (orchestrator != getppid()) return;  // not our parent: the lease alone decides
+  transport::set_peer_running_check([orchestrator](const std::string&) { return getppid() == orchestrator; });
+}
+
 // DDS must be configured before the participant exists: the member initialiser's first step.
 std::string configured_run_id(const ServiceArgs& args) {
   transport::configure_dds(args.dds_config);
+  trust_orchestrator_for_peers();
   return args.run_id;
 }
 }  // namespace

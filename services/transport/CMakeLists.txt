@@ -26,6 +26,7 @@ add_library(pdsim_transport STATIC
   envelope_writer.cc
   errors.cc
   participant.cc
+  peer_check.cc
   qos_table.cc)
 target_include_directories(pdsim_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pdsim_transport

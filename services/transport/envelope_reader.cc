@@ -7,6 +7,7 @@
 
 #include "envelope.h"
 #include "transport/errors.h"
+#include "transport/peer_check.h"
 
 namespace pdsim::transport {
 namespace {
@@ -126,8 +127,13 @@ std::vector<std::string> EnvelopeReader::lost_writers() const {
 }
 
 bool EnvelopeReader::peer_gone() const {
-  std::lock_guard<std::mutex> lock(writers_mutex_);
-  return lost_since_alive_ && alive_writers_.load() == 0;
+  std::string last_lost;
+  {
+    std::lock_guard<std::mutex> lock(writers_mutex_);
+    if (!lost_since_alive_ || alive_writers_.load() != 0) return false;
+    last_lost = lost_.empty() ? "" : lost_.back();
+  }
+  return !peer_still_running(last_lost);  // a lapsed lease of a live process is not a loss
 }
 
 void EnvelopeReader::on_liveliness_changed(dds_entity_t reader,

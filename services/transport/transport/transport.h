@@ -5,5 +5,6 @@
 #include "transport/dds_config.h"
 #include "transport/errors.h"
 #include "transport/participant.h"
+#include "transport/peer_check.h"
 #include "transport/qos_table.h"
 #include "transport/topics.h"
