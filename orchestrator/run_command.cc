@@ -216,6 +216,8 @@ class Run {
   // which would fail the same again) is kept as it is; the others continue from their latest
   // committed checkpoint, or start again without one.
   void plan_resume() {
+    CasesSummary run_before;  // the wall time adds up over the interrupted run and its resumes
+    if (several() && read_json(out_ + "/summary.json", &run_before)) wall_before_ = run_before.wall_time();
     for (const CaseSpec& spec : cases_) {
       const std::string dir = several() ? case_directory(out_, spec.index) : out_;
       ScenarioSummary before;
@@ -342,7 +344,7 @@ class Run {
     all.set_scenario(scenario_.name());
     all.set_level_unit(level_unit_name(scenario_));
     all.set_study_parameter(study_parameter_name(scenario_.control().study().parameter()));
-    all.set_wall_time(wall_);
+    all.set_wall_time(wall_before_ + wall_);
     for (int d : placement_.devices) all.add_devices(d);
     for (const CaseOutcome& o : outcomes_) {
       *all.add_cases() = o.summary;
@@ -382,6 +384,7 @@ class Run {
   std::mutex take_mutex_;           // next_ and pool_
   size_t next_ = 0;
   double wall_ = 0;
+  double wall_before_ = 0;  // --resume: the wall time the run had spent before
 };
 
 }  // namespace

@@ -1,11 +1,14 @@
 #include "report/run_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace pdsim::orchestrator {
 namespace {
@@ -73,6 +76,59 @@ void write_levels(const CasesSummary& run, const std::string& path) {
   }
 }
 
+// The study value a case belongs to ("tangential MINDLIN"; "" without a study): damping.png
+// draws one line per value against level, so the models or values sit side by side.
+std::string series_of(const CasesSummary& run, const ScenarioSummary& c) {
+  if (run.study_parameter().empty()) return "";
+  const size_t comma = c.case_label().find(", ");
+  return comma == std::string::npos ? c.case_label() : c.case_label().substr(comma + 2);
+}
+
+// One block per study value (first appearance order): level, zeta energy, half-power, fit.
+// Returns the values, one per block.
+std::vector<std::string> write_damping_series(const CasesSummary& run, const std::string& path) {
+  std::vector<std::string> series;
+  for (const ScenarioSummary& c : run.cases())
+    if (std::find(series.begin(), series.end(), series_of(run, c)) == series.end()) series.push_back(series_of(run, c));
+  std::ofstream out = open(path);
+  for (const std::string& name : series) {
+    out << "# " << (name.empty() ? "every case" : name) << "\n";
+    for (const ScenarioSummary& c : run.cases()) {
+      if (series_of(run, c) != name) continue;
+      const Identification& id = c.identification();
+      const double x = c.target_rms() > 0 ? c.target_rms() / (run.level_unit() == "g" ? 9.80665 : 1) : c.case_index();
+      out << x << ' ' << id.energy_damping_ratio() << ' ' << id.half_power_damping_ratio() << ' '
+          << id.fit_damping_ratio() << "\n";
+    }
+    out << "\n\n";
+  }
+  return series;
+}
+
+// damping.png's plot: per study value, zeta from energy, and half-power and fit where the run
+// identified any (a single-frequency run has none; absent values are not drawn as zeros).
+std::string damping_plot(const CasesSummary& run, const std::string& file, const std::vector<std::string>& series) {
+  bool half_power = false, fit = false;
+  for (const ScenarioSummary& c : run.cases()) {
+    half_power |= c.identification().half_power_damping_ratio() > 0;
+    fit |= c.identification().fit_damping_ratio() > 0;
+  }
+  std::string clauses;
+  const auto add = [&](size_t i, int column, const std::string& what) {
+    std::string name = series[i];
+    for (char& ch : name) ch = ch == '\'' ? ' ' : ch;
+    clauses += std::string(clauses.empty() ? "plot '" + file + "'" : ", ''") + " index " + std::to_string(i) +
+               " using 1:($" + std::to_string(column) + " > 0 ? $" + std::to_string(column) +
+               " : 1/0) with linespoints title '" + what + (name.empty() ? "" : ", " + name) + "'";
+  };
+  for (size_t i = 0; i < series.size(); ++i) {
+    add(i, 2, "energy (at the peak)");
+    if (half_power) add(i, 3, "half-power");
+    if (fit) add(i, 4, "SDOF fit");
+  }
+  return clauses + "\n";
+}
+
 // "plot 'file' index 0 using U title 'case 0', '' index 1 ...": one clause per case.
 std::string per_case(const CasesSummary& run, const std::string& file, const std::string& using_style) {
   std::string clauses;
@@ -85,7 +141,8 @@ std::string per_case(const CasesSummary& run, const std::string& file, const std
   return clauses + "\n";
 }
 
-std::string plot_script(const CasesSummary& run, const std::string& dir, bool several) {
+std::string plot_script(const CasesSummary& run, const std::string& dir, bool several,
+                        const std::vector<std::string>& series) {
   std::ostringstream g;
   const std::string d = dir + "/plots/";
   g << "set terminal pngcairo size 1000,700 noenhanced\nset grid\nset key outside right\n";
@@ -99,8 +156,7 @@ std::string plot_script(const CasesSummary& run, const std::string& dir, bool se
     << "unset multiplot\nunset xlabel\n";
   g << "set output '" << dir << "/damping.png'\nset title 'damping ratio against level'\nset xlabel '"
     << (several ? "level (or case)" : "case") << "'\nset ylabel 'damping ratio'\n"
-    << "plot '" << d << "levels.dat' using 1:7 with linespoints title 'energy (at the peak)', '' using 1:8 "
-    << "with linespoints title 'half-power', '' using 1:9 with linespoints title 'SDOF fit'\n";
+    << damping_plot(run, d + "damping.dat", series);
   g << "set output '" << dir << "/energy.png'\nset title 'energy dissipated per cycle in the damper, by mechanism (at the peak)'\n"
     << "set ylabel 'J per cycle'\nset style data histograms\nset style histogram rowstacked\nset style fill solid 0.8\n"
     << "set xtics rotate by -30\nplot '" << d << "levels.dat' using 3:xtic(2) title 'normal damping', '' using 4 "
@@ -111,7 +167,8 @@ std::string plot_script(const CasesSummary& run, const std::string& dir, bool se
 // Runs gnuplot; "" on success, else why the plots are missing.
 std::string make_plots(const CasesSummary& run, const std::string& dir, bool several) {
   const std::string script = dir + "/plots/report.gp";
-  open(script) << plot_script(run, dir, several);
+  const std::vector<std::string> series = write_damping_series(run, dir + "/plots/damping.dat");
+  open(script) << plot_script(run, dir, several, series);
   const std::string log = dir + "/plots/gnuplot.log";
   const std::string cmd = "gnuplot '" + script + "' > '" + log + "' 2>&1";
   if (std::system(cmd.c_str()) != 0)
@@ -148,8 +205,12 @@ void case_section(const ScenarioSummary& c, std::ostream& md) {
   const Identification& id = c.identification();
   md << "\nIdentified: peak at " << num(id.peak_frequency()) << " Hz; ζ half-power " << zeta(id.half_power_damping_ratio());
   if (!id.half_power_note().empty()) md << " (" << id.half_power_note() << ")";
-  md << "; SDOF fit f_n " << num(id.fit_natural_frequency()) << " Hz, ζ " << zeta(id.fit_damping_ratio()) << ", mass "
-     << num(id.fit_mass()) << " kg (misfit " << num(id.fit_residual()) << "); ζ from energy at the peak "
+  if (id.fit_damping_ratio() > 0)
+    md << "; SDOF fit f_n " << num(id.fit_natural_frequency()) << " Hz, ζ " << zeta(id.fit_damping_ratio()) << ", mass "
+       << num(id.fit_mass()) << " kg (misfit " << num(id.fit_residual()) << ")";
+  else
+    md << "; SDOF fit —";
+  md << "; ζ from energy at the peak "
      << zeta(id.energy_damping_ratio()) << " (damper alone " << zeta(id.energy_damper_damping_ratio()) << ").\n";
 }
 
