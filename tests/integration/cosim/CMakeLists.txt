@@ -1,5 +1,6 @@
 # Co-simulation process tests (docs/cosim.md): `pdsim run` with its two services over the
-# loopback DDS config. Label integration; each bounded by a TIMEOUT well under 120 s.
+# loopback DDS config. Label integration; each bounded by a TIMEOUT (120 s or less, 240 s for the
+# multi-case runs: several times their time on 2 idle cores, for a loaded machine).
 add_executable(cosim_compare_summaries compare_summaries.cc)
 target_link_libraries(cosim_compare_summaries PRIVATE pdsim_messages pdsim_warnings)
 
@@ -27,6 +28,6 @@ pdsim_cosim_test(cosim_prescribed_equals_standalone prescribed_equals_standalone
 # Amplitude control + sweep over DDS, two cases at once, against the in-process driver.
 pdsim_cosim_test(cosim_controlled_cases controlled_cases.sh 240)
 # pdsim run --resume after kill -9 of the orchestrator: the same windows bit for bit, none redone.
-pdsim_cosim_test(cosim_resume resume.sh 120)
+pdsim_cosim_test(cosim_resume resume.sh 240)  # three runs of 3 cases; ~50 s on 2 idle cores
 # Device placement: four cases over --devices 0,1 on CPU particle solvers, and bad device lists.
 pdsim_cosim_test(cosim_device_placement device_placement.sh 90)
