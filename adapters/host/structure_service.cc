@@ -131,12 +131,24 @@ class StructureService {
       WindowLedger ledger(structure.model(), kin.time);
       const uint64_t exchanges = command->exchanges() > 0 ? command->exchanges() : plan.exchanges_per_window;
       for (uint64_t i = 0; i < exchanges; ++i) {
-        KinematicsSample next = structure.step(kin.step, wrench.mean);
-        publish(kinematics_writer, next, window);
-        orchestrator_gone();
-        wrench = from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, next.step, step_timeout_,
-                                       orchestrator_gone),
-                           bodies);
+        KinematicsSample next;
+        if (structure.iterates()) {
+          // Every iterate goes to the particles, which repeat the interval from t_k; the last
+          // one is accepted (its wrench is booked).
+          next = structure.step_iterated(
+              kin.step,
+              [&](const KinematicsSample& trial) {
+                publish(kinematics_writer, trial, window);
+                orchestrator_gone();
+                return from_wire(*await_iteration(wrenches, trial.step, trial.iteration, orchestrator_gone), bodies);
+              },
+              &wrench);
+        } else {
+          next = structure.step(kin.step, wrench.mean);
+          publish(kinematics_writer, next, window);
+          orchestrator_gone();
+          wrench = from_wire(*await_iteration(wrenches, next.step, 0, orchestrator_gone), bodies);
+        }
         if (i == 0) ledger.set_particle_energy_start(wrench.losses.initial_total());
         particle_energy_now = particle_energy(wrench.losses);
         ledger.add_exchange(next.time, structure.model(), wrench.losses);
@@ -171,6 +183,17 @@ class StructureService {
       put(out, progress.dissipated_energy);
       put(out, progress.response_rms);
     });
+  }
+
+  // Wrench(step) answering Kinematics iteration `iteration`.
+  std::optional<wire::Wrench> await_iteration(transport::Reader<wire::Wrench>& reader, uint64_t step,
+                                              uint32_t iteration, const std::function<bool()>& stop) {
+    const std::string awaited = "Wrench step " + std::to_string(step) +
+                                (iteration > 0 ? " iteration " + std::to_string(iteration) : "");
+    return await_message<wire::Wrench>(
+        reader, base_.participant().run_id(), kDemService, base_.args().case_id, step, awaited,
+        [&](const wire::Wrench& m) { return m.header().step() == step && m.iteration() == iteration; },
+        step_timeout_, stop);
   }
 
   void publish(transport::Writer<wire::Kinematics>& writer, const KinematicsSample& k, uint32_t window) {

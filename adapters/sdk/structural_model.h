@@ -4,7 +4,9 @@
 // registration line (registry.h, docs/adapter-sdk.md).
 #pragma once
 
+#include <functional>
 #include <iosfwd>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,11 @@ struct StructureEnergy {
   double stored = 0;       // kinetic + strain energy now
 };
 
+// Iterative coupling: a trial end state of the step (per model body, as advance returns them)
+// -> the particles' interval-mean wrenches on it (per body). Each call runs the particles'
+// interval again from its start.
+using ParticleProbe = std::function<std::vector<BodyWrench>(const std::vector<BodyKinematics>& trial)>;
+
 class StructuralModel {
  public:
   virtual ~StructuralModel() = default;
@@ -57,6 +64,19 @@ class StructuralModel {
   // Advance [time(), time() + dt] with the wrenches (per body, world frame, what the particles
   // push on the walls) held constant; returns the kinematics per body at the new time.
   virtual std::vector<BodyKinematics> advance(double dt, const std::vector<BodyWrench>& wrenches) = 0;
+
+  // True for a model that iterates each step with the particles (MBDyn TIGHT): the coupling
+  // then calls advance_iterated instead of advance (SERIAL scheme only).
+  virtual bool iterates_with_particles() const { return false; }
+  // Advance [time(), time() + dt], asking `probe` for the wrench of each iterate of the end
+  // state until the model has converged. The model's state at the new time is that of the
+  // last iterate probed (so the last probe's wrench is the one the step is booked with), and
+  // it returns that iterate.
+  virtual std::vector<BodyKinematics> advance_iterated(double dt, const ParticleProbe& probe) {
+    (void)dt;
+    (void)probe;
+    throw std::logic_error("this structural model does not iterate with the particles");
+  }
 
   virtual double time() const = 0;
   virtual std::vector<BodyKinematics> kinematics() const = 0;  // per body, at time()

@@ -17,32 +17,29 @@ inline constexpr std::chrono::milliseconds kWaitSlice{100};
 // (coupling.step_timeout, possibly well under a second) would be far too short for them.
 inline constexpr std::chrono::seconds kStartupTimeout{600};
 
-// The message of `peer` with header step `step` (case `case_id`); nullopt when `stop()` became
-// true first. Throws TimeoutError / PeerLostError naming peer and step.
+// The first message of `peer` (case `case_id`) that `match` accepts; messages of steps below
+// `lowest_step` are dropped. nullopt when `stop()` became true first. Throws TimeoutError /
+// PeerLostError naming peer and `awaited` ("Kinematics step 12").
 template <class Msg>
-std::optional<Msg> await_step(transport::Reader<Msg>& reader, const std::string& run_id,
-                              const std::string& peer,
-                              uint32_t case_id, uint64_t step, std::chrono::nanoseconds timeout,
-                              const std::function<bool()>& stop = {}) {
+std::optional<Msg> await_message(transport::Reader<Msg>& reader, const std::string& run_id,
+                                 const std::string& peer, uint32_t case_id, uint64_t lowest_step,
+                                 const std::string& awaited, const std::function<bool(const Msg&)>& match,
+                                 std::chrono::nanoseconds timeout, const std::function<bool()>& stop = {}) {
   const auto start = std::chrono::steady_clock::now();
-  const auto match = [&](const Msg& m) {
-    return m.header().case_id() == case_id && m.header().sender() == peer && m.header().step() == step;
-  };
-  reader.discard_if([&](const Msg& m) {
-    return m.header().case_id() == case_id && m.header().sender() == peer && m.header().step() < step;
-  });
-  transport::WaitContext context =
-      transport::wait_context(peer, Msg::descriptor()->name() + " step " + std::to_string(step), case_id);
+  const auto from_peer = [&](const Msg& m) { return m.header().case_id() == case_id && m.header().sender() == peer; };
+  const auto wanted = [&](const Msg& m) { return from_peer(m) && match(m); };
+  reader.discard_if([&](const Msg& m) { return from_peer(m) && m.header().step() < lowest_step; });
+  transport::WaitContext context = transport::wait_context(peer, awaited, case_id);
   context.topic = reader.topic_name();
   context.run_id = run_id;
   for (;;) {
     const auto waited = std::chrono::steady_clock::now() - start;
     const auto left = timeout - waited;
     if (left <= std::chrono::nanoseconds::zero()) {
-      if (std::optional<Msg> m = reader.wait_for(match, std::chrono::nanoseconds::zero())) return m;
+      if (std::optional<Msg> m = reader.wait_for(wanted, std::chrono::nanoseconds::zero())) return m;
       throw transport::TimeoutError(transport::timeout_message(context, waited, reader.alive_writers()));
     }
-    if (std::optional<Msg> m = reader.wait_for(match, std::min<std::chrono::nanoseconds>(left, kWaitSlice)))
+    if (std::optional<Msg> m = reader.wait_for(wanted, std::min<std::chrono::nanoseconds>(left, kWaitSlice)))
       return m;
     if (reader.peer_gone()) {
       const auto lost = reader.lost_writers();
@@ -50,6 +47,16 @@ std::optional<Msg> await_step(transport::Reader<Msg>& reader, const std::string&
     }
     if (stop && stop()) return std::nullopt;
   }
+}
+
+// The message of `peer` with header step `step` (case `case_id`), as await_message.
+template <class Msg>
+std::optional<Msg> await_step(transport::Reader<Msg>& reader, const std::string& run_id,
+                              const std::string& peer,
+                              uint32_t case_id, uint64_t step, std::chrono::nanoseconds timeout,
+                              const std::function<bool()>& stop = {}) {
+  return await_message<Msg>(reader, run_id, peer, case_id, step, Msg::descriptor()->name() + " step " + std::to_string(step),
+                            [step](const Msg& m) { return m.header().step() == step; }, timeout, stop);
 }
 
 }  // namespace pdsim::cosim

@@ -37,12 +37,14 @@ void to_wire(const KinematicsSample& s, wire::Kinematics* out) {
     put(b.omega, w->mutable_omega());
     put(b.alpha, w->mutable_alpha());
   }
+  out->set_iteration(s.iteration);
 }
 
 KinematicsSample from_wire(const wire::Kinematics& m, int scene_bodies) {
   KinematicsSample s;
   s.step = m.header().step();
   s.time = m.header().time();
+  s.iteration = m.iteration();
   s.bodies.assign(static_cast<size_t>(scene_bodies), BodyKinematics{});
   for (const wire::BodyKinematics& w : m.bodies()) {
     BodyKinematics& b = s.bodies[body_index(w.body(), scene_bodies)];
@@ -71,6 +73,7 @@ void to_wire(const WrenchSample& s, wire::Wrench* out) {
   }
   *out->mutable_dissipation() = s.losses;
   out->set_dem_steps(s.dem_steps);
+  out->set_iteration(s.iteration);
 }
 
 WrenchSample from_wire(const wire::Wrench& m, int scene_bodies) {
@@ -86,6 +89,7 @@ WrenchSample from_wire(const wire::Wrench& m, int scene_bodies) {
   }
   s.losses = m.dissipation();
   s.dem_steps = m.dem_steps();
+  s.iteration = m.iteration();
   return s;
 }
 

@@ -72,6 +72,7 @@ CoupledRun::CoupledRun(const Scenario& scenario, const SolverOptions& options)
   structure_ = std::make_unique<StructureSide>(std::move(model), scenario.scene().body_size(), plan_.interval);
   dem_ = std::make_unique<DemSide>(*solver_, plan_.interval);
   if (scenario.structure().has_prescribed()) dem_->follow_scene_motion(scenario.scene());
+  dem_->keep_step_start(structure_->iterates());
   const std::vector<BodyWrench> settled = dem_->settle(scenario.scene());
   kin_ = structure_->start(settled);
   dem_->start(kin_);
@@ -86,9 +87,19 @@ double CoupledRun::particle_energy() const {
 
 void CoupledRun::exchange() {
   const uint64_t k = kin_.step;
-  KinematicsSample next = structure_->step(k, wrench_.mean);
   const bool serial = plan_.scheme == CouplingSchemeKind::kSerial;
-  WrenchSample w = dem_->step(k, kin_, serial ? &next : nullptr);
+  KinematicsSample next;
+  WrenchSample w;
+  if (structure_->iterates()) {
+    // Each iterate of the step runs the particles' interval again from t_k (as over DDS).
+    next = structure_->step_iterated(
+        k, [&](const KinematicsSample& trial) {
+          return trial.iteration == 0 ? dem_->step(k, kin_, &trial) : dem_->repeat(k, kin_, trial);
+        }, &w);
+  } else {
+    next = structure_->step(k, wrench_.mean);
+    w = dem_->step(k, kin_, serial ? &next : nullptr);
+  }
   const std::vector<double> measured = structure().measured();
   ledger_->add_exchange(next.time, structure(), w.losses);
   if (observer_) {

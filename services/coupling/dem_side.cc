@@ -51,6 +51,32 @@ WrenchSample DemSide::step(uint64_t k, const KinematicsSample& kin_k, const Kine
     throw std::logic_error("particle solver: got kinematics of step " + std::to_string(kin_k.step) +
                            (kin_k1 != nullptr ? " and " + std::to_string(kin_k1->step) : "") +
                            " while waiting for step " + std::to_string(next_));
+  have_start_ = keep_start_;
+  if (keep_start_) {
+    start_state_.str(std::string());
+    start_state_.clear();
+    solver_.checkpoint(start_state_);
+    start_step_ = k;
+  }
+  return run_interval(kin_k, kin_k1);
+}
+
+WrenchSample DemSide::repeat(uint64_t k, const KinematicsSample& kin_k, const KinematicsSample& kin_k1) {
+  if (!have_start_ || start_step_ != k || next_ != k + 1 || kin_k.step != k || kin_k1.step != k + 1)
+    throw std::logic_error("particle solver: asked to repeat step " + std::to_string(k) + " (kinematics of steps " +
+                           std::to_string(kin_k.step) + " and " + std::to_string(kin_k1.step) + ") but " +
+                           (have_start_ ? "the state kept is that of step " + std::to_string(start_step_)
+                                        : std::string("no step's start state is kept")) +
+                           "; only the last step can be repeated, with keep_step_start on");
+  start_state_.clear();
+  start_state_.seekg(0);
+  solver_.restore(start_state_);
+  next_ = k;
+  ++repeats_;
+  return run_interval(kin_k, &kin_k1);
+}
+
+WrenchSample DemSide::run_interval(const KinematicsSample& kin_k, const KinematicsSample* kin_k1) {
   const double t1 = kin_k.time + interval_;
   current_ = kin_k1 != nullptr ? IntervalKinematics::interpolated(kin_k, *kin_k1)
                                : IntervalKinematics::extrapolated(kin_k, t1);
@@ -64,6 +90,7 @@ WrenchSample DemSide::step(uint64_t k, const KinematicsSample& kin_k, const Kine
   w.end = r.end;
   w.losses = r.losses;
   w.dem_steps = r.steps;
+  w.iteration = kin_k1 != nullptr ? kin_k1->iteration : 0;
   return w;
 }
 
@@ -73,6 +100,7 @@ void DemSide::checkpoint(std::ostream& out) const {
 }
 
 void DemSide::restore(std::istream& in) {
+  have_start_ = false;
   get(in, &next_);
   if (!in) throw std::runtime_error("particle solver restore: the checkpoint is truncated");
   solver_.restore(in);

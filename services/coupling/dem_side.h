@@ -5,6 +5,7 @@
 
 #include <iosfwd>
 #include <memory>
+#include <sstream>
 #include <vector>
 
 #include "coupling/exchange.h"
@@ -34,6 +35,18 @@ class DemSide {
   // PARALLEL (extrapolate from k). Throws std::logic_error when kin_k is not the solver's step.
   WrenchSample step(uint64_t k, const KinematicsSample& kin_k, const KinematicsSample* kin_k1);
 
+  // A structure that iterates each step with the particles (MBDyn TIGHT): step() then keeps an
+  // in-memory copy of the solver's state at t_k (a checkpoint in a string buffer, contact
+  // history included), so that repeat() can run the same interval again. Off by default: the
+  // copy costs a pass over the particle state per exchange.
+  void keep_step_start(bool on) { keep_start_ = on; }
+  // [t_k, t_k+1] again from the state kept at t_k, on a new end state kin_k1 (SERIAL only):
+  // the solver, its clock and its ledger then hold this run's result, not the earlier one's.
+  // The same kinematics give the same wrench bit for bit. Throws std::logic_error unless the
+  // last call was step(k) (or repeat(k)) with keep_step_start on.
+  WrenchSample repeat(uint64_t k, const KinematicsSample& kin_k, const KinematicsSample& kin_k1);
+  uint64_t repeats() const { return repeats_; }  // intervals run again so far
+
   // The solver's whole state and the step it is at (`pdsim run --resume`). After restore,
   // resume(k) with the structure's kinematics of that step takes the place of start().
   void checkpoint(std::ostream& out) const;
@@ -51,12 +64,18 @@ class DemSide {
     return exact_ ? static_cast<const KinematicsSource&>(*exact_) : current_;
   }
   void check_exact(const KinematicsSample& k) const;
+  WrenchSample run_interval(const KinematicsSample& kin_k, const KinematicsSample* kin_k1);
 
   ParticleSolver& solver_;
   double interval_;
   IntervalKinematics current_;  // the motion of the last interval (or step 0, frozen)
   uint64_t next_ = 0;
   std::unique_ptr<PrescribedMotion> exact_;  // follow_scene_motion, else null
+  bool keep_start_ = false;
+  std::stringstream start_state_;   // keep_step_start: the solver at t_k of the last step
+  uint64_t start_step_ = 0;
+  bool have_start_ = false;
+  uint64_t repeats_ = 0;
 };
 
 }  // namespace pdsim

@@ -23,6 +23,7 @@ struct KinematicsSample {
   uint64_t step = 0;
   double time = 0;                    // s
   std::vector<BodyKinematics> bodies; // per scene body, world frame
+  uint32_t iteration = 0;             // > 0: the structure's n-th iterate of this step (wire.proto)
 };
 
 struct WrenchSample {
@@ -32,6 +33,7 @@ struct WrenchSample {
   std::vector<BodyWrench> end;        // per scene body, at t_k+1
   EnergyLedger losses;                // dissipation and wall work during the interval
   uint64_t dem_steps = 0;
+  uint32_t iteration = 0;             // the kinematics iteration it answers
 };
 
 }  // namespace pdsim

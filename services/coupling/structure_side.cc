@@ -33,13 +33,35 @@ KinematicsSample StructureSide::start(const std::vector<BodyWrench>& preload) {
   return sample(0, model_->kinematics());
 }
 
-KinematicsSample StructureSide::step(uint64_t k, const std::vector<BodyWrench>& wrench_k) {
+void StructureSide::check_next(uint64_t k) const {
   if (k != next_)
     throw std::logic_error("structure: got the wrench of step " + std::to_string(k) +
                            " while waiting for step " + std::to_string(next_));
+}
+
+KinematicsSample StructureSide::step(uint64_t k, const std::vector<BodyWrench>& wrench_k) {
+  check_next(k);
   const std::vector<BodyKinematics> kin = model_->advance(interval_, to_model(wrench_k));
   ++next_;
   return sample(next_, kin);
+}
+
+KinematicsSample StructureSide::step_iterated(uint64_t k, const Probe& probe, WrenchSample* accepted) {
+  check_next(k);
+  const double t1 = model_->time() + interval_;
+  KinematicsSample last;
+  uint32_t iteration = 0;
+  const ParticleProbe per_model = [&](const std::vector<BodyKinematics>& trial) {
+    last = sample(k + 1, trial);
+    last.time = t1;  // the model's clock moves once the step is done
+    last.iteration = iteration++;
+    *accepted = probe(last);
+    return to_model(accepted->mean);
+  };
+  model_->advance_iterated(interval_, per_model);
+  if (iteration == 0) throw std::logic_error("structure: the model advanced without asking the particles");
+  ++next_;
+  return last;
 }
 
 void StructureSide::checkpoint(std::ostream& out) const {

@@ -3,6 +3,7 @@
 // functions, one exchange at a time; the in-process CoupledRun does too.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <vector>
@@ -24,6 +25,15 @@ class StructureSide {
   // Throws std::logic_error when k is not the next step (a lost or repeated message).
   KinematicsSample step(uint64_t k, const std::vector<BodyWrench>& wrench_k);
 
+  // A trial Kinematics(k+1) (its `iteration` counts from 0) -> the particles' Wrench(k+1) on it.
+  using Probe = std::function<WrenchSample(const KinematicsSample& trial)>;
+  // Whether the model iterates each step with the particles (then step_iterated, not step).
+  bool iterates() const { return model_->iterates_with_particles(); }
+  // Advance [t_k, t_k+1] iterating with the particles: every iterate of the model's end state
+  // goes through `probe`. Returns the accepted Kinematics(k+1) (the last iterate probed) and
+  // puts its wrench, the one to book, in *accepted.
+  KinematicsSample step_iterated(uint64_t k, const Probe& probe, WrenchSample* accepted);
+
   // The model's whole state and the step it is at (`pdsim run --resume`): restore continues
   // bit-identically. restore throws std::runtime_error on a checkpoint of another model.
   void checkpoint(std::ostream& out) const;
@@ -37,6 +47,7 @@ class StructureSide {
  private:
   std::vector<BodyWrench> to_model(const std::vector<BodyWrench>& per_scene_body) const;
   KinematicsSample sample(uint64_t k, const std::vector<BodyKinematics>& per_model_body) const;
+  void check_next(uint64_t k) const;
 
   std::unique_ptr<StructuralModel> model_;
   std::vector<StructuralBody> bodies_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 
@@ -128,6 +129,67 @@ TEST(Handshake, SidesRefuseTheWrongStep) {
   EXPECT_EQ(w1.step, 1u);
   EXPECT_EQ(w1.dem_steps, 4u);
   EXPECT_NEAR(w1.time, interval, 1e-15);
+}
+
+// 40 balls with Mindlin contact history, settled in the shaken cylinder of
+// scenarios/sdof-damper.pbtxt: a bed whose wrench depends on every detail of the wall's motion.
+Scene shaken_bed_scene() {
+  Scenario s = load_scenario_file(PDSIM_SOURCE_DIR "/scenarios/sdof-damper.pbtxt");
+  Scene scene = s.scene();
+  scene.mutable_particles(0)->set_count(40);
+  scene.mutable_contact()->set_tangential(MINDLIN);
+  return scene;
+}
+
+// The cylinder shaken vertically at 2 g, 25 Hz, sampled at step k.
+KinematicsSample shaken(uint64_t k, double interval) {
+  const double w = kTwoPi * 25, a = 2 * 9.81, t = static_cast<double>(k) * interval;
+  BodyKinematics b;
+  b.position.z = -a / (w * w) * std::sin(w * t);
+  b.velocity.z = -a / w * std::cos(w * t);
+  b.acceleration.z = a * std::sin(w * t);
+  return sample(k, t, b);
+}
+
+bool same_bits(const WrenchSample& a, const WrenchSample& b) {
+  return std::memcmp(a.mean.data(), b.mean.data(), a.mean.size() * sizeof(BodyWrench)) == 0 &&
+         std::memcmp(a.end.data(), b.end.data(), a.end.size() * sizeof(BodyWrench)) == 0 &&
+         a.losses.SerializeAsString() == b.losses.SerializeAsString() && a.step == b.step && a.time == b.time;
+}
+
+// MBDyn TIGHT's repeat-step: the particle solver runs an interval again from the in-memory state
+// kept at its start. The same kinematics give the same wrench bit for bit, other kinematics a
+// different one, and the accepted run leaves the solver exactly as a run without repeats.
+TEST(RepeatStep, SameKinematicsSameWrenchBitForBitAndNoTraceAfterwards) {
+  const Scene scene = shaken_bed_scene();
+  std::unique_ptr<ParticleSolver> sa = ParticleSolver::create(scene), sb = ParticleSolver::create(scene);
+  const double interval = 20 * sa->dt();
+  DemSide a(*sa, interval), b(*sb, interval);
+  a.keep_step_start(true);
+  a.settle(scene);
+  b.settle(scene);
+  a.start(shaken(0, interval));
+  b.start(shaken(0, interval));
+  for (uint64_t k = 0; k < 12; ++k) {
+    const KinematicsSample k0 = shaken(k, interval), k1 = shaken(k + 1, interval);
+    const WrenchSample wa = a.step(k, k0, &k1), wb = b.step(k, k0, &k1);
+    ASSERT_TRUE(same_bits(wa, wb)) << "step " << k;
+    if (k != 6) continue;
+    EXPECT_TRUE(same_bits(a.repeat(k, k0, k1), wa)) << "the same kinematics again";
+    KinematicsSample other = k1;
+    other.bodies[0].acceleration.z *= 1.01;
+    other.bodies[0].position.z += 1e-6;
+    other.iteration = 1;
+    const WrenchSample wo = a.repeat(k, k0, other);
+    EXPECT_NE(wo.mean[0].force.z, wa.mean[0].force.z) << "other kinematics, the same wrench";
+    EXPECT_EQ(wo.iteration, 1u);
+    EXPECT_TRUE(same_bits(a.repeat(k, k0, k1), wa)) << "back to the first kinematics";
+    EXPECT_EQ(a.repeats(), 3u);
+  }
+  EXPECT_GT(std::fabs(a.ledger().normal_damping()), 0);
+  EXPECT_EQ(a.ledger().SerializeAsString(), b.ledger().SerializeAsString());
+  EXPECT_THROW(a.repeat(5, shaken(5, interval), shaken(6, interval)), std::logic_error);  // not the last step
+  EXPECT_THROW(b.repeat(11, shaken(11, interval), shaken(12, interval)), std::logic_error);  // nothing kept
 }
 
 // run_coupled writes one windows.csv row per window and a completed summary.json.

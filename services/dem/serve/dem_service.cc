@@ -123,6 +123,10 @@ class DemService {
     // SERIAL: W(k+1) from Kinematics(k) and (k+1), interpolated. PARALLEL: W(k+1) from
     // Kinematics(k) alone, extrapolated, while the structure computes Kinematics(k+1).
     const bool serial = plan.scheme == CouplingSchemeKind::kSerial;
+    // A structure that iterates with the particles (MBDyn TIGHT; SERIAL, as validated) sends
+    // each step's iterates: the DEM keeps its state at t_k in memory and repeats the interval.
+    const bool repeats = model->iterates_with_particles() && serial;
+    dem.keep_step_start(repeats);
     // Window starts: the DEM takes each WindowCommand (its length gives the next start) and,
     // when it asks for one, writes its checkpoint at exactly the step the structure does, before
     // stepping on. In SERIAL the structure's Kinematics(s+1) follows the command anyway; in
@@ -131,7 +135,9 @@ class DemService {
     for (uint64_t k = first.step;; ++k) {
       if (k == window_start) {
         std::optional<wire::WindowCommand> command =
-            await_step(base_.commands(), p.run_id(), kOrchestratorService, case_id, k, kStartupTimeout);
+            early_command_ ? std::move(early_command_)
+                           : await_step(base_.commands(), p.run_id(), kOrchestratorService, case_id, k, kStartupTimeout);
+        early_command_.reset();
         if (command->action() == wire::WindowCommand::STOP) return done(k);
         window_start = k + (command->exchanges() > 0 ? command->exchanges() : plan.exchanges_per_window);
         if (!command->checkpoint().empty())
@@ -144,27 +150,29 @@ class DemService {
       }
       orchestrator_gone();
       KinematicsSample next;
-      if (serial || k > first.step) {
+      if (ahead_) {
+        next = std::move(*ahead_);
+        ahead_.reset();
+      } else if (serial || k > first.step) {
         std::optional<wire::Kinematics> m = await_step(kinematics, p.run_id(), structure_peer_, case_id,
                                                        serial ? k + 1 : k, step_timeout_, orchestrator_gone);
         next = from_wire(*m, bodies);
         if (!serial) kin = std::move(next);
       }
+      const double energy_k = energy;  // the particles' energy at t_k, for every iterate
       WrenchSample w = dem.step(k, kin, serial ? &next : nullptr);
-      const EnergyLedger now = dem.ledger();
-      w.losses.set_kinetic_translation(now.kinetic_translation());
-      w.losses.set_kinetic_rotation(now.kinetic_rotation());
-      w.losses.set_potential_gravity(now.potential_gravity());
-      w.losses.set_elastic(now.elastic());
-      w.losses.set_initial_total(energy);
-      energy = particle_energy(now);
-      publish(wrench_writer, w);
+      energy = publish_interval(wrench_writer, dem, energy_k, &w);
+      if (repeats)
+        serve_repeats(kinematics, dem, k, kin, bodies, k + 1 == window_start, orchestrator_gone, &next, [&](WrenchSample again) {
+          w = std::move(again);
+          energy = publish_interval(wrench_writer, dem, energy_k, &w);
+        });
       last_step_ = w.step;
       // The DEM knows neither response nor force: only its rate and the damper's dissipation.
       const bool window_end = w.step == window_start;
       if (window_end || telemetry.due())
         telemetry.publish(w.step, static_cast<uint32_t>(w.step / plan.exchanges_per_window), w.time,
-                          TelemetryValues{0, 0, dissipated(now)});
+                          TelemetryValues{0, 0, dissipated(dem.ledger())});
       if (w.step % 64 == 0) base_.status(wire::ServiceStatus::RUNNING, w.step, "");  // progress
       if (serial) kin = std::move(next);
     }
@@ -174,6 +182,61 @@ class DemService {
   uint64_t last_step() const { return last_step_; }
 
  private:
+  // Wrench(k+1) of the interval just run: its ledger carries the particles' energies at t_k+1
+  // and (initial_total) at t_k. Returns the energy at t_k+1.
+  double publish_interval(transport::Writer<wire::Wrench>& writer, const DemSide& dem, double energy_k, WrenchSample* w) {
+    const EnergyLedger now = dem.ledger();
+    w->losses.set_kinetic_translation(now.kinetic_translation());
+    w->losses.set_kinetic_rotation(now.kinetic_rotation());
+    w->losses.set_potential_gravity(now.potential_gravity());
+    w->losses.set_elastic(now.elastic());
+    w->losses.set_initial_total(energy_k);
+    publish(writer, *w);
+    return particle_energy(now);
+  }
+
+  // After Wrench(k+1): the structure's next iterate of step k+1 (the interval again from t_k,
+  // answered through `answer`) or its Kinematics(k+2), which accepts the last iterate and is
+  // kept for the next step. At a window's end the window's command may come first (it is kept
+  // too); a STOP there means no Kinematics(k+2) will come.
+  template <class Answer>
+  void serve_repeats(transport::Reader<wire::Kinematics>& reader, DemSide& dem, uint64_t k, const KinematicsSample& kin,
+                     int bodies, bool window_end, const std::function<bool()>& orchestrator_gone,
+                     KinematicsSample* next, const Answer& answer) {
+    const transport::Participant& p = base_.participant();
+    const uint32_t case_id = base_.args().case_id;
+    const auto stopped = [&] {
+      orchestrator_gone();
+      if (window_end && !early_command_)
+        early_command_ = base_.commands().wait_for(
+            [&](const wire::WindowCommand& c) {
+              return c.header().case_id() == case_id && c.header().sender() == kOrchestratorService &&
+                     c.header().step() == k + 1;
+            },
+            std::chrono::nanoseconds::zero());
+      return early_command_ && early_command_->action() == wire::WindowCommand::STOP;
+    };
+    for (uint32_t iteration = 1;; ++iteration) {
+      const std::string awaited = "Kinematics step " + std::to_string(k + 1) + " iteration " + std::to_string(iteration) +
+                                  " or step " + std::to_string(k + 2);
+      std::optional<wire::Kinematics> m = await_message<wire::Kinematics>(
+          reader, p.run_id(), structure_peer_, case_id, k + 1, awaited,
+          [&](const wire::Kinematics& x) {
+            return (x.header().step() == k + 1 && x.iteration() == iteration) ||
+                   (x.header().step() == k + 2 && x.iteration() == 0);
+          },
+          window_end ? std::chrono::nanoseconds(kStartupTimeout) : step_timeout_, stopped);
+      if (!m) return;
+      KinematicsSample trial = from_wire(*m, bodies);
+      if (trial.step == k + 2) {
+        ahead_ = std::move(trial);
+        return;
+      }
+      *next = std::move(trial);  // the iterate the next step starts from, if it is accepted
+      answer(dem.repeat(k, kin, *next));
+    }
+  }
+
   void publish(transport::Writer<wire::Wrench>& writer, const WrenchSample& w) {
     last_wrench_ = w;  // what a checkpoint at the next window start repeats on restore
     wire::Wrench m;
@@ -192,6 +255,8 @@ class DemService {
   std::chrono::nanoseconds step_timeout_{};
   uint64_t last_step_ = 0;
   WrenchSample last_wrench_;
+  std::optional<KinematicsSample> ahead_;             // repeats: Kinematics(k+1) that ended step k
+  std::optional<wire::WindowCommand> early_command_;  // repeats: a command taken while waiting for it
 };
 
 }  // namespace
