@@ -128,6 +128,7 @@ MbdynStructure::MbdynStructure(const Scenario& s) {
   measurement_node_ = index(m.measurement().node());
   measurement_offset_ = to_v3(m.measurement().offset());
   measurement_direction_ = unit(to_v3(m.measurement().direction()));
+  measurement_stiffness_ = m.measurement().stiffness();
   input_ = mbdyn::input_path(m);
   prefix_ = mbdyn::output_prefix(s);
   log_ = prefix_ + ".log";
@@ -354,6 +355,16 @@ std::vector<BodyKinematics> MbdynStructure::kinematics() const {
 std::vector<double> MbdynStructure::measured() const {
   if (now_.empty()) return {0.0};
   return {dot(point_kinematics(now_[measurement_node_], measurement_offset_).acceleration, measurement_direction_)};
+}
+
+// An equivalent spring at the measurement point: the driven mode's strain energy when one mode
+// dominates the response there (the user's stiffness says which).
+double MbdynStructure::strain_energy() const {
+  if (now_.empty() || measurement_stiffness_ <= 0) return 0;
+  const V3d u = point_kinematics(now_[measurement_node_], measurement_offset_).position -
+                point_kinematics(start_[measurement_node_], measurement_offset_).position;
+  const double along = dot(u, measurement_direction_);
+  return 0.5 * measurement_stiffness_ * along * along;
 }
 
 void MbdynStructure::set_excitation(double amplitude, double frequency) {

@@ -41,6 +41,8 @@ class MbdynStructure : public StructuralModel {
   Excitation excitation() const override { return {amplitude_, frequency_, "N", phase_}; }
   void set_excitation(double amplitude, double frequency) override;
   StructureEnergy energy() const override { return energy_; }
+  // k u^2 / 2 at the measurement point with structure.mbdyn.measurement.stiffness (else 0).
+  double strain_energy() const override;
   // Writes the adapter's side only; restore refuses (MBDyn has no restart through the socket).
   void checkpoint(std::ostream& out) const override;
   void restore(std::istream& in) override;
@@ -84,6 +86,7 @@ class MbdynStructure : public StructuralModel {
   double amplitude_ = 0, frequency_ = 0, phase_ = 0;
   size_t measurement_node_ = 0;
   V3d measurement_offset_, measurement_direction_;
+  double measurement_stiffness_ = 0;
 
   std::unique_ptr<mbdyn::MbdynProcess> process_;
   std::unique_ptr<mbdyn::MbcChannel> channel_;

@@ -62,6 +62,8 @@ void check_excitation_and_measurement(const MbdynModel& m, ProblemList* p) {
   p->positive(kField + ".excitation.frequency", e.frequency(), "give the excitation frequency in Hz, e.g. frequency: 20");
   p->finite(kField + ".excitation.phase", e.phase(), "give the phase in rad");
   check_direction(kField + ".measurement.direction", m.measurement().has_direction(), m.measurement().direction(), p);
+  p->non_negative(kField + ".measurement.stiffness", m.measurement().stiffness(),
+                  "give the stiffness at the measurement point in N/m (a cantilever's tip: 3 E I / L^3), or leave it out");
   if (m.measurement().node() == 0)
     p->add(kField + ".measurement.node", "0", "name the MBDyn node whose acceleration is measured, e.g. measurement { node: 2 direction { z: 1 } }");
 }

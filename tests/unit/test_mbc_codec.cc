@@ -344,10 +344,14 @@ TEST(MbdynStructure, LooseRepliesConvergedOnceAStepWithTheWrenchOfThatStep) {
       send_kinematics(c, 6, l, at_height(l, 0.2));  // prediction of step 2
       codes.push_back(read_reply(c, l, &f));        // the adapter ends: ABORT
     });
-    MbdynStructure model(scenario_for(socket, MbdynModel::LOOSE, input));
+    Scenario s = scenario_for(socket, MbdynModel::LOOSE, input);
+    s.mutable_structure()->mutable_mbdyn()->mutable_measurement()->set_stiffness(100);
+    MbdynStructure model(s);
     model.preload({up(1.0)});
+    EXPECT_EQ(model.strain_energy(), 0.0);
     EXPECT_EQ(model.advance(1e-3, {up(1.0)}).at(0).position.z, 0.1);  // the prediction, no reply yet
     EXPECT_EQ(model.measured().at(0), 1.0);
+    EXPECT_DOUBLE_EQ(model.strain_energy(), 0.5 * 100 * 0.1 * 0.1);  // the measurement point's spring
     EXPECT_EQ(model.advance(1e-3, {up(5.0)}).at(0).position.z, 0.2);
   }
   EXPECT_EQ(codes, (std::vector<uint8_t>{6, 6, 5}));
