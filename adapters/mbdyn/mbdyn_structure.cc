@@ -74,19 +74,34 @@ void clear_stale_socket(const std::string& path) {
   fs::remove(path);
 }
 
-bool close_enough(const std::vector<double>& a, const std::vector<double>& b, double rtol) {
+// The largest change between two MBDyn iterates, relative to its field's largest magnitude.
+struct Change {
+  double relative = 0;
+  const char* field = "";
+};
+
+double relative_change(const std::vector<double>& a, const std::vector<double>& b) {
   double scale = 0, diff = 0;
   for (size_t i = 0; i < a.size(); ++i) {
     scale = std::max({scale, std::fabs(a[i]), std::fabs(b[i])});
     diff = std::max(diff, std::fabs(a[i] - b[i]));
   }
-  return diff <= rtol * scale;
+  return diff == 0 ? 0 : scale > 0 ? diff / scale : HUGE_VAL;
+}
+
+Change largest_change(const mbdyn::NodalKinematics& a, const mbdyn::NodalKinematics& b) {
+  const std::pair<const char*, double> fields[] = {
+      {"position", relative_change(a.x, b.x)},          {"orientation", relative_change(a.rotation, b.rotation)},
+      {"velocity", relative_change(a.v, b.v)},          {"angular velocity", relative_change(a.omega, b.omega)},
+      {"acceleration", relative_change(a.a, b.a)},      {"angular acceleration", relative_change(a.omega_dot, b.omega_dot)}};
+  Change c;
+  for (const auto& [field, r] : fields)
+    if (r > c.relative) c = {r, field};
+  return c;
 }
 
 bool same_kinematics(const mbdyn::NodalKinematics& a, const mbdyn::NodalKinematics& b, double rtol) {
-  return close_enough(a.x, b.x, rtol) && close_enough(a.rotation, b.rotation, rtol) && close_enough(a.v, b.v, rtol) &&
-         close_enough(a.omega, b.omega, rtol) && close_enough(a.a, b.a, rtol) &&
-         close_enough(a.omega_dot, b.omega_dot, rtol);
+  return largest_change(a, b).relative <= rtol;
 }
 
 }  // namespace
@@ -174,6 +189,9 @@ void MbdynStructure::start() {
 }
 
 MbdynStructure::~MbdynStructure() {
+  if (tight_steps_ > 0)
+    spdlog::info("mbdyn: TIGHT: {} steps, {} particle runs ({:.3f} per step, at most {})", tight_steps_, tight_probes_,
+                 static_cast<double>(tight_probes_) / static_cast<double>(tight_steps_), tight_most_);
   try {
     if (channel_ && started_ && !owe_reply_) {  // TIGHT: MBDyn is about to send the next prediction
       mbdyn::NodalKinematics next;
@@ -233,14 +251,16 @@ V3d MbdynStructure::excitation_force(double t) const {
   return excitation_direction_ * (amplitude_ * std::sin(kTwoPi * frequency_ * t + phase_));
 }
 
-mbdyn::NodalForces MbdynStructure::forces(const std::vector<BodyWrench>& w, double t) const {
+// The moment arm of each damper's offset comes from `at`, the node states the wrench acts at.
+mbdyn::NodalForces MbdynStructure::forces(const std::vector<BodyWrench>& w, double t,
+                                          const std::vector<MbdynNodeState>& at) const {
   mbdyn::NodalForces f;
   f.labels = last_.labels;
   f.f.assign(3 * labels_.size(), 0.0);
   f.m.assign(3 * labels_.size(), 0.0);
   for (size_t d = 0; d < dampers_.size(); ++d) {
     const size_t wi = wire_index_[dampers_[d].node];
-    const V3d r = now_[dampers_[d].node].R.apply(dampers_[d].offset);
+    const V3d r = at[dampers_[d].node].R.apply(dampers_[d].offset);
     put3(&f.f, wi, w.at(d).force);
     put3(&f.m, wi, w.at(d).moment + cross(r, w.at(d).force));  // about the node
   }
@@ -248,8 +268,17 @@ mbdyn::NodalForces MbdynStructure::forces(const std::vector<BodyWrench>& w, doub
   return f;
 }
 
-// TIGHT: reply "not converged" with the same forces until two successive MBDyn iterates agree,
-// then "converged": the last iterate is the converged state.
+void MbdynStructure::fail_to_settle(const mbdyn::NodalKinematics& a, const mbdyn::NodalKinematics& b) const {
+  const Change c = largest_change(a, b);
+  fail("MBDyn's iterates did not settle within structure.mbdyn.tight_max_iterations = " +
+       std::to_string(max_iterations_) + " iterations in the step from t = " + number_text(t_) +
+       " s: the last two differ by " + number_text(c.relative) + " (relative) in " + c.field +
+       ", above structure.mbdyn.tight_tolerance = " + number_text(tolerance_) +
+       "; raise tight_max_iterations or tight_tolerance, or check the model (stiff contact may need a smaller time step)");
+}
+
+// TIGHT, the initial-derivatives phase (no particle interval to repeat): reply "not converged"
+// with the same forces until two successive MBDyn iterates agree, then "converged".
 void MbdynStructure::iterate_tight(const mbdyn::NodalForces& f, const char* when) {
   for (uint32_t it = 0;; ++it) {
     const mbdyn::NodalKinematics previous = last_;
@@ -261,17 +290,14 @@ void MbdynStructure::iterate_tight(const mbdyn::NodalForces& f, const char* when
       owe_reply_ = false;
       return;
     }
-    if (it + 1 >= max_iterations_)
-      fail("MBDyn's iterates did not settle within " + std::to_string(max_iterations_) + " iterations at t = " +
-           number_text(t_) + " s (structure.mbdyn.tight_tolerance " + number_text(tolerance_) +
-           "); raise tight_max_iterations or the tolerance, or check the model");
+    if (it + 1 >= max_iterations_) fail_to_settle(previous, last_);
   }
 }
 
 void MbdynStructure::settle_initial(const std::vector<BodyWrench>& w) {
   if (initial_done_) return;
   initial_done_ = true;
-  const mbdyn::NodalForces f = forces(w, t_);
+  const mbdyn::NodalForces f = forces(w, t_, now_);
   if (tight_) {
     iterate_tight(f, "the initial-derivatives iterations");
   } else {
@@ -285,33 +311,66 @@ void MbdynStructure::preload(const std::vector<BodyWrench>& wrenches) {
   settle_initial(wrenches);
 }
 
-std::vector<BodyKinematics> MbdynStructure::advance(double dt, const std::vector<BodyWrench>& w) {
+void MbdynStructure::check_step(double dt) const {
   if (std::fabs(dt - time_step_) > 1e-9 * time_step_)
     fail("the coupling advances by " + number_text(dt) + " s but MBDyn's time step (" + input_ + ") is " +
          number_text(time_step_) + " s; make structure.mbdyn.time_step = scene.time_step.absolute x coupling.dem_steps_per_exchange");
+}
+
+std::vector<BodyKinematics> MbdynStructure::advance(double dt, const std::vector<BodyWrench>& w) {
+  check_step(dt);
   start();
   if (!initial_done_) settle_initial(w);
+  if (tight_) return advance_iterated(dt, [&w](const std::vector<BodyKinematics>&) { return w; });
+  // LOOSE: MBDyn waits with its prediction for t; the wrench of the interval ending at t acts
+  // on its step to t; it then predicts t + dt.
   const std::vector<MbdynNodeState> before = now_;
-  const double t0 = t_;
-  if (tight_) {
-    // The step [t, t + dt] with the wrench held, the sine at the step's end (MBDyn's residual).
-    receive_if_needed();
-    iterate_tight(forces(w, t_ + dt), "the next step's iterations");
-  } else {
-    // LOOSE: MBDyn waits with its prediction for t; the wrench of the interval ending at t
-    // acts on its step to t; it then predicts t + dt.
-    if (owe_reply_) {
-      channel_->reply(MbcCode::kRegularDataAndGotoNextStep, forces(w, t_));
-      owe_reply_ = false;
-      book_energy(w, prev_, now_, t_ - dt, t_);
-    }
-    receive_expecting_data("the predicted kinematics of the next step");
+  if (owe_reply_) {
+    channel_->reply(MbcCode::kRegularDataAndGotoNextStep, forces(w, t_, now_));
+    owe_reply_ = false;
+    book_energy(w, prev_, now_, t_ - dt, t_);
   }
+  receive_expecting_data("the predicted kinematics of the next step");
   prev_ = before;
   t_ += dt;
   now_ = states(last_);
-  if (tight_) book_energy(w, before, now_, t0, t_);
   return kinematics();
+}
+
+// TIGHT: MBDyn's prediction of t + dt, then each Newton iterate: the particles run the interval
+// on it, their wrench (and the sine at t + dt, MBDyn's residual time) goes back as "not
+// converged"; when MBDyn's next iterate agrees with the one probed, the same forces go back as
+// "converged" and the probed iterate is the step's end state (MBDyn's own differs from it by
+// less than tight_tolerance).
+std::vector<BodyKinematics> MbdynStructure::advance_iterated(double dt, const ParticleProbe& probe) {
+  if (!tight_) fail("only structure.mbdyn.coupling: TIGHT iterates with the particles");
+  check_step(dt);
+  start();
+  if (!initial_done_) settle_initial(std::vector<BodyWrench>(dampers_.size()));  // no preload: no load at t = 0
+  receive_if_needed();
+  const std::vector<MbdynNodeState> before = now_;
+  const double t0 = t_, t1 = t_ + dt;
+  for (uint32_t it = 0;; ++it) {
+    const std::vector<MbdynNodeState> trial = states(last_);
+    const std::vector<BodyWrench> w = probe(body_kinematics(trial));
+    ++tight_probes_;
+    const mbdyn::NodalForces f = forces(w, t1, trial);
+    const mbdyn::NodalKinematics probed = last_;
+    channel_->reply(MbcCode::kRegularData, f);
+    owe_reply_ = false;
+    receive_expecting_data("MBDyn's next iterate of the step");
+    if (same_kinematics(probed, last_, tolerance_)) {
+      channel_->reply(MbcCode::kRegularDataAndGotoNextStep, f);
+      owe_reply_ = false;
+      now_ = trial;
+      t_ = t1;
+      ++tight_steps_;
+      tight_most_ = std::max(tight_most_, it + 1);
+      book_energy(w, before, now_, t0, t_);  // the accepted iterate only
+      return kinematics();
+    }
+    if (it + 1 >= max_iterations_) fail_to_settle(probed, last_);
+  }
 }
 
 void MbdynStructure::receive_if_needed() {
@@ -339,11 +398,13 @@ std::vector<StructuralBody> MbdynStructure::bodies() const {
 
 // Each body's frame is the world frame at t = 0 and turns with its node; positions are
 // displacements from t = 0.
-std::vector<BodyKinematics> MbdynStructure::kinematics() const {
+std::vector<BodyKinematics> MbdynStructure::kinematics() const { return body_kinematics(now_); }
+
+std::vector<BodyKinematics> MbdynStructure::body_kinematics(const std::vector<MbdynNodeState>& nodes) const {
   std::vector<BodyKinematics> out;
-  if (now_.empty()) return std::vector<BodyKinematics>(dampers_.size());  // MBDyn not started yet
+  if (nodes.empty()) return std::vector<BodyKinematics>(dampers_.size());  // MBDyn not started yet
   for (const Damper& d : dampers_) {
-    BodyKinematics k = point_kinematics(now_[d.node], d.offset);
+    BodyKinematics k = point_kinematics(nodes[d.node], d.offset);
     const BodyKinematics k0 = point_kinematics(start_[d.node], d.offset);
     k.position = k.position - k0.position;
     k.rotation = multiply(k.rotation, k0.rotation, true);

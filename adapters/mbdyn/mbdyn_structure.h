@@ -34,7 +34,13 @@ class MbdynStructure : public StructuralModel {
   std::vector<StructuralBody> bodies() const override;
   std::vector<MeasuredOutput> outputs() const override { return {{"acceleration", "m/s^2"}}; }
   void preload(const std::vector<BodyWrench>& wrenches) override;
+  // LOOSE: one exchange. TIGHT: advance_iterated with the wrenches held over the step.
   std::vector<BodyKinematics> advance(double dt, const std::vector<BodyWrench>& wrenches) override;
+  // TIGHT: every MBDyn iterate of the step goes through `probe` (the particles repeat the
+  // interval) and its wrench back to MBDyn as "not converged", until two successive iterates
+  // agree within tight_tolerance: then the last probed one is accepted ("converged").
+  bool iterates_with_particles() const override { return tight_; }
+  std::vector<BodyKinematics> advance_iterated(double dt, const ParticleProbe& probe) override;
   double time() const override { return t_; }
   std::vector<BodyKinematics> kinematics() const override;
   std::vector<double> measured() const override;
@@ -60,10 +66,14 @@ class MbdynStructure : public StructuralModel {
   void start();
   void alive();
   void receive_expecting_data(const char* when);
-  mbdyn::NodalForces forces(const std::vector<BodyWrench>& wrenches, double t) const;
+  mbdyn::NodalForces forces(const std::vector<BodyWrench>& wrenches, double t,
+                            const std::vector<MbdynNodeState>& at) const;
   void receive_if_needed();
   void settle_initial(const std::vector<BodyWrench>& wrenches);
   void iterate_tight(const mbdyn::NodalForces& f, const char* when);
+  void check_step(double dt) const;
+  std::vector<BodyKinematics> body_kinematics(const std::vector<MbdynNodeState>& nodes) const;
+  [[noreturn]] void fail_to_settle(const mbdyn::NodalKinematics& a, const mbdyn::NodalKinematics& b) const;
   void book_energy(const std::vector<BodyWrench>& wrenches, const std::vector<MbdynNodeState>& before,
                    const std::vector<MbdynNodeState>& after, double t0, double t1);
   std::vector<MbdynNodeState> states(const mbdyn::NodalKinematics& k) const;
@@ -97,6 +107,8 @@ class MbdynStructure : public StructuralModel {
   std::vector<MbdynNodeState> prev_;         // at t_ - dt (LOOSE books the wrench's work late)
   double t_ = 0;
   StructureEnergy energy_;
+  uint64_t tight_steps_ = 0, tight_probes_ = 0;  // TIGHT: steps and particle runs, for the log
+  uint32_t tight_most_ = 0;                      // TIGHT: the most particle runs in one step
 };
 
 }  // namespace pdsim

@@ -124,6 +124,33 @@ void check_force(const MbdynModel& m, const MbdynInput& in, ProblemList* p) {
            "the input " + file + " listens on `" + x.path + "`; give the same path or leave socket_path out");
 }
 
+// TIGHT repeats each interval on the structure's iterates of its end: the DEM needs them
+// (SERIAL); PARALLEL would run the interval before the structure has any.
+void check_scheme(const Scenario& s, ProblemList* p) {
+  if (s.structure().mbdyn().coupling() == MbdynModel::TIGHT && s.coupling().scheme() == Coupling::PARALLEL)
+    p->add("coupling.scheme", "PARALLEL",
+           "structure.mbdyn.coupling: TIGHT repeats each interval on MBDyn's iterates of its end, so the particles "
+           "must wait for them; write scheme: SERIAL (or coupling: LOOSE)");
+}
+
+// The run's cases, counted as control/case_list.h's case_specs makes them (levels x study values).
+size_t case_count(const Control& c) {
+  const ParameterStudy& st = c.study();
+  const int values = st.parameter() == ParameterStudy::PARAMETER_UNSPECIFIED ? 0
+                     : st.parameter() == ParameterStudy::TANGENTIAL_MODEL  ? st.models_size()
+                                                                            : st.values_size();
+  return static_cast<size_t>(std::max(1, c.amplitude_control().level().values_size()) * std::max(1, values));
+}
+
+// Every case's MBDyn listens on the input's one socket: two at once would collide.
+void check_concurrency(const Scenario& s, ProblemList* p) {
+  const size_t cases = case_count(s.control());
+  if (cases > 1 && s.control().concurrent_cases() != 1)
+    p->add("control.concurrent_cases", std::to_string(s.control().concurrent_cases()),
+           "the " + std::to_string(cases) + " cases would each start an MBDyn on the same input and socket at once; "
+           "write concurrent_cases: 1 (they run one after another)");
+}
+
 void check_input(const Scenario& s, ProblemList* p) {
   const MbdynModel& m = s.structure().mbdyn();
   if (m.input_file().empty()) {
@@ -189,6 +216,8 @@ std::vector<SceneProblem> validate_mbdyn(const Scenario& s) {
   check_bodies(s, &p);
   check_excitation_and_measurement(m, &p);
   check_time_step(s, &p);
+  check_scheme(s, &p);
+  check_concurrency(s, &p);
   check_input(s, &p);
   return p.take();
 }

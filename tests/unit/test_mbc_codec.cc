@@ -392,6 +392,70 @@ TEST(MbdynStructure, TightIteratesUntilMbdynSettlesThenRepliesConverged) {
   EXPECT_EQ(codes, (std::vector<uint8_t>{2, 6, 2, 2, 6}));
 }
 
+// TIGHT with the particles: each MBDyn iterate goes to the probe (the DEM repeating the
+// interval), its wrench back as "not converged"; when the next iterate agrees, the same forces
+// as "converged". The step ends in the probed iterate and books only its wrench's work.
+TEST(MbdynStructure, TightProbesEveryIterateAndAcceptsTheLastProbed) {
+  const std::string socket = temp_path("probe.sock"), input = temp_path("probe.mbd");
+  const MbcLayout l = layout(1);
+  std::vector<uint8_t> codes;
+  std::vector<double> fz;
+  std::vector<double> probed;
+  {
+    ScriptedMbdyn mbdyn(socket, [&](MbcChannel& c) {
+      answer_negotiation(c, 8);
+      NodalForces f;
+      for (double z : {0.0, 0.0, 0.05, 0.1, 0.1 + 1e-13}) {  // t = 0 twice; step 1: prediction, 2 iterates
+        send_kinematics(c, 2, l, at_height(l, z));
+        codes.push_back(read_reply(c, l, &f));
+        fz.push_back(f.f[2]);
+      }
+      send_kinematics(c, 2, l, at_height(l, 0.2));  // the next prediction
+      codes.push_back(read_reply(c, l, &f));        // the adapter ends: ABORT
+    });
+    MbdynStructure model(scenario_for(socket, MbdynModel::TIGHT, input));
+    model.preload({up(0.0)});
+    const auto kin = model.advance_iterated(1e-3, [&](const std::vector<BodyKinematics>& trial) {
+      probed.push_back(trial.at(0).position.z);
+      return std::vector<BodyWrench>{up(100 * trial.at(0).position.z)};
+    });
+    EXPECT_EQ(kin.at(0).position.z, 0.1);  // the probed iterate, not MBDyn's last one
+    EXPECT_EQ(model.measured().at(0), 1.0);
+    EXPECT_DOUBLE_EQ(model.energy().damper_work, 10.0 * 0.1);  // the accepted wrench x displacement
+  }
+  EXPECT_EQ(probed, (std::vector<double>{0.05, 0.1}));
+  EXPECT_EQ(codes, (std::vector<uint8_t>{2, 6, 2, 2, 6, 5}));
+  EXPECT_NEAR(fz[2], 5.0 + 2.0, 1e-9);   // W(0.05) + the sine at 1 ms
+  EXPECT_NEAR(fz[3], 10.0 + 2.0, 1e-9);  // W(0.1)
+  EXPECT_NEAR(fz[4], 10.0 + 2.0, 1e-9);  // converged: the same forces
+}
+
+TEST(MbdynStructure, TightThatDoesNotSettleNamesTheLimitAndTheField) {
+  const std::string socket = temp_path("nosettle.sock"), input = temp_path("nosettle.mbd");
+  const MbcLayout l = layout(1);
+  Scenario s = scenario_for(socket, MbdynModel::TIGHT, input);
+  s.mutable_structure()->mutable_mbdyn()->set_tight_max_iterations(3);
+  ScriptedMbdyn mbdyn(socket, [&](MbcChannel& c) {
+    answer_negotiation(c, 8);
+    NodalForces f;
+    for (double z : {0.0, 0.0, 0.1, 0.2, 0.1, 0.2}) {  // step 1 flips between two iterates
+      send_kinematics(c, 2, l, at_height(l, z));
+      read_reply(c, l, &f);
+    }
+  });
+  try {
+    MbdynStructure model(s);
+    model.preload({up(0.0)});
+    model.advance_iterated(1e-3, [](const std::vector<BodyKinematics>&) { return std::vector<BodyWrench>{up(1)}; });
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("structure.mbdyn.tight_max_iterations = 3"), std::string::npos) << m;
+    EXPECT_NE(m.find("in position"), std::string::npos) << m;
+    EXPECT_NE(m.find("tight_tolerance = 1e-9"), std::string::npos) << m;
+  }
+}
+
 TEST(MbdynStructure, ANodeMissingFromMbdynIsNamed) {
   const std::string socket = temp_path("label.sock"), input = temp_path("label.mbd");
   const MbcLayout l = layout(1);
@@ -421,6 +485,32 @@ TEST(MbdynValidate, TimeStepMismatchNamesBothValuesAndTheFile) {
   EXPECT_NE(all.find("structure.mbdyn.time_step"), std::string::npos) << all;
   EXPECT_NE(all.find("time step: 0.001"), std::string::npos) << all;
   EXPECT_NE(all.find(input), std::string::npos) << all;
+}
+
+std::string problems_of(const Scenario& s) {
+  std::string all;
+  for (const SceneProblem& p : validate_mbdyn(s)) all += p.field + " = " + p.value + ": " + p.message + "\n";
+  return all;
+}
+
+TEST(MbdynValidate, TightNeedsTheSerialScheme) {
+  Scenario s = scenario_for(temp_path("par.sock"), MbdynModel::TIGHT, temp_path("par.mbd"));
+  EXPECT_EQ(problems_of(s), "");
+  s.mutable_coupling()->set_scheme(Coupling::PARALLEL);
+  const std::string all = problems_of(s);
+  EXPECT_NE(all.find("coupling.scheme = PARALLEL"), std::string::npos) << all;
+  EXPECT_NE(all.find("write scheme: SERIAL"), std::string::npos) << all;
+}
+
+// Every case's MBDyn listens on the input's one socket.
+TEST(MbdynValidate, SeveralCasesRunOneAfterAnother) {
+  Scenario s = scenario_for(temp_path("cases.sock"), MbdynModel::LOOSE, temp_path("cases.mbd"));
+  for (double g : {0.5, 1.0, 2.0}) s.mutable_control()->mutable_amplitude_control()->mutable_level()->add_values(g);
+  const std::string all = problems_of(s);
+  EXPECT_NE(all.find("control.concurrent_cases = 0: the 3 cases"), std::string::npos) << all;
+  EXPECT_NE(all.find("write concurrent_cases: 1"), std::string::npos) << all;
+  s.mutable_control()->set_concurrent_cases(1);
+  EXPECT_EQ(problems_of(s), "");
 }
 
 }  // namespace

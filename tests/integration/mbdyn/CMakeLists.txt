@@ -1,10 +1,10 @@
 # Co-simulation with a real MBDyn (docs/mbdyn.md): label integration. Each test finds `mbdyn` on
 # PATH or through $MBDYN and exits 77 (skipped, with the reason) when neither is there.
-# pdsim_mbdyn_test(NAME SCRIPT TIMEOUT): bash SCRIPT PDSIM SOURCE_DIR WORK_DIR
+# pdsim_mbdyn_test(NAME SCRIPT TIMEOUT [EXTRA...]): bash SCRIPT PDSIM SOURCE_DIR WORK_DIR [EXTRA...]
 function(pdsim_mbdyn_test name script timeout)
   add_test(NAME ${name}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:pdsim> ${PROJECT_SOURCE_DIR}
-            ${CMAKE_CURRENT_BINARY_DIR}/${name})
+            ${CMAKE_CURRENT_BINARY_DIR}/${name} ${ARGN})
   set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT ${timeout} SKIP_RETURN_CODE 77)
 endfunction()
 
@@ -19,3 +19,8 @@ pdsim_mbdyn_test(mbdyn_cantilever_runs cantilever_runs.sh 300)
 # The same scenario under amplitude control (sweep 18-22 Hz at 0.5 g, zeta 0.05) with sdof and with MBDyn:
 # controlled RMS and identified damping ratio within 1%.
 pdsim_mbdyn_test(mbdyn_damping_ratio_equals_builtin damping_ratio_equals_builtin.sh 900)
+# TIGHT (the particles repeat each interval on MBDyn's iterates) against LOOSE on the sdof
+# damper: every window's RMS within 1%, dissipation over windows 5-9 within 2%; TIGHT over DDS
+# equals TIGHT in one process to 1e-12.
+pdsim_mbdyn_test(mbdyn_tight_agrees_with_loose tight_agrees_with_loose.sh 600
+                 $<TARGET_FILE:pdsim-coupled> $<TARGET_FILE:cosim_compare_summaries>)

@@ -41,7 +41,24 @@ scenario_copy "$BASE" "$WORK/time-step.pbtxt" "$WORK/time-step.mbd"
 run_case time-step 2 "structure.mbdyn.time_step" "time step: 0.0001" "time-step.mbd"
 ! grep -q "started" "$WORK/time-step.log" || fail "time-step: a service was started"
 
-# 5. A socket left by an earlier run: removed with a warning, and the run goes on.
+# 5. TIGHT whose iterates cannot settle in one particle run per step: the limit is named.
+mbdyn_copy "$SRC/scenarios/mbdyn/sdof.mbd" "$WORK/tight-limit.mbd"
+sed -i 's|coupling, loose,|coupling, tight,|' "$WORK/tight-limit.mbd"
+sed -e 's|coupling: LOOSE|coupling: TIGHT tight_max_iterations: 1|' "$BASE" > "$WORK/tight-limit.tmp"
+scenario_copy "$WORK/tight-limit.tmp" "$WORK/tight-limit.pbtxt" "$WORK/tight-limit.mbd"
+run_case tight-limit 1 "did not settle within structure.mbdyn.tight_max_iterations = 1" "tight_tolerance"
+
+# 6. TIGHT with the PARALLEL scheme, and several cases at once: refused before anything starts.
+sed -e 's|coupling { scheme: SERIAL|coupling { scheme: PARALLEL|' "$WORK/tight-limit.tmp" > "$WORK/tight-parallel.tmp"
+scenario_copy "$WORK/tight-parallel.tmp" "$WORK/tight-parallel.pbtxt" "$WORK/tight-limit.mbd"
+cp "$WORK/tight-limit.mbd" "$WORK/tight-parallel.mbd"
+run_case tight-parallel 2 "coupling.scheme. = PARALLEL.*write scheme: SERIAL"
+sed -e 's|^control { periods_per_window: 1 }|control { periods_per_window: 1 amplitude_control { level { values: [0.5, 1] } } }|' "$BASE" > "$WORK/cases.tmp"
+mbdyn_copy "$SRC/scenarios/mbdyn/sdof.mbd" "$WORK/cases.mbd"
+scenario_copy "$WORK/cases.tmp" "$WORK/cases.pbtxt" "$WORK/cases.mbd"
+run_case cases 2 "control.concurrent_cases. = 0.*write concurrent_cases: 1"
+
+# 7. A socket left by an earlier run: removed with a warning, and the run goes on.
 if command -v python3 > /dev/null; then
   python3 -c "import socket,sys; s=socket.socket(socket.AF_UNIX); s.bind(sys.argv[1])" "$SOCK"
   [ -S "$SOCK" ] || fail "could not leave a socket behind"
