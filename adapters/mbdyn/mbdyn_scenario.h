@@ -10,7 +10,8 @@
 
 namespace pdsim::mbdyn {
 
-// The input file, absolute (a relative one is taken from the working directory).
+// The input file, absolute (load_scenario_file has anchored a relative one at the scenario's
+// directory; one still relative is taken from the working directory).
 std::string input_path(const MbdynModel& m);
 // The socket: structure.mbdyn.socket_path, or the input's `path, "..."`; a relative one is
 // relative to the input file's directory (MBDyn runs there).

@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -200,6 +201,17 @@ std::string read_file(const std::string& path) {
   return text.str();
 }
 
+// Input files a scenario names are relative to the scenario file's directory, so that it runs
+// the same from any working directory (its model files sit beside it). Output paths stay
+// relative to the working directory, where results are wanted.
+void anchor_input_paths(Scenario* s, const std::string& scenario_path) {
+  namespace fs = std::filesystem;
+  if (!s->structure().has_mbdyn()) return;
+  MbdynModel* m = s->mutable_structure()->mutable_mbdyn();
+  if (m->input_file().empty() || fs::path(m->input_file()).is_absolute()) return;
+  m->set_input_file((fs::absolute(scenario_path).parent_path() / m->input_file()).lexically_normal().string());
+}
+
 }  // namespace
 
 Scenario parse_scenario_text(const std::string& text, const std::string& origin) {
@@ -238,7 +250,9 @@ Scenario prepared_scenario(Scenario s, const std::string& origin) {
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  return prepared_scenario(parse_scenario_text(read_file(path), path), path);
+  Scenario s = parse_scenario_text(read_file(path), path);
+  anchor_input_paths(&s, path);
+  return prepared_scenario(std::move(s), path);
 }
 
 Scenario load_case_scenario(const std::string& path, uint32_t case_index) {

@@ -17,6 +17,7 @@ Scenario parse_scenario_text(const std::string& text, const std::string& origin)
 // validator), and those of coupling, control and services.
 std::vector<SceneProblem> validate_scenario(const Scenario& scenario);
 // Reads, parses, validates and normalises the scene's directions (as load_scene_file does).
+// A relative structure.mbdyn.input_file is taken from the scenario file's directory.
 Scenario load_scenario_file(const std::string& path);
 // The scenario of case `case_index` of the file (control/case_list.h); throws SceneError when
 // the file has fewer cases.

@@ -140,5 +140,12 @@ TEST(ScenarioParse, ShippedScenarioLoads) {
   EXPECT_EQ(s.structure().sdof().mass(), 2);
 }
 
+// A relative structure.mbdyn.input_file is the scenario file's neighbour, whatever the working
+// directory (tests run in the build tree).
+TEST(ScenarioParse, MbdynInputIsFoundBesideTheScenario) {
+  const Scenario s = load_scenario_file(PDSIM_SOURCE_DIR "/scenarios/mbdyn/sdof-damper.pbtxt");
+  EXPECT_EQ(s.structure().mbdyn().input_file(), PDSIM_SOURCE_DIR "/scenarios/mbdyn/sdof.mbd");
+}
+
 }  // namespace
 }  // namespace pdsim
