@@ -1,9 +1,11 @@
 # scenarios/mbdyn/cantilever-damper.pbtxt (beam3 cantilever, horizontal damper at the tip) runs
-# two windows over DDS with MBDyn: finite, non-zero response and damper dissipation.
+# two windows over DDS with MBDyn at its starting amplitude (its amplitude control replaced by
+# a fixed length): finite, non-zero response and damper dissipation.
 source "$(dirname "$0")/common.sh"
 mbdyn_copy "$SRC/scenarios/mbdyn/cantilever.mbd" "$WORK/cantilever.mbd"
-sed -e 's|control { periods_per_window: 1 }|control { periods_per_window: 1 windows: 2 }|' \
+sed -e '/^control {/,/^}/c\control { periods_per_window: 1 windows: 2 }' \
   "$SRC/scenarios/mbdyn/cantilever-damper.pbtxt" > "$WORK/two-windows.pbtxt"
+grep -q "windows: 2 }" "$WORK/two-windows.pbtxt" || fail "could not replace the control block"
 scenario_copy "$WORK/two-windows.pbtxt" "$WORK/cantilever.pbtxt" "$WORK/cantilever.mbd"
 "$PDSIM" run "$WORK/cantilever.pbtxt" --out "$WORK/run" > "$WORK/run.log" 2>&1 \
   || { cat "$WORK/run.log"; fail "the cantilever run failed"; }
