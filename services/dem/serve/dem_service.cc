@@ -1,6 +1,7 @@
 // The DEM side of the step handshake over DDS (docs/cosim.md):
 //   CouplingSetup (dt) -> settle -> Wrench(0) = settled preload -> Kinematics(0) -> start;
-//   then per step: Kinematics(k+1) -> advance [t_k, t_k+1] -> Wrench(k+1).
+//   then per step: Kinematics(k+1) -> advance [t_k, t_k+1] -> Wrench(k+1); a structure that
+//   iterates with the particles then sends Kinematics(k+1, n) -> the interval again -> Wrench(k+1, n).
 // The calls into DemSide are those CoupledRun makes, in the same order, so the numbers match.
 #include "dem/serve/dem_service.h"
 
