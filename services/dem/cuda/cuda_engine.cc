@@ -60,6 +60,7 @@ template <class T>
 CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups) {
   for (auto& s : setups) slots_.push_back(SceneSlot{std::move(s)});
   check(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking), "creating a stream");
+  check(cudaStreamCreateWithFlags(&body_stream_, cudaStreamNonBlocking), "creating a stream");
   build_layout();
   allocate();
   upload_initial();
@@ -69,6 +70,7 @@ template <class T>
 CudaEngine<T>::~CudaEngine() {
   for (auto& g : graphs_) cudaGraphExecDestroy(g.second);
   if (stream_) cudaStreamDestroy(stream_);
+  if (body_stream_) cudaStreamDestroy(body_stream_);
 }
 
 template <class T>

@@ -53,7 +53,7 @@ class CudaEngine {
   void run_piece(int steps, double t0, const std::vector<const KinematicsSource*>& kinematics);
   void fill_frames(int count, double t0, bool stepping, const std::vector<const KinematicsSource*>& kinematics);
   cudaGraphExec_t graph_for(int steps);
-  void enqueue_steps(int steps);
+  void enqueue_steps(int steps, std::vector<cudaGraph_t>* rebuild_bodies);
   void reorder();
   void rebuild_from(const std::vector<V3d>& reference, size_t k);
   void check_guards(uint64_t piece_start_step, double piece_start_time);
@@ -74,6 +74,7 @@ class CudaEngine {
   bool primed_ = false;
   size_t device_bytes_ = 0;
   cudaStream_t stream_ = nullptr;
+  cudaStream_t body_stream_ = nullptr;  // captures the bodies of the graphs' rebuild nodes
   std::map<int, cudaGraphExec_t> graphs_;
 
   // Host copies of the fixed tables, kept for the layout and the checkpoints.

@@ -1,6 +1,9 @@
 // The CUDA engine's stepping: frames per piece, graphs of steps, re-sorting, guards, results.
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "dem/core/format.h"
 #include "dem/core/guard_report.h"
@@ -24,6 +27,12 @@ StepFrame<T> frame_of(const BodyKinematics& k, const V3d& gravity) {
   f.velocity = k.velocity;
   f.omega = k.omega;
   return f;
+}
+
+// PDSIM_CUDA_CONDITIONAL=0 keeps the four rebuild kernels in every step (for benchmarks).
+bool conditional_rebuild() {
+  const char* env = std::getenv("PDSIM_CUDA_CONDITIONAL");
+  return !env || std::string(env) != "0";
 }
 
 }  // namespace
@@ -68,10 +77,11 @@ void CudaEngine<T>::fill_frames(int count, double t0, bool stepping,
 }
 
 template <class T>
-void CudaEngine<T>::enqueue_steps(int steps) {
+void CudaEngine<T>::enqueue_steps(int steps, std::vector<cudaGraph_t>* rebuild_bodies) {
   for (int q = 0; q < steps; ++q) {
     launch_drift(state_, dt_, q > 0, stream_);
-    launch_rebuild(state_, stream_);
+    if (rebuild_bodies) rebuild_bodies->push_back(capture_rebuild_if_stale(state_.ctl, stream_));
+    else launch_rebuild(state_, stream_);
     launch_forces(state_, dt_, stream_);
     launch_book(state_, dt_double_, true, stream_);
   }
@@ -82,10 +92,19 @@ template <class T>
 cudaGraphExec_t CudaEngine<T>::graph_for(int steps) {
   auto it = graphs_.find(steps);
   if (it != graphs_.end()) return it->second;
+  const bool conditional = conditional_rebuild();
+  std::vector<cudaGraph_t> bodies;
   cudaGraph_t graph = nullptr;
   check(cudaStreamBeginCapture(stream_, cudaStreamCaptureModeThreadLocal), "capturing the steps");
-  enqueue_steps(steps);
+  enqueue_steps(steps, conditional ? &bodies : nullptr);
   check(cudaStreamEndCapture(stream_, &graph), "capturing the steps");
+  // The IF bodies are filled after the main capture, on a stream of their own.
+  for (cudaGraph_t body : bodies) {
+    check(cudaStreamBeginCaptureToGraph(body_stream_, body, nullptr, nullptr, 0, cudaStreamCaptureModeThreadLocal),
+          "capturing the rebuild");
+    launch_rebuild(state_, body_stream_);
+    check(cudaStreamEndCapture(body_stream_, nullptr), "capturing the rebuild");
+  }
   cudaGraphExec_t exec = nullptr;
   check(cudaGraphInstantiate(&exec, graph, 0), "instantiating the step graph");
   cudaGraphDestroy(graph);
@@ -250,7 +269,7 @@ void CudaEngine<T>::reset_clock(const std::vector<const KinematicsSource*>& kine
   template Control CudaEngine<T>::read_control() const;                                        \
   template void CudaEngine<T>::write_control_field(size_t, const void*, size_t);               \
   template void CudaEngine<T>::fill_frames(int, double, bool, const std::vector<const KinematicsSource*>&); \
-  template void CudaEngine<T>::enqueue_steps(int);                                             \
+  template void CudaEngine<T>::enqueue_steps(int, std::vector<cudaGraph_t>*);                  \
   template cudaGraphExec_t CudaEngine<T>::graph_for(int);                                      \
   template void CudaEngine<T>::prime(const std::vector<const KinematicsSource*>&);             \
   template void CudaEngine<T>::run_piece(int, double, const std::vector<const KinematicsSource*>&); \

@@ -2,6 +2,7 @@
 // slots sorted so the order does not depend on scheduling), then a full Verlet list with the
 // CPU backend's skin, scanned in the CPU's cell order. All kernels return at once unless the
 // drift flagged the list as stale, so they can sit in every step of a CUDA graph.
+#include "dem/cuda/device_buffer.h"
 #include "dem/cuda/step_guards.cuh"
 #include "dem/cuda/step_kernels.cuh"
 
@@ -98,6 +99,11 @@ __global__ void sort_keys_kernel(DeviceState<T> s, unsigned long long* keys, int
   order[i] = i;
 }
 
+// Copies the drift's staleness flag into the step's conditional node (one thread).
+__global__ void decide_rebuild_kernel(const Control* c, cudaGraphConditionalHandle handle) {
+  cudaGraphSetConditional(handle, c->rebuild ? 1u : 0u);
+}
+
 __global__ void gather_kernel(const unsigned* in, unsigned* out, const int* order, int n, int words) {
   const int k = blockIdx.x * blockDim.x + threadIdx.x;
   if (k >= n) return;
@@ -116,6 +122,29 @@ void launch_rebuild(const DeviceState<T>& s, cudaStream_t st) {
   bin_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s);
   sort_cells_kernel<T><<<grid_of(s.cells), kBlock, 0, st>>>(s);
   build_list_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s);
+}
+
+cudaGraph_t capture_rebuild_if_stale(const Control* ctl, cudaStream_t st) {
+  cudaStreamCaptureStatus status;
+  cudaGraph_t graph = nullptr;
+  check(cudaStreamGetCaptureInfo(st, &status, nullptr, &graph), "capturing the rebuild test");
+  cudaGraphConditionalHandle handle;
+  check(cudaGraphConditionalHandleCreate(&handle, graph, 0, 0), "creating the rebuild condition");
+  decide_rebuild_kernel<<<1, 1, 0, st>>>(ctl, handle);
+  const cudaGraphNode_t* deps = nullptr;
+  const cudaGraphEdgeData* edges = nullptr;
+  size_t count = 0;
+  check(cudaStreamGetCaptureInfo(st, &status, nullptr, &graph, &deps, &edges, &count), "capturing the rebuild test");
+  cudaGraphNodeParams p{};
+  p.type = cudaGraphNodeTypeConditional;
+  p.conditional.handle = handle;
+  p.conditional.type = cudaGraphCondTypeIf;
+  p.conditional.size = 1;
+  cudaGraphNode_t node;
+  check(cudaGraphAddNode(&node, graph, deps, edges, count, &p), "adding the rebuild node");
+  check(cudaStreamUpdateCaptureDependencies(st, &node, nullptr, 1, cudaStreamSetCaptureDependencies),
+        "capturing after the rebuild node");
+  return p.conditional.phGraph_out[0];
 }
 
 template <class T>

@@ -13,6 +13,10 @@ namespace pdsim::cuda {
 template <class T> void launch_drift(const DeviceState<T>& s, T dt, bool complete_kick, cudaStream_t st);
 // Rebuilds the cell bins and the neighbour list when the drift flagged it (no-ops otherwise).
 template <class T> void launch_rebuild(const DeviceState<T>& s, cudaStream_t st);
+// Inside a stream capture: a node that tests the drift's staleness flag and an IF node whose
+// body (returned, empty) is to be filled with launch_rebuild once the capture has ended. A step
+// with a fresh list then runs one one-thread kernel instead of the four rebuild kernels.
+cudaGraph_t capture_rebuild_if_stale(const Control* ctl, cudaStream_t st);
 // Contact forces, accelerations, per-block sums of losses, elastic energy and wall wrenches.
 template <class T> void launch_forces(const DeviceState<T>& s, T dt, cudaStream_t st);
 // Per scene: sums the blocks, books wall work, losses and wrenches; the last block advances the
