@@ -29,10 +29,11 @@ StepFrame<T> frame_of(const BodyKinematics& k, const V3d& gravity) {
   return f;
 }
 
-// PDSIM_CUDA_CONDITIONAL=0 keeps the four rebuild kernels in every step (for benchmarks).
+// PDSIM_CUDA_CONDITIONAL=1 puts the four rebuild kernels of each step behind a conditional
+// graph node. Opt-in until it has passed the gpu suite on a card (docs/PERFORMANCE.md).
 bool conditional_rebuild() {
   const char* env = std::getenv("PDSIM_CUDA_CONDITIONAL");
-  return !env || std::string(env) != "0";
+  return env && std::string(env) == "1";
 }
 
 }  // namespace
