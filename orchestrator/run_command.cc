@@ -215,6 +215,15 @@ class Run {
   // --resume: a case whose summary says it ended (completed, or failed by amplitude control,
   // which would fail the same again) is kept as it is; the others continue from their latest
   // committed checkpoint, or start again without one.
+  // --resume: a case that ended before is not run again; its summary stands.
+  void keep(const CaseSpec& spec, const ScenarioSummary& before, const std::string& why) {
+    kept_[spec.index] = true;
+    outcomes_[spec.index].summary = before;
+    outcomes_[spec.index].code = before.completed() ? 0 : 1;
+    std::printf("%s%s: %s, kept\n", several() ? "case " : "run", several() ? std::to_string(spec.index).c_str() : "",
+                why.c_str());
+  }
+
   void plan_resume() {
     CasesSummary run_before;  // the wall time adds up over the interrupted run and its resumes
     if (several() && read_json(out_ + "/summary.json", &run_before)) wall_before_ = run_before.wall_time();
@@ -223,20 +232,12 @@ class Run {
       ScenarioSummary before;
       if (read_json(dir + "/summary.json", &before) &&
           (before.completed() || before.stopped_because().rfind("amplitude control:", 0) == 0)) {
-        kept_[spec.index] = true;
-        outcomes_[spec.index].summary = before;
-        outcomes_[spec.index].code = before.completed() ? 0 : 1;
-        std::printf("%s%s: finished before (%d windows), kept\n", several() ? "case " : "run",
-                    several() ? std::to_string(spec.index).c_str() : "", before.window_size());
+        keep(spec, before, "finished before (" + std::to_string(before.window_size()) + " windows)");
         continue;
       }
       const Scenario cs = case_scenario(scenario_, spec.index);
       if (before.window_size() > 0 && all_windows_done(cs, spec, dir, &before)) {
-        kept_[spec.index] = true;
-        outcomes_[spec.index].summary = before;
-        outcomes_[spec.index].code = before.completed() ? 0 : 1;
-        std::printf("%s%s: all %d windows were finished, kept\n", several() ? "case " : "run",
-                    several() ? std::to_string(spec.index).c_str() : "", before.window_size());
+        keep(spec, before, "all " + std::to_string(before.window_size()) + " windows were finished");
         continue;
       }
       resumes_[spec.index] = latest_checkpoint(dir, {cosim::kDemService, cosim::structure_service_name(cs)});

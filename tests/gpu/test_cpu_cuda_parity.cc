@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "dem/core/motion.h"
@@ -31,6 +32,18 @@ std::unique_ptr<ParticleSolver> make(const Scene& s, Backend b) {
   return ParticleSolver::create(s, o);
 }
 
+// Both backends from one bed settled on the CPU (history-free scene: the CPU's checkpoint
+// restarts on CUDA), so they differ only from the first step on.
+std::pair<std::unique_ptr<ParticleSolver>, std::unique_ptr<ParticleSolver>> settled_pair(const Scene& scene) {
+  auto cpu = make(scene, Backend::kCpu);
+  settle_packing(*cpu, scene);
+  std::stringstream settled;
+  cpu->checkpoint(settled);
+  auto gpu = make(scene, Backend::kCuda);
+  gpu->restore(settled);
+  return {std::move(cpu), std::move(gpu)};
+}
+
 class Parity : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -41,12 +54,7 @@ class Parity : public ::testing::Test {
 
 TEST_F(Parity, DoubleTrajectoriesAgreeOverThousandSteps) {
   const Scene scene = pmb("DOUBLE");
-  auto cpu = make(scene, Backend::kCpu);
-  settle_packing(*cpu, scene);
-  std::stringstream settled;
-  cpu->checkpoint(settled);
-  auto gpu = make(scene, Backend::kCuda);
-  gpu->restore(settled);  // history-free scene: the CPU's file restarts on CUDA
+  auto [cpu, gpu] = settled_pair(scene);
   const PrescribedMotion motion(scene);
   const double interval = 100 * cpu->dt();
   double worst_x = 0, worst_v = 0, worst_f = 0;
@@ -102,12 +110,7 @@ Averages shake(ParticleSolver& solver, const Scene& scene, double period, int sp
 
 TEST_F(Parity, FloatAveragesAgreeWithinOnePercent) {
   const Scene scene = pmb("FLOAT");
-  auto cpu = make(scene, Backend::kCpu);
-  settle_packing(*cpu, scene);
-  std::stringstream settled;
-  cpu->checkpoint(settled);
-  auto gpu = make(scene, Backend::kCuda);
-  gpu->restore(settled);
+  auto [cpu, gpu] = settled_pair(scene);
   const double period = std::round(1 / 15.0 / cpu->dt()) * cpu->dt();  // whole steps
   const int spin_up = 2, periods = 16;
   const Averages c = shake(*cpu, scene, period, spin_up, periods);
