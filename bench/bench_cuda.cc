@@ -3,6 +3,7 @@
 // go into docs/PERFORMANCE.md with the card named). Usage:
 //   pdsim-bench-cuda [--particles 1000,10000,...] [--steps 2000] [--precision FLOAT|DOUBLE]
 //                    [--batch 64x10000] [--settle-max 100000] [--cpu] [--lanes 1,4]
+//                    [--paths auto,graph]
 // N up to --settle-max start from a bed settled on the GPU; larger N from the packer's lattice
 // after a 2000-step collapse (a bed in flight: fewer contacts per grain).
 #include <cuda_runtime_api.h>
@@ -22,11 +23,17 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::vector<int> parse_list(const std::string& s) {
-  std::vector<int> out;
+std::vector<std::string> parse_words(const std::string& s) {
+  std::vector<std::string> out;
   std::stringstream in(s);
   std::string item;
-  while (std::getline(in, item, ',')) out.push_back(std::atoi(item.c_str()));
+  while (std::getline(in, item, ',')) out.push_back(item);
+  return out;
+}
+
+std::vector<int> parse_list(const std::string& s) {
+  std::vector<int> out;
+  for (const std::string& item : parse_words(s)) out.push_back(std::atoi(item.c_str()));
   return out;
 }
 
@@ -95,6 +102,9 @@ int main(int argc, char** argv) {
   std::string precision = "FLOAT";
   bool cpu = false;
   std::vector<int> lanes{0};  // threads per particle to try (PDSIM_CUDA_LANES); 0: the backend's choice
+  // auto: the persistent kernel where the scene fits on the card at once, else graphs;
+  // graph: graphs only (PDSIM_CUDA_PERSISTENT=0)
+  std::vector<std::string> paths{"auto"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i], v = i + 1 < argc ? argv[i + 1] : "";
     if (a == "--particles") sizes = parse_list(v), ++i;
@@ -104,6 +114,7 @@ int main(int argc, char** argv) {
     else if (a == "--batch") std::sscanf(v.c_str(), "%dx%d", &batch, &batch_n), ++i;
     else if (a == "--cpu") cpu = true;
     else if (a == "--lanes") lanes = parse_list(v), ++i;
+    else if (a == "--paths") paths = parse_words(v), ++i;
     else { std::fprintf(stderr, "pdsim-bench-cuda: unknown flag %s\n", a.c_str()); return 2; }
   }
   std::string card;
@@ -111,26 +122,33 @@ int main(int argc, char** argv) {
   const double bw = copy_bandwidth();
   std::printf("# card: %s; copy bandwidth %.0f GB/s (D2D, read + write)\n", card.c_str(), bw);
   std::printf("# PMB cylinder scaled, LSD + COULOMB, %s\n", precision.c_str());
-  std::printf("%9s %5s %8s %10s %14s %12s %10s %10s\n", "N", "lanes", "bed", "us/step", "particle-steps/s",
+  std::printf("%9s %5s %6s %8s %10s %14s %12s %10s %10s\n", "N", "lanes", "path", "bed", "us/step", "particle-steps/s",
               "B/particle-step", "of copy BW", "cpu ratio");
   for (int n : sizes) {
     const pdsim::Scene scene = scene_for(n, precision, settle_max, pdsim::Backend::kCuda);
     const bool settled = n <= settle_max;
-    for (int lane_count : lanes) {
+    for (int lane_count : lanes) for (const std::string& path : paths) {
+      if (path != "auto" && path != "graph") {
+        std::fprintf(stderr, "pdsim-bench-cuda: --paths %s: each path is auto or graph\n", path.c_str());
+        return 2;
+      }
+      setenv("PDSIM_CUDA_PERSISTENT", path == "graph" ? "0" : "1", 1);
       if (lane_count > 0) setenv("PDSIM_CUDA_LANES", std::to_string(lane_count).c_str(), 1);
       else unsetenv("PDSIM_CUDA_LANES");
       const double rate = static_cast<double>(n) * steps / cuda_wall(scene, steps, settled);
-      const bool compare = cpu && n <= 100000 && lane_count == lanes.front();
+      const bool compare = cpu && n <= 100000 && lane_count == lanes.front() && path == paths.front();
       const double ratio = compare ? rate / cpu_rate(scene, n, std::max(50, steps / 20), settled) : 0;
       // Bytes: PDSIM_BYTES, the kernels' traffic model per particle-step (docs/PERFORMANCE.md).
       const double bytes = std::getenv("PDSIM_BYTES") ? std::atof(std::getenv("PDSIM_BYTES")) : 0;
-      std::printf("%9d %5s %8s %10.2f %14.4g %12.0f %9.1f%% %10.3g\n", n,
-                  lane_count > 0 ? std::to_string(lane_count).c_str() : "auto", settled ? "settled" : "flight",
+      std::printf("%9d %5s %6s %8s %10.2f %14.4g %12.0f %9.1f%% %10.3g\n", n,
+                  lane_count > 0 ? std::to_string(lane_count).c_str() : "auto", path.c_str(),
+                  settled ? "settled" : "flight",
                   1e6 * n / rate, rate, bytes, bytes > 0 ? 100 * bytes * rate / (bw * 1e9) : 0.0, ratio);
       std::fflush(stdout);
     }
   }
   unsetenv("PDSIM_CUDA_LANES");
+  unsetenv("PDSIM_CUDA_PERSISTENT");
   if (batch > 0) {
     std::vector<pdsim::Scene> scenes(static_cast<size_t>(batch), scene_for(batch_n, precision, settle_max, pdsim::Backend::kCuda));
     pdsim::SolverOptions o;

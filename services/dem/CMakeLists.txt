@@ -34,6 +34,7 @@ if(PDSIM_HAVE_CUDA)
     cuda/integrate_kernels.cu
     cuda/neighbor_kernels.cu
     cuda/force_kernels.cu
+    cuda/persistent_kernel.cu
     cuda/cell_sort.cu
     cuda/cuda_engine.cc
     cuda/cuda_engine_run.cc

@@ -1,10 +1,13 @@
 // CPU against CUDA on scenarios/pmb-cylinder.pbtxt (1000 balls, LSD + Coulomb, 15 Hz / 8.2 g).
 // Double: from one settled state, the trajectories agree to 1e-9 relative over 1000 steps (the
 // backends differ only in summation order, so the gap is rounding amplified by the collisions).
-// Float: from one settled bed, after 2 periods of spin-up, the wrench and dissipated power
-// averaged over 16 periods agree within 1% (chaos decorrelates float trajectories within a few
-// periods, so only averages can agree; the per-period scatter is printed to show what 1% is
-// against the noise: its standard error over 16 periods is a few tenths of a percent).
+// Float: after 2 periods of spin-up, the dissipated power and the axial wall force (mean and RMS)
+// averaged over 16 periods agree within 1%. Chaos makes a float trajectory forget its rounding
+// within a few thousand steps, and a 16-period average of this 1000-grain bed scatters by about
+// 1% from one stretch of time to the next (measured on the CPU, docs/VALIDATION-CUDA.md), so two
+// independent runs cannot be held to 1%. The windows are paired instead: the CPU runs the 16
+// periods in windows of 1000 steps, and CUDA runs each window from the CPU's state at its
+// start; what is left of the gap is the backends' own difference.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,6 +19,7 @@
 #include "dem/core/settling.h"
 #include "dem/scene/scene_io.h"
 #include "test_backend.h"
+#include "validation/scene_builders.h"
 
 namespace pdsim {
 namespace {
@@ -80,46 +84,44 @@ TEST_F(Parity, DoubleTrajectoriesAgreeOverThousandSteps) {
   EXPECT_LT(worst_f, 1e-9);
 }
 
+// Sums over the windows of one backend: dissipated energy, and the wall force's time integral and
+// that of its square (window means), all along the axis.
 struct Averages {
-  double power = 0;     // W, dissipated
-  double force = 0;     // N, mean wall force along the axis
-  double power_se = 0;  // W, standard error of the mean over the periods
-};
-
-double dissipated(const EnergyLedger& l) {
-  return l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling() +
-         l.tangential_stiffness();
-}
-
-Averages shake(ParticleSolver& solver, const Scene& scene, double period, int spin_up, int periods) {
-  const PrescribedMotion motion(scene);
-  solver.advance(spin_up * period, motion);
-  std::vector<double> power;
-  Averages a;
-  for (int k = 0; k < periods; ++k) {
-    const IntervalResult r = solver.advance(period, motion);
-    power.push_back(dissipated(r.losses) / period);
-    a.power += power.back() / periods;
-    a.force += r.mean[0].force.z / periods;
+  double energy = 0, impulse = 0, square = 0, time = 0;
+  void add(const IntervalResult& r, double window) {
+    const double f = r.mean[0].force.z;
+    energy += test::dissipated(r.losses);
+    impulse += f * window;
+    square += f * f * window;
+    time += window;
   }
-  double var = 0;
-  for (double p : power) var += (p - a.power) * (p - a.power) / (periods - 1);
-  a.power_se = std::sqrt(var / periods);
-  return a;
-}
+  double power() const { return energy / time; }
+  double force() const { return impulse / time; }
+  double rms() const { return std::sqrt(square / time); }
+};
 
 TEST_F(Parity, FloatAveragesAgreeWithinOnePercent) {
   const Scene scene = pmb("FLOAT");
   auto [cpu, gpu] = settled_pair(scene);
-  const double period = std::round(1 / 15.0 / cpu->dt()) * cpu->dt();  // whole steps
-  const int spin_up = 2, periods = 16;
-  const Averages c = shake(*cpu, scene, period, spin_up, periods);
-  const Averages g = shake(*gpu, scene, period, spin_up, periods);
-  std::printf("float, %d periods after %d: power cpu %.5g +- %.2g W cuda %.5g +- %.2g W (%+.3g%%); "
-              "mean Fz cpu %.5g N cuda %.5g N (%+.3g%%)\n", periods, spin_up, c.power, c.power_se, g.power,
-              g.power_se, 100 * (g.power / c.power - 1), c.force, g.force, 100 * (g.force / c.force - 1));
-  EXPECT_NEAR(g.power / c.power, 1.0, 0.01);
-  EXPECT_NEAR(g.force / c.force, 1.0, 0.01);
+  const PrescribedMotion motion(scene);
+  const double period = 1 / 15.0, window = 1000 * cpu->dt();
+  const int windows = static_cast<int>(std::lround(16 * period / window));
+  cpu->advance(std::round(2 * period / cpu->dt()) * cpu->dt(), motion);  // spin-up
+  Averages c, g;
+  for (int k = 0; k < windows; ++k) {
+    std::stringstream start;
+    cpu->checkpoint(start);
+    gpu->restore(start);
+    c.add(cpu->advance(window, motion), window);
+    g.add(gpu->advance(window, motion), window);
+  }
+  std::printf("float, %d windows of 1000 steps (16 periods) after 2: power cpu %.6g W cuda %.6g W (%+.3g%%); "
+              "Fz mean cpu %.6g N cuda %.6g N (%+.3g%%), RMS cpu %.6g N cuda %.6g N (%+.3g%%)\n", windows,
+              c.power(), g.power(), 100 * (g.power() / c.power() - 1), c.force(), g.force(),
+              100 * (g.force() / c.force() - 1), c.rms(), g.rms(), 100 * (g.rms() / c.rms() - 1));
+  EXPECT_NEAR(g.power() / c.power(), 1.0, 0.01);
+  EXPECT_NEAR(g.force() / c.force(), 1.0, 0.01);
+  EXPECT_NEAR(g.rms() / c.rms(), 1.0, 0.01);
 }
 
 }  // namespace

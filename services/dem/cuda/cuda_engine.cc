@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
+#include <string>
 
 #include "dem/core/format.h"
 #include "dem/core/guard_report.h"
@@ -33,6 +34,16 @@ int force_lanes(int n, bool history) {
   return n <= 4096 ? 8 : n <= 32768 ? 2 : 1;
 }
 
+// Small scenes run as one cooperative kernel per piece when their force blocks fit on the card
+// at once (docs/PERFORMANCE.md); PDSIM_CUDA_PERSISTENT=0 keeps them on graphs, for benchmarks.
+bool use_persistent() {
+  const char* env = std::getenv("PDSIM_CUDA_PERSISTENT");
+  if (!env || std::string(env) == "1") return true;
+  if (std::string(env) == "0") return false;
+  throw SceneError(strf("PDSIM_CUDA_PERSISTENT=%s: must be 0 (CUDA graphs only) or 1 (a persistent "
+                        "kernel where the scene fits); unset it to let the backend choose", env));
+}
+
 int padded(int count) { return std::max(1, (count + kBlock - 1) / kBlock) * kBlock; }
 
 template <class T>
@@ -60,17 +71,16 @@ template <class T>
 CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups) {
   for (auto& s : setups) slots_.push_back(SceneSlot{std::move(s)});
   check(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking), "creating a stream");
-  check(cudaStreamCreateWithFlags(&body_stream_, cudaStreamNonBlocking), "creating a stream");
   build_layout();
   allocate();
   upload_initial();
+  persistent_grid_ = use_persistent() ? persistent_grid(state_) : 0;
 }
 
 template <class T>
 CudaEngine<T>::~CudaEngine() {
   for (auto& g : graphs_) cudaGraphExecDestroy(g.second);
   if (stream_) cudaStreamDestroy(stream_);
-  if (body_stream_) cudaStreamDestroy(body_stream_);
 }
 
 template <class T>
@@ -212,6 +222,7 @@ void CudaEngine<T>::allocate() {
   take(body_end_, static_cast<size_t>(state_.bodies) * 6);
   take(body_impulse_, static_cast<size_t>(state_.bodies) * 6);
   take(scenes_rec_, slots_.size());
+  take(scene_blocks_done_, slots_.size());
   take(control_, 1);
   for (int q = 0; q < 2; ++q) { take(sort_keys_[q], n); take(sort_order_[q], n); }
   take(sort_temp_, cell_sort_temp_bytes(n_));
@@ -279,8 +290,12 @@ void CudaEngine<T>::upload_initial() {
   s.nbr = nbr_.get(); s.nbr_count = nbr_count_.get(); s.x_ref = x_ref_.get();
   s.frames = frames_.get();
   s.block_sums = block_sums_.get(); s.block_scene = d_block_scene_.get();
-  s.scenes_rec = scenes_rec_.get(); s.body_end = body_end_.get(); s.body_impulse = body_impulse_.get();
+  s.scenes_rec = scenes_rec_.get(); s.scene_blocks_done = scene_blocks_done_.get();
+  s.body_end = body_end_.get(); s.body_impulse = body_impulse_.get();
   s.guard = guard_.get(); s.ctl = control_.get();
+  d_state_.resize(1);
+  s.self = d_state_.get();
+  d_state_.upload(std::vector<DeviceState<T>>{s});
 }
 
 template class CudaEngine<float>;

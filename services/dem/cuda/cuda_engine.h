@@ -1,6 +1,7 @@
 // The CUDA backend's engine: one or several independent scenes (a batch) advanced together, one
-// launch per kernel for all of them. Steps run as CUDA graphs of up to 64 steps; the host only
-// prepares each piece's frame motion, waits at the end of a piece and reads the guard word.
+// launch per kernel for all of them. Steps run as CUDA graphs of up to 64 steps, or, for a state
+// that fits on the card at once, as one persistent kernel per piece; the host only prepares each
+// piece's frame motion, waits at the end of a piece and reads the guard word.
 #pragma once
 
 #include <map>
@@ -53,7 +54,7 @@ class CudaEngine {
   void run_piece(int steps, double t0, const std::vector<const KinematicsSource*>& kinematics);
   void fill_frames(int count, double t0, bool stepping, const std::vector<const KinematicsSource*>& kinematics);
   cudaGraphExec_t graph_for(int steps);
-  void enqueue_steps(int steps, std::vector<cudaGraph_t>* rebuild_bodies);
+  void enqueue_steps(int steps);
   void reorder();
   void rebuild_from(const std::vector<V3d>& reference, size_t k);
   void check_guards(uint64_t piece_start_step, double piece_start_time);
@@ -74,7 +75,7 @@ class CudaEngine {
   bool primed_ = false;
   size_t device_bytes_ = 0;
   cudaStream_t stream_ = nullptr;
-  cudaStream_t body_stream_ = nullptr;  // captures the bodies of the graphs' rebuild nodes
+  int persistent_grid_ = 0;  // blocks of the persistent kernel; 0: the scene runs on graphs
   std::map<int, cudaGraphExec_t> graphs_;
 
   // Host copies of the fixed tables, kept for the layout and the checkpoints.
@@ -105,8 +106,10 @@ class CudaEngine {
   DeviceBuffer<double> block_sums_, body_end_, body_impulse_;
   DeviceBuffer<int> d_block_scene_;
   DeviceBuffer<SceneRecord> scenes_rec_;
+  DeviceBuffer<unsigned> scene_blocks_done_;
   DeviceBuffer<GuardRecord> guard_;
   DeviceBuffer<Control> control_;
+  DeviceBuffer<DeviceState<T>> d_state_;  // state_ itself, for kernels that take it by pointer
   DeviceBuffer<unsigned long long> sort_keys_[2];
   DeviceBuffer<int> sort_order_[2];
   DeviceBuffer<unsigned char> sort_temp_, scratch_;

@@ -29,13 +29,6 @@ StepFrame<T> frame_of(const BodyKinematics& k, const V3d& gravity) {
   return f;
 }
 
-// PDSIM_CUDA_CONDITIONAL=1 puts the four rebuild kernels of each step behind a conditional
-// graph node. Opt-in until it has passed the gpu suite on a card (docs/PERFORMANCE.md).
-bool conditional_rebuild() {
-  const char* env = std::getenv("PDSIM_CUDA_CONDITIONAL");
-  return env && std::string(env) == "1";
-}
-
 }  // namespace
 
 template <class T>
@@ -78,13 +71,11 @@ void CudaEngine<T>::fill_frames(int count, double t0, bool stepping,
 }
 
 template <class T>
-void CudaEngine<T>::enqueue_steps(int steps, std::vector<cudaGraph_t>* rebuild_bodies) {
+void CudaEngine<T>::enqueue_steps(int steps) {
   for (int q = 0; q < steps; ++q) {
     launch_drift(state_, dt_, q > 0, stream_);
-    if (rebuild_bodies) rebuild_bodies->push_back(capture_rebuild_if_stale(state_.ctl, stream_));
-    else launch_rebuild(state_, stream_);
-    launch_forces(state_, dt_, stream_);
-    launch_book(state_, dt_double_, true, stream_);
+    launch_rebuild(state_, stream_);
+    launch_forces(state_, dt_, dt_double_, true, stream_);
   }
   launch_kick(state_, T(0.5) * dt_, stream_);
 }
@@ -93,19 +84,10 @@ template <class T>
 cudaGraphExec_t CudaEngine<T>::graph_for(int steps) {
   auto it = graphs_.find(steps);
   if (it != graphs_.end()) return it->second;
-  const bool conditional = conditional_rebuild();
-  std::vector<cudaGraph_t> bodies;
   cudaGraph_t graph = nullptr;
   check(cudaStreamBeginCapture(stream_, cudaStreamCaptureModeThreadLocal), "capturing the steps");
-  enqueue_steps(steps, conditional ? &bodies : nullptr);
+  enqueue_steps(steps);
   check(cudaStreamEndCapture(stream_, &graph), "capturing the steps");
-  // The IF bodies are filled after the main capture, on a stream of their own.
-  for (cudaGraph_t body : bodies) {
-    check(cudaStreamBeginCaptureToGraph(body_stream_, body, nullptr, nullptr, 0, cudaStreamCaptureModeThreadLocal),
-          "capturing the rebuild");
-    launch_rebuild(state_, body_stream_);
-    check(cudaStreamEndCapture(body_stream_, nullptr), "capturing the rebuild");
-  }
   cudaGraphExec_t exec = nullptr;
   check(cudaGraphInstantiate(&exec, graph, 0), "instantiating the step graph");
   cudaGraphDestroy(graph);
@@ -123,8 +105,7 @@ void CudaEngine<T>::prime(const std::vector<const KinematicsSource*>& kinematics
   check(cudaMemcpyAsync(reinterpret_cast<char*>(control_.get()) + offsetof(Control, rebuild), &one,
                         sizeof one, cudaMemcpyHostToDevice, stream_), "priming");
   launch_rebuild(state_, stream_);
-  launch_forces(state_, T(0), stream_);
-  launch_book(state_, 0.0, false, stream_);
+  launch_forces(state_, T(0), 0.0, false, stream_);
   ++evaluations_;
   check_guards(steps_, time_);
   primed_ = true;
@@ -139,6 +120,11 @@ void CudaEngine<T>::prime(const std::vector<const KinematicsSource*>& kinematics
 template <class T>
 void CudaEngine<T>::run_piece(int steps, double t0, const std::vector<const KinematicsSource*>& kinematics) {
   fill_frames(steps, t0, true, kinematics);
+  if (persistent_grid_ > 0) {
+    launch_persistent_steps(state_, dt_, dt_double_, steps, persistent_grid_, stream_);
+    evaluations_ += steps;
+    return;
+  }
   for (int left = steps; left > 0;) {
     int chunk = kLongestGraph;
     while (chunk > left) chunk /= 2;
@@ -270,7 +256,7 @@ void CudaEngine<T>::reset_clock(const std::vector<const KinematicsSource*>& kine
   template Control CudaEngine<T>::read_control() const;                                        \
   template void CudaEngine<T>::write_control_field(size_t, const void*, size_t);               \
   template void CudaEngine<T>::fill_frames(int, double, bool, const std::vector<const KinematicsSource*>&); \
-  template void CudaEngine<T>::enqueue_steps(int, std::vector<cudaGraph_t>*);                  \
+  template void CudaEngine<T>::enqueue_steps(int);                  \
   template cudaGraphExec_t CudaEngine<T>::graph_for(int);                                      \
   template void CudaEngine<T>::prime(const std::vector<const KinematicsSource*>&);             \
   template void CudaEngine<T>::run_piece(int, double, const std::vector<const KinematicsSource*>&); \

@@ -55,7 +55,7 @@ struct Control {
   int frame;                     // index of the next step's frame
   int evaluations;               // force evaluations: their parity picks the history buffer
   int rebuild;                   // 1: rebuild the neighbour list in this step
-  unsigned int books_done;       // blocks of the booking kernel finished (last one advances)
+  unsigned int books_done;       // scenes booked in this step (the last one moves the clock)
 };
 
 template <class T>
@@ -94,10 +94,15 @@ struct DeviceState {
   int stride = 0;         // kSceneFields + 6 * kMaxBodiesPerScene
   const int* block_scene;
   SceneRecord* scenes_rec;
+  unsigned* scene_blocks_done;  // [scene]: force blocks finished in this step (the last books)
   double* body_end;       // [body * 6]: wall force and moment, world frame, last evaluation
   double* body_impulse;   // [body * 6]: their time integral over the current interval
   GuardRecord* guard;     // per particle, written only on a hit
   Control* ctl;
+  // This state's copy in device memory. Kernels whose device functions keep a reference to the
+  // state take it from there: a reference to a kernel parameter would make every thread copy
+  // the whole state (about 0.5 KB) to its local memory first.
+  const DeviceState* self;
 };
 
 }  // namespace pdsim::cuda

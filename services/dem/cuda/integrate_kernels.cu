@@ -1,6 +1,5 @@
-// Velocity Verlet on the device, the same arithmetic as the CPU backend: half-kick, drift,
-// predicted end-of-step velocities; the second half-kick is fused into the next step's drift.
-#include "dem/cuda/step_guards.cuh"
+// The integrator's kernels of the graph path: one thread per particle.
+#include "dem/cuda/integrate_phases.cuh"
 #include "dem/cuda/step_kernels.cuh"
 
 namespace pdsim::cuda {
@@ -9,45 +8,13 @@ namespace {
 template <class T>
 __global__ void drift_kernel(DeviceState<T> s, T dt, bool complete_kick) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= s.n || s.cavity[i] < 0) return;
-  const unsigned long long seq = sequence(s.ctl, kPhaseDrift);
-  if (stopped(s.ctl, seq)) return;
-  const T half = T(0.5) * dt;
-  const V3<T> a = s.a[i];
-  V3<T> v = s.v[i], x = s.x[i];
-  if (complete_kick) {
-    v += a * half;
-    if (motion_guard(s, i, x, v, seq)) {
-      s.v[i] = v;
-      return;
-    }
-  }
-  v += a * half;
-  x += v * dt;
-  s.v[i] = v;
-  s.x[i] = x;
-  s.v_pred[i] = v + a * half;
-  if (s.rotation) {
-    const V3<T> wd = s.wdot[i];
-    V3<T> w = s.w[i];
-    if (complete_kick) w += wd * half;
-    w += wd * half;
-    s.w[i] = w;
-    s.w_pred[i] = w + wd * half;
-  }
-  if (s.grids[s.cavity[i]].active && norm2(V3d(x) - s.x_ref[i]) > s.half_skin2) s.ctl->rebuild = 1;
+  if (i < s.n) drift_particle(s, i, dt, complete_kick);
 }
 
 template <class T>
 __global__ void kick_kernel(DeviceState<T> s, T half) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= s.n || s.cavity[i] < 0) return;
-  const unsigned long long seq = sequence(s.ctl, kPhaseKick);
-  if (stopped(s.ctl, seq)) return;
-  const V3<T> v = s.v[i] + s.a[i] * half;
-  s.v[i] = v;
-  if (s.rotation) s.w[i] = s.w[i] + s.wdot[i] * half;
-  motion_guard(s, i, s.x[i], v, seq);
+  if (i < s.n) kick_particle(s, i, half);
 }
 
 int grid_of(int n) { return (n + kBlock - 1) / kBlock; }

@@ -13,17 +13,21 @@ namespace pdsim::cuda {
 template <class T> void launch_drift(const DeviceState<T>& s, T dt, bool complete_kick, cudaStream_t st);
 // Rebuilds the cell bins and the neighbour list when the drift flagged it (no-ops otherwise).
 template <class T> void launch_rebuild(const DeviceState<T>& s, cudaStream_t st);
-// Inside a stream capture: a node that tests the drift's staleness flag and an IF node whose
-// body (returned, empty) is to be filled with launch_rebuild once the capture has ended. A step
-// with a fresh list then runs one one-thread kernel instead of the four rebuild kernels.
-cudaGraph_t capture_rebuild_if_stale(const Control* ctl, cudaStream_t st);
-// Contact forces, accelerations, per-block sums of losses, elastic energy and wall wrenches.
-template <class T> void launch_forces(const DeviceState<T>& s, T dt, cudaStream_t st);
-// Per scene: sums the blocks, books wall work, losses and wrenches; the last block advances the
-// clock (when `advance`), the frame and the history parity.
-template <class T> void launch_book(const DeviceState<T>& s, double dt, bool advance, cudaStream_t st);
+// Contact forces, accelerations, per-block sums of losses, elastic energy and wall wrenches;
+// then, per scene, the booking of wall work (trapezoid over book_dt), losses and wrenches, and
+// the clock's move: the step counter (when `advance`), the frame and the history parity.
+template <class T> void launch_forces(const DeviceState<T>& s, T dt, double book_dt, bool advance,
+                                      cudaStream_t st);
 // The second half-kick alone (end of a piece), with the motion guards.
 template <class T> void launch_kick(const DeviceState<T>& s, T half_dt, cudaStream_t st);
+
+// The persistent path: one cooperative kernel runs `steps` whole steps (drift, rebuild when
+// stale, forces and booking, then the closing half-kick), the phases separated by grid-wide
+// barriers instead of kernel boundaries. Only for states whose force blocks fit on the card at
+// once: persistent_grid returns the grid to launch, or 0 when they do not fit.
+template <class T> int persistent_grid(const DeviceState<T>& s);
+template <class T> void launch_persistent_steps(const DeviceState<T>& s, T dt, double book_dt, int steps,
+                                                int grid, cudaStream_t st);
 
 // Re-sorting storage by cell: keys per particle (scene-major, padding last), then the order.
 template <class T> void launch_sort_keys(const DeviceState<T>& s, unsigned long long* keys,

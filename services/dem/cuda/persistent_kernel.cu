@@ -1,0 +1,84 @@
+// The persistent path for small scenes: one cooperative kernel runs a piece's steps, the phases
+// separated by grid-wide barriers. A scene of 10^3–10^4 grains is a few dozen blocks, too few
+// to hide the gaps between kernels of a graph (about 1.5 µs per node on an H100, for seven
+// nodes a step); a barrier costs about as much but needs only two a step when the list is
+// fresh (docs/PERFORMANCE.md). The same device functions as the graph path, in the same order.
+#include <cooperative_groups.h>
+
+#include "dem/cuda/device_buffer.h"
+#include "dem/cuda/force_phases.cuh"
+#include "dem/cuda/integrate_phases.cuh"
+#include "dem/cuda/neighbor_phases.cuh"
+#include "dem/cuda/step_kernels.cuh"
+
+namespace pdsim::cuda {
+namespace {
+
+namespace cg = cooperative_groups;
+
+// Every thread of the grid calls `each(k)` for its share of k in [0, count).
+template <class Each>
+__device__ __forceinline__ void grid_stride(int count, Each each) {
+  for (int k = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x); k < count;
+       k += static_cast<int>(gridDim.x * blockDim.x))
+    each(k);
+}
+
+template <class T>
+__device__ __forceinline__ void rebuild_phases(const DeviceState<T>& s, cg::grid_group& grid) {
+  grid_stride(s.cells, [&](int c) { clear_cell(s, c); });
+  grid.sync();
+  grid_stride(s.n, [&](int i) { bin_particle(s, i); });
+  grid.sync();
+  grid_stride(s.cells, [&](int c) { sort_cell(s, c); });
+  grid.sync();
+  grid_stride(s.n, [&](int i) { build_list(s, i); });
+  grid.sync();
+}
+
+template <class T>
+__global__ void __launch_bounds__(kBlock) persistent_steps_kernel(const DeviceState<T>* __restrict__ state, T dt,
+                                                                  double book_dt, int steps) {
+  const DeviceState<T>& s = *state;  // not the parameter itself (DeviceState::self says why)
+  cg::grid_group grid = cg::this_grid();
+  for (int q = 0; q < steps; ++q) {
+    grid_stride(s.n, [&](int i) { drift_particle(s, i, dt, q > 0); });
+    grid.sync();
+    if (s.ctl->rebuild) rebuild_phases(s, grid);  // uniform: read after the barrier
+    // Whole blocks per force block (their sums need every thread of the block).
+    for (int b = static_cast<int>(blockIdx.x); b < s.blocks * s.lanes; b += static_cast<int>(gridDim.x))
+      forces_block(s, b, dt, book_dt, true);
+    grid.sync();
+  }
+  grid_stride(s.n, [&](int i) { kick_particle(s, i, T(0.5) * dt); });
+}
+
+}  // namespace
+
+template <class T>
+int persistent_grid(const DeviceState<T>& s) {
+  int device = 0, sms = 0, per_sm = 0;
+  check(cudaGetDevice(&device), "finding the device");
+  check(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device), "counting the SMs");
+  check(cudaOccupancyMaxActiveBlocksPerMultiprocessor(&per_sm, persistent_steps_kernel<T>, kBlock, 0),
+        "sizing the persistent kernel");
+  const int force_blocks = s.blocks * s.lanes;
+  return force_blocks <= per_sm * sms ? force_blocks : 0;
+}
+
+template <class T>
+void launch_persistent_steps(const DeviceState<T>& s, T dt, double book_dt, int steps, int grid,
+                             cudaStream_t st) {
+  const DeviceState<T>* state = s.self;
+  void* args[] = {&state, &dt, &book_dt, &steps};
+  check(cudaLaunchCooperativeKernel(reinterpret_cast<const void*>(&persistent_steps_kernel<T>), grid, kBlock,
+                                    args, 0, st),
+        "launching the persistent steps");
+}
+
+template int persistent_grid<float>(const DeviceState<float>&);
+template int persistent_grid<double>(const DeviceState<double>&);
+template void launch_persistent_steps<float>(const DeviceState<float>&, float, double, int, int, cudaStream_t);
+template void launch_persistent_steps<double>(const DeviceState<double>&, double, double, int, int, cudaStream_t);
+
+}  // namespace pdsim::cuda
