@@ -22,7 +22,7 @@ for r in csv.DictReader(lines):
     if r.get("Metric Name") != "gpu__time_duration.sum":
         continue
     name = r["Kernel Name"].split("(")[0].split("<")[0].replace("void ", "").split("::")[-1]
-    total[name] += float(r["Metric Value"]); count[name] += 1
+    total[name] += float(r["Metric Value"].replace(",", "")); count[name] += 1
 grand = sum(total.values())
 for name, t in total.most_common():
     print("%6.1f%%  %6d x %9.2f us  %s" % (100 * t / grand, count[name], t / count[name] / 1000, name))

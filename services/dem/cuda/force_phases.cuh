@@ -194,23 +194,33 @@ __device__ __forceinline__ void write_block_sums(Value value, int count, double*
   __syncthreads();  // warp_sums is free again (a persistent block sums several times)
 }
 
+// Books one step of a scene from its block totals. Every thread of the block calls it: thread
+// 6 b + q turns component q of body b's wrench to the world frame and carries its trapezoid
+// impulse, so the 6 loads and stores of each body do not wait on one another; thread 0 then
+// sums the wall power (bodies and terms in the serial order) and books energies and losses.
 template <class T>
 __device__ __forceinline__ void book_scene(const DeviceState<T>& s, SceneRecord& rec, const double* total, double dt) {
+  __shared__ double world[6 * kMaxBodiesPerScene];  // body b: force (world) then moment
+  const int t = static_cast<int>(threadIdx.x), bodies = rec.body_count;
+  const StepFrame<T>* frames = s.frames + static_cast<size_t>(s.ctl->frame) * s.bodies + rec.first_body;
+  if (t < 6 * bodies) {
+    const int b = t / 6, q = t % 6, row = q % 3;
+    const double* w = total + kSceneFields + 6 * b + (q < 3 ? 0 : 3);
+    const double (&m)[3][3] = frames[b].rotation.m;
+    const double now = m[row][0] * w[0] + m[row][1] * w[1] + m[row][2] * w[2];  // Mat3d::apply's row
+    world[t] = now;
+    const int k = (rec.first_body + b) * 6 + q;
+    s.body_impulse[k] += 0.5 * dt * (s.body_end[k] + now);
+    s.body_end[k] = now;
+  }
+  __syncthreads();
+  if (t != 0) return;
   double power = 0;
-  for (int b = 0; b < rec.body_count; ++b) {
-    const int body = rec.first_body + b;
-    const StepFrame<T>& fr = s.frames[s.ctl->frame * s.bodies + body];
-    const double* w = total + kSceneFields + 6 * b;
-    const V3d force = fr.rotation.apply(V3d{w[0], w[1], w[2]});
-    const V3d moment = fr.rotation.apply(V3d{w[3], w[4], w[5]});
+  for (int b = 0; b < bodies; ++b) {
+    const V3d force{world[6 * b], world[6 * b + 1], world[6 * b + 2]};
+    const V3d moment{world[6 * b + 3], world[6 * b + 4], world[6 * b + 5]};
     // The walls push the particles with -w; they move with V and spin with omega.
-    power -= dot(force, fr.velocity) + dot(moment, fr.omega);
-    const double now[6] = {force.x, force.y, force.z, moment.x, moment.y, moment.z};
-    for (int q = 0; q < 6; ++q) {
-      double& end = s.body_end[body * 6 + q];
-      s.body_impulse[body * 6 + q] += 0.5 * dt * (end + now[q]);
-      end = now[q];
-    }
+    power -= dot(force, frames[b].velocity) + dot(moment, frames[b].omega);
   }
   rec.wall_work += 0.5 * dt * (rec.wall_power + power);
   rec.wall_power = power;
@@ -245,7 +255,7 @@ __device__ __forceinline__ void book_if_last(const DeviceState<T>& s, int force_
     for (int b = static_cast<int>(threadIdx.x); b < count; b += kBlock)
       for (int q = 0; q < fields; ++q) mine[q] += __ldcg(&s.block_sums[static_cast<size_t>(first + b) * s.stride + q]);
     write_block_sums([&](int q) { return mine[q]; }, fields, total);
-    if (threadIdx.x == 0) book_scene(s, rec, total, dt);
+    book_scene(s, rec, total, dt);
   }
   if (threadIdx.x != 0) return;
   s.scene_blocks_done[scene] = 0;
