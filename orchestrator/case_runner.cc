@@ -21,6 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
+// How long a child's exit waits for the FAILED status it may have sent just before.
+constexpr auto kExitReportGrace = 300ms;
+
 std::atomic<int> g_signal{0};
 std::mutex g_console;
 
@@ -327,29 +330,35 @@ void CaseRunner::await_ready(const std::string& service) {
   throw RunFailed(service + " never reported READY", 1);
 }
 
+// Throws for the first FAILED status on record (naming the service and its step), prefixed
+// with `context` when there is one.
+void CaseRunner::throw_if_failed(const std::string& context) const {
+  for (const auto& [service, s] : last_status_)
+    if (s.state() == wire::ServiceStatus::FAILED) {
+      const bool guard = s.message().rfind("guard:", 0) == 0;
+      const std::string what = service + " failed at step " + std::to_string(s.header().step()) + ": " + s.message();
+      throw RunFailed(context.empty() ? what : context + "; " + what, guard ? 3 : 1);
+    }
+}
+
 // Ends the case if a child died or a service reported FAILED (naming it and its step).
 void CaseRunner::watch() {
   if (interrupted()) throw RunFailed("interrupted by signal " + std::to_string(g_signal.load()), 1);
   repeat_command();
   for (const wire::ServiceStatus& s : statuses_.take()) last_status_[s.header().sender()] = s;
-  for (const auto& [service, s] : last_status_)
-    if (s.state() == wire::ServiceStatus::FAILED) {
-      const bool guard = s.message().rfind("guard:", 0) == 0;
-      throw RunFailed(service + " failed at step " + std::to_string(s.header().step()) + ": " + s.message(), guard ? 3 : 1);
-    }
+  throw_if_failed("");
   if (std::optional<Child> dead = children_.reap()) {
     std::string why = dead->service + " (pid " + std::to_string(dead->pid) + ") " + describe_exit(dead->status);
     const auto it = last_status_.find(dead->service);
     if (it != last_status_.end()) why += "; its last reported step: " + std::to_string(it->second.header().step());
-    // The surviving peer sees the loss within a liveliness lease and says which step it was
-    // waiting for: give it two leases to say so.
-    const auto until = std::chrono::steady_clock::now() + 2 * transport::kLivelinessLease;
+    // A service that fails says why (FAILED) just before it exits, and that status can land a
+    // moment after waitpid has seen the exit. Nothing else is worth waiting for: the surviving
+    // peers trust a silent peer while this process lives (transport/peer_check.h).
+    const auto until = std::chrono::steady_clock::now() + kExitReportGrace;
     while (std::chrono::steady_clock::now() < until) {
       for (const wire::ServiceStatus& s : statuses_.take()) last_status_[s.header().sender()] = s;
-      for (const auto& [service, s] : last_status_)
-        if (service != dead->service && s.state() == wire::ServiceStatus::FAILED)
-          throw RunFailed(why + "; " + service + " at step " + std::to_string(s.header().step()) + ": " + s.message(), 1);
-      statuses_.wait_until(std::chrono::steady_clock::now() + 50ms);
+      throw_if_failed(why);
+      statuses_.wait_until(std::chrono::steady_clock::now() + 20ms);
     }
     throw RunFailed(why, 1);
   }

@@ -92,6 +92,7 @@ class CaseRunner {
   bool checkpoints_enabled() const;
   void remove_checkpoints_except(uint32_t keep) const;
   void watch();
+  void throw_if_failed(const std::string& context) const;
   void repeat_command();
   void await_ready(const std::string& service);
   template <class Msg>

@@ -1,6 +1,7 @@
 # (b) kill -9 of a service mid-run (argument 6: its service name, default dem-0, the particle
-# solver; cosim_kill_adapter passes adapter-sdof): pdsim exits non-zero within about two
-# liveliness leases, naming the service and its last step, and the finished windows stay on disk.
+# solver; cosim_kill_adapter passes adapter-sdof): pdsim exits non-zero as soon as it reaps the
+# child (a 0.3 s grace for a FAILED status the child may have sent), naming the service and its
+# last step, and the finished windows stay on disk.
 source "$(dirname "$0")/common.sh"
 VICTIM=${6:-dem-0}
 "$PDSIM" run "$SCENARIO" --out "$WORK/run" > "$WORK/run.log" 2>&1 &
@@ -13,7 +14,7 @@ rc=0; wait $orchestrator || rc=$?
 elapsed=$((SECONDS - killed_at))
 cat "$WORK/run.log"
 [ $rc -ne 0 ] || fail "pdsim exited 0 after $VICTIM was killed"
-[ $elapsed -le 4 ] || fail "pdsim took ${elapsed} s to notice (2 leases: 2 s)"
+[ $elapsed -le 2 ] || fail "pdsim took ${elapsed} s to notice (it should at once: waitpid, then 0.3 s)"
 grep -q "$VICTIM (pid $dem) was killed by signal 9" "$WORK/run.log" || fail "no message naming $VICTIM"
 grep -Eq "$VICTIM \(pid $dem\) was killed by signal 9 \(Killed\); its last reported step: [0-9]+" "$WORK/run.log" \
   || fail "no last step of $VICTIM named"
