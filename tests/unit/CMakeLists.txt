@@ -6,12 +6,14 @@ pdsim_test(test_scene_errors unit test_scene_errors.cc)
 pdsim_test(test_contact_laws unit test_contact_laws.cc)
 pdsim_test(test_checkpoint unit test_checkpoint.cc)
 pdsim_test(test_determinism unit test_determinism.cc)
+pdsim_test(test_batch unit test_batch.cc)
 # The command line: messages and exit codes, outputs, restart.
 pdsim_test(test_cli unit test_cli.cc)
 add_dependencies(test_cli pdsim-dem)
-# Restart bit for bit and run-to-run reproducibility, on the CUDA backend too.
+# Restart bit for bit, run-to-run reproducibility and batches, on the CUDA backend too.
 pdsim_gpu_copy(test_checkpoint)
 pdsim_gpu_copy(test_determinism)
+pdsim_gpu_copy(test_batch)
 # The MBDyn socket protocol against a scripted peer (no MBDyn needed).
 pdsim_test(test_mbc_codec unit test_mbc_codec.cc)
 target_link_libraries(test_mbc_codec PRIVATE pdsim_builtin_models)

@@ -1,4 +1,4 @@
-// Shared by the checkpoint and determinism tests: a scene of grains that collide at once (so
+// Shared by the checkpoint, determinism and batch tests: a scene of grains that collide at once (so
 // contacts and Mindlin springs exist from the first step) and bit-for-bit comparisons.
 #pragma once
 
@@ -79,5 +79,33 @@ bool same_bits(const std::vector<V>& a, const std::vector<V>& b) {
 }
 
 inline bool same_bits(const V3d& a, const V3d& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// What a run leaves to compare: the end state, the ledger and every interval's result.
+struct RunResult {
+  ParticleSnapshot end;
+  std::string ledger;               // serialized EnergyLedger at the end
+  std::vector<IntervalResult> intervals;
+  size_t particles = 0;
+};
+
+inline void expect_identical(const RunResult& a, const RunResult& b, const std::string& what) {
+  EXPECT_TRUE(same_bits(a.end.position, b.end.position)) << what << ": positions differ";
+  EXPECT_TRUE(same_bits(a.end.velocity, b.end.velocity)) << what << ": velocities differ";
+  EXPECT_TRUE(same_bits(a.end.spin, b.end.spin)) << what << ": spins differ";
+  EXPECT_EQ(a.ledger, b.ledger) << what << ": ledgers differ";
+  ASSERT_EQ(a.intervals.size(), b.intervals.size());
+  for (size_t i = 0; i < a.intervals.size(); ++i) {
+    const IntervalResult &ra = a.intervals[i], &rb = b.intervals[i];
+    EXPECT_EQ(ra.losses.SerializeAsString(), rb.losses.SerializeAsString())
+        << what << ": interval " << i << " losses";
+    for (size_t body = 0; body < ra.end.size(); ++body) {
+      EXPECT_TRUE(same_bits(ra.end[body].force, rb.end[body].force)) << what << ": interval " << i;
+      EXPECT_TRUE(same_bits(ra.end[body].moment, rb.end[body].moment)) << what << ": interval " << i;
+      EXPECT_TRUE(same_bits(ra.mean[body].force, rb.mean[body].force)) << what << ": interval " << i;
+      EXPECT_TRUE(same_bits(ra.mean[body].moment, rb.mean[body].moment)) << what << ": interval " << i;
+    }
+  }
+}
+
 
 }  // namespace pdsim::test

@@ -26,14 +26,8 @@ namespace {
 
 using test::checked_scene;
 using test::colliding_scene;
-using test::same_bits;
-
-struct RunResult {
-  ParticleSnapshot end;
-  std::string ledger;               // serialized EnergyLedger at the end
-  std::vector<IntervalResult> intervals;
-  size_t particles = 0;
-};
+using test::expect_identical;
+using test::RunResult;
 
 // Four intervals of 100 steps (storage re-sorted after each) with `threads` OpenMP threads.
 RunResult run(const Scene& scene, int threads) {
@@ -54,25 +48,6 @@ RunResult run(const Scene& scene, int threads) {
   EXPECT_GT(l.rolling(), 0.0);
   omp_set_num_threads(before);
   return r;
-}
-
-void expect_identical(const RunResult& a, const RunResult& b, const std::string& what) {
-  EXPECT_TRUE(same_bits(a.end.position, b.end.position)) << what << ": positions differ";
-  EXPECT_TRUE(same_bits(a.end.velocity, b.end.velocity)) << what << ": velocities differ";
-  EXPECT_TRUE(same_bits(a.end.spin, b.end.spin)) << what << ": spins differ";
-  EXPECT_EQ(a.ledger, b.ledger) << what << ": ledgers differ";
-  ASSERT_EQ(a.intervals.size(), b.intervals.size());
-  for (size_t i = 0; i < a.intervals.size(); ++i) {
-    const IntervalResult &ra = a.intervals[i], &rb = b.intervals[i];
-    EXPECT_EQ(ra.losses.SerializeAsString(), rb.losses.SerializeAsString())
-        << what << ": interval " << i << " losses";
-    for (size_t body = 0; body < ra.end.size(); ++body) {
-      EXPECT_TRUE(same_bits(ra.end[body].force, rb.end[body].force)) << what << ": interval " << i;
-      EXPECT_TRUE(same_bits(ra.end[body].moment, rb.end[body].moment)) << what << ": interval " << i;
-      EXPECT_TRUE(same_bits(ra.mean[body].force, rb.mean[body].force)) << what << ": interval " << i;
-      EXPECT_TRUE(same_bits(ra.mean[body].moment, rb.mean[body].moment)) << what << ": interval " << i;
-    }
-  }
 }
 
 class Determinism : public ::testing::TestWithParam<const char*> {};
