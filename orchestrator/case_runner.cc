@@ -336,7 +336,7 @@ void CaseRunner::throw_if_failed(const std::string& context) const {
   for (const auto& [service, s] : last_status_)
     if (s.state() == wire::ServiceStatus::FAILED) {
       const bool guard = s.message().rfind("guard:", 0) == 0;
-      const std::string what = service + " failed at step " + std::to_string(s.header().step()) + ": " + s.message();
+      const std::string what = service + " failed at coupling step " + std::to_string(s.header().step()) + ": " + s.message();
       throw RunFailed(context.empty() ? what : context + "; " + what, guard ? 3 : 1);
     }
 }
@@ -350,7 +350,7 @@ void CaseRunner::watch() {
   if (std::optional<Child> dead = children_.reap()) {
     std::string why = dead->service + " (pid " + std::to_string(dead->pid) + ") " + describe_exit(dead->status);
     const auto it = last_status_.find(dead->service);
-    if (it != last_status_.end()) why += "; its last reported step: " + std::to_string(it->second.header().step());
+    if (it != last_status_.end()) why += "; its last reported coupling step: " + std::to_string(it->second.header().step());
     // A service that fails says why (FAILED) just before it exits, and that status can land a
     // moment after waitpid has seen the exit. Nothing else is worth waiting for: the surviving
     // peers trust a silent peer while this process lives (transport/peer_check.h).

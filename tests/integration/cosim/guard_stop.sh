@@ -9,7 +9,7 @@ grep -q "amplitude: 30000" "$WORK/guard.pbtxt" || fail "the scenario's force lin
 for k in 1 2 3; do
   rc=0; "$PDSIM" run "$WORK/guard.pbtxt" --out "$WORK/run$k" > "$WORK/run$k.log" 2>&1 || rc=$?
   [ $rc -eq 3 ] || { cat "$WORK/run$k.log"; fail "run $k exited $rc, not 3 (a guard stop)"; }
-  grep -Eq "run failed: dem-0 failed at step [0-9]+: guard: guard \`overlap\` stopped the run at step [0-9]+" \
+  grep -Eq "run failed: dem-0 failed at coupling step [0-9]+: guard: guard \`overlap\` stopped the run at step [0-9]+" \
     "$WORK/run$k.log" || { cat "$WORK/run$k.log"; fail "run $k does not name dem-0's overlap guard"; }
   grep -q '"completed": false' "$WORK/run$k/summary.json" || fail "run $k: summary.json should say completed: false"
 done

@@ -16,7 +16,7 @@ cat "$WORK/run.log"
 [ $rc -ne 0 ] || fail "pdsim exited 0 after $VICTIM was killed"
 [ $elapsed -le 2 ] || fail "pdsim took ${elapsed} s to notice (it should at once: waitpid, then 0.3 s)"
 grep -q "$VICTIM (pid $dem) was killed by signal 9" "$WORK/run.log" || fail "no message naming $VICTIM"
-grep -Eq "$VICTIM \(pid $dem\) was killed by signal 9 \(Killed\); its last reported step: [0-9]+" "$WORK/run.log" \
+grep -Eq "$VICTIM \(pid $dem\) was killed by signal 9 \(Killed\); its last reported coupling step: [0-9]+" "$WORK/run.log" \
   || fail "no last step of $VICTIM named"
 rows=$(($(wc -l < "$WORK/run/windows.csv") - 1))
 [ $rows -ge 2 ] || fail "finished windows lost ($rows rows)"
