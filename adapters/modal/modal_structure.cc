@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "adapters/sdk/excitation_phase.h"
-#include "adapters/modal/gauss_legendre.h"
+#include "adapters/sdk/gauss_legendre.h"
 #include "adapters/sdk/binary_io.h"
 #include "adapters/sdk/registry.h"
 #include "dem/core/motion.h"

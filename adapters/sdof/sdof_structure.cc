@@ -6,8 +6,9 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "adapters/sdk/excitation_phase.h"
 #include "adapters/sdk/binary_io.h"
+#include "adapters/sdk/excitation_phase.h"
+#include "adapters/sdk/gauss_legendre.h"
 #include "adapters/sdk/problems.h"
 #include "adapters/sdk/registry.h"
 #include "dem/core/cavity_model.h"
@@ -39,18 +40,6 @@ int body_index(const Scene& scene, const std::string& name) {
   for (int b = 0; b < scene.body_size(); ++b)
     if (scene.body(b).name() == name) return b;
   return -1;
-}
-
-// Five-point Gauss-Legendre on [0, h]: exact for the smooth integrands of one interval.
-template <class F>
-double gauss5(double h, const F& f) {
-  static const double x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
-                              0.9061798459386640};
-  static const double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                              0.4786286704993665, 0.2369268850561891};
-  double sum = 0;
-  for (int i = 0; i < 5; ++i) sum += w[i] * f(0.5 * h * (x[i] + 1));
-  return 0.5 * h * sum;
 }
 
 // ---- Validation ----------------------------------------------------------------------------
@@ -260,14 +249,14 @@ void SdofStructure::advance_exact(double dt, double p) {
   const OscillatorState s0 = state_;
   const double t0 = t_, c = osc_.damping(), k = osc_.stiffness();
   auto at = [&](double tau) { return osc_.propagate(s0, f, t0, tau); };
-  energy_.damping += gauss5(dt, [&](double tau) { const double v = at(tau).v; return c * v * v; });
+  energy_.damping += GaussLegendre5::integrate(dt, [&](double tau) { const double v = at(tau).v; return c * v * v; });
   if (base_)
-    energy_.input += gauss5(dt, [&](double tau) {
+    energy_.input += GaussLegendre5::integrate(dt, [&](double tau) {
       const OscillatorState s = at(tau);
       return -(k * s.q + c * s.v) * base_velocity(t0 + tau);
     });
   else
-    energy_.input += gauss5(dt, [&](double tau) { return (f.at(t0 + tau) - p) * at(tau).v; });
+    energy_.input += GaussLegendre5::integrate(dt, [&](double tau) { return (f.at(t0 + tau) - p) * at(tau).v; });
   state_ = at(dt);
 }
 

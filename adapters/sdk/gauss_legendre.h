@@ -1,6 +1,5 @@
-// Five-point Gauss-Legendre on [0, h]: the energies of one exchange interval on the exact path
-// (error ~ (omega h)^10). sdof_structure.cc has the same rule in its own anonymous namespace;
-// the two could share this header.
+// Five-point Gauss-Legendre on [0, h], for a model's energies over one exchange interval on its
+// exact path (error ~ (omega h)^10): the sdof and modal models both book theirs with it.
 #pragma once
 
 namespace pdsim {
@@ -16,6 +15,13 @@ struct GaussLegendre5 {
     double sum = 0;
     for (int i = 0; i < 5; ++i) sum += weight[i] * f[i];
     return 0.5 * h * sum;
+  }
+  // The integral of f(tau) over [0, h].
+  template <class F>
+  static double integrate(double h, const F& f) {
+    double values[5];
+    for (int i = 0; i < 5; ++i) values[i] = f(point(i, h));
+    return integral(values, h);
   }
 };
 
