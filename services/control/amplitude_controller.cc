@@ -1,18 +1,10 @@
 #include "control/amplitude_controller.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "dem/core/format.h"
 
 namespace pdsim {
-namespace {
-
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-
-}  // namespace
 
 const char* control_action_name(ControlAction a) {
   switch (a) {
@@ -61,12 +53,12 @@ ControlDecision AmplitudeController::observe(double rms) {
   d.amplitude = amplitude_;
   if (!rms_.empty()) d.relative_change = rms > 0 ? std::abs(rms - rms_.back()) / rms : 0;
   rms_.push_back(rms);
-  if (!std::isfinite(rms)) return fail("the response RMS is " + num(rms) + " at amplitude " + num(amplitude_));
+  if (!std::isfinite(rms)) return fail("the response RMS is " + six_digits(rms) + " at amplitude " + six_digits(amplitude_));
   if (!steady()) {
     if (windows_ >= s_.max_windows)
       return fail("response not steady: " + std::to_string(windows_) + " windows (control.amplitude_control."
                   "max_windows) without " + std::to_string(s_.steady_windows) + " consecutive window-to-window "
-                  "changes below " + num(s_.steady_tolerance) + " (last change " + num(d.relative_change) +
+                  "changes below " + six_digits(s_.steady_tolerance) + " (last change " + six_digits(d.relative_change) +
                   "); raise max_windows or steady_tolerance");
     return d;
   }
@@ -77,14 +69,14 @@ ControlDecision AmplitudeController::observe(double rms) {
   }
   if (updates_ >= s_.max_updates)
     return fail("limit reached: " + std::to_string(updates_) + " amplitude updates (control.amplitude_control."
-                "max_updates) and the RMS is " + num(rms) + " against the target " + num(s_.target) +
-                " (error " + num(error) + " > tolerance " + num(s_.tolerance) + ")");
+                "max_updates) and the RMS is " + six_digits(rms) + " against the target " + six_digits(s_.target) +
+                " (error " + six_digits(error) + " > tolerance " + six_digits(s_.tolerance) + ")");
   double next = next_amplitude(rms);
   const bool high = next > s_.max_amplitude, low = next < s_.min_amplitude;
   if ((high && amplitude_ >= s_.max_amplitude) || (low && amplitude_ <= s_.min_amplitude))
     return fail(std::string("amplitude out of range: the target needs ") + (high ? "more than max" : "less than min") +
-                "_amplitude " + num(high ? s_.max_amplitude : s_.min_amplitude) + " (RMS " + num(rms) +
-                " there against the target " + num(s_.target) + "); widen control.amplitude_control." +
+                "_amplitude " + six_digits(high ? s_.max_amplitude : s_.min_amplitude) + " (RMS " + six_digits(rms) +
+                " there against the target " + six_digits(s_.target) + "); widen control.amplitude_control." +
                 (high ? "max" : "min") + "_amplitude");
   if (high) next = s_.max_amplitude;
   if (low) next = s_.min_amplitude;

@@ -4,14 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "dem/core/format.h"
+
 namespace pdsim {
 namespace {
-
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
 
 size_t study_size(const ParameterStudy& s) {
   if (s.parameter() == ParameterStudy::TANGENTIAL_MODEL) return static_cast<size_t>(s.models_size());
@@ -73,12 +69,12 @@ std::vector<CaseSpec> case_specs(const Scenario& s) {
       k.index = static_cast<uint32_t>(cases.size());
       k.level = level;
       std::string label;
-      if (level > 0) label = "level " + num(level) + (level_unit_name(s).empty() ? "" : " " + level_unit_name(s));
+      if (level > 0) label = "level " + six_digits(level) + (level_unit_name(s).empty() ? "" : " " + level_unit_name(s));
       if (values > 0) {
         k.studied = true;
         const bool model = study.parameter() == ParameterStudy::TANGENTIAL_MODEL;
         k.value = model ? static_cast<double>(study.models(static_cast<int>(v))) : study.values(static_cast<int>(v));
-        const std::string text = model ? TangentialModel_Name(study.models(static_cast<int>(v))) : num(k.value);
+        const std::string text = model ? TangentialModel_Name(study.models(static_cast<int>(v))) : six_digits(k.value);
         label += (label.empty() ? "" : ", ") + study_parameter_name(study.parameter()) + " " + text;
       }
       k.label = label.empty() ? "case 0" : label;

@@ -20,4 +20,7 @@ __attribute__((format(printf, 1, 2))) inline std::string strf(const char* fmt, .
   return out;
 }
 
+// A number in messages and case labels: six significant digits ("0.5", "1.23457e-05").
+inline std::string six_digits(double v) { return strf("%.6g", v); }
+
 }  // namespace pdsim
