@@ -5,6 +5,11 @@
 #include "dem/core/format.h"
 
 namespace pdsim {
+namespace {
+
+constexpr double kSecantStretch = 4;  // the secant's largest log-step, in proportional ones
+
+}  // namespace
 
 const char* control_action_name(ControlAction a) {
   switch (a) {
@@ -36,7 +41,13 @@ double AmplitudeController::next_amplitude(double rms) const {
   const double secant = amplitude_ + (s_.target - rms) / slope;
   // A flat or inverted RMS(amplitude) (noise, a jump of the damper's regime) gives no usable
   // secant; the proportional step still moves towards the target.
-  return std::isfinite(secant) && secant > 0 && slope > 0 ? secant : proportional;
+  if (!(std::isfinite(secant) && secant > 0 && slope > 0)) return proportional;
+  // A nearly flat one (a saturated damper, two noisy points) puts the secant decades away. An
+  // RMS growing like amplitude^p needs a log-step 1/p times the proportional one, so holding
+  // the secant to kSecantStretch times it costs nothing down to p = 1/kSecantStretch.
+  const double toward = std::log(proportional / amplitude_);
+  if (std::abs(std::log(secant / amplitude_)) <= kSecantStretch * std::abs(toward)) return secant;
+  return amplitude_ * std::exp(kSecantStretch * toward);
 }
 
 ControlDecision AmplitudeController::fail(const std::string& why) const {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <complex>
 #include <functional>
+#include <vector>
 
 #include "control/amplitude_controller.h"
 #include "control/case_driver.h"
@@ -52,6 +53,24 @@ TEST(AmplitudeController, SecantConvergesOnANonlinearPlant) {
   ASSERT_EQ(d.action, ControlAction::kAccept) << d.failure;
   EXPECT_NEAR(1.3 * std::pow(c.amplitude(), 0.6) / 2.0, 1.0, 1.1e-3);
   EXPECT_LE(c.updates(), 6u);
+}
+
+TEST(AmplitudeController, NearlyFlatResponseDoesNotThrowTheSecantFar) {
+  // A saturated damper: the RMS barely grows with the amplitude (slope 1e-4), the target is 20%
+  // above it. The secant through two such steady points lands ~800x higher; it is held to 4
+  // times the proportional log-step (1.2^4 = 2.07x here), so no update more than doubles.
+  ControlSettings s = settings(1.2);
+  s.max_updates = 6;
+  AmplitudeController c(s, 1.0);
+  std::vector<double> amplitudes{c.amplitude()};
+  drive(c, [&](double a) {
+    if (a != amplitudes.back()) amplitudes.push_back(a);
+    return 1.0 + 1e-4 * a;
+  }, 0.0);
+  ASSERT_GE(amplitudes.size(), 3u) << "the secant never ran";
+  for (size_t k = 1; k < amplitudes.size(); ++k)
+    EXPECT_LE(amplitudes[k] / amplitudes[k - 1], 1.2 * 1.2 * 1.2 * 1.2 * 1.0001)
+        << "update " << k << ": " << amplitudes[k - 1] << " -> " << amplitudes[k];
 }
 
 TEST(AmplitudeController, WaitsUntilSteady) {
