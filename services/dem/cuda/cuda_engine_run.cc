@@ -1,8 +1,7 @@
-// The CUDA engine's stepping: frames per piece, graphs of steps, re-sorting, guards, results.
+// The CUDA engine's stepping: frames per piece, graphs of steps or one persistent kernel per
+// piece, re-sorting, guards, results.
 #include <cmath>
 #include <cstddef>
-#include <cstdlib>
-#include <string>
 #include <vector>
 
 #include "dem/core/format.h"

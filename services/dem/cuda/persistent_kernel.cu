@@ -1,8 +1,9 @@
 // The persistent path for small scenes: one cooperative kernel runs a piece's steps, the phases
 // separated by grid-wide barriers. A scene of 10^3–10^4 grains is a few dozen blocks, too few
-// to hide the gaps between kernels of a graph (about 1.5 µs per node on an H100, for seven
-// nodes a step); a barrier costs about as much but needs only two a step when the list is
-// fresh (docs/PERFORMANCE.md). The same device functions as the graph path, in the same order.
+// to hide the gaps between kernels of a graph (0.8–1.2 µs per node on an H100, six nodes a
+// step); a grid barrier costs about as much (1.2 µs) but needs only two a step when the list
+// is fresh (docs/PERFORMANCE.md, third round). The same device functions as the graph path, in
+// the same order.
 #include <cooperative_groups.h>
 
 #include "dem/cuda/device_buffer.h"
