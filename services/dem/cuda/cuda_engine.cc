@@ -171,6 +171,10 @@ void CudaEngine<T>::build_layout() {
   state_.cell_cap = cell_capacity(std::max(widest, 2 * r_min), r_min);
   state_.nbr_cap = neighbour_capacity(r_max, r_min, state_.skin);
   state_.stride = kSceneFields + 6 * kMaxBodiesPerScene;
+  int device = 0, sms = 0;
+  check(cudaGetDevice(&device), "finding the device");
+  check(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device), "counting the SMs");
+  state_.rebuild_blocks = 4 * std::max(1, sms);
   // Host image of the whole batch, padding (cavity -1) after each scene's particles.
   ParticleArrays<T>& p = initial_;
   for (const SceneSlot& slot : slots_) {

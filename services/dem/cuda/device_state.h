@@ -83,6 +83,7 @@ struct DeviceState {
   const CavityGrid* grids;
   // grid (fixed capacity per cell) and full Verlet list (column-major: nbr[k * n + i])
   int cells = 0, cell_cap = 0, nbr_cap = 0;
+  int rebuild_blocks = 1;  // grid cap of the graph path's rebuild kernels (4 per SM)
   int *cell_count, *cell_slots, *nbr, *nbr_count;
   V3d* x_ref;             // positions at the last list build
   double half_skin2 = 0;  // (skin / 2)^2

@@ -1,34 +1,35 @@
 // The broadphase's kernels of the graph path (neighbor_phases.cuh), one thread per cell or
 // particle; they return at once unless the list is stale, so they sit in every step of a graph.
 // Also the re-sort by cell: keys and the gather of each array.
+#include <algorithm>
+
+#include "dem/cuda/grid_stride.cuh"
 #include "dem/cuda/neighbor_phases.cuh"
 #include "dem/cuda/step_kernels.cuh"
 
 namespace pdsim::cuda {
 namespace {
 
+// At most s.rebuild_blocks blocks, grid-stride: a list that is still fresh (most steps) costs one
+// flag read per thread of a small grid, not of one thread per particle.
 template <class T>
 __global__ void clear_cells_kernel(DeviceState<T> s) {
-  const int c = blockIdx.x * blockDim.x + threadIdx.x;
-  if (c < s.cells) clear_cell(s, c);
+  if (s.ctl->rebuild) grid_stride(s.cells, [&](int c) { clear_cell(s, c); });
 }
 
 template <class T>
 __global__ void bin_kernel(DeviceState<T> s) {
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < s.n) bin_particle(s, i);
+  if (s.ctl->rebuild) grid_stride(s.n, [&](int i) { bin_particle(s, i); });
 }
 
 template <class T>
 __global__ void sort_cells_kernel(DeviceState<T> s) {
-  const int c = blockIdx.x * blockDim.x + threadIdx.x;
-  if (c < s.cells) sort_cell(s, c);
+  if (s.ctl->rebuild) grid_stride(s.cells, [&](int c) { sort_cell(s, c); });
 }
 
 template <class T>
 __global__ void build_list_kernel(DeviceState<T> s) {
-  const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < s.n) build_list(s, i);
+  if (s.ctl->rebuild) grid_stride(s.n, [&](int i) { build_list(s, i); });
 }
 
 template <class T>
@@ -65,10 +66,11 @@ int grid_of(int n) { return (n + kBlock - 1) / kBlock; }
 
 template <class T>
 void launch_rebuild(const DeviceState<T>& s, cudaStream_t st) {
-  clear_cells_kernel<T><<<grid_of(s.cells), kBlock, 0, st>>>(s);
-  bin_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s);
-  sort_cells_kernel<T><<<grid_of(s.cells), kBlock, 0, st>>>(s);
-  build_list_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s);
+  const auto grid = [&](int count) { return std::min(grid_of(count), s.rebuild_blocks); };
+  clear_cells_kernel<T><<<grid(s.cells), kBlock, 0, st>>>(s);
+  bin_kernel<T><<<grid(s.n), kBlock, 0, st>>>(s);
+  sort_cells_kernel<T><<<grid(s.cells), kBlock, 0, st>>>(s);
+  build_list_kernel<T><<<grid(s.n), kBlock, 0, st>>>(s);
 }
 
 template <class T>

@@ -7,6 +7,7 @@
 
 #include "dem/cuda/device_buffer.h"
 #include "dem/cuda/force_phases.cuh"
+#include "dem/cuda/grid_stride.cuh"
 #include "dem/cuda/integrate_phases.cuh"
 #include "dem/cuda/neighbor_phases.cuh"
 #include "dem/cuda/step_kernels.cuh"
@@ -15,14 +16,6 @@ namespace pdsim::cuda {
 namespace {
 
 namespace cg = cooperative_groups;
-
-// Every thread of the grid calls `each(k)` for its share of k in [0, count).
-template <class Each>
-__device__ __forceinline__ void grid_stride(int count, Each each) {
-  for (int k = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x); k < count;
-       k += static_cast<int>(gridDim.x * blockDim.x))
-    each(k);
-}
 
 template <class T>
 __device__ __forceinline__ void rebuild_phases(const DeviceState<T>& s, cg::grid_group& grid) {

@@ -1,0 +1,13 @@
+// Grid-stride loops: every thread of the grid calls `each(k)` for its share of k in [0, count).
+#pragma once
+
+namespace pdsim::cuda {
+
+template <class Each>
+__device__ __forceinline__ void grid_stride(int count, Each each) {
+  for (int k = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x); k < count;
+       k += static_cast<int>(gridDim.x * blockDim.x))
+    each(k);
+}
+
+}  // namespace pdsim::cuda
