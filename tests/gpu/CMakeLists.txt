@@ -1,2 +1,4 @@
 # CPU against CUDA on the same scene (label gpu; skipped with the reason where no card is found).
 pdsim_test(test_cpu_cuda_parity gpu test_cpu_cuda_parity.cc)
+# The CUDA backend's tuning variables: their errors and the phase clock.
+pdsim_test(test_cuda_tuning_env gpu test_cuda_tuning_env.cc)

@@ -11,7 +11,7 @@ mkdir -p "$out"
 [ -f .devdeps/unpack.sh ] && source .devdeps/unpack.sh
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$out/card.txt"
 targets="pdsim-dem pdsim-bench-cuda test_cpu_cuda_parity test_checkpoint test_determinism test_batch
-  test_damper_level test_hertz_seed test_chung_ooi test_energy test_hard_cases"
+  test_cuda_tuning_env test_damper_level test_hertz_seed test_chung_ooi test_energy test_hard_cases"
 cmake -S . -B build-gpu -DCMAKE_BUILD_TYPE=Release -DCMAKE_CUDA_ARCHITECTURES=90 > "$out/configure.log" 2>&1 \
   || { tail -30 "$out/configure.log"; exit 1; }
 cmake --build build-gpu -j16 --target $targets > "$out/build.log" 2>&1 || { grep -E "error|Error" "$out/build.log" | head -40; exit 1; }

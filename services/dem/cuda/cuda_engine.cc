@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "dem/core/guard_report.h"
 #include "dem/cpu/cell_grid.h"
 #include "dem/scene/scene_io.h"
+#include "dem/cuda/phase_clock.cuh"
 #include "dem/cuda/step_kernels.cuh"
 
 namespace pdsim::cuda {
@@ -65,6 +67,29 @@ int neighbour_capacity(double r_max, double r_min, double skin) {
   return std::max(16, (static_cast<int>(std::ceil(bound)) + 5) / 4 * 4);
 }
 
+// PDSIM_CUDA_PHASE_CLOCK=1: the persistent kernel stamps its phases and the engine prints their
+// split per step when it closes (benchmarks; docs/PERFORMANCE.md).
+bool phase_clock_wanted() {
+  const char* env = std::getenv("PDSIM_CUDA_PHASE_CLOCK");
+  if (!env || std::string(env) == "0") return false;
+  if (std::string(env) == "1") return true;
+  throw SceneError(strf("PDSIM_CUDA_PHASE_CLOCK=%s: must be 0 or 1 (print the persistent kernel's "
+                        "split of a step by phase); unset it to run unclocked", env));
+}
+
+// The clock's sums per step, one line on stderr.
+void print_phase_clock(const std::vector<unsigned long long>& c) {
+  const double steps = static_cast<double>(std::max<unsigned long long>(1, c[kClockSteps]));
+  const auto us = [&](int slot) { return 1e-3 * static_cast<double>(c[static_cast<size_t>(slot)]) / steps; };
+  const double rebuilds = static_cast<double>(c[kClockRebuilds]);
+  std::fprintf(stderr,
+               "pdsim cuda phase clock: %llu steps in %llu launches; us per step: drift %.2f, rebuild "
+               "%.2f (%.1f%% of steps), forces %.2f, handoff %.2f, booking %.2f, tail %.2f; in kernels "
+               "%.2f\n",
+               c[kClockSteps], c[kClockLaunches], us(kClockDrift), us(kClockRebuild), 100 * rebuilds / steps,
+               us(kClockForces), us(kClockHandoff), us(kClockBooking), us(kClockTail), us(kClockKernel));
+}
+
 }  // namespace
 
 template <class T>
@@ -79,6 +104,10 @@ CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups)
 
 template <class T>
 CudaEngine<T>::~CudaEngine() {
+  std::vector<unsigned long long> clock(kClockSlots);
+  if (phase_clock_.size() > 0 && cudaMemcpy(clock.data(), phase_clock_.get(), phase_clock_.bytes(),
+                                            cudaMemcpyDeviceToHost) == cudaSuccess && clock[kClockSteps] > 0)
+    print_phase_clock(clock);
   for (auto& g : graphs_) cudaGraphExecDestroy(g.second);
   if (stream_) cudaStreamDestroy(stream_);
 }
@@ -228,6 +257,7 @@ void CudaEngine<T>::allocate() {
   take(scenes_rec_, slots_.size());
   take(scene_blocks_done_, slots_.size());
   take(control_, 1);
+  if (phase_clock_wanted()) take(phase_clock_, kClockSlots);
   for (int q = 0; q < 2; ++q) { take(sort_keys_[q], n); take(sort_order_[q], n); }
   take(sort_temp_, cell_sort_temp_bytes(n_));
   const size_t widest = state_.history ? kHistory * sizeof(V3<T>) : sizeof(V3d);
@@ -297,6 +327,10 @@ void CudaEngine<T>::upload_initial() {
   s.scenes_rec = scenes_rec_.get(); s.scene_blocks_done = scene_blocks_done_.get();
   s.body_end = body_end_.get(); s.body_impulse = body_impulse_.get();
   s.guard = guard_.get(); s.ctl = control_.get();
+  if (phase_clock_.size() > 0) {
+    phase_clock_.upload(std::vector<unsigned long long>(kClockSlots, 0));
+    s.phase_clock = phase_clock_.get();
+  }
   d_state_.resize(1);
   s.self = d_state_.get();
   d_state_.upload(std::vector<DeviceState<T>>{s});

@@ -109,6 +109,7 @@ class CudaEngine {
   DeviceBuffer<unsigned> scene_blocks_done_;
   DeviceBuffer<GuardRecord> guard_;
   DeviceBuffer<Control> control_;
+  DeviceBuffer<unsigned long long> phase_clock_;  // empty unless PDSIM_CUDA_PHASE_CLOCK=1
   DeviceBuffer<DeviceState<T>> d_state_;  // state_ itself, for kernels that take it by pointer
   DeviceBuffer<unsigned long long> sort_keys_[2];
   DeviceBuffer<int> sort_order_[2];

@@ -100,6 +100,7 @@ struct DeviceState {
   double* body_impulse;   // [body * 6]: their time integral over the current interval
   GuardRecord* guard;     // per particle, written only on a hit
   Control* ctl;
+  unsigned long long* phase_clock = nullptr;  // kClockSlots sums and stamps (phase_clock.cuh), or null
   // This state's copy in device memory. Kernels whose device functions keep a reference to the
   // state take it from there: a reference to a kernel parameter would make every thread copy
   // the whole state (about 0.5 KB) to its local memory first.

@@ -11,6 +11,7 @@
 
 #include <climits>
 
+#include "dem/cuda/phase_clock.cuh"
 #include "dem/cuda/step_guards.cuh"
 
 namespace pdsim::cuda {
@@ -241,11 +242,13 @@ __device__ __forceinline__ void book_if_last(const DeviceState<T>& s, int force_
   SceneRecord& rec = s.scenes_rec[scene];
   __syncthreads();  // this block's sums are written
   if (threadIdx.x == 0) {
+    if (s.phase_clock) atomicMax(&s.phase_clock[kClockStampForcesDone], global_ns());
     __threadfence();  // ... and visible before it counts in
     last = atomicAdd(&s.scene_blocks_done[scene], 1u) == static_cast<unsigned>(rec.block_count * s.lanes) - 1;
   }
   __syncthreads();
   if (!last) return;
+  if (s.phase_clock && threadIdx.x == 0) s.phase_clock[kClockStampBookStart] = global_ns();
   __threadfence();
   if (!stopped(s.ctl, seq)) {
     // Thread t sums blocks t, t + kBlock, ... for every field, then the block sums those.
@@ -269,6 +272,7 @@ __device__ __forceinline__ void book_if_last(const DeviceState<T>& s, int force_
   if (advance) ++s.ctl->steps;
   ++s.ctl->frame;
   ++s.ctl->evaluations;
+  if (s.phase_clock) s.phase_clock[kClockStampBookEnd] = global_ns();
   __threadfence();
 }
 

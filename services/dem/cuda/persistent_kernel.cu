@@ -11,6 +11,7 @@
 #include "dem/cuda/grid_stride.cuh"
 #include "dem/cuda/integrate_phases.cuh"
 #include "dem/cuda/neighbor_phases.cuh"
+#include "dem/cuda/phase_clock.cuh"
 #include "dem/cuda/step_kernels.cuh"
 
 namespace pdsim::cuda {
@@ -30,21 +31,54 @@ __device__ __forceinline__ void rebuild_phases(const DeviceState<T>& s, cg::grid
   grid.sync();
 }
 
+// Books one step's phases from block 0's stamps and those the force blocks left (the barrier
+// before made them visible), and clears the force blocks' stamp for the next step.
+__device__ __forceinline__ void add_step_phases(unsigned long long* clock, bool stale, unsigned long long start,
+                                                unsigned long long drifted, unsigned long long listed,
+                                                unsigned long long closed) {
+  volatile unsigned long long* c = clock;
+  const unsigned long long forces_done = c[kClockStampForcesDone];
+  const unsigned long long book_start = c[kClockStampBookStart], book_end = c[kClockStampBookEnd];
+  c[kClockSteps] += 1;
+  c[kClockDrift] += drifted - start;
+  if (stale) {
+    c[kClockRebuild] += listed - drifted;
+    c[kClockRebuilds] += 1;
+  }
+  c[kClockForces] += forces_done - listed;
+  c[kClockHandoff] += book_start - forces_done;
+  c[kClockBooking] += book_end - book_start;
+  c[kClockTail] += closed - book_end;
+  c[kClockStampForcesDone] = 0;
+}
+
 template <class T>
 __global__ void __launch_bounds__(kBlock) persistent_steps_kernel(const DeviceState<T>* __restrict__ state, T dt,
                                                                   double book_dt, int steps) {
   const DeviceState<T>& s = *state;  // not the parameter itself (DeviceState::self says why)
   cg::grid_group grid = cg::this_grid();
+  // Block 0's thread 0 keeps the phase clock, when there is one (benchmarks only).
+  unsigned long long* clock = blockIdx.x == 0 && threadIdx.x == 0 ? s.phase_clock : nullptr;
+  const unsigned long long launched = clock ? global_ns() : 0;
   for (int q = 0; q < steps; ++q) {
+    const unsigned long long start = clock ? global_ns() : 0;
     grid_stride(s.n, [&](int i) { drift_particle(s, i, dt, q > 0); });
     grid.sync();
-    if (s.ctl->rebuild) rebuild_phases(s, grid);  // uniform: read after the barrier
+    const unsigned long long drifted = clock ? global_ns() : 0;
+    const bool stale = s.ctl->rebuild;  // uniform: read after the barrier
+    if (stale) rebuild_phases(s, grid);
+    const unsigned long long listed = clock ? global_ns() : 0;
     // Whole blocks per force block (their sums need every thread of the block).
     for (int b = static_cast<int>(blockIdx.x); b < s.blocks * s.lanes; b += static_cast<int>(gridDim.x))
       forces_block(s, b, dt, book_dt, true);
     grid.sync();
+    if (clock) add_step_phases(clock, stale, start, drifted, listed, global_ns());
   }
   grid_stride(s.n, [&](int i) { kick_particle(s, i, T(0.5) * dt); });
+  if (clock) {
+    clock[kClockKernel] += global_ns() - launched;
+    ++clock[kClockLaunches];
+  }
 }
 
 }  // namespace
