@@ -1,5 +1,5 @@
 // The CUDA backend's tuning variables (PDSIM_CUDA_LANES, PDSIM_CUDA_PERSISTENT,
-// PDSIM_CUDA_PHASE_CLOCK): a bad value is refused with the variable, the value and the fix; the
+// PDSIM_CUDA_GENERIC_LAWS, PDSIM_CUDA_PHASE_CLOCK): a bad value is refused with the variable, the value and the fix; the
 // phase clock, when on, prints one split line covering exactly the steps the persistent kernel ran.
 #include <gtest/gtest.h>
 
@@ -27,7 +27,7 @@ class TuningEnv : public ::testing::Test {
     scene_ = load_scene_file(PDSIM_SOURCE_DIR "/scenarios/pmb-cylinder.pbtxt");
   }
   void TearDown() override {
-    for (const char* v : {"PDSIM_CUDA_LANES", "PDSIM_CUDA_PERSISTENT", "PDSIM_CUDA_PHASE_CLOCK"}) unsetenv(v);
+    for (const char* v : {"PDSIM_CUDA_LANES", "PDSIM_CUDA_PERSISTENT", "PDSIM_CUDA_GENERIC_LAWS", "PDSIM_CUDA_PHASE_CLOCK"}) unsetenv(v);
   }
   // The message creating a CUDA solver fails with, or "" when it is created.
   std::string refusal() {
@@ -50,6 +50,9 @@ TEST_F(TuningEnv, BadValuesNameTheVariableTheValueAndTheFix) {
   setenv("PDSIM_CUDA_PERSISTENT", "yes", 1);
   EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_PERSISTENT=yes: must be 0 (CUDA graphs only) or 1"));
   unsetenv("PDSIM_CUDA_PERSISTENT");
+  setenv("PDSIM_CUDA_GENERIC_LAWS", "2", 1);
+  EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_GENERIC_LAWS=2: must be 0 (kernels compiled for the scene's contact laws) or 1"));
+  unsetenv("PDSIM_CUDA_GENERIC_LAWS");
   setenv("PDSIM_CUDA_PHASE_CLOCK", "on", 1);
   EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_PHASE_CLOCK=on: must be 0 or 1"));
 }

@@ -67,6 +67,16 @@ int neighbour_capacity(double r_max, double r_min, double skin) {
   return std::max(16, (static_cast<int>(std::ceil(bound)) + 5) / 4 * 4);
 }
 
+// PDSIM_CUDA_GENERIC_LAWS=1 runs the one force kernel that reads the contact laws at run time
+// instead of the kernel compiled for the scene's laws (contact_laws.cuh), for benchmarks.
+bool generic_laws_wanted() {
+  const char* env = std::getenv("PDSIM_CUDA_GENERIC_LAWS");
+  if (!env || std::string(env) == "0") return false;
+  if (std::string(env) == "1") return true;
+  throw SceneError(strf("PDSIM_CUDA_GENERIC_LAWS=%s: must be 0 (kernels compiled for the scene's "
+                        "contact laws) or 1 (one kernel for all laws); unset it to let the backend choose", env));
+}
+
 // PDSIM_CUDA_PHASE_CLOCK=1: the persistent kernel stamps its phases and the engine prints their
 // split per step when it closes (benchmarks; docs/PERFORMANCE.md).
 bool phase_clock_wanted() {
@@ -182,6 +192,7 @@ void CudaEngine<T>::build_layout() {
   state_.bodies = bodies;
   state_.n_materials = materials;
   state_.config = s0.table.config();
+  state_.generic_laws = generic_laws_wanted();
   state_.rotation = s0.needs_rotation;
   state_.history = s0.needs_history;
   state_.lanes = force_lanes(n_, state_.history);

@@ -62,6 +62,7 @@ template <class T>
 struct DeviceState {
   int n = 0, blocks = 0, scenes = 0, bodies = 0, n_materials = 0;
   ContactConfig config;
+  bool generic_laws = false;  // host side: launch the kernels that read `config` at run time
   bool rotation = false, history = false;
   // Threads per particle in the force kernel (1, 2, 4 or 8; 1 with Mindlin
   // history, whose slots are filled in contact order). The force grid has blocks * lanes blocks.

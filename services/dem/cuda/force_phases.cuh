@@ -11,6 +11,7 @@
 
 #include <climits>
 
+#include "dem/cuda/contact_laws.cuh"
 #include "dem/cuda/phase_clock.cuh"
 #include "dem/cuda/step_guards.cuh"
 
@@ -30,12 +31,14 @@ __device__ __forceinline__ V3<T> group_sum(V3<T> v, int lanes) {
   return V3<T>{group_sum(v.x, lanes), group_sum(v.y, lanes), group_sum(v.z, lanes)};
 }
 
-template <class T>
+template <class T, class Laws>
 struct ParticleWork {
   const DeviceState<T>& s;
   int i, lane, lanes, cur, nxt, count = 0;
   unsigned long long seq;
-  double acc[kOwnFields] = {};
+  // This particle's share of the sums, in the step's precision (a few terms each; the block sums
+  // are double): float fields take half the registers of double ones.
+  T acc[kOwnFields] = {};
   V3<T> f{}, tq{};
   // The first guard this lane hit, in the CPU's order (walls, then list entries); the group's
   // earliest is recorded, so the report does not depend on how the list was split.
@@ -77,7 +80,7 @@ struct ParticleWork {
     return &s.spring[nxt][base + count++];
   }
 
-  __device__ __forceinline__ void book(const ContactResult<T>& r, const V3<T>* slot, double share) {
+  __device__ __forceinline__ void book(const ContactResult<T>& r, const V3<T>* slot, T share) {
     if (slot) s.spring_energy[nxt][slot - s.spring[nxt]] = r.spring;
     acc[0] += share * r.loss_normal;
     acc[1] += share * r.loss_tangential;
@@ -106,10 +109,10 @@ struct ParticleWork {
       const ContactMotion<T> m{s.v_pred[i], s.w_pred[i], V3<T>{}, s.v[i], s.w[i], V3<T>{}};
       const PairLaw<T>& law = s.laws[s.material[i] * s.n_materials + s.cav_wall_material[c]];
       V3<T>* slot = history_slot(-1 - w);
-      const ContactResult<T> r = evaluate_contact(s.config, law, g, m, slot, dt);
+      const ContactResult<T> r = evaluate_contact(Laws::config(s.config), law, g, m, slot, dt);
       fw += r.force;
       tw += r.torque;
-      book(r, slot, 1.0);
+      book(r, slot, T(1));
     }
     f += fw;
     tq += tw;
@@ -145,10 +148,10 @@ struct ParticleWork {
                                s.v[i] - s.v[j], s.w[i], s.w[j]};
       const PairLaw<T>& law = s.laws[s.material[i] * s.n_materials + s.material[j]];
       V3<T>* slot = history_slot(s.id[j]);
-      const ContactResult<T> r = evaluate_contact(s.config, law, g, m, slot, dt);
+      const ContactResult<T> r = evaluate_contact(Laws::config(s.config), law, g, m, slot, dt);
       f += r.force;
       tq += r.torque;
-      book(r, slot, 0.5);
+      book(r, slot, T(0.5));
     }
   }
 
@@ -160,7 +163,7 @@ struct ParticleWork {
       const int partner = s.partner[cur][base + k];
       bool kept = false;
       for (int q = 0; q < count && !kept; ++q) kept = s.partner[nxt][base + q] == partner;
-      if (!kept) acc[2] += (partner >= 0 ? 0.5 : 1.0) * static_cast<double>(s.spring_energy[cur][base + k]);
+      if (!kept) acc[2] += (partner >= 0 ? T(0.5) : T(1)) * s.spring_energy[cur][base + k];
     }
     s.contacts[nxt][i] = count;
   }
@@ -278,7 +281,7 @@ __device__ __forceinline__ void book_if_last(const DeviceState<T>& s, int force_
 
 // Force block `force_block` (blocks * lanes of them): its particles' forces, accelerations and
 // sums, then the booking when it is its scene's last. Every thread of the block calls it.
-template <class T>
+template <class T, class Laws>
 __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_block, T dt, double book_dt,
                                              bool advance) {
   const unsigned long long seq = sequence(s.ctl, kPhaseForces);
@@ -286,7 +289,7 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
     const int lanes = s.lanes, particle_block = force_block / lanes;
     const int i = particle_block * kBlock + (force_block % lanes) * (kBlock / lanes) + threadIdx.x / lanes;
     const int parity = s.ctl->evaluations & 1;
-    ParticleWork<T> p{s, i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
+    ParticleWork<T, Laws> p{s, i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
     const bool live = s.cavity[i] >= 0;  // i < n: the grid covers the padded storage exactly
     if (live) {
       if (p.lane == 0) p.walls(dt);
@@ -301,8 +304,8 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
     if (live) body = s.cav_local_body[s.cavity[i]];
     const SceneRecord& rec = s.scenes_rec[s.block_scene[particle_block]];
     const auto value = [&](int field) {
-      if (field < kSceneFields) return p.acc[field];
-      return (field - kSceneFields) / 6 == body ? p.acc[kSceneFields + (field - kSceneFields) % 6] : 0.0;
+      if (field < kSceneFields) return static_cast<double>(p.acc[field]);
+      return (field - kSceneFields) / 6 == body ? static_cast<double>(p.acc[kSceneFields + (field - kSceneFields) % 6]) : 0.0;
     };
     write_block_sums(value, kSceneFields + 6 * rec.body_count,
                      s.block_sums + static_cast<size_t>(force_block) * s.stride);

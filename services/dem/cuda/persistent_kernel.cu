@@ -52,8 +52,8 @@ __device__ __forceinline__ void add_step_phases(unsigned long long* clock, bool 
   c[kClockStampForcesDone] = 0;
 }
 
-template <class T>
-__global__ void __launch_bounds__(kBlock) persistent_steps_kernel(const DeviceState<T>* __restrict__ state, T dt,
+template <class T, class Laws>
+__global__ void __launch_bounds__(kBlock, 2) persistent_steps_kernel(const DeviceState<T>* __restrict__ state, T dt,
                                                                   double book_dt, int steps) {
   const DeviceState<T>& s = *state;  // not the parameter itself (DeviceState::self says why)
   cg::grid_group grid = cg::this_grid();
@@ -70,7 +70,7 @@ __global__ void __launch_bounds__(kBlock) persistent_steps_kernel(const DeviceSt
     const unsigned long long listed = clock ? global_ns() : 0;
     // Whole blocks per force block (their sums need every thread of the block).
     for (int b = static_cast<int>(blockIdx.x); b < s.blocks * s.lanes; b += static_cast<int>(gridDim.x))
-      forces_block(s, b, dt, book_dt, true);
+      forces_block<T, Laws>(s, b, dt, book_dt, true);
     grid.sync();
     if (clock) add_step_phases(clock, stale, start, drifted, listed, global_ns());
   }
@@ -88,8 +88,11 @@ int persistent_grid(const DeviceState<T>& s) {
   int device = 0, sms = 0, per_sm = 0;
   check(cudaGetDevice(&device), "finding the device");
   check(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device), "counting the SMs");
-  check(cudaOccupancyMaxActiveBlocksPerMultiprocessor(&per_sm, persistent_steps_kernel<T>, kBlock, 0),
-        "sizing the persistent kernel");
+  with_laws(s.config, s.generic_laws, [&](auto laws) {
+    check(cudaOccupancyMaxActiveBlocksPerMultiprocessor(&per_sm, persistent_steps_kernel<T, decltype(laws)>,
+                                                        kBlock, 0),
+          "sizing the persistent kernel");
+  });
   const int force_blocks = s.blocks * s.lanes;
   return force_blocks <= per_sm * sms ? force_blocks : 0;
 }
@@ -99,9 +102,10 @@ void launch_persistent_steps(const DeviceState<T>& s, T dt, double book_dt, int 
                              cudaStream_t st) {
   const DeviceState<T>* state = s.self;
   void* args[] = {&state, &dt, &book_dt, &steps};
-  check(cudaLaunchCooperativeKernel(reinterpret_cast<const void*>(&persistent_steps_kernel<T>), grid, kBlock,
-                                    args, 0, st),
-        "launching the persistent steps");
+  with_laws(s.config, s.generic_laws, [&](auto laws) {
+    const void* kernel = reinterpret_cast<const void*>(&persistent_steps_kernel<T, decltype(laws)>);
+    check(cudaLaunchCooperativeKernel(kernel, grid, kBlock, args, 0, st), "launching the persistent steps");
+  });
 }
 
 template int persistent_grid<float>(const DeviceState<float>&);
