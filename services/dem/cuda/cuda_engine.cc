@@ -244,8 +244,9 @@ void CudaEngine<T>::allocate() {
   const size_t n = static_cast<size_t>(n_);
   size_t total = 0;
   const auto take = [&](auto& buffer, size_t count) { buffer.resize(count); total += buffer.bytes(); };
-  for (auto* b : {&x_, &v_, &w_, &a_, &wdot_, &v_pred_, &w_pred_}) take(*b, n);
-  for (auto* b : {&radius_, &mass_, &inv_mass_, &inv_inertia_}) take(*b, n);
+  take(balls_, n);
+  for (auto* b : {&v_, &w_, &a_, &wdot_, &v_pred_, &w_pred_}) take(*b, n);
+  for (auto* b : {&mass_, &inv_mass_, &inv_inertia_}) take(*b, n);
   for (auto* b : {&material_, &cavity_, &id_}) take(*b, n);
   if (state_.history)
     for (int q = 0; q < 2; ++q) {
@@ -271,7 +272,8 @@ void CudaEngine<T>::allocate() {
   if (phase_clock_wanted()) take(phase_clock_, kClockSlots);
   for (int q = 0; q < 2; ++q) { take(sort_keys_[q], n); take(sort_order_[q], n); }
   take(sort_temp_, cell_sort_temp_bytes(n_));
-  const size_t widest = state_.history ? kHistory * sizeof(V3<T>) : sizeof(V3d);
+  // The widest array permuted by a re-sort: the history's slots, or a ball, or the double reference.
+  const size_t widest = std::max({state_.history ? kHistory * sizeof(V3<T>) : 0, sizeof(Ball<T>), sizeof(V3d)});
   take(scratch_, n * widest);
   device_bytes_ = total;
   d_laws_.resize(laws_.size());
@@ -298,8 +300,8 @@ void CudaEngine<T>::upload_initial() {
   d_grids_.upload(grids_);
   d_block_scene_.upload(block_scene_);
   const ParticleArrays<T>& p = initial_;
-  x_.upload(p.x); v_.upload(p.v); w_.upload(p.w);
-  radius_.upload(p.radius); mass_.upload(p.mass); inv_mass_.upload(p.inv_mass);
+  balls_.upload(to_balls(p.x, p.radius)); v_.upload(p.v); w_.upload(p.w);
+  mass_.upload(p.mass); inv_mass_.upload(p.inv_mass);
   inv_inertia_.upload(p.inv_inertia);
   material_.upload(p.material); cavity_.upload(p.cavity); id_.upload(p.id);
   std::vector<SceneRecord> rec(slots_.size(), SceneRecord{});
@@ -316,9 +318,9 @@ void CudaEngine<T>::upload_initial() {
   control_.upload(std::vector<Control>{c});
 
   DeviceState<T>& s = state_;
-  s.x = x_.get(); s.v = v_.get(); s.w = w_.get(); s.a = a_.get(); s.wdot = wdot_.get();
+  s.ball = balls_.get(); s.v = v_.get(); s.w = w_.get(); s.a = a_.get(); s.wdot = wdot_.get();
   s.v_pred = v_pred_.get(); s.w_pred = w_pred_.get();
-  s.radius = radius_.get(); s.mass = mass_.get(); s.inv_mass = inv_mass_.get();
+  s.mass = mass_.get(); s.inv_mass = inv_mass_.get();
   s.inv_inertia = inv_inertia_.get();
   s.material = material_.get(); s.cavity = cavity_.get(); s.id = id_.get();
   for (int q = 0; q < 2; ++q) {

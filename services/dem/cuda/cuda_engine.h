@@ -88,8 +88,9 @@ class CudaEngine {
   ParticleArrays<T> initial_;  // the whole batch, storage order, padding included
 
   // Device buffers.
-  DeviceBuffer<V3<T>> x_, v_, w_, a_, wdot_, v_pred_, w_pred_;
-  DeviceBuffer<T> radius_, mass_, inv_mass_, inv_inertia_;
+  DeviceBuffer<Ball<T>> balls_;
+  DeviceBuffer<V3<T>> v_, w_, a_, wdot_, v_pred_, w_pred_;
+  DeviceBuffer<T> mass_, inv_mass_, inv_inertia_;
   DeviceBuffer<int> material_, cavity_, id_;
   DeviceBuffer<int> partner_[2], contacts_[2];
   DeviceBuffer<V3<T>> spring_[2];

@@ -28,9 +28,12 @@ template <class T>
 void CudaEngine<T>::download(size_t k, ParticleArrays<T>* p, std::vector<V3d>* reference) const {
   const SceneSlot& s = slots_[k];
   const size_t first = static_cast<size_t>(s.first), count = static_cast<size_t>(s.count);
-  x_.download(&p->x, first, count); v_.download(&p->v, first, count); w_.download(&p->w, first, count);
+  std::vector<Ball<T>> balls;
+  balls_.download(&balls, first, count);
+  from_balls(balls, &p->x, &p->radius);
+  v_.download(&p->v, first, count); w_.download(&p->w, first, count);
   a_.download(&p->a, first, count); wdot_.download(&p->wdot, first, count);
-  radius_.download(&p->radius, first, count); mass_.download(&p->mass, first, count);
+  mass_.download(&p->mass, first, count);
   inv_mass_.download(&p->inv_mass, first, count); inv_inertia_.download(&p->inv_inertia, first, count);
   material_.download(&p->material, first, count); cavity_.download(&p->cavity, first, count);
   id_.download(&p->id, first, count);
@@ -56,9 +59,9 @@ void CudaEngine<T>::upload(size_t k, const ParticleArrays<T>& p) {
   std::vector<int> material = p.material, cavity = p.cavity;
   for (int& m : material) m += s.first_material;
   for (int& c : cavity) c += s.first_cavity;
-  x_.upload(p.x, first); v_.upload(p.v, first); w_.upload(p.w, first);
+  balls_.upload(to_balls(p.x, p.radius), first); v_.upload(p.v, first); w_.upload(p.w, first);
   a_.upload(p.a, first); wdot_.upload(p.wdot, first);
-  radius_.upload(p.radius, first); mass_.upload(p.mass, first);
+  mass_.upload(p.mass, first);
   inv_mass_.upload(p.inv_mass, first); inv_inertia_.upload(p.inv_inertia, first);
   material_.upload(material, first); cavity_.upload(cavity, first); id_.upload(p.id, first);
   if (state_.history) {
@@ -191,9 +194,11 @@ void CudaEngine<T>::restore(size_t k, std::istream& in) {
 template <class T>
 void CudaEngine<T>::rebuild_from(const std::vector<V3d>& reference, size_t k) {
   const size_t first = static_cast<size_t>(slots_[k].first);
-  std::vector<V3<T>> now;
-  x_.download(&now, first, reference.size());
-  x_.upload(std::vector<V3<T>>(reference.begin(), reference.end()), first);
+  std::vector<Ball<T>> now;
+  balls_.download(&now, first, reference.size());
+  std::vector<Ball<T>> listed = now;
+  for (size_t i = 0; i < listed.size(); ++i) listed[i].x = V3<T>(reference[i]);
+  balls_.upload(listed, first);
   const int one = 1;
   write_control_field(offsetof(Control, rebuild), &one, sizeof one);
   launch_rebuild(state_, stream_);
@@ -201,7 +206,7 @@ void CudaEngine<T>::rebuild_from(const std::vector<V3d>& reference, size_t k) {
   check(cudaMemcpyAsync(reinterpret_cast<char*>(control_.get()) + offsetof(Control, rebuild), &zero,
                         sizeof zero, cudaMemcpyHostToDevice, stream_), "restoring");
   check(cudaStreamSynchronize(stream_), "rebuilding the neighbour list");
-  x_.upload(now, first);
+  balls_.upload(now, first);
 }
 
 #define PDSIM_CUDA_ENGINE_IO(T)                                                           \

@@ -196,8 +196,9 @@ void CudaEngine<T>::reorder() {
     check(cudaMemcpyAsync(data, scratch_.get(), static_cast<size_t>(n_) * stride * bytes,
                           cudaMemcpyDeviceToDevice, stream_), "re-sorting");
   };
-  for (auto* b : {&x_, &v_, &w_, &a_, &wdot_, &v_pred_, &w_pred_}) permute(b->get(), 1, sizeof(V3<T>));
-  for (auto* b : {&radius_, &mass_, &inv_mass_, &inv_inertia_}) permute(b->get(), 1, sizeof(T));
+  permute(balls_.get(), 1, sizeof(Ball<T>));
+  for (auto* b : {&v_, &w_, &a_, &wdot_, &v_pred_, &w_pred_}) permute(b->get(), 1, sizeof(V3<T>));
+  for (auto* b : {&mass_, &inv_mass_, &inv_inertia_}) permute(b->get(), 1, sizeof(T));
   for (auto* b : {&material_, &cavity_, &id_}) permute(b->get(), 1, sizeof(int));
   if (state_.history) {
     const int cur = evaluations_ & 1;

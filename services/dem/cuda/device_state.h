@@ -4,7 +4,9 @@
 // reduction blocks, so a block's sums belong to one scene.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "dem/core/grid_geometry.h"
 #include "dem/physics/contact.h"
@@ -24,6 +26,32 @@ constexpr unsigned long long kNoGuard = ~0ull;
 // Kernel phases: a guard recorded in an earlier phase stops every later kernel, so the state
 // stays at the offending step. Sequence = 8 * completed steps + phase.
 enum Phase : int { kPhaseKick = 0, kPhaseDrift = 1, kPhaseForces = 2, kPhaseBook = 3 };
+
+// A particle's centre and radius, aligned so that one vector load fetches both: the force
+// kernel gathers every listed neighbour's, one 16-byte load in float instead of four of 4 bytes.
+template <class T>
+struct alignas(4 * sizeof(T)) Ball {
+  V3<T> x;  // m, body frame
+  T r;      // m
+};
+
+// The host's separate arrays as balls and back (uploads, downloads, checkpoints).
+template <class T>
+std::vector<Ball<T>> to_balls(const std::vector<V3<T>>& x, const std::vector<T>& r) {
+  std::vector<Ball<T>> out(x.size());
+  for (size_t i = 0; i < x.size(); ++i) out[i] = Ball<T>{x[i], r[i]};
+  return out;
+}
+
+template <class T>
+void from_balls(const std::vector<Ball<T>>& balls, std::vector<V3<T>>* x, std::vector<T>* r) {
+  x->resize(balls.size());
+  r->resize(balls.size());
+  for (size_t i = 0; i < balls.size(); ++i) {
+    (*x)[i] = balls[i].x;
+    (*r)[i] = balls[i].r;
+  }
+}
 
 struct GuardRecord {
   int kind;      // a GuardKind
@@ -68,8 +96,9 @@ struct DeviceState {
   // history, whose slots are filled in contact order). The force grid has blocks * lanes blocks.
   int lanes = 1;
   // particles, storage order; cavity < 0 marks padding
-  V3<T> *x, *v, *w, *a, *wdot, *v_pred, *w_pred;
-  T *radius, *mass, *inv_mass, *inv_inertia;
+  Ball<T>* ball;
+  V3<T> *v, *w, *a, *wdot, *v_pred, *w_pred;
+  T *mass, *inv_mass, *inv_inertia;
   int *material, *cavity, *id;
   // Mindlin history, double-buffered by evaluation parity; partner: particle id or -1 - surface
   int* partner[2];

@@ -11,6 +11,7 @@
 
 #include <climits>
 
+#include "dem/cuda/ball.cuh"
 #include "dem/cuda/contact_laws.cuh"
 #include "dem/cuda/phase_clock.cuh"
 #include "dem/cuda/step_guards.cuh"
@@ -92,8 +93,9 @@ struct ParticleWork {
 
   __device__ __forceinline__ void walls(T dt) {
     const int c = s.cavity[i];
-    const V3<T> xi = s.x[i];
-    const T ri = s.radius[i];
+    const Ball<T> bi = load_ball(&s.ball[i]);
+    const V3<T> xi = bi.x;
+    const T ri = bi.r;
     V3<T> fw{}, tw{};
     for (int w = s.cav_first_surface[c]; w < s.cav_first_surface[c] + s.cav_surface_count[c]; ++w) {
       order = w - s.cav_first_surface[c];
@@ -123,14 +125,16 @@ struct ParticleWork {
   }
 
   __device__ __forceinline__ void particles(T dt) {
-    const V3<T> xi = s.x[i];
-    const T ri = s.radius[i];
+    const Ball<T> bi = load_ball(&s.ball[i]);
+    const V3<T> xi = bi.x;
+    const T ri = bi.r;
     const T overlap_limit = s.cav_overlap_limit[s.cavity[i]];
     for (int k = lane; k < s.nbr_count[i]; k += lanes) {
       order = kNeighbourOrder + k;
       const int j = s.nbr[k * s.n + i];
-      const V3<T> d = xi - s.x[j];
-      const T rj = s.radius[j];
+      const Ball<T> bj = load_ball(&s.ball[j]);
+      const V3<T> d = xi - bj.x;
+      const T rj = bj.r;
       const T reach = ri + rj;
       const T dist2 = norm2(d);
       if (dist2 >= reach * reach || dist2 <= T(0)) continue;
@@ -170,7 +174,7 @@ struct ParticleWork {
 
   __device__ __forceinline__ void accelerations() {
     const FrameAcceleration<T>& fr = s.frames[s.ctl->frame * s.bodies + s.cav_body[s.cavity[i]]].accel;
-    s.a[i] = f * s.inv_mass[i] + frame_acceleration(fr, s.x[i], s.v_pred[i]);
+    s.a[i] = f * s.inv_mass[i] + frame_acceleration(fr, s.ball[i].x, s.v_pred[i]);
     if (s.rotation) s.wdot[i] = tq * s.inv_inertia[i] + frame_spin_acceleration(fr, s.w_pred[i]);
   }
 };

@@ -3,6 +3,7 @@
 // Device functions shared by the one-kernel-per-phase graph path and the persistent kernel.
 #pragma once
 
+#include "dem/cuda/ball.cuh"
 #include "dem/cuda/step_guards.cuh"
 
 namespace pdsim::cuda {
@@ -16,7 +17,8 @@ __device__ __forceinline__ void drift_particle(const DeviceState<T>& s, int i, T
   if (stopped(s.ctl, seq)) return;
   const T half = T(0.5) * dt;
   const V3<T> a = s.a[i];
-  V3<T> v = s.v[i], x = s.x[i];
+  const Ball<T> ball = load_ball(&s.ball[i]);
+  V3<T> v = s.v[i], x = ball.x;
   if (complete_kick) {
     v += a * half;
     if (motion_guard(s, i, x, v, seq)) {
@@ -27,7 +29,7 @@ __device__ __forceinline__ void drift_particle(const DeviceState<T>& s, int i, T
   v += a * half;
   x += v * dt;
   s.v[i] = v;
-  s.x[i] = x;
+  store_ball(&s.ball[i], x, ball.r);
   s.v_pred[i] = v + a * half;
   if (s.rotation) {
     const V3<T> wd = s.wdot[i];
@@ -49,7 +51,7 @@ __device__ __forceinline__ void kick_particle(const DeviceState<T>& s, int i, T 
   const V3<T> v = s.v[i] + s.a[i] * half;
   s.v[i] = v;
   if (s.rotation) s.w[i] = s.w[i] + s.wdot[i] * half;
-  motion_guard(s, i, s.x[i], v, seq);
+  motion_guard(s, i, s.ball[i].x, v, seq);
 }
 
 }  // namespace pdsim::cuda

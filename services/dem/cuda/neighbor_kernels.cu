@@ -44,7 +44,7 @@ __global__ void sort_keys_kernel(DeviceState<T> s, unsigned long long* keys, int
     cell = 0xfffffffeull;
     if (g.active) {
       int c[3];
-      grid_coords(g, s.x[i], c);
+      grid_coords(g, s.ball[i].x, c);
       cell = static_cast<unsigned long long>(grid_cell_index(g, c));
     }
   }

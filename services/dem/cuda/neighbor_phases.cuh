@@ -5,6 +5,7 @@
 // persistent kernel; the four run in this order, each after the previous one has finished.
 #pragma once
 
+#include "dem/cuda/ball.cuh"
 #include "dem/cuda/step_guards.cuh"
 
 namespace pdsim::cuda {
@@ -20,7 +21,7 @@ __device__ __forceinline__ void bin_particle(const DeviceState<T>& s, int i) {
   const CavityGrid& g = s.grids[s.cavity[i]];
   if (!g.active) return;
   int c[3];
-  grid_coords(g, s.x[i], c);
+  grid_coords(g, s.ball[i].x, c);
   const int cell = grid_cell_index(g, c);
   const int k = atomicAdd(&s.cell_count[cell], 1);
   if (k < s.cell_cap)
@@ -45,14 +46,15 @@ __device__ __forceinline__ void sort_cell(const DeviceState<T>& s, int c) {
 template <class T>
 __device__ __forceinline__ void build_list(const DeviceState<T>& s, int i) {
   if (!s.ctl->rebuild || s.cavity[i] < 0) return;
-  const V3<T> xi = s.x[i];
+  const Ball<T> bi = load_ball(&s.ball[i]);
+  const V3<T> xi = bi.x;
   s.x_ref[i] = V3d(xi);
   const CavityGrid& g = s.grids[s.cavity[i]];
   int count = 0;
   if (g.active) {
     int c[3];
     grid_coords(g, xi, c);
-    const T ri = s.radius[i];
+    const T ri = bi.r;
     for (int z = max(c[2] - 1, 0); z <= min(c[2] + 1, g.n[2] - 1); ++z)
       for (int y = max(c[1] - 1, 0); y <= min(c[1] + 1, g.n[1] - 1); ++y)
         for (int x = max(c[0] - 1, 0); x <= min(c[0] + 1, g.n[0] - 1); ++x) {
@@ -63,8 +65,9 @@ __device__ __forceinline__ void build_list(const DeviceState<T>& s, int i) {
           for (int k = 0; k < in_cell; ++k) {
             const int j = slot[k];
             if (j == i) continue;
-            const double reach = static_cast<double>(ri + s.radius[j]) + s.skin;
-            if (norm2(V3d(xi) - V3d(s.x[j])) >= reach * reach) continue;
+            const Ball<T> bj = load_ball(&s.ball[j]);
+            const double reach = static_cast<double>(ri + bj.r) + s.skin;
+            if (norm2(V3d(xi) - V3d(bj.x)) >= reach * reach) continue;
             if (count < s.nbr_cap) s.nbr[count * s.n + i] = j;
             ++count;
           }
