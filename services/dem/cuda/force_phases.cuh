@@ -202,6 +202,45 @@ __device__ __forceinline__ void write_block_sums(Value value, int count, double*
   __syncthreads();  // warp_sums is free again (a persistent block sums several times)
 }
 
+constexpr int kTransposed = 16;  // kOwnFields padded to a power of two for warp_transposed_sum
+static_assert(kOwnFields <= kTransposed, "a particle's fields must fit the transposing sum");
+
+// Sums each of 16 fields over the warp in 16 shuffles instead of 16 x 5: each round halves the
+// fields a lane carries, handing the half it gives up to its partner (a reduce-scatter).
+// Afterwards lanes 2f and 2f + 1 both hold field f's warp total (a + b == b + a exactly). The
+// order is fixed, so the bits are the same every run.
+template <class W>
+__device__ __forceinline__ W warp_transposed_sum(W (&v)[kTransposed], int lane) {
+#pragma unroll
+  for (int half = kTransposed / 2, off = 16; half >= 1; half /= 2, off /= 2) {
+    const bool upper = (lane & off) != 0;
+#pragma unroll
+    for (int k = 0; k < half; ++k) {
+      const W give = upper ? v[k] : v[k + half];
+      const W keep = upper ? v[k + half] : v[k];
+      v[k] = keep + __shfl_xor_sync(0xffffffffu, give, off);
+    }
+  }
+  return v[0] + __shfl_xor_sync(0xffffffffu, v[0], 1);
+}
+
+// write_block_sums for a scene of one body, whose fields are a particle's own: the warp sums by
+// warp_transposed_sum in the step's precision, then the warps in order in double.
+template <class W>
+__device__ __forceinline__ void write_block_sums_one_body(W (&v)[kTransposed], int count, double* out) {
+  __shared__ double warp_sums[kBlock / 32][kTransposed];
+  const int warp = threadIdx.x / 32, lane = threadIdx.x % 32;
+  const W sum = warp_transposed_sum(v, lane);
+  if ((lane & 1) == 0) warp_sums[warp][lane >> 1] = static_cast<double>(sum);
+  __syncthreads();
+  if (static_cast<int>(threadIdx.x) < count) {
+    double total = 0;
+    for (int w = 0; w < kBlock / 32; ++w) total += warp_sums[w][threadIdx.x];
+    out[threadIdx.x] = total;
+  }
+  __syncthreads();
+}
+
 // Books one step of a scene from its block totals. Every thread of the block calls it: thread
 // 6 b + q turns component q of body b's wrench to the world frame and carries its trapezoid
 // impulse, so the 6 loads and stores of each body do not wait on one another; thread 0 then
@@ -307,12 +346,18 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
     }
     if (live) body = s.cav_local_body[s.cavity[i]];
     const SceneRecord& rec = s.scenes_rec[s.block_scene[particle_block]];
-    const auto value = [&](int field) {
-      if (field < kSceneFields) return static_cast<double>(p.acc[field]);
-      return (field - kSceneFields) / 6 == body ? static_cast<double>(p.acc[kSceneFields + (field - kSceneFields) % 6]) : 0.0;
-    };
-    write_block_sums(value, kSceneFields + 6 * rec.body_count,
-                     s.block_sums + static_cast<size_t>(force_block) * s.stride);
+    double* out = s.block_sums + static_cast<size_t>(force_block) * s.stride;
+    if (rec.body_count == 1) {  // uniform: a block belongs to one scene
+      T v[kTransposed] = {};
+      for (int q = 0; q < kOwnFields; ++q) v[q] = p.acc[q];
+      write_block_sums_one_body(v, kOwnFields, out);
+    } else {
+      const auto value = [&](int field) {
+        if (field < kSceneFields) return static_cast<double>(p.acc[field]);
+        return (field - kSceneFields) / 6 == body ? static_cast<double>(p.acc[kSceneFields + (field - kSceneFields) % 6]) : 0.0;
+      };
+      write_block_sums(value, kSceneFields + 6 * rec.body_count, out);
+    }
   }
   book_if_last(s, force_block, seq, book_dt, advance);
 }
