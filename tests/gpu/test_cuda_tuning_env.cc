@@ -48,13 +48,13 @@ TEST_F(TuningEnv, BadValuesNameTheVariableTheValueAndTheFix) {
   EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_LANES=3: threads per particle must be 1, 2, 4 or 8; unset it"));
   unsetenv("PDSIM_CUDA_LANES");
   setenv("PDSIM_CUDA_PERSISTENT", "yes", 1);
-  EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_PERSISTENT=yes: must be 0 (CUDA graphs only) or 1"));
+  EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_PERSISTENT=yes: must be 0 (CUDA graphs only) or 1 (a persistent kernel where the scene fits); unset it to let the backend choose"));
   unsetenv("PDSIM_CUDA_PERSISTENT");
   setenv("PDSIM_CUDA_GENERIC_LAWS", "2", 1);
   EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_GENERIC_LAWS=2: must be 0 (kernels compiled for the scene's contact laws) or 1"));
   unsetenv("PDSIM_CUDA_GENERIC_LAWS");
   setenv("PDSIM_CUDA_PHASE_CLOCK", "on", 1);
-  EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_PHASE_CLOCK=on: must be 0 or 1"));
+  EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_PHASE_CLOCK=on: must be 0 (unclocked) or 1 (print the persistent kernel's split"));
 }
 
 TEST_F(TuningEnv, PhaseClockCoversTheStepsRun) {

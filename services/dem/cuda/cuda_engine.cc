@@ -36,14 +36,20 @@ int force_lanes(int n, bool history) {
   return n <= 4096 ? 8 : n <= 32768 ? 2 : 1;
 }
 
+// A benchmark switch PDSIM_CUDA_...: 0 or 1, or unset for `unset`; any other value is refused
+// with what each setting does.
+bool env_switch(const char* name, bool unset, const char* off, const char* on) {
+  const char* env = std::getenv(name);
+  if (!env) return unset;
+  if (std::string(env) == "0" || std::string(env) == "1") return std::string(env) == "1";
+  throw SceneError(strf("%s=%s: must be 0 (%s) or 1 (%s); unset it to let the backend choose", name, env,
+                        off, on));
+}
+
 // Small scenes run as one cooperative kernel per piece when their force blocks fit on the card
 // at once (docs/PERFORMANCE.md); PDSIM_CUDA_PERSISTENT=0 keeps them on graphs, for benchmarks.
 bool use_persistent() {
-  const char* env = std::getenv("PDSIM_CUDA_PERSISTENT");
-  if (!env || std::string(env) == "1") return true;
-  if (std::string(env) == "0") return false;
-  throw SceneError(strf("PDSIM_CUDA_PERSISTENT=%s: must be 0 (CUDA graphs only) or 1 (a persistent "
-                        "kernel where the scene fits); unset it to let the backend choose", env));
+  return env_switch("PDSIM_CUDA_PERSISTENT", true, "CUDA graphs only", "a persistent kernel where the scene fits");
 }
 
 int padded(int count) { return std::max(1, (count + kBlock - 1) / kBlock) * kBlock; }
@@ -70,21 +76,14 @@ int neighbour_capacity(double r_max, double r_min, double skin) {
 // PDSIM_CUDA_GENERIC_LAWS=1 runs the one force kernel that reads the contact laws at run time
 // instead of the kernel compiled for the scene's laws (contact_laws.cuh), for benchmarks.
 bool generic_laws_wanted() {
-  const char* env = std::getenv("PDSIM_CUDA_GENERIC_LAWS");
-  if (!env || std::string(env) == "0") return false;
-  if (std::string(env) == "1") return true;
-  throw SceneError(strf("PDSIM_CUDA_GENERIC_LAWS=%s: must be 0 (kernels compiled for the scene's "
-                        "contact laws) or 1 (one kernel for all laws); unset it to let the backend choose", env));
+  return env_switch("PDSIM_CUDA_GENERIC_LAWS", false, "kernels compiled for the scene's contact laws",
+                    "one kernel for all laws");
 }
 
 // PDSIM_CUDA_PHASE_CLOCK=1: the persistent kernel stamps its phases and the engine prints their
 // split per step when it closes (benchmarks; docs/PERFORMANCE.md).
 bool phase_clock_wanted() {
-  const char* env = std::getenv("PDSIM_CUDA_PHASE_CLOCK");
-  if (!env || std::string(env) == "0") return false;
-  if (std::string(env) == "1") return true;
-  throw SceneError(strf("PDSIM_CUDA_PHASE_CLOCK=%s: must be 0 or 1 (print the persistent kernel's "
-                        "split of a step by phase); unset it to run unclocked", env));
+  return env_switch("PDSIM_CUDA_PHASE_CLOCK", false, "unclocked", "print the persistent kernel's split of a step by phase");
 }
 
 // The clock's sums per step, one line on stderr.
