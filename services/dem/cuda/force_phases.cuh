@@ -179,6 +179,21 @@ struct ParticleWork {
   }
 };
 
+// The block's last stage of a sum: thread q < count adds field q's warp sums in warp order and
+// writes the total to out[q]. The barriers on either side let the warps' sums in first and free
+// the shared array afterwards (a persistent block sums several times).
+template <int kWidth>
+__device__ __forceinline__ void add_warp_sums(const double (&warp_sums)[kBlock / 32][kWidth], int count,
+                                              double* out) {
+  __syncthreads();
+  if (static_cast<int>(threadIdx.x) < count) {
+    double total = 0;
+    for (int w = 0; w < kBlock / 32; ++w) total += warp_sums[w][threadIdx.x];
+    out[threadIdx.x] = total;
+  }
+  __syncthreads();
+}
+
 // Sums every thread's fields [0, count) over the block in a fixed tree (warp shuffles, then the
 // warps in order) and writes field q's total to out[q]. All fields share one barrier (and one
 // more before returning, so the shared array can be reused).
@@ -193,13 +208,7 @@ __device__ __forceinline__ void write_block_sums(Value value, int count, double*
     for (int off = 16; off > 0; off /= 2) v += __shfl_down_sync(0xffffffffu, v, off);
     if (lane == 0) warp_sums[warp][q] = v;
   }
-  __syncthreads();
-  if (static_cast<int>(threadIdx.x) < count) {
-    double total = 0;
-    for (int w = 0; w < kBlock / 32; ++w) total += warp_sums[w][threadIdx.x];
-    out[threadIdx.x] = total;
-  }
-  __syncthreads();  // warp_sums is free again (a persistent block sums several times)
+  add_warp_sums(warp_sums, count, out);
 }
 
 constexpr int kTransposed = 16;  // kOwnFields padded to a power of two for warp_transposed_sum
@@ -232,13 +241,7 @@ __device__ __forceinline__ void write_block_sums_one_body(W (&v)[kTransposed], i
   const int warp = threadIdx.x / 32, lane = threadIdx.x % 32;
   const W sum = warp_transposed_sum(v, lane);
   if ((lane & 1) == 0) warp_sums[warp][lane >> 1] = static_cast<double>(sum);
-  __syncthreads();
-  if (static_cast<int>(threadIdx.x) < count) {
-    double total = 0;
-    for (int w = 0; w < kBlock / 32; ++w) total += warp_sums[w][threadIdx.x];
-    out[threadIdx.x] = total;
-  }
-  __syncthreads();
+  add_warp_sums(warp_sums, count, out);
 }
 
 // Books one step of a scene from its block totals. Every thread of the block calls it: thread
