@@ -6,8 +6,18 @@
 namespace pdsim::cuda {
 namespace {
 
+// Force blocks per SM that ptxas must leave registers for (65536 / (256 b) each). Float: 3, so
+// 80 registers. ncu at 10^6 grains (LSD + Coulomb) found the kernel at 108 registers, 2 blocks
+// (25% occupancy), its warps waiting on L1/L2 loads; at 3 blocks (12 B of spills) it took 161 us,
+// not 197 (H100, docs/PERFORMANCE.md). Mindlin's float kernels spill 100-136 B at 3: not timed.
+// Double is left to ptxas (125-186 registers; not timed).
+template <class T>
+constexpr int kForceBlocksPerSm = 1;
+template <>
+constexpr int kForceBlocksPerSm<float> = 3;
+
 template <class T, class Laws>
-__global__ void __launch_bounds__(kBlock) forces_kernel(const DeviceState<T>* __restrict__ s, T dt,
+__global__ void __launch_bounds__(kBlock, kForceBlocksPerSm<T>) forces_kernel(const DeviceState<T>* __restrict__ s, T dt,
                                                         double book_dt, bool advance) {
   forces_block<T, Laws>(*s, static_cast<int>(blockIdx.x), dt, book_dt, advance);
 }

@@ -12,13 +12,13 @@
 #include <climits>
 
 #include "dem/cuda/ball.cuh"
+#include "dem/cuda/block_sums.cuh"
 #include "dem/cuda/contact_laws.cuh"
-#include "dem/cuda/phase_clock.cuh"
+#include "dem/cuda/scene_booking.cuh"
 #include "dem/cuda/step_guards.cuh"
 
 namespace pdsim::cuda {
 
-constexpr int kOwnFields = kSceneFields + 6;  // losses, elastic, then this particle's wall F, M
 constexpr int kNeighbourOrder = 1 << 16;     // guard order: walls first, then list entries
 
 template <class T>
@@ -178,152 +178,6 @@ struct ParticleWork {
     if (s.rotation) s.wdot[i] = tq * s.inv_inertia[i] + frame_spin_acceleration(fr, s.w_pred[i]);
   }
 };
-
-// The block's last stage of a sum: thread q < count adds field q's warp sums in warp order and
-// writes the total to out[q]. The barriers on either side let the warps' sums in first and free
-// the shared array afterwards (a persistent block sums several times).
-template <int kWidth>
-__device__ __forceinline__ void add_warp_sums(const double (&warp_sums)[kBlock / 32][kWidth], int count,
-                                              double* out) {
-  __syncthreads();
-  if (static_cast<int>(threadIdx.x) < count) {
-    double total = 0;
-    for (int w = 0; w < kBlock / 32; ++w) total += warp_sums[w][threadIdx.x];
-    out[threadIdx.x] = total;
-  }
-  __syncthreads();
-}
-
-// Sums every thread's fields [0, count) over the block in a fixed tree (warp shuffles, then the
-// warps in order) and writes field q's total to out[q]. All fields share one barrier (and one
-// more before returning, so the shared array can be reused).
-template <class Value>
-__device__ __forceinline__ void write_block_sums(Value value, int count, double* out) {
-  __shared__ double warp_sums[kBlock / 32][kMaxFields];
-  const int warp = threadIdx.x / 32, lane = threadIdx.x % 32;
-#pragma unroll  // fixed field indices keep a thread's fields in registers, not local memory
-  for (int q = 0; q < kMaxFields; ++q) {
-    if (q >= count) break;
-    double v = value(q);
-    for (int off = 16; off > 0; off /= 2) v += __shfl_down_sync(0xffffffffu, v, off);
-    if (lane == 0) warp_sums[warp][q] = v;
-  }
-  add_warp_sums(warp_sums, count, out);
-}
-
-constexpr int kTransposed = 16;  // kOwnFields padded to a power of two for warp_transposed_sum
-static_assert(kOwnFields <= kTransposed, "a particle's fields must fit the transposing sum");
-
-// Sums each of 16 fields over the warp in 16 shuffles instead of 16 x 5: each round halves the
-// fields a lane carries, handing the half it gives up to its partner (a reduce-scatter).
-// Afterwards lanes 2f and 2f + 1 both hold field f's warp total (a + b == b + a exactly). The
-// order is fixed, so the bits are the same every run.
-template <class W>
-__device__ __forceinline__ W warp_transposed_sum(W (&v)[kTransposed], int lane) {
-#pragma unroll
-  for (int half = kTransposed / 2, off = 16; half >= 1; half /= 2, off /= 2) {
-    const bool upper = (lane & off) != 0;
-#pragma unroll
-    for (int k = 0; k < half; ++k) {
-      const W give = upper ? v[k] : v[k + half];
-      const W keep = upper ? v[k + half] : v[k];
-      v[k] = keep + __shfl_xor_sync(0xffffffffu, give, off);
-    }
-  }
-  return v[0] + __shfl_xor_sync(0xffffffffu, v[0], 1);
-}
-
-// write_block_sums for a scene of one body, whose fields are a particle's own: the warp sums by
-// warp_transposed_sum in the step's precision, then the warps in order in double.
-template <class W>
-__device__ __forceinline__ void write_block_sums_one_body(W (&v)[kTransposed], int count, double* out) {
-  __shared__ double warp_sums[kBlock / 32][kTransposed];
-  const int warp = threadIdx.x / 32, lane = threadIdx.x % 32;
-  const W sum = warp_transposed_sum(v, lane);
-  if ((lane & 1) == 0) warp_sums[warp][lane >> 1] = static_cast<double>(sum);
-  add_warp_sums(warp_sums, count, out);
-}
-
-// Books one step of a scene from its block totals. Every thread of the block calls it: thread
-// 6 b + q turns component q of body b's wrench to the world frame and carries its trapezoid
-// impulse, so the 6 loads and stores of each body do not wait on one another; thread 0 then
-// sums the wall power (bodies and terms in the serial order) and books energies and losses.
-template <class T>
-__device__ __forceinline__ void book_scene(const DeviceState<T>& s, SceneRecord& rec, const double* total, double dt) {
-  __shared__ double world[6 * kMaxBodiesPerScene];  // body b: force (world) then moment
-  const int t = static_cast<int>(threadIdx.x), bodies = rec.body_count;
-  const StepFrame<T>* frames = s.frames + static_cast<size_t>(s.ctl->frame) * s.bodies + rec.first_body;
-  if (t < 6 * bodies) {
-    const int b = t / 6, q = t % 6, row = q % 3;
-    const double* w = total + kSceneFields + 6 * b + (q < 3 ? 0 : 3);
-    const double (&m)[3][3] = frames[b].rotation.m;
-    const double now = m[row][0] * w[0] + m[row][1] * w[1] + m[row][2] * w[2];  // Mat3d::apply's row
-    world[t] = now;
-    const int k = (rec.first_body + b) * 6 + q;
-    s.body_impulse[k] += 0.5 * dt * (s.body_end[k] + now);
-    s.body_end[k] = now;
-  }
-  __syncthreads();
-  if (t != 0) return;
-  double power = 0;
-  for (int b = 0; b < bodies; ++b) {
-    const V3d force{world[6 * b], world[6 * b + 1], world[6 * b + 2]};
-    const V3d moment{world[6 * b + 3], world[6 * b + 4], world[6 * b + 5]};
-    // The walls push the particles with -w; they move with V and spin with omega.
-    power -= dot(force, frames[b].velocity) + dot(moment, frames[b].omega);
-  }
-  rec.wall_work += 0.5 * dt * (rec.wall_power + power);
-  rec.wall_power = power;
-  for (int k = 0; k < kLosses; ++k) rec.losses[k] += total[k];
-  rec.elastic = total[kLosses];
-}
-
-// Called by every thread of a block that has written its sums: the scene's last block (in
-// finishing order; the sums are taken in block order, so the bits do not depend on which) books
-// the scene, and the batch's last booked scene moves the clock. A guard of this step's forces
-// does not stop the booking of the forces it was raised on: guards of earlier phases do.
-template <class T>
-__device__ __forceinline__ void book_if_last(const DeviceState<T>& s, int force_block, unsigned long long seq,
-                                             double dt, bool advance) {
-  __shared__ bool last;
-  __shared__ double total[kMaxFields];
-  const int scene = s.block_scene[force_block / s.lanes];
-  SceneRecord& rec = s.scenes_rec[scene];
-  __syncthreads();  // this block's sums are written
-  if (threadIdx.x == 0) {
-    if (s.phase_clock) atomicMax(&s.phase_clock[kClockStampForcesDone], global_ns());
-    __threadfence();  // ... and visible before it counts in
-    last = atomicAdd(&s.scene_blocks_done[scene], 1u) == static_cast<unsigned>(rec.block_count * s.lanes) - 1;
-  }
-  __syncthreads();
-  if (!last) return;
-  if (s.phase_clock && threadIdx.x == 0) s.phase_clock[kClockStampBookStart] = global_ns();
-  __threadfence();
-  if (!stopped(s.ctl, seq)) {
-    // Thread t sums blocks t, t + kBlock, ... for every field, then the block sums those.
-    const int fields = kSceneFields + 6 * rec.body_count;
-    const int first = rec.first_block * s.lanes, count = rec.block_count * s.lanes;
-    double mine[kMaxFields] = {};
-    for (int b = static_cast<int>(threadIdx.x); b < count; b += kBlock)
-      for (int q = 0; q < fields; ++q) mine[q] += __ldcg(&s.block_sums[static_cast<size_t>(first + b) * s.stride + q]);
-    write_block_sums([&](int q) { return mine[q]; }, fields, total);
-    book_scene(s, rec, total, dt);
-  }
-  if (threadIdx.x != 0) return;
-  s.scene_blocks_done[scene] = 0;
-  __threadfence();
-  if (atomicAdd(&s.ctl->books_done, 1u) != static_cast<unsigned>(s.scenes) - 1) return;
-  // The last scene: every block has read the clock, so it may move. It moves even after a
-  // guard tripped (nothing was booked): the phase sequence must keep growing, or the closing
-  // half-kick would rank before the guard and run on the offending forces.
-  s.ctl->books_done = 0;
-  s.ctl->rebuild = 0;
-  if (advance) ++s.ctl->steps;
-  ++s.ctl->frame;
-  ++s.ctl->evaluations;
-  if (s.phase_clock) s.phase_clock[kClockStampBookEnd] = global_ns();
-  __threadfence();
-}
 
 // Force block `force_block` (blocks * lanes of them): its particles' forces, accelerations and
 // sums, then the booking when it is its scene's last. Every thread of the block calls it.

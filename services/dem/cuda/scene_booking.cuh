@@ -1,0 +1,145 @@
+// The booking that closes a step: the last block of a scene to finish its forces sums the
+// scene's blocks in a fixed order and books it (losses, wall work, wrench); the last scene to be
+// booked moves the clock. A small scene's step waits on this, one block's chain of L2 round
+// trips, so the loads it needs are issued together and the fences it does not need are left
+// out (the phase clock put it at 7.4 µs of a 23 µs step at 10^3 grains, docs/PERFORMANCE.md).
+#pragma once
+
+#include "dem/cuda/block_sums.cuh"
+#include "dem/cuda/phase_clock.cuh"
+#include "dem/cuda/step_guards.cuh"
+
+namespace pdsim::cuda {
+
+// What thread t of the booking block reads besides the block sums, loaded before the sums so
+// that all of these loads are in flight at once. Thread 6 b + q books component q of body b's
+// wrench; threads t < kLosses book loss t; thread 0 the wall work.
+struct BookingInputs {
+  double row[3] = {};         // row q % 3 of body b's rotation (body -> world)
+  double speed = 0;           // component q of the body's (velocity, omega), world
+  double impulse = 0, end = 0;  // the component's trapezoid impulse so far, and its last value
+  double loss = 0;            // rec.losses[t]
+  double wall_work = 0, wall_power = 0;  // thread 0
+};
+
+template <class T>
+__device__ __forceinline__ BookingInputs load_booking_inputs(const DeviceState<T>& s, const SceneRecord& rec) {
+  BookingInputs in;
+  const int t = static_cast<int>(threadIdx.x);
+  if (t < 6 * rec.body_count) {
+    const int b = t / 6, q = t % 6;
+    const StepFrame<T>& f = s.frames[static_cast<size_t>(s.ctl->frame) * s.bodies + rec.first_body + b];
+    for (int k = 0; k < 3; ++k) in.row[k] = f.rotation.m[q % 3][k];
+    const V3d& rate = q < 3 ? f.velocity : f.omega;
+    in.speed = q % 3 == 0 ? rate.x : q % 3 == 1 ? rate.y : rate.z;
+    in.impulse = s.body_impulse[rec.first_body * 6 + t];
+    in.end = s.body_end[rec.first_body * 6 + t];
+  }
+  if (t < kLosses) in.loss = rec.losses[t];
+  if (t == 0) in.wall_work = rec.wall_work, in.wall_power = rec.wall_power;
+  return in;
+}
+
+// Books one step of a scene from its block totals. Every thread of the block calls it: thread
+// 6 b + q turns component q of body b's wrench to the world frame and carries its trapezoid
+// impulse; thread 0 then sums the wall power (bodies and terms in the serial order).
+template <class T>
+__device__ __forceinline__ void book_scene(const DeviceState<T>& s, SceneRecord& rec, const double* total,
+                                           const BookingInputs& in, double dt) {
+  __shared__ double world[6 * kMaxBodiesPerScene];  // body b: force (world) then moment
+  __shared__ double speed[6 * kMaxBodiesPerScene];  // body b: velocity then omega
+  const int t = static_cast<int>(threadIdx.x), bodies = rec.body_count;
+  if (t < 6 * bodies) {
+    const double* w = total + kSceneFields + 6 * (t / 6) + (t % 6 < 3 ? 0 : 3);
+    const double now = in.row[0] * w[0] + in.row[1] * w[1] + in.row[2] * w[2];  // Mat3d::apply's row
+    world[t] = now;
+    speed[t] = in.speed;
+    const int k = rec.first_body * 6 + t;
+    s.body_impulse[k] = in.impulse + 0.5 * dt * (in.end + now);
+    s.body_end[k] = now;
+  }
+  if (t < kLosses) rec.losses[t] = in.loss + total[t];
+  __syncthreads();
+  if (t != 0) return;
+  double power = 0;
+  for (int b = 0; b < bodies; ++b) {
+    const double* f = world + 6 * b;
+    const double* v = speed + 6 * b;
+    // The walls push the particles with -w; they move with V and spin with omega (dot's order).
+    power -= (f[0] * v[0] + f[1] * v[1] + f[2] * v[2]) + (f[3] * v[3] + f[4] * v[4] + f[5] * v[5]);
+  }
+  rec.wall_work = in.wall_work + 0.5 * dt * (in.wall_power + power);
+  rec.wall_power = power;
+  rec.elastic = total[kLosses];
+}
+
+// The scene's totals from its blocks' sums, block order fixed (thread t sums blocks t,
+// t + kBlock, ..., then the block tree). A one-body scene's kOwnFields loads per block are
+// unrolled so they are issued together; a run-time field count keeps them one after another.
+template <class T>
+__device__ __forceinline__ void sum_scene_blocks(const DeviceState<T>& s, const SceneRecord& rec, double* total) {
+  const int first = rec.first_block * s.lanes, count = rec.block_count * s.lanes;
+  if (rec.body_count == 1) {  // uniform
+    double v[kTransposed] = {};
+#pragma unroll 1  // one block's loads in flight at a time: more would raise the kernel's registers
+    for (int b = static_cast<int>(threadIdx.x); b < count; b += kBlock) {
+      const double* sums = s.block_sums + static_cast<size_t>(first + b) * s.stride;
+#pragma unroll
+      for (int q = 0; q < kOwnFields; ++q) v[q] += __ldcg(sums + q);
+    }
+    write_block_sums_one_body(v, kOwnFields, total);
+    return;
+  }
+  const int fields = kSceneFields + 6 * rec.body_count;
+  double mine[kMaxFields] = {};
+  for (int b = static_cast<int>(threadIdx.x); b < count; b += kBlock)
+    for (int q = 0; q < fields; ++q) mine[q] += __ldcg(&s.block_sums[static_cast<size_t>(first + b) * s.stride + q]);
+  write_block_sums([&](int q) { return mine[q]; }, fields, total);
+}
+
+// Called by every thread of a block that has written its sums: the scene's last block (in
+// finishing order; the sums are taken in block order, so the bits do not depend on which) books
+// the scene, and the batch's last booked scene moves the clock. A guard of this step's forces
+// does not stop the booking of the forces it was raised on: guards of earlier phases do.
+// No fence follows the clock's move: nothing in this phase reads it (every force block read the
+// step's sequence before it counted in), and the kernel's end or the grid barrier publishes it.
+template <class T>
+__device__ __forceinline__ void book_if_last(const DeviceState<T>& s, int force_block, unsigned long long seq,
+                                             double dt, bool advance) {
+  __shared__ bool last;
+  __shared__ double total[kMaxFields];
+  const int scene = s.block_scene[force_block / s.lanes];
+  SceneRecord& rec = s.scenes_rec[scene];
+  __syncthreads();  // this block's sums are written
+  if (threadIdx.x == 0) {
+    if (s.phase_clock) atomicMax(&s.phase_clock[kClockStampForcesDone], global_ns());
+    __threadfence();  // ... and visible before it counts in
+    last = atomicAdd(&s.scene_blocks_done[scene], 1u) == static_cast<unsigned>(rec.block_count * s.lanes) - 1;
+  }
+  __syncthreads();
+  if (!last) return;
+  if (s.phase_clock && threadIdx.x == 0) s.phase_clock[kClockStampBookStart] = global_ns();
+  __threadfence();
+  if (!stopped(s.ctl, seq)) {
+    const BookingInputs in = load_booking_inputs(s, rec);
+    sum_scene_blocks(s, rec, total);
+    book_scene(s, rec, total, in, dt);
+  }
+  if (threadIdx.x != 0) return;
+  s.scene_blocks_done[scene] = 0;
+  if (s.scenes > 1) {  // uniform; the only scene is the last without counting
+    __threadfence();
+    if (atomicAdd(&s.ctl->books_done, 1u) != static_cast<unsigned>(s.scenes) - 1) return;
+    s.ctl->books_done = 0;
+  }
+  // The last scene: every block has read the clock, so it may move. It moves even after a
+  // guard tripped (nothing was booked): the phase sequence must keep growing, or the closing
+  // half-kick would rank before the guard and run on the offending forces.
+  s.ctl->rebuild = 0;
+  if (advance) ++s.ctl->steps;
+  ++s.ctl->frame;
+  ++s.ctl->evaluations;
+  if (s.phase_clock) s.phase_clock[kClockStampBookEnd] = global_ns();
+}
+
+}  // namespace pdsim::cuda
