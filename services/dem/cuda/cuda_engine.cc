@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "dem/core/guard_report.h"
 #include "dem/cpu/cell_grid.h"
 #include "dem/scene/scene_io.h"
+#include "dem/cuda/phase_clock.cuh"
 #include "dem/cuda/step_kernels.cuh"
 
 namespace pdsim::cuda {
@@ -34,14 +36,20 @@ int force_lanes(int n, bool history) {
   return n <= 4096 ? 8 : n <= 32768 ? 2 : 1;
 }
 
+// A benchmark switch PDSIM_CUDA_...: 0 or 1, or unset for `unset`; any other value is refused
+// with what each setting does.
+bool env_switch(const char* name, bool unset, const char* off, const char* on) {
+  const char* env = std::getenv(name);
+  if (!env) return unset;
+  if (std::string(env) == "0" || std::string(env) == "1") return std::string(env) == "1";
+  throw SceneError(strf("%s=%s: must be 0 (%s) or 1 (%s); unset it to let the backend choose", name, env,
+                        off, on));
+}
+
 // Small scenes run as one cooperative kernel per piece when their force blocks fit on the card
 // at once (docs/PERFORMANCE.md); PDSIM_CUDA_PERSISTENT=0 keeps them on graphs, for benchmarks.
 bool use_persistent() {
-  const char* env = std::getenv("PDSIM_CUDA_PERSISTENT");
-  if (!env || std::string(env) == "1") return true;
-  if (std::string(env) == "0") return false;
-  throw SceneError(strf("PDSIM_CUDA_PERSISTENT=%s: must be 0 (CUDA graphs only) or 1 (a persistent "
-                        "kernel where the scene fits); unset it to let the backend choose", env));
+  return env_switch("PDSIM_CUDA_PERSISTENT", true, "CUDA graphs only", "a persistent kernel where the scene fits");
 }
 
 int padded(int count) { return std::max(1, (count + kBlock - 1) / kBlock) * kBlock; }
@@ -65,6 +73,32 @@ int neighbour_capacity(double r_max, double r_min, double skin) {
   return std::max(16, (static_cast<int>(std::ceil(bound)) + 5) / 4 * 4);
 }
 
+// PDSIM_CUDA_GENERIC_LAWS=1 runs the one force kernel that reads the contact laws at run time
+// instead of the kernel compiled for the scene's laws (contact_laws.cuh), for benchmarks.
+bool generic_laws_wanted() {
+  return env_switch("PDSIM_CUDA_GENERIC_LAWS", false, "kernels compiled for the scene's contact laws",
+                    "one kernel for all laws");
+}
+
+// PDSIM_CUDA_PHASE_CLOCK=1: the persistent kernel stamps its phases and the engine prints their
+// split per step when it closes (benchmarks; docs/PERFORMANCE.md).
+bool phase_clock_wanted() {
+  return env_switch("PDSIM_CUDA_PHASE_CLOCK", false, "unclocked", "print the persistent kernel's split of a step by phase");
+}
+
+// The clock's sums per step, one line on stderr.
+void print_phase_clock(const std::vector<unsigned long long>& c) {
+  const double steps = static_cast<double>(std::max<unsigned long long>(1, c[kClockSteps]));
+  const auto us = [&](int slot) { return 1e-3 * static_cast<double>(c[static_cast<size_t>(slot)]) / steps; };
+  const double rebuilds = static_cast<double>(c[kClockRebuilds]);
+  std::fprintf(stderr,
+               "pdsim cuda phase clock: %llu steps in %llu launches; us per step: drift %.2f, rebuild "
+               "%.2f (%.1f%% of steps), forces %.2f, handoff %.2f, booking %.2f, tail %.2f; in kernels "
+               "%.2f\n",
+               c[kClockSteps], c[kClockLaunches], us(kClockDrift), us(kClockRebuild), 100 * rebuilds / steps,
+               us(kClockForces), us(kClockHandoff), us(kClockBooking), us(kClockTail), us(kClockKernel));
+}
+
 }  // namespace
 
 template <class T>
@@ -79,6 +113,10 @@ CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups)
 
 template <class T>
 CudaEngine<T>::~CudaEngine() {
+  std::vector<unsigned long long> clock(kClockSlots);
+  if (phase_clock_.size() > 0 && cudaMemcpy(clock.data(), phase_clock_.get(), phase_clock_.bytes(),
+                                            cudaMemcpyDeviceToHost) == cudaSuccess && clock[kClockSteps] > 0)
+    print_phase_clock(clock);
   for (auto& g : graphs_) cudaGraphExecDestroy(g.second);
   if (stream_) cudaStreamDestroy(stream_);
 }
@@ -153,6 +191,7 @@ void CudaEngine<T>::build_layout() {
   state_.bodies = bodies;
   state_.n_materials = materials;
   state_.config = s0.table.config();
+  state_.generic_laws = generic_laws_wanted();
   state_.rotation = s0.needs_rotation;
   state_.history = s0.needs_history;
   state_.lanes = force_lanes(n_, state_.history);
@@ -171,6 +210,10 @@ void CudaEngine<T>::build_layout() {
   state_.cell_cap = cell_capacity(std::max(widest, 2 * r_min), r_min);
   state_.nbr_cap = neighbour_capacity(r_max, r_min, state_.skin);
   state_.stride = kSceneFields + 6 * kMaxBodiesPerScene;
+  int device = 0, sms = 0;
+  check(cudaGetDevice(&device), "finding the device");
+  check(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device), "counting the SMs");
+  state_.rebuild_blocks = 4 * std::max(1, sms);
   // Host image of the whole batch, padding (cavity -1) after each scene's particles.
   ParticleArrays<T>& p = initial_;
   for (const SceneSlot& slot : slots_) {
@@ -200,8 +243,9 @@ void CudaEngine<T>::allocate() {
   const size_t n = static_cast<size_t>(n_);
   size_t total = 0;
   const auto take = [&](auto& buffer, size_t count) { buffer.resize(count); total += buffer.bytes(); };
-  for (auto* b : {&x_, &v_, &w_, &a_, &wdot_, &v_pred_, &w_pred_}) take(*b, n);
-  for (auto* b : {&radius_, &mass_, &inv_mass_, &inv_inertia_}) take(*b, n);
+  take(balls_, n);
+  for (auto* b : {&v_, &w_, &a_, &wdot_, &v_pred_, &w_pred_}) take(*b, n);
+  for (auto* b : {&mass_, &inv_mass_, &inv_inertia_}) take(*b, n);
   for (auto* b : {&material_, &cavity_, &id_}) take(*b, n);
   if (state_.history)
     for (int q = 0; q < 2; ++q) {
@@ -224,9 +268,11 @@ void CudaEngine<T>::allocate() {
   take(scenes_rec_, slots_.size());
   take(scene_blocks_done_, slots_.size());
   take(control_, 1);
+  if (phase_clock_wanted()) take(phase_clock_, kClockSlots);
   for (int q = 0; q < 2; ++q) { take(sort_keys_[q], n); take(sort_order_[q], n); }
   take(sort_temp_, cell_sort_temp_bytes(n_));
-  const size_t widest = state_.history ? kHistory * sizeof(V3<T>) : sizeof(V3d);
+  // The widest array permuted by a re-sort: the history's slots, or a ball, or the double reference.
+  const size_t widest = std::max({state_.history ? kHistory * sizeof(V3<T>) : 0, sizeof(Ball<T>), sizeof(V3d)});
   take(scratch_, n * widest);
   device_bytes_ = total;
   d_laws_.resize(laws_.size());
@@ -253,8 +299,8 @@ void CudaEngine<T>::upload_initial() {
   d_grids_.upload(grids_);
   d_block_scene_.upload(block_scene_);
   const ParticleArrays<T>& p = initial_;
-  x_.upload(p.x); v_.upload(p.v); w_.upload(p.w);
-  radius_.upload(p.radius); mass_.upload(p.mass); inv_mass_.upload(p.inv_mass);
+  balls_.upload(to_balls(p.x, p.radius)); v_.upload(p.v); w_.upload(p.w);
+  mass_.upload(p.mass); inv_mass_.upload(p.inv_mass);
   inv_inertia_.upload(p.inv_inertia);
   material_.upload(p.material); cavity_.upload(p.cavity); id_.upload(p.id);
   std::vector<SceneRecord> rec(slots_.size(), SceneRecord{});
@@ -271,9 +317,9 @@ void CudaEngine<T>::upload_initial() {
   control_.upload(std::vector<Control>{c});
 
   DeviceState<T>& s = state_;
-  s.x = x_.get(); s.v = v_.get(); s.w = w_.get(); s.a = a_.get(); s.wdot = wdot_.get();
+  s.ball = balls_.get(); s.v = v_.get(); s.w = w_.get(); s.a = a_.get(); s.wdot = wdot_.get();
   s.v_pred = v_pred_.get(); s.w_pred = w_pred_.get();
-  s.radius = radius_.get(); s.mass = mass_.get(); s.inv_mass = inv_mass_.get();
+  s.mass = mass_.get(); s.inv_mass = inv_mass_.get();
   s.inv_inertia = inv_inertia_.get();
   s.material = material_.get(); s.cavity = cavity_.get(); s.id = id_.get();
   for (int q = 0; q < 2; ++q) {
@@ -293,6 +339,10 @@ void CudaEngine<T>::upload_initial() {
   s.scenes_rec = scenes_rec_.get(); s.scene_blocks_done = scene_blocks_done_.get();
   s.body_end = body_end_.get(); s.body_impulse = body_impulse_.get();
   s.guard = guard_.get(); s.ctl = control_.get();
+  if (phase_clock_.size() > 0) {
+    phase_clock_.upload(std::vector<unsigned long long>(kClockSlots, 0));
+    s.phase_clock = phase_clock_.get();
+  }
   d_state_.resize(1);
   s.self = d_state_.get();
   d_state_.upload(std::vector<DeviceState<T>>{s});

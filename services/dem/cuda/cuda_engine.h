@@ -88,8 +88,9 @@ class CudaEngine {
   ParticleArrays<T> initial_;  // the whole batch, storage order, padding included
 
   // Device buffers.
-  DeviceBuffer<V3<T>> x_, v_, w_, a_, wdot_, v_pred_, w_pred_;
-  DeviceBuffer<T> radius_, mass_, inv_mass_, inv_inertia_;
+  DeviceBuffer<Ball<T>> balls_;
+  DeviceBuffer<V3<T>> v_, w_, a_, wdot_, v_pred_, w_pred_;
+  DeviceBuffer<T> mass_, inv_mass_, inv_inertia_;
   DeviceBuffer<int> material_, cavity_, id_;
   DeviceBuffer<int> partner_[2], contacts_[2];
   DeviceBuffer<V3<T>> spring_[2];
@@ -109,6 +110,7 @@ class CudaEngine {
   DeviceBuffer<unsigned> scene_blocks_done_;
   DeviceBuffer<GuardRecord> guard_;
   DeviceBuffer<Control> control_;
+  DeviceBuffer<unsigned long long> phase_clock_;  // empty unless PDSIM_CUDA_PHASE_CLOCK=1
   DeviceBuffer<DeviceState<T>> d_state_;  // state_ itself, for kernels that take it by pointer
   DeviceBuffer<unsigned long long> sort_keys_[2];
   DeviceBuffer<int> sort_order_[2];

@@ -4,7 +4,9 @@
 // reduction blocks, so a block's sums belong to one scene.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "dem/core/grid_geometry.h"
 #include "dem/physics/contact.h"
@@ -24,6 +26,32 @@ constexpr unsigned long long kNoGuard = ~0ull;
 // Kernel phases: a guard recorded in an earlier phase stops every later kernel, so the state
 // stays at the offending step. Sequence = 8 * completed steps + phase.
 enum Phase : int { kPhaseKick = 0, kPhaseDrift = 1, kPhaseForces = 2, kPhaseBook = 3 };
+
+// A particle's centre and radius, aligned so that one vector load fetches both: the force
+// kernel gathers every listed neighbour's, one 16-byte load in float instead of four of 4 bytes.
+template <class T>
+struct alignas(4 * sizeof(T)) Ball {
+  V3<T> x;  // m, body frame
+  T r;      // m
+};
+
+// The host's separate arrays as balls and back (uploads, downloads, checkpoints).
+template <class T>
+std::vector<Ball<T>> to_balls(const std::vector<V3<T>>& x, const std::vector<T>& r) {
+  std::vector<Ball<T>> out(x.size());
+  for (size_t i = 0; i < x.size(); ++i) out[i] = Ball<T>{x[i], r[i]};
+  return out;
+}
+
+template <class T>
+void from_balls(const std::vector<Ball<T>>& balls, std::vector<V3<T>>* x, std::vector<T>* r) {
+  x->resize(balls.size());
+  r->resize(balls.size());
+  for (size_t i = 0; i < balls.size(); ++i) {
+    (*x)[i] = balls[i].x;
+    (*r)[i] = balls[i].r;
+  }
+}
 
 struct GuardRecord {
   int kind;      // a GuardKind
@@ -62,13 +90,15 @@ template <class T>
 struct DeviceState {
   int n = 0, blocks = 0, scenes = 0, bodies = 0, n_materials = 0;
   ContactConfig config;
+  bool generic_laws = false;  // host side: launch the kernels that read `config` at run time
   bool rotation = false, history = false;
   // Threads per particle in the force kernel (1, 2, 4 or 8; 1 with Mindlin
   // history, whose slots are filled in contact order). The force grid has blocks * lanes blocks.
   int lanes = 1;
   // particles, storage order; cavity < 0 marks padding
-  V3<T> *x, *v, *w, *a, *wdot, *v_pred, *w_pred;
-  T *radius, *mass, *inv_mass, *inv_inertia;
+  Ball<T>* ball;
+  V3<T> *v, *w, *a, *wdot, *v_pred, *w_pred;
+  T *mass, *inv_mass, *inv_inertia;
   int *material, *cavity, *id;
   // Mindlin history, double-buffered by evaluation parity; partner: particle id or -1 - surface
   int* partner[2];
@@ -83,6 +113,7 @@ struct DeviceState {
   const CavityGrid* grids;
   // grid (fixed capacity per cell) and full Verlet list (column-major: nbr[k * n + i])
   int cells = 0, cell_cap = 0, nbr_cap = 0;
+  int rebuild_blocks = 1;  // grid cap of the graph path's rebuild kernels (4 per SM)
   int *cell_count, *cell_slots, *nbr, *nbr_count;
   V3d* x_ref;             // positions at the last list build
   double half_skin2 = 0;  // (skin / 2)^2
@@ -99,6 +130,7 @@ struct DeviceState {
   double* body_impulse;   // [body * 6]: their time integral over the current interval
   GuardRecord* guard;     // per particle, written only on a hit
   Control* ctl;
+  unsigned long long* phase_clock = nullptr;  // kClockSlots sums and stamps (phase_clock.cuh), or null
   // This state's copy in device memory. Kernels whose device functions keep a reference to the
   // state take it from there: a reference to a kernel parameter would make every thread copy
   // the whole state (about 0.5 KB) to its local memory first.

@@ -1,21 +1,34 @@
-// The force kernel of the graph path: one block per force block (force_phases.cuh).
+// The force kernel of the graph path: one block per force block (force_phases.cuh), compiled
+// once per set of contact laws (contact_laws.cuh).
 #include "dem/cuda/force_phases.cuh"
 #include "dem/cuda/step_kernels.cuh"
 
 namespace pdsim::cuda {
 namespace {
 
+// Force blocks per SM that ptxas must leave registers for (65536 / (256 b) each). Float: 3, so
+// 80 registers. ncu at 10^6 grains (LSD + Coulomb) found the kernel at 108 registers, 2 blocks
+// (25% occupancy), its warps waiting on L1/L2 loads; at 3 blocks (12 B of spills) it took 161 us,
+// not 197 (H100, docs/PERFORMANCE.md). Mindlin's float kernels spill 100-136 B at 3: not timed.
+// Double is left to ptxas (125-186 registers; not timed).
 template <class T>
-__global__ void __launch_bounds__(kBlock) forces_kernel(const DeviceState<T>* __restrict__ s, T dt,
+constexpr int kForceBlocksPerSm = 1;
+template <>
+constexpr int kForceBlocksPerSm<float> = 3;
+
+template <class T, class Laws>
+__global__ void __launch_bounds__(kBlock, kForceBlocksPerSm<T>) forces_kernel(const DeviceState<T>* __restrict__ s, T dt,
                                                         double book_dt, bool advance) {
-  forces_block(*s, static_cast<int>(blockIdx.x), dt, book_dt, advance);
+  forces_block<T, Laws>(*s, static_cast<int>(blockIdx.x), dt, book_dt, advance);
 }
 
 }  // namespace
 
 template <class T>
 void launch_forces(const DeviceState<T>& s, T dt, double book_dt, bool advance, cudaStream_t st) {
-  forces_kernel<T><<<s.blocks * s.lanes, kBlock, 0, st>>>(s.self, dt, book_dt, advance);
+  with_laws(s.config, s.generic_laws, [&](auto laws) {
+    forces_kernel<T, decltype(laws)><<<s.blocks * s.lanes, kBlock, 0, st>>>(s.self, dt, book_dt, advance);
+  });
 }
 
 template void launch_forces<float>(const DeviceState<float>&, float, double, bool, cudaStream_t);

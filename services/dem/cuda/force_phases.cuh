@@ -11,11 +11,14 @@
 
 #include <climits>
 
+#include "dem/cuda/ball.cuh"
+#include "dem/cuda/block_sums.cuh"
+#include "dem/cuda/contact_laws.cuh"
+#include "dem/cuda/scene_booking.cuh"
 #include "dem/cuda/step_guards.cuh"
 
 namespace pdsim::cuda {
 
-constexpr int kOwnFields = kSceneFields + 6;  // losses, elastic, then this particle's wall F, M
 constexpr int kNeighbourOrder = 1 << 16;     // guard order: walls first, then list entries
 
 template <class T>
@@ -29,12 +32,14 @@ __device__ __forceinline__ V3<T> group_sum(V3<T> v, int lanes) {
   return V3<T>{group_sum(v.x, lanes), group_sum(v.y, lanes), group_sum(v.z, lanes)};
 }
 
-template <class T>
+template <class T, class Laws>
 struct ParticleWork {
   const DeviceState<T>& s;
   int i, lane, lanes, cur, nxt, count = 0;
   unsigned long long seq;
-  double acc[kOwnFields] = {};
+  // This particle's share of the sums, in the step's precision (a few terms each; the block sums
+  // are double): float fields take half the registers of double ones.
+  T acc[kOwnFields] = {};
   V3<T> f{}, tq{};
   // The first guard this lane hit, in the CPU's order (walls, then list entries); the group's
   // earliest is recorded, so the report does not depend on how the list was split.
@@ -76,7 +81,7 @@ struct ParticleWork {
     return &s.spring[nxt][base + count++];
   }
 
-  __device__ __forceinline__ void book(const ContactResult<T>& r, const V3<T>* slot, double share) {
+  __device__ __forceinline__ void book(const ContactResult<T>& r, const V3<T>* slot, T share) {
     if (slot) s.spring_energy[nxt][slot - s.spring[nxt]] = r.spring;
     acc[0] += share * r.loss_normal;
     acc[1] += share * r.loss_tangential;
@@ -88,8 +93,9 @@ struct ParticleWork {
 
   __device__ __forceinline__ void walls(T dt) {
     const int c = s.cavity[i];
-    const V3<T> xi = s.x[i];
-    const T ri = s.radius[i];
+    const Ball<T> bi = load_ball(&s.ball[i]);
+    const V3<T> xi = bi.x;
+    const T ri = bi.r;
     V3<T> fw{}, tw{};
     for (int w = s.cav_first_surface[c]; w < s.cav_first_surface[c] + s.cav_surface_count[c]; ++w) {
       order = w - s.cav_first_surface[c];
@@ -105,10 +111,10 @@ struct ParticleWork {
       const ContactMotion<T> m{s.v_pred[i], s.w_pred[i], V3<T>{}, s.v[i], s.w[i], V3<T>{}};
       const PairLaw<T>& law = s.laws[s.material[i] * s.n_materials + s.cav_wall_material[c]];
       V3<T>* slot = history_slot(-1 - w);
-      const ContactResult<T> r = evaluate_contact(s.config, law, g, m, slot, dt);
+      const ContactResult<T> r = evaluate_contact(Laws::config(s.config), law, g, m, slot, dt);
       fw += r.force;
       tw += r.torque;
-      book(r, slot, 1.0);
+      book(r, slot, T(1));
     }
     f += fw;
     tq += tw;
@@ -119,14 +125,16 @@ struct ParticleWork {
   }
 
   __device__ __forceinline__ void particles(T dt) {
-    const V3<T> xi = s.x[i];
-    const T ri = s.radius[i];
+    const Ball<T> bi = load_ball(&s.ball[i]);
+    const V3<T> xi = bi.x;
+    const T ri = bi.r;
     const T overlap_limit = s.cav_overlap_limit[s.cavity[i]];
     for (int k = lane; k < s.nbr_count[i]; k += lanes) {
       order = kNeighbourOrder + k;
       const int j = s.nbr[k * s.n + i];
-      const V3<T> d = xi - s.x[j];
-      const T rj = s.radius[j];
+      const Ball<T> bj = load_ball(&s.ball[j]);
+      const V3<T> d = xi - bj.x;
+      const T rj = bj.r;
       const T reach = ri + rj;
       const T dist2 = norm2(d);
       if (dist2 >= reach * reach || dist2 <= T(0)) continue;
@@ -144,10 +152,10 @@ struct ParticleWork {
                                s.v[i] - s.v[j], s.w[i], s.w[j]};
       const PairLaw<T>& law = s.laws[s.material[i] * s.n_materials + s.material[j]];
       V3<T>* slot = history_slot(s.id[j]);
-      const ContactResult<T> r = evaluate_contact(s.config, law, g, m, slot, dt);
+      const ContactResult<T> r = evaluate_contact(Laws::config(s.config), law, g, m, slot, dt);
       f += r.force;
       tq += r.torque;
-      book(r, slot, 0.5);
+      book(r, slot, T(0.5));
     }
   }
 
@@ -159,122 +167,21 @@ struct ParticleWork {
       const int partner = s.partner[cur][base + k];
       bool kept = false;
       for (int q = 0; q < count && !kept; ++q) kept = s.partner[nxt][base + q] == partner;
-      if (!kept) acc[2] += (partner >= 0 ? 0.5 : 1.0) * static_cast<double>(s.spring_energy[cur][base + k]);
+      if (!kept) acc[2] += (partner >= 0 ? T(0.5) : T(1)) * s.spring_energy[cur][base + k];
     }
     s.contacts[nxt][i] = count;
   }
 
   __device__ __forceinline__ void accelerations() {
     const FrameAcceleration<T>& fr = s.frames[s.ctl->frame * s.bodies + s.cav_body[s.cavity[i]]].accel;
-    s.a[i] = f * s.inv_mass[i] + frame_acceleration(fr, s.x[i], s.v_pred[i]);
+    s.a[i] = f * s.inv_mass[i] + frame_acceleration(fr, s.ball[i].x, s.v_pred[i]);
     if (s.rotation) s.wdot[i] = tq * s.inv_inertia[i] + frame_spin_acceleration(fr, s.w_pred[i]);
   }
 };
 
-// Sums every thread's fields [0, count) over the block in a fixed tree (warp shuffles, then the
-// warps in order) and writes field q's total to out[q]. All fields share one barrier (and one
-// more before returning, so the shared array can be reused).
-template <class Value>
-__device__ __forceinline__ void write_block_sums(Value value, int count, double* out) {
-  __shared__ double warp_sums[kBlock / 32][kMaxFields];
-  const int warp = threadIdx.x / 32, lane = threadIdx.x % 32;
-#pragma unroll  // fixed field indices keep a thread's fields in registers, not local memory
-  for (int q = 0; q < kMaxFields; ++q) {
-    if (q >= count) break;
-    double v = value(q);
-    for (int off = 16; off > 0; off /= 2) v += __shfl_down_sync(0xffffffffu, v, off);
-    if (lane == 0) warp_sums[warp][q] = v;
-  }
-  __syncthreads();
-  if (static_cast<int>(threadIdx.x) < count) {
-    double total = 0;
-    for (int w = 0; w < kBlock / 32; ++w) total += warp_sums[w][threadIdx.x];
-    out[threadIdx.x] = total;
-  }
-  __syncthreads();  // warp_sums is free again (a persistent block sums several times)
-}
-
-// Books one step of a scene from its block totals. Every thread of the block calls it: thread
-// 6 b + q turns component q of body b's wrench to the world frame and carries its trapezoid
-// impulse, so the 6 loads and stores of each body do not wait on one another; thread 0 then
-// sums the wall power (bodies and terms in the serial order) and books energies and losses.
-template <class T>
-__device__ __forceinline__ void book_scene(const DeviceState<T>& s, SceneRecord& rec, const double* total, double dt) {
-  __shared__ double world[6 * kMaxBodiesPerScene];  // body b: force (world) then moment
-  const int t = static_cast<int>(threadIdx.x), bodies = rec.body_count;
-  const StepFrame<T>* frames = s.frames + static_cast<size_t>(s.ctl->frame) * s.bodies + rec.first_body;
-  if (t < 6 * bodies) {
-    const int b = t / 6, q = t % 6, row = q % 3;
-    const double* w = total + kSceneFields + 6 * b + (q < 3 ? 0 : 3);
-    const double (&m)[3][3] = frames[b].rotation.m;
-    const double now = m[row][0] * w[0] + m[row][1] * w[1] + m[row][2] * w[2];  // Mat3d::apply's row
-    world[t] = now;
-    const int k = (rec.first_body + b) * 6 + q;
-    s.body_impulse[k] += 0.5 * dt * (s.body_end[k] + now);
-    s.body_end[k] = now;
-  }
-  __syncthreads();
-  if (t != 0) return;
-  double power = 0;
-  for (int b = 0; b < bodies; ++b) {
-    const V3d force{world[6 * b], world[6 * b + 1], world[6 * b + 2]};
-    const V3d moment{world[6 * b + 3], world[6 * b + 4], world[6 * b + 5]};
-    // The walls push the particles with -w; they move with V and spin with omega.
-    power -= dot(force, frames[b].velocity) + dot(moment, frames[b].omega);
-  }
-  rec.wall_work += 0.5 * dt * (rec.wall_power + power);
-  rec.wall_power = power;
-  for (int k = 0; k < kLosses; ++k) rec.losses[k] += total[k];
-  rec.elastic = total[kLosses];
-}
-
-// Called by every thread of a block that has written its sums: the scene's last block (in
-// finishing order; the sums are taken in block order, so the bits do not depend on which) books
-// the scene, and the batch's last booked scene moves the clock. A guard of this step's forces
-// does not stop the booking of the forces it was raised on: guards of earlier phases do.
-template <class T>
-__device__ __forceinline__ void book_if_last(const DeviceState<T>& s, int force_block, unsigned long long seq,
-                                             double dt, bool advance) {
-  __shared__ bool last;
-  __shared__ double total[kMaxFields];
-  const int scene = s.block_scene[force_block / s.lanes];
-  SceneRecord& rec = s.scenes_rec[scene];
-  __syncthreads();  // this block's sums are written
-  if (threadIdx.x == 0) {
-    __threadfence();  // ... and visible before it counts in
-    last = atomicAdd(&s.scene_blocks_done[scene], 1u) == static_cast<unsigned>(rec.block_count * s.lanes) - 1;
-  }
-  __syncthreads();
-  if (!last) return;
-  __threadfence();
-  if (!stopped(s.ctl, seq)) {
-    // Thread t sums blocks t, t + kBlock, ... for every field, then the block sums those.
-    const int fields = kSceneFields + 6 * rec.body_count;
-    const int first = rec.first_block * s.lanes, count = rec.block_count * s.lanes;
-    double mine[kMaxFields] = {};
-    for (int b = static_cast<int>(threadIdx.x); b < count; b += kBlock)
-      for (int q = 0; q < fields; ++q) mine[q] += __ldcg(&s.block_sums[static_cast<size_t>(first + b) * s.stride + q]);
-    write_block_sums([&](int q) { return mine[q]; }, fields, total);
-    book_scene(s, rec, total, dt);
-  }
-  if (threadIdx.x != 0) return;
-  s.scene_blocks_done[scene] = 0;
-  __threadfence();
-  if (atomicAdd(&s.ctl->books_done, 1u) != static_cast<unsigned>(s.scenes) - 1) return;
-  // The last scene: every block has read the clock, so it may move. It moves even after a
-  // guard tripped (nothing was booked): the phase sequence must keep growing, or the closing
-  // half-kick would rank before the guard and run on the offending forces.
-  s.ctl->books_done = 0;
-  s.ctl->rebuild = 0;
-  if (advance) ++s.ctl->steps;
-  ++s.ctl->frame;
-  ++s.ctl->evaluations;
-  __threadfence();
-}
-
 // Force block `force_block` (blocks * lanes of them): its particles' forces, accelerations and
 // sums, then the booking when it is its scene's last. Every thread of the block calls it.
-template <class T>
+template <class T, class Laws>
 __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_block, T dt, double book_dt,
                                              bool advance) {
   const unsigned long long seq = sequence(s.ctl, kPhaseForces);
@@ -282,7 +189,7 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
     const int lanes = s.lanes, particle_block = force_block / lanes;
     const int i = particle_block * kBlock + (force_block % lanes) * (kBlock / lanes) + threadIdx.x / lanes;
     const int parity = s.ctl->evaluations & 1;
-    ParticleWork<T> p{s, i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
+    ParticleWork<T, Laws> p{s, i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
     const bool live = s.cavity[i] >= 0;  // i < n: the grid covers the padded storage exactly
     if (live) {
       if (p.lane == 0) p.walls(dt);
@@ -296,12 +203,18 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
     }
     if (live) body = s.cav_local_body[s.cavity[i]];
     const SceneRecord& rec = s.scenes_rec[s.block_scene[particle_block]];
-    const auto value = [&](int field) {
-      if (field < kSceneFields) return p.acc[field];
-      return (field - kSceneFields) / 6 == body ? p.acc[kSceneFields + (field - kSceneFields) % 6] : 0.0;
-    };
-    write_block_sums(value, kSceneFields + 6 * rec.body_count,
-                     s.block_sums + static_cast<size_t>(force_block) * s.stride);
+    double* out = s.block_sums + static_cast<size_t>(force_block) * s.stride;
+    if (rec.body_count == 1) {  // uniform: a block belongs to one scene
+      T v[kTransposed] = {};
+      for (int q = 0; q < kOwnFields; ++q) v[q] = p.acc[q];
+      write_block_sums_one_body(v, kOwnFields, out);
+    } else {
+      const auto value = [&](int field) {
+        if (field < kSceneFields) return static_cast<double>(p.acc[field]);
+        return (field - kSceneFields) / 6 == body ? static_cast<double>(p.acc[kSceneFields + (field - kSceneFields) % 6]) : 0.0;
+      };
+      write_block_sums(value, kSceneFields + 6 * rec.body_count, out);
+    }
   }
   book_if_last(s, force_block, seq, book_dt, advance);
 }
