@@ -55,10 +55,13 @@ while getopts "o:n:r:h" opt; do
 done
 command -v liggghts > /dev/null || { echo "liggghts is not on PATH (Debian: apt-get install liggghts)" >&2; exit 2; }
 
-if [ ! -f "$BUILD/build.ninja" ]; then
-  cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release > /dev/null
+# A CPU benchmark: no CUDA code to compile, even where nvcc is found (the GPU machine). Ninja
+# where it is installed, else make (the GPU machine has no Ninja).
+if [ ! -f "$BUILD/CMakeCache.txt" ]; then
+  generator=$(command -v ninja > /dev/null && echo Ninja || echo "Unix Makefiles")
+  cmake -S "$ROOT" -B "$BUILD" -G "$generator" -DCMAKE_BUILD_TYPE=Release -DPDSIM_CUDA=OFF > /dev/null
 fi
-ninja -C "$BUILD" pdsim-bench-cpu > /dev/null
+cmake --build "$BUILD" -j "$(nproc)" --target pdsim-bench-cpu > /dev/null
 BENCH="$BUILD/bench/pdsim-bench-cpu"
 mkdir -p "$OUT/beds"
 export PDSIM_BENCH_BED_DIR="$OUT/beds"

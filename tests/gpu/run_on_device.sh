@@ -1,7 +1,9 @@
 #!/bin/bash
 # Everything the GPU machine checks, in one call from the repo root:
 #   bash tests/gpu/run_on_device.sh [OUT] [tests|bench|all]
-# (PDSIM_PROFILE_SIZES="10000 1000000" adds the per-kernel split of bench/profile_cuda.sh)
+# (PDSIM_PROFILE_SIZES="10000 1000000" adds the per-kernel split of bench/profile_cuda.sh;
+#  PDSIM_LIGGGHTS_BUNDLE=FILE, an archive from bench/liggghts_bundle.sh carried along, adds
+#  bench/run_cpu_vs_liggghts.sh on this host, for the CUDA / LIGGGHTS ratios)
 # builds for sm_90, runs every test labelled gpu (the validation suite on CUDA, restart and
 # determinism on CUDA, CPU-vs-CUDA parity) and the CUDA benchmarks, naming the card in OUT/.
 set -uo pipefail
@@ -28,4 +30,9 @@ if [ "$what" != tests ]; then
 fi
 if [ -n "${PDSIM_PROFILE_SIZES:-}" ]; then
   timeout ${PDSIM_PROFILE_BUDGET:-120} bash bench/profile_cuda.sh "$out/profile" $PDSIM_PROFILE_SIZES
+fi
+if [ -n "${PDSIM_LIGGGHTS_BUNDLE:-}" ]; then
+  tar -xJf "$PDSIM_LIGGGHTS_BUNDLE" -C / --skip-old-files || { echo "liggghts bundle: could not unpack"; exit 1; }
+  OMPI_MCA_plm_rsh_agent=cat timeout ${PDSIM_LIGGGHTS_BUDGET:-300} bash bench/run_cpu_vs_liggghts.sh \
+    -n "${PDSIM_LIGGGHTS_SIZES:-1000 10000}" -r 1 -o "$out/liggghts" 2>&1 | tail -8
 fi
