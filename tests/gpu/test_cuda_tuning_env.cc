@@ -1,6 +1,7 @@
 // The CUDA backend's tuning variables (PDSIM_CUDA_LANES, PDSIM_CUDA_PERSISTENT,
-// PDSIM_CUDA_GENERIC_LAWS, PDSIM_CUDA_PHASE_CLOCK): a bad value is refused with the variable, the value and the fix; the
-// phase clock, when on, prints one split line covering exactly the steps the persistent kernel ran.
+// PDSIM_CUDA_GENERIC_LAWS, PDSIM_CUDA_BOOK_ASIDE, PDSIM_CUDA_PHASE_CLOCK): a bad value is refused
+// with the variable, the value and the fix; the phase clock, when on, prints one split line
+// covering exactly the steps the persistent kernel ran; booking aside changes no bit.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include "dem/core/motion.h"
 #include "dem/core/solver.h"
 #include "dem/scene/scene_io.h"
+#include "unit/colliding_scene.h"
 
 namespace pdsim {
 namespace {
@@ -27,7 +29,9 @@ class TuningEnv : public ::testing::Test {
     scene_ = load_scene_file(PDSIM_SOURCE_DIR "/scenarios/pmb-cylinder.pbtxt");
   }
   void TearDown() override {
-    for (const char* v : {"PDSIM_CUDA_LANES", "PDSIM_CUDA_PERSISTENT", "PDSIM_CUDA_GENERIC_LAWS", "PDSIM_CUDA_PHASE_CLOCK"}) unsetenv(v);
+    for (const char* v : {"PDSIM_CUDA_LANES", "PDSIM_CUDA_PERSISTENT", "PDSIM_CUDA_GENERIC_LAWS",
+                          "PDSIM_CUDA_BOOK_ASIDE", "PDSIM_CUDA_PHASE_CLOCK"})
+      unsetenv(v);
   }
   // The message creating a CUDA solver fails with, or "" when it is created.
   std::string refusal() {
@@ -53,6 +57,9 @@ TEST_F(TuningEnv, BadValuesNameTheVariableTheValueAndTheFix) {
   setenv("PDSIM_CUDA_GENERIC_LAWS", "2", 1);
   EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_GENERIC_LAWS=2: must be 0 (kernels compiled for the scene's contact laws) or 1"));
   unsetenv("PDSIM_CUDA_GENERIC_LAWS");
+  setenv("PDSIM_CUDA_BOOK_ASIDE", "-1", 1);
+  EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_BOOK_ASIDE=-1: must be 0 (the last force block books each step) or 1 (a block of its own books each step during the next)"));
+  unsetenv("PDSIM_CUDA_BOOK_ASIDE");
   setenv("PDSIM_CUDA_PHASE_CLOCK", "on", 1);
   EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_PHASE_CLOCK=on: must be 0 (unclocked) or 1 (print the persistent kernel's split"));
 }
@@ -69,6 +76,30 @@ TEST_F(TuningEnv, PhaseClockCoversTheStepsRun) {
   }
   const std::string log = ::testing::internal::GetCapturedStderr();
   EXPECT_TRUE(Holds(log, "pdsim cuda phase clock: 250 steps in 3 launches; us per step: drift "));
+}
+
+// 250 steps of the PMB cylinder (one scene of 1000 grains: the persistent kernel, 3 launches),
+// as intervals of 50 steps, so that bookings fall in every position of a launch.
+test::RunResult run_cylinder(const Scene& scene) {
+  SolverOptions o;
+  o.backend = Backend::kCuda;
+  auto solver = ParticleSolver::create(scene, o);
+  const PrescribedMotion motion(scene);
+  test::RunResult r;
+  for (int i = 0; i < 5; ++i) r.intervals.push_back(solver->advance(50 * solver->dt(), motion));
+  r.end = solver->snapshot();
+  r.ledger = solver->ledger(motion).SerializeAsString();
+  return r;
+}
+
+// The booking block sums the same block sums in the same order as the last force block would:
+// the ledger and the interval wrenches must keep every bit, and so must the particles.
+TEST_F(TuningEnv, BookingAsideKeepsEveryBit) {
+  setenv("PDSIM_CUDA_BOOK_ASIDE", "0", 1);
+  const test::RunResult last = run_cylinder(scene_);
+  setenv("PDSIM_CUDA_BOOK_ASIDE", "1", 1);
+  const test::RunResult aside = run_cylinder(scene_);
+  test::expect_identical(aside, last, "booked aside vs in the last force block");
 }
 
 }  // namespace

@@ -80,6 +80,13 @@ bool generic_laws_wanted() {
                     "one kernel for all laws");
 }
 
+// PDSIM_CUDA_BOOK_ASIDE=0 books a one-scene persistent step in its last force block, on the
+// critical path, instead of in a block of its own during the next step (benchmarks).
+bool book_aside_wanted() {
+  return env_switch("PDSIM_CUDA_BOOK_ASIDE", true, "the last force block books each step",
+                    "a block of its own books each step during the next");
+}
+
 // PDSIM_CUDA_PHASE_CLOCK=1: the persistent kernel stamps its phases and the engine prints their
 // split per step when it closes (benchmarks; docs/PERFORMANCE.md).
 bool phase_clock_wanted() {
@@ -94,9 +101,10 @@ void print_phase_clock(const std::vector<unsigned long long>& c) {
   std::fprintf(stderr,
                "pdsim cuda phase clock: %llu steps in %llu launches; us per step: drift %.2f, rebuild "
                "%.2f (%.1f%% of steps), forces %.2f, handoff %.2f, booking %.2f, tail %.2f; in kernels "
-               "%.2f\n",
+               "%.2f; booked aside %.2f\n",
                c[kClockSteps], c[kClockLaunches], us(kClockDrift), us(kClockRebuild), 100 * rebuilds / steps,
-               us(kClockForces), us(kClockHandoff), us(kClockBooking), us(kClockTail), us(kClockKernel));
+               us(kClockForces), us(kClockHandoff), us(kClockBooking), us(kClockTail), us(kClockKernel),
+               us(kClockAside));
 }
 
 }  // namespace
@@ -192,6 +200,7 @@ void CudaEngine<T>::build_layout() {
   state_.n_materials = materials;
   state_.config = s0.table.config();
   state_.generic_laws = generic_laws_wanted();
+  state_.book_aside = book_aside_wanted();
   state_.rotation = s0.needs_rotation;
   state_.history = s0.needs_history;
   state_.lanes = force_lanes(n_, state_.history);
@@ -262,7 +271,7 @@ void CudaEngine<T>::allocate() {
   take(guard_, n);
   frames_capacity_ = kPieceSteps;
   take(frames_, static_cast<size_t>(frames_capacity_) * state_.bodies);
-  take(block_sums_, static_cast<size_t>(state_.blocks) * state_.lanes * state_.stride);
+  take(block_sums_, 2 * static_cast<size_t>(state_.blocks) * state_.lanes * state_.stride);  // two halves
   take(body_end_, static_cast<size_t>(state_.bodies) * 6);
   take(body_impulse_, static_cast<size_t>(state_.bodies) * 6);
   take(scenes_rec_, slots_.size());

@@ -91,6 +91,7 @@ struct DeviceState {
   int n = 0, blocks = 0, scenes = 0, bodies = 0, n_materials = 0;
   ContactConfig config;
   bool generic_laws = false;  // host side: launch the kernels that read `config` at run time
+  bool book_aside = true;     // host side: book a one-scene persistent step during the next one
   bool rotation = false, history = false;
   // Threads per particle in the force kernel (1, 2, 4 or 8; 1 with Mindlin
   // history, whose slots are filled in contact order). The force grid has blocks * lanes blocks.
@@ -121,7 +122,9 @@ struct DeviceState {
   // frames of the steps of the current piece: [frame * bodies + body]
   const StepFrame<T>* frames;
   // reductions, in a fixed order
-  double* block_sums;     // [force block * stride + field], blocks * lanes force blocks
+  // [(half * blocks * lanes + force block) * stride + field]: two halves, by the parity of the
+  // step within a launch, so that a step's sums can be booked while the next step writes its own
+  double* block_sums;
   int stride = 0;         // kSceneFields + 6 * kMaxBodiesPerScene
   const int* block_scene;
   SceneRecord* scenes_rec;

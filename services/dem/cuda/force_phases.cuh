@@ -180,10 +180,12 @@ struct ParticleWork {
 };
 
 // Force block `force_block` (blocks * lanes of them): its particles' forces, accelerations and
-// sums, then the booking when it is its scene's last. Every thread of the block calls it.
+// sums (into half `half` of the block sums), then, when it is its scene's last, the clock's move
+// and, unless the step is booked aside (`book` false), the booking. Every thread of the block
+// calls it.
 template <class T, class Laws>
 __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_block, T dt, double book_dt,
-                                             bool advance) {
+                                             bool advance, int half, bool book) {
   const unsigned long long seq = sequence(s.ctl, kPhaseForces);
   if (!stopped(s.ctl, seq)) {  // uniform: earlier phases wrote the key
     const int lanes = s.lanes, particle_block = force_block / lanes;
@@ -203,7 +205,7 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
     }
     if (live) body = s.cav_local_body[s.cavity[i]];
     const SceneRecord& rec = s.scenes_rec[s.block_scene[particle_block]];
-    double* out = s.block_sums + static_cast<size_t>(force_block) * s.stride;
+    double* out = block_sums_half(s, half) + static_cast<size_t>(force_block) * s.stride;  // here: no register held across the forces
     if (rec.body_count == 1) {  // uniform: a block belongs to one scene
       T v[kTransposed] = {};
       for (int q = 0; q < kOwnFields; ++q) v[q] = p.acc[q];
@@ -216,7 +218,7 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
       write_block_sums(value, kSceneFields + 6 * rec.body_count, out);
     }
   }
-  book_if_last(s, force_block, seq, book_dt, advance);
+  book_if_last(s, force_block, seq, book_dt, advance, half, book);
 }
 
 }  // namespace pdsim::cuda

@@ -52,28 +52,56 @@ __device__ __forceinline__ void add_step_phases(unsigned long long* clock, bool 
   c[kClockStampForcesDone] = 0;
 }
 
+// A step to book aside: its guard sequence, its bodies' frame and the half its sums went to,
+// read when it began (the clock moves when its last force block is done).
+struct StepToBook {
+  unsigned long long seq;
+  int frame, half;
+};
+
+// The booking block books `step`, timing itself on the phase clock (it is that slot's only writer).
+template <class T>
+__device__ __forceinline__ void book_aside(const DeviceState<T>& s, const StepToBook& step, double book_dt) {
+  const unsigned long long start = s.phase_clock ? global_ns() : 0;
+  book_scene_step(s, 0, block_sums_half(s, step.half), step.frame, step.seq, book_dt);
+  if (s.phase_clock && threadIdx.x == 0) s.phase_clock[kClockAside] += global_ns() - start;
+}
+
+// With one block more than force blocks (a one-scene launch, persistent_grid), that last block
+// books each step while the others run the next: the booking, one block's chain of L2 round
+// trips, leaves the critical path. The force blocks write their sums to alternate halves, so
+// step q's are read while step q + 1's are written.
 template <class T, class Laws>
 __global__ void __launch_bounds__(kBlock, 2) persistent_steps_kernel(const DeviceState<T>* __restrict__ state, T dt,
                                                                   double book_dt, int steps) {
   const DeviceState<T>& s = *state;  // not the parameter itself (DeviceState::self says why)
   cg::grid_group grid = cg::this_grid();
+  const int force_blocks = s.blocks * s.lanes;
+  const bool aside = static_cast<int>(gridDim.x) > force_blocks;  // uniform
+  const bool booker = static_cast<int>(blockIdx.x) == force_blocks;
   // Block 0's thread 0 keeps the phase clock, when there is one (benchmarks only).
   unsigned long long* clock = blockIdx.x == 0 && threadIdx.x == 0 ? s.phase_clock : nullptr;
   const unsigned long long launched = clock ? global_ns() : 0;
+  // [q & 1]: step q as the booking block found it when the step began. In shared memory, not
+  // registers: every block runs this loop, and registers held across the forces would spill.
+  __shared__ StepToBook to_book[2];
   for (int q = 0; q < steps; ++q) {
     const unsigned long long start = clock ? global_ns() : 0;
+    if (booker && threadIdx.x == 0) to_book[q & 1] = StepToBook{sequence(s.ctl, kPhaseForces), s.ctl->frame, q & 1};
     grid_stride(s.n, [&](int i) { drift_particle(s, i, dt, q > 0); });
     grid.sync();
     const unsigned long long drifted = clock ? global_ns() : 0;
     const bool stale = s.ctl->rebuild;  // uniform: read after the barrier
     if (stale) rebuild_phases(s, grid);
     const unsigned long long listed = clock ? global_ns() : 0;
+    if (booker && q > 0) book_aside(s, to_book[(q - 1) & 1], book_dt);  // the barriers since published it
     // Whole blocks per force block (their sums need every thread of the block).
-    for (int b = static_cast<int>(blockIdx.x); b < s.blocks * s.lanes; b += static_cast<int>(gridDim.x))
-      forces_block<T, Laws>(s, b, dt, book_dt, true);
+    for (int b = static_cast<int>(blockIdx.x); b < force_blocks; b += static_cast<int>(gridDim.x))
+      forces_block<T, Laws>(s, b, dt, book_dt, true, aside ? q & 1 : 0, !aside);
     grid.sync();
     if (clock) add_step_phases(clock, stale, start, drifted, listed, global_ns());
   }
+  if (booker && steps > 0) book_aside(s, to_book[(steps - 1) & 1], book_dt);
   grid_stride(s.n, [&](int i) { kick_particle(s, i, T(0.5) * dt); });
   if (clock) {
     clock[kClockKernel] += global_ns() - launched;
@@ -93,8 +121,9 @@ int persistent_grid(const DeviceState<T>& s) {
                                                         kBlock, 0),
           "sizing the persistent kernel");
   });
-  const int force_blocks = s.blocks * s.lanes;
-  return force_blocks <= per_sm * sms ? force_blocks : 0;
+  const int force_blocks = s.blocks * s.lanes, fit = per_sm * sms;
+  if (s.book_aside && s.scenes == 1 && force_blocks + 1 <= fit) return force_blocks + 1;  // a booking block
+  return force_blocks <= fit ? force_blocks : 0;
 }
 
 template <class T>

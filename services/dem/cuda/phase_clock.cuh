@@ -15,10 +15,11 @@ enum PhaseClockSlot : int {
   kClockRebuilds,      // how many steps rebuilt
   kClockForces,        // -> the last force block done with its particles
   kClockHandoff,       // -> the scene's last block knows it is last (fence, atomic)
-  kClockBooking,       // -> the booking and the clock's move done
+  kClockBooking,       // -> the booking and the clock's move done (booked aside: the move only)
   kClockTail,          // -> after the step's closing barrier
   kClockKernel,        // first stamp -> last stamp of each launch (whole pieces)
   kClockLaunches,      // launches clocked
+  kClockAside,         // the booking block's bookings, off the critical path (persistent_kernel.cu)
   kClockStampForcesDone = 12,  // max over force blocks of their finishing time
   kClockStampBookStart,        // when the last block began the booking
   kClockStampBookEnd,          // when it had moved the clock

@@ -3,6 +3,8 @@
 // booked moves the clock. A small scene's step waits on this, one block's chain of L2 round
 // trips, so the loads it needs are issued together and the fences it does not need are left
 // out (the phase clock put it at 7.4 µs of a 23 µs step at 10^3 grains, docs/PERFORMANCE.md).
+// A one-scene persistent launch books aside instead: the last force block only moves the clock,
+// and a block of its own books the step during the next (persistent_kernel.cu).
 #pragma once
 
 #include "dem/cuda/block_sums.cuh"
@@ -22,13 +24,20 @@ struct BookingInputs {
   double wall_work = 0, wall_power = 0;  // thread 0
 };
 
+// Half `half` of the block sums (DeviceState::block_sums).
 template <class T>
-__device__ __forceinline__ BookingInputs load_booking_inputs(const DeviceState<T>& s, const SceneRecord& rec) {
+__device__ __forceinline__ double* block_sums_half(const DeviceState<T>& s, int half) {
+  return s.block_sums + static_cast<size_t>(half) * s.blocks * s.lanes * s.stride;
+}
+
+template <class T>
+__device__ __forceinline__ BookingInputs load_booking_inputs(const DeviceState<T>& s, const SceneRecord& rec,
+                                                             int frame) {
   BookingInputs in;
   const int t = static_cast<int>(threadIdx.x);
   if (t < 6 * rec.body_count) {
     const int b = t / 6, q = t % 6;
-    const StepFrame<T>& f = s.frames[static_cast<size_t>(s.ctl->frame) * s.bodies + rec.first_body + b];
+    const StepFrame<T>& f = s.frames[static_cast<size_t>(frame) * s.bodies + rec.first_body + b];
     for (int k = 0; k < 3; ++k) in.row[k] = f.rotation.m[q % 3][k];
     const V3d& rate = q < 3 ? f.velocity : f.omega;
     in.speed = q % 3 == 0 ? rate.x : q % 3 == 1 ? rate.y : rate.z;
@@ -73,19 +82,21 @@ __device__ __forceinline__ void book_scene(const DeviceState<T>& s, SceneRecord&
   rec.elastic = total[kLosses];
 }
 
-// The scene's totals from its blocks' sums, block order fixed (thread t sums blocks t,
-// t + kBlock, ..., then the block tree). A one-body scene's kOwnFields loads per block are
-// unrolled so they are issued together; a run-time field count keeps them one after another.
+// The scene's totals from its blocks' sums in `sums` (one half), block order fixed (thread t
+// sums blocks t, t + kBlock, ..., then the block tree). A one-body scene's kOwnFields loads per
+// block are unrolled so they are issued together; a run-time field count keeps them one after
+// another.
 template <class T>
-__device__ __forceinline__ void sum_scene_blocks(const DeviceState<T>& s, const SceneRecord& rec, double* total) {
+__device__ __forceinline__ void sum_scene_blocks(const DeviceState<T>& s, const SceneRecord& rec, const double* sums,
+                                                 double* total) {
   const int first = rec.first_block * s.lanes, count = rec.block_count * s.lanes;
   if (rec.body_count == 1) {  // uniform
     double v[kTransposed] = {};
 #pragma unroll 1  // one block's loads in flight at a time: more would raise the kernel's registers
     for (int b = static_cast<int>(threadIdx.x); b < count; b += kBlock) {
-      const double* sums = s.block_sums + static_cast<size_t>(first + b) * s.stride;
+      const double* block = sums + static_cast<size_t>(first + b) * s.stride;
 #pragma unroll
-      for (int q = 0; q < kOwnFields; ++q) v[q] += __ldcg(sums + q);
+      for (int q = 0; q < kOwnFields; ++q) v[q] += __ldcg(block + q);
     }
     write_block_sums_one_body(v, kOwnFields, total);
     return;
@@ -93,23 +104,48 @@ __device__ __forceinline__ void sum_scene_blocks(const DeviceState<T>& s, const 
   const int fields = kSceneFields + 6 * rec.body_count;
   double mine[kMaxFields] = {};
   for (int b = static_cast<int>(threadIdx.x); b < count; b += kBlock)
-    for (int q = 0; q < fields; ++q) mine[q] += __ldcg(&s.block_sums[static_cast<size_t>(first + b) * s.stride + q]);
+    for (int q = 0; q < fields; ++q) mine[q] += __ldcg(&sums[static_cast<size_t>(first + b) * s.stride + q]);
   write_block_sums([&](int q) { return mine[q]; }, fields, total);
+}
+
+// Books step `seq` of scene `scene` from its blocks' sums in `sums`, the bodies at `frame`.
+// Every thread of the block calls it. A guard of this step's forces does not stop the booking
+// of the forces it was raised on: guards of earlier phases do.
+template <class T>
+__device__ __forceinline__ void book_scene_step(const DeviceState<T>& s, int scene, const double* sums, int frame,
+                                                unsigned long long seq, double dt) {
+  __shared__ double total[kMaxFields];
+  SceneRecord& rec = s.scenes_rec[scene];
+  if (stopped(s.ctl, seq)) return;  // uniform
+  const BookingInputs in = load_booking_inputs(s, rec, frame);
+  sum_scene_blocks(s, rec, sums, total);
+  book_scene(s, rec, total, in, dt);
+}
+
+// The step's end on the clock: the next step's frame, history parity and sequence. It moves even
+// after a guard tripped (nothing was booked): the phase sequence must keep growing, or the
+// closing half-kick would rank before the guard and run on the offending forces.
+template <class T>
+__device__ __forceinline__ void move_clock(const DeviceState<T>& s, bool advance) {
+  s.ctl->rebuild = 0;
+  if (advance) ++s.ctl->steps;
+  ++s.ctl->frame;
+  ++s.ctl->evaluations;
+  if (s.phase_clock) s.phase_clock[kClockStampBookEnd] = global_ns();
 }
 
 // Called by every thread of a block that has written its sums: the scene's last block (in
 // finishing order; the sums are taken in block order, so the bits do not depend on which) books
-// the scene, and the batch's last booked scene moves the clock. A guard of this step's forces
-// does not stop the booking of the forces it was raised on: guards of earlier phases do.
-// No fence follows the clock's move: nothing in this phase reads it (every force block read the
-// step's sequence before it counted in), and the kernel's end or the grid barrier publishes it.
+// the scene, unless the step is booked aside (`book` false), and the batch's last scene moves
+// the clock. No fence follows the clock's move: nothing in this phase reads it (every force
+// block read the step's sequence before it counted in), and the kernel's end or the grid
+// barrier publishes it.
 template <class T>
 __device__ __forceinline__ void book_if_last(const DeviceState<T>& s, int force_block, unsigned long long seq,
-                                             double dt, bool advance) {
+                                             double dt, bool advance, int half, bool book) {
   __shared__ bool last;
-  __shared__ double total[kMaxFields];
   const int scene = s.block_scene[force_block / s.lanes];
-  SceneRecord& rec = s.scenes_rec[scene];
+  const SceneRecord& rec = s.scenes_rec[scene];
   __syncthreads();  // this block's sums are written
   if (threadIdx.x == 0) {
     if (s.phase_clock) atomicMax(&s.phase_clock[kClockStampForcesDone], global_ns());
@@ -119,11 +155,9 @@ __device__ __forceinline__ void book_if_last(const DeviceState<T>& s, int force_
   __syncthreads();
   if (!last) return;
   if (s.phase_clock && threadIdx.x == 0) s.phase_clock[kClockStampBookStart] = global_ns();
-  __threadfence();
-  if (!stopped(s.ctl, seq)) {
-    const BookingInputs in = load_booking_inputs(s, rec);
-    sum_scene_blocks(s, rec, total);
-    book_scene(s, rec, total, in, dt);
+  if (book) {
+    __threadfence();  // the other blocks' sums, counted in above, are read next
+    book_scene_step(s, scene, block_sums_half(s, half), s.ctl->frame, seq, dt);
   }
   if (threadIdx.x != 0) return;
   s.scene_blocks_done[scene] = 0;
@@ -132,14 +166,7 @@ __device__ __forceinline__ void book_if_last(const DeviceState<T>& s, int force_
     if (atomicAdd(&s.ctl->books_done, 1u) != static_cast<unsigned>(s.scenes) - 1) return;
     s.ctl->books_done = 0;
   }
-  // The last scene: every block has read the clock, so it may move. It moves even after a
-  // guard tripped (nothing was booked): the phase sequence must keep growing, or the closing
-  // half-kick would rank before the guard and run on the offending forces.
-  s.ctl->rebuild = 0;
-  if (advance) ++s.ctl->steps;
-  ++s.ctl->frame;
-  ++s.ctl->evaluations;
-  if (s.phase_clock) s.phase_clock[kClockStampBookEnd] = global_ns();
+  move_clock(s, advance);
 }
 
 }  // namespace pdsim::cuda
