@@ -92,13 +92,28 @@ test::RunResult run_cylinder(const Scene& scene) {
   return r;
 }
 
+// The phase clock's "booked aside" figure, µs per step, from the line a closing solver prints.
+double booked_aside(const std::string& log) {
+  const std::string key = "booked aside ";
+  const size_t at = log.rfind(key);
+  return at == std::string::npos ? -1 : std::stod(log.substr(at + key.size()));
+}
+
 // The booking block sums the same block sums in the same order as the last force block would:
-// the ledger and the interval wrenches must keep every bit, and so must the particles.
+// the ledger and the interval wrenches must keep every bit, and so must the particles. The
+// phase clock shows that the booking block did the booking in one run and not in the other.
 TEST_F(TuningEnv, BookingAsideKeepsEveryBit) {
+  setenv("PDSIM_CUDA_PHASE_CLOCK", "1", 1);
   setenv("PDSIM_CUDA_BOOK_ASIDE", "0", 1);
+  ::testing::internal::CaptureStderr();
   const test::RunResult last = run_cylinder(scene_);
+  const std::string last_log = ::testing::internal::GetCapturedStderr();
   setenv("PDSIM_CUDA_BOOK_ASIDE", "1", 1);
+  ::testing::internal::CaptureStderr();
   const test::RunResult aside = run_cylinder(scene_);
+  const std::string aside_log = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(booked_aside(last_log), 0.0) << last_log;
+  EXPECT_GT(booked_aside(aside_log), 0.0) << aside_log;
   test::expect_identical(aside, last, "booked aside vs in the last force block");
 }
 
