@@ -19,7 +19,7 @@ constexpr int kForceBlocksPerSm<float> = 3;
 template <class T, class Laws>
 __global__ void __launch_bounds__(kBlock, kForceBlocksPerSm<T>) forces_kernel(const DeviceState<T>* __restrict__ s, T dt,
                                                         double book_dt, bool advance) {
-  forces_block<T, Laws>(*s, static_cast<int>(blockIdx.x), dt, book_dt, advance, 0, true);
+  forces_block<T, Laws, false>(*s, static_cast<int>(blockIdx.x), dt, book_dt, advance, 0, true);
 }
 
 }  // namespace

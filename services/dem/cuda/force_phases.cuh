@@ -32,6 +32,44 @@ __device__ __forceinline__ V3<T> group_sum(V3<T> v, int lanes) {
   return V3<T>{group_sum(v.x, lanes), group_sum(v.y, lanes), group_sum(v.z, lanes)};
 }
 
+// Entry k of particle i's neighbour list (k = first, first + lanes, ...): its index and ball.
+// Most entries are not in contact, so an entry is two dependent loads and a compare. Running
+// ahead, the loads are issued before they are needed (the ball one entry ahead, the index two),
+// at the cost of 6 registers held across the loop.
+template <class T, bool kRunAhead>
+struct ListReader;
+
+template <class T>
+struct ListReader<T, false> {
+  const DeviceState<T>& s;
+  int i;
+  __device__ ListReader(const DeviceState<T>& state, int particle, int, int, int) : s(state), i(particle) {}
+  __device__ __forceinline__ void next(int k, int& j, Ball<T>& b) {
+    j = s.nbr[k * s.n + i];
+    b = load_ball(&s.ball[j]);
+  }
+};
+
+template <class T>
+struct ListReader<T, true> {
+  const DeviceState<T>& s;
+  int i, lanes, listed, j_ahead = 0, j_after = 0;
+  Ball<T> b_ahead{};
+  __device__ ListReader(const DeviceState<T>& state, int particle, int first, int lane_count, int count)
+      : s(state), i(particle), lanes(lane_count), listed(count) {
+    if (first < listed) j_ahead = s.nbr[first * s.n + i];
+    if (first + lanes < listed) j_after = s.nbr[(first + lanes) * s.n + i];
+    if (first < listed) b_ahead = load_ball(&s.ball[j_ahead]);
+  }
+  __device__ __forceinline__ void next(int k, int& j, Ball<T>& b) {
+    j = j_ahead;
+    b = b_ahead;
+    j_ahead = j_after;
+    if (k + lanes < listed) b_ahead = load_ball(&s.ball[j_ahead]);
+    if (k + 2 * lanes < listed) j_after = s.nbr[(k + 2 * lanes) * s.n + i];
+  }
+};
+
 template <class T, class Laws>
 struct ParticleWork {
   const DeviceState<T>& s;
@@ -124,15 +162,19 @@ struct ParticleWork {
     acc[9] -= moment.x; acc[10] -= moment.y; acc[11] -= moment.z;
   }
 
+  template <bool kRunAhead>
   __device__ __forceinline__ void particles(T dt) {
     const Ball<T> bi = load_ball(&s.ball[i]);
     const V3<T> xi = bi.x;
     const T ri = bi.r;
     const T overlap_limit = s.cav_overlap_limit[s.cavity[i]];
-    for (int k = lane; k < s.nbr_count[i]; k += lanes) {
+    const int listed = s.nbr_count[i];
+    ListReader<T, kRunAhead> list(s, i, lane, lanes, listed);
+    for (int k = lane; k < listed; k += lanes) {
       order = kNeighbourOrder + k;
-      const int j = s.nbr[k * s.n + i];
-      const Ball<T> bj = load_ball(&s.ball[j]);
+      int j;
+      Ball<T> bj;
+      list.next(k, j, bj);
       const V3<T> d = xi - bj.x;
       const T rj = bj.r;
       const T reach = ri + rj;
@@ -182,8 +224,8 @@ struct ParticleWork {
 // Force block `force_block` (blocks * lanes of them): its particles' forces, accelerations and
 // sums (into half `half` of the block sums), then, when it is its scene's last, the clock's move
 // and, unless the step is booked aside (`book` false), the booking. Every thread of the block
-// calls it.
-template <class T, class Laws>
+// calls it. kRunAhead: the neighbour list read ahead (ListReader), where registers allow.
+template <class T, class Laws, bool kRunAhead>
 __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_block, T dt, double book_dt,
                                              bool advance, int half, bool book) {
   const unsigned long long seq = sequence(s.ctl, kPhaseForces);
@@ -195,7 +237,7 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
     const bool live = s.cavity[i] >= 0;  // i < n: the grid covers the padded storage exactly
     if (live) {
       if (p.lane == 0) p.walls(dt);
-      p.particles(dt);
+      p.template particles<kRunAhead>(dt);
     }
     p.settle_group();
     int body = -1;

@@ -97,7 +97,7 @@ __global__ void __launch_bounds__(kBlock, 2) persistent_steps_kernel(const Devic
     if (booker && q > 0) book_aside(s, to_book[(q - 1) & 1], book_dt);  // the barriers since published it
     // Whole blocks per force block (their sums need every thread of the block).
     for (int b = static_cast<int>(blockIdx.x); b < force_blocks; b += static_cast<int>(gridDim.x))
-      forces_block<T, Laws>(s, b, dt, book_dt, true, aside ? q & 1 : 0, !aside);
+      forces_block<T, Laws, true>(s, b, dt, book_dt, true, aside ? q & 1 : 0, !aside);
     grid.sync();
     if (clock) add_step_phases(clock, stale, start, drifted, listed, global_ns());
   }
