@@ -17,7 +17,8 @@ expr=${3:?usage: cuda_variant.sh NAME FILE.cu SED_EXPRESSION}
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 src=$root/services/dem/cuda/$file
 [ -f "$src" ] || { echo "cuda_variant: no $src (FILE.cu is one of services/dem/cuda/*.cu)" >&2; exit 2; }
-build=${PDSIM_VARIANT_BUILD:-$root/build-variant}  # or another configured sm_90 make build
+build=$(realpath -m "${PDSIM_VARIANT_BUILD:-$root/build-variant}")  # or another configured sm_90 make build
+# (absolute: the compile command below runs in another directory)
 [ -f "$build/CMakeCache.txt" ] || cmake -S "$root" -B "$build" -G "Unix Makefiles" -DCMAKE_BUILD_TYPE=Release \
   -DPDSIM_CUDA=ON -DCMAKE_CUDA_ARCHITECTURES=90 > /dev/null
 cmake --build "$build" -j "$(nproc)" --target pdsim-bench-cuda > /dev/null

@@ -2,7 +2,11 @@
 # CPU throughput of pdsim against LIGGGHTS 3.8 on the PMB cylinder scaled to N balls (issue 2).
 # The numbers go into docs/PERFORMANCE.md with the machine named; this is not a test.
 #
-#   bench/run_cpu_vs_liggghts.sh [-o OUT] [-n "1000 10000 100000"] [-r REPEATS]
+#   bench/run_cpu_vs_liggghts.sh [-o OUT] [-n "1000 10000 100000"] [-r REPEATS] [-b BENCH]
+#
+# -b names a pdsim-bench-cpu built elsewhere (the GPU host: built here and carried, so no build
+# there spends its device time); without it the script builds one in build-bench. Beds already
+# in OUT/beds are used as they are.
 #
 # Scene: scenarios/pmb-cylinder.pbtxt scaled to N (bench/pmb_cylinder_scaled.h): LSD k_n 1e5,
 # e 0.6, history-free COULOMB (gamma_t 2.0, mu 0.3), 15 Hz / 9 mm, dt = 1.6632569898374998e-06,
@@ -45,11 +49,13 @@ BUILD="$ROOT/build-bench"
 OUT="$BUILD/bench-cpu-vs-liggghts"
 SIZES="1000 10000 100000"
 REPEATS=""
-while getopts "o:n:r:h" opt; do
+PREBUILT=""
+while getopts "o:n:r:b:h" opt; do
   case "$opt" in
     o) OUT="$OPTARG" ;;
     n) SIZES="$OPTARG" ;;
     r) REPEATS="$OPTARG" ;;
+    b) PREBUILT="$OPTARG" ;;
     *) sed -n '2,/^set -euo/p' "$0" | sed '$d'; exit 2 ;;
   esac
 done
@@ -57,12 +63,17 @@ command -v liggghts > /dev/null || { echo "liggghts is not on PATH (Debian: apt-
 
 # A CPU benchmark: no CUDA code to compile, even where nvcc is found (the GPU machine). Ninja
 # where it is installed, else make (the GPU machine has no Ninja).
-if [ ! -f "$BUILD/CMakeCache.txt" ]; then
-  generator=$(command -v ninja > /dev/null && echo Ninja || echo "Unix Makefiles")
-  cmake -S "$ROOT" -B "$BUILD" -G "$generator" -DCMAKE_BUILD_TYPE=Release -DPDSIM_CUDA=OFF > /dev/null
+if [ -n "$PREBUILT" ]; then
+  [ -x "$PREBUILT" ] || { echo "run_cpu_vs_liggghts: -b $PREBUILT is not an executable pdsim-bench-cpu" >&2; exit 2; }
+  BENCH="$(cd "$(dirname "$PREBUILT")" && pwd)/$(basename "$PREBUILT")"
+else
+  if [ ! -f "$BUILD/CMakeCache.txt" ]; then
+    generator=$(command -v ninja > /dev/null && echo Ninja || echo "Unix Makefiles")
+    cmake -S "$ROOT" -B "$BUILD" -G "$generator" -DCMAKE_BUILD_TYPE=Release -DPDSIM_CUDA=OFF > /dev/null
+  fi
+  cmake --build "$BUILD" -j "$(nproc)" --target pdsim-bench-cpu > /dev/null
+  BENCH="$BUILD/bench/pdsim-bench-cpu"
 fi
-cmake --build "$BUILD" -j "$(nproc)" --target pdsim-bench-cpu > /dev/null
-BENCH="$BUILD/bench/pdsim-bench-cpu"
 mkdir -p "$OUT/beds"
 export PDSIM_BENCH_BED_DIR="$OUT/beds"
 PI=3.141592653589793
