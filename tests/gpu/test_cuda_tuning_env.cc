@@ -1,9 +1,11 @@
 // The CUDA backend's tuning variables (PDSIM_CUDA_LANES, PDSIM_CUDA_PERSISTENT,
 // PDSIM_CUDA_GENERIC_LAWS, PDSIM_CUDA_BOOK_ASIDE, PDSIM_CUDA_PHASE_CLOCK): a bad value is refused
 // with the variable, the value and the fix; the phase clock, when on, prints one split line
-// covering exactly the steps the persistent kernel ran; booking aside changes no bit.
+// covering exactly the steps the persistent kernel ran; booking aside changes no bit, and neither
+// does the persistent kernel at 3 blocks per SM against graphs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -115,6 +117,42 @@ TEST_F(TuningEnv, BookingAsideKeepsEveryBit) {
   EXPECT_EQ(booked_aside(last_log), 0.0) << last_log;
   EXPECT_GT(booked_aside(aside_log), 0.0) << aside_log;
   test::expect_identical(aside, last, "booked aside vs in the last force block");
+}
+
+// The PMB cylinder scaled to `particles` grains, as packed (no settling: the bits are compared,
+// not the physics).
+Scene scaled_cylinder(const Scene& base, int particles) {
+  Scene scene = base;
+  const double s = std::cbrt(particles / 1000.0);
+  Cavity* cav = scene.mutable_body(0)->mutable_cavity(0);
+  cav->mutable_cylinder()->set_radius(cav->cylinder().radius() * s);
+  cav->mutable_cylinder()->set_length(cav->cylinder().length() * s);
+  cav->mutable_cylinder()->mutable_center()->set_z(cav->cylinder().center().z() * s);
+  scene.mutable_particles(0)->set_count(particles);
+  scene.mutable_particles(0)->mutable_packing()->set_settle(false);
+  scene.set_precision(FLOAT);  // the wide kernel is float's only
+  return scene;
+}
+
+// 80 000 grains in float, one lane each: 313 force blocks and a booking block, too many for the kernel
+// at 2 blocks per SM on an H100 or H200 (132 SMs: 264), so it runs at 3 (396). Its steps must be
+// those of the graphs, bit for bit (the same device functions in the same order), and the clock
+// shows that this run, and not the graphs' run, was persistent.
+TEST_F(TuningEnv, PersistentAtThreeBlocksPerSmKeepsEveryBit) {
+  const Scene scene = scaled_cylinder(scene_, 80000);
+  setenv("PDSIM_CUDA_PHASE_CLOCK", "1", 1);
+  setenv("PDSIM_CUDA_PERSISTENT", "0", 1);
+  ::testing::internal::CaptureStderr();
+  const test::RunResult graphs = run_cylinder(scene);
+  const std::string graphs_log = ::testing::internal::GetCapturedStderr();
+  setenv("PDSIM_CUDA_PERSISTENT", "1", 1);
+  ::testing::internal::CaptureStderr();
+  const test::RunResult persistent = run_cylinder(scene);
+  const std::string persistent_log = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(graphs_log.find("phase clock"), std::string::npos) << graphs_log;
+  EXPECT_TRUE(Holds(persistent_log, "250 steps in 3 launches")) << persistent_log;
+  EXPECT_TRUE(Holds(persistent_log, "grid 314 blocks, 3 per SM")) << persistent_log;
+  test::expect_identical(persistent, graphs, "persistent at 3 blocks per SM vs graphs");
 }
 
 }  // namespace

@@ -93,18 +93,18 @@ bool phase_clock_wanted() {
   return env_switch("PDSIM_CUDA_PHASE_CLOCK", false, "unclocked", "print the persistent kernel's split of a step by phase");
 }
 
-// The clock's sums per step, one line on stderr.
-void print_phase_clock(const std::vector<unsigned long long>& c) {
+// The clock's sums per step, one line on stderr, with the launch they came from.
+void print_phase_clock(const std::vector<unsigned long long>& c, const PersistentLaunch& launch) {
   const double steps = static_cast<double>(std::max<unsigned long long>(1, c[kClockSteps]));
   const auto us = [&](int slot) { return 1e-3 * static_cast<double>(c[static_cast<size_t>(slot)]) / steps; };
   const double rebuilds = static_cast<double>(c[kClockRebuilds]);
   std::fprintf(stderr,
                "pdsim cuda phase clock: %llu steps in %llu launches; us per step: drift %.2f, rebuild "
                "%.2f (%.1f%% of steps), forces %.2f, handoff %.2f, booking %.2f, tail %.2f; in kernels "
-               "%.2f; booked aside %.2f\n",
+               "%.2f; booked aside %.2f; grid %d blocks, %d per SM\n",
                c[kClockSteps], c[kClockLaunches], us(kClockDrift), us(kClockRebuild), 100 * rebuilds / steps,
                us(kClockForces), us(kClockHandoff), us(kClockBooking), us(kClockTail), us(kClockKernel),
-               us(kClockAside));
+               us(kClockAside), launch.grid, launch.blocks_per_sm);
 }
 
 }  // namespace
@@ -116,7 +116,7 @@ CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups)
   build_layout();
   allocate();
   upload_initial();
-  persistent_grid_ = use_persistent() ? persistent_grid(state_) : 0;
+  if (use_persistent()) persistent_ = persistent_launch(state_);
 }
 
 template <class T>
@@ -124,8 +124,10 @@ CudaEngine<T>::~CudaEngine() {
   std::vector<unsigned long long> clock(kClockSlots);
   if (phase_clock_.size() > 0 && cudaMemcpy(clock.data(), phase_clock_.get(), phase_clock_.bytes(),
                                             cudaMemcpyDeviceToHost) == cudaSuccess && clock[kClockSteps] > 0)
-    print_phase_clock(clock);
+    print_phase_clock(clock, persistent_);
   for (auto& g : graphs_) cudaGraphExecDestroy(g.second);
+  for (cudaGraphExec_t g : reorder_graphs_)
+    if (g) cudaGraphExecDestroy(g);
   if (stream_) cudaStreamDestroy(stream_);
 }
 

@@ -12,6 +12,7 @@
 #include "dem/cpu/particle_arrays.h"
 #include "dem/cuda/device_buffer.h"
 #include "dem/cuda/device_state.h"
+#include "dem/cuda/step_kernels.cuh"
 
 namespace pdsim::cuda {
 
@@ -53,9 +54,12 @@ class CudaEngine {
   void prime(const std::vector<const KinematicsSource*>& kinematics);
   void run_piece(int steps, double t0, const std::vector<const KinematicsSource*>& kinematics);
   void fill_frames(int count, double t0, bool stepping, const std::vector<const KinematicsSource*>& kinematics);
+  template <class Enqueue>
+  cudaGraphExec_t captured(const char* what, Enqueue enqueue);
   cudaGraphExec_t graph_for(int steps);
   void enqueue_steps(int steps);
   void reorder();
+  void enqueue_reorder(int cur);
   void rebuild_from(const std::vector<V3d>& reference, size_t k);
   void check_guards(uint64_t piece_start_step, double piece_start_time);
   Control read_control() const;
@@ -75,8 +79,9 @@ class CudaEngine {
   bool primed_ = false;
   size_t device_bytes_ = 0;
   cudaStream_t stream_ = nullptr;
-  int persistent_grid_ = 0;  // blocks of the persistent kernel; 0: the scene runs on graphs
+  PersistentLaunch persistent_;  // grid 0: the scene runs on graphs
   std::map<int, cudaGraphExec_t> graphs_;
+  cudaGraphExec_t reorder_graphs_[2] = {};  // by the history half current at the re-sort
 
   // Host copies of the fixed tables, kept for the layout and the checkpoints.
   std::vector<PairLaw<T>> laws_;

@@ -38,15 +38,18 @@ Control CudaEngine<T>::read_control() const {
   return c;
 }
 
+// No wait: cudaMemcpyAsync has taken a pageable `value` before it returns, and stream order puts
+// the write before the next kernel. (A wait here cost a host round trip per re-sort.)
 template <class T>
 void CudaEngine<T>::write_control_field(size_t offset, const void* value, size_t bytes) {
   check(cudaMemcpyAsync(reinterpret_cast<char*>(control_.get()) + offset, value, bytes,
                         cudaMemcpyHostToDevice, stream_), "setting the clock");
-  check(cudaStreamSynchronize(stream_), "setting the clock");
 }
 
 // Frames for `count` instants: the clock at t0 (priming) or t0 + dt, t0 + 2 dt, ... (stepping,
-// accumulated as the CPU backend does, so both see the same instants).
+// accumulated as the CPU backend does, so both see the same instants). Not waited for: the
+// copies have taken host_frames_ (pageable) when they return, and the running piece, which reads
+// frames_, comes before them in the stream.
 template <class T>
 void CudaEngine<T>::fill_frames(int count, double t0, bool stepping,
                                 const std::vector<const KinematicsSource*>& kinematics) {
@@ -66,7 +69,6 @@ void CudaEngine<T>::fill_frames(int count, double t0, bool stepping,
   const int zero = 0;
   check(cudaMemcpyAsync(reinterpret_cast<char*>(control_.get()) + offsetof(Control, frame), &zero,
                         sizeof zero, cudaMemcpyHostToDevice, stream_), "setting the frame");
-  check(cudaStreamSynchronize(stream_), "uploading the frames");  // host_frames_ is reused
 }
 
 template <class T>
@@ -79,19 +81,25 @@ void CudaEngine<T>::enqueue_steps(int steps) {
   launch_kick(state_, T(0.5) * dt_, stream_);
 }
 
+// What `enqueue` puts on the stream, as one graph to launch (`what` names it in errors).
+template <class T>
+template <class Enqueue>
+cudaGraphExec_t CudaEngine<T>::captured(const char* what, Enqueue enqueue) {
+  cudaGraph_t graph = nullptr;
+  check(cudaStreamBeginCapture(stream_, cudaStreamCaptureModeThreadLocal), what);
+  enqueue();
+  check(cudaStreamEndCapture(stream_, &graph), what);
+  cudaGraphExec_t exec = nullptr;
+  check(cudaGraphInstantiate(&exec, graph, 0), what);
+  cudaGraphDestroy(graph);
+  return exec;
+}
+
 template <class T>
 cudaGraphExec_t CudaEngine<T>::graph_for(int steps) {
   auto it = graphs_.find(steps);
   if (it != graphs_.end()) return it->second;
-  cudaGraph_t graph = nullptr;
-  check(cudaStreamBeginCapture(stream_, cudaStreamCaptureModeThreadLocal), "capturing the steps");
-  enqueue_steps(steps);
-  check(cudaStreamEndCapture(stream_, &graph), "capturing the steps");
-  cudaGraphExec_t exec = nullptr;
-  check(cudaGraphInstantiate(&exec, graph, 0), "instantiating the step graph");
-  cudaGraphDestroy(graph);
-  graphs_[steps] = exec;
-  return exec;
+  return graphs_[steps] = captured("capturing the steps", [&] { enqueue_steps(steps); });
 }
 
 template <class T>
@@ -119,8 +127,8 @@ void CudaEngine<T>::prime(const std::vector<const KinematicsSource*>& kinematics
 template <class T>
 void CudaEngine<T>::run_piece(int steps, double t0, const std::vector<const KinematicsSource*>& kinematics) {
   fill_frames(steps, t0, true, kinematics);
-  if (persistent_grid_ > 0) {
-    launch_persistent_steps(state_, dt_, dt_double_, steps, persistent_grid_, stream_);
+  if (persistent_.grid > 0) {
+    launch_persistent_steps(state_, dt_, dt_double_, steps, persistent_, stream_);
     evaluations_ += steps;
     return;
   }
@@ -182,9 +190,21 @@ std::vector<IntervalResult> CudaEngine<T>::advance(double interval,
 }
 
 // Storage re-sorted by cell for locality; the history moves with its particles (keyed by id),
-// the neighbour list is rebuilt at the next step.
+// the neighbour list is rebuilt at the next step. About 40 small kernels and copies, launched as
+// one graph per history half: one by one they kept a small scene's card idle for ~100 us
+// every 100 steps (docs/PERFORMANCE.md, sixth round).
 template <class T>
 void CudaEngine<T>::reorder() {
+  const int cur = state_.history ? evaluations_ & 1 : 0;
+  cudaGraphExec_t& graph = reorder_graphs_[cur];
+  if (!graph) graph = captured("capturing the re-sort", [&] { enqueue_reorder(cur); });
+  check(cudaGraphLaunch(graph, stream_), "re-sorting");
+  const int one = 1;
+  write_control_field(offsetof(Control, rebuild), &one, sizeof one);
+}
+
+template <class T>
+void CudaEngine<T>::enqueue_reorder(int cur) {
   launch_sort_keys(state_, sort_keys_[0].get(), sort_order_[0].get(), stream_);
   int end_bit = 33;
   while ((1ull << (end_bit - 32)) < slots_.size()) ++end_bit;
@@ -201,14 +221,11 @@ void CudaEngine<T>::reorder() {
   for (auto* b : {&mass_, &inv_mass_, &inv_inertia_}) permute(b->get(), 1, sizeof(T));
   for (auto* b : {&material_, &cavity_, &id_}) permute(b->get(), 1, sizeof(int));
   if (state_.history) {
-    const int cur = evaluations_ & 1;
     permute(partner_[cur].get(), kHistory, sizeof(int));
     permute(contacts_[cur].get(), 1, sizeof(int));
     permute(spring_[cur].get(), kHistory, sizeof(V3<T>));
     permute(spring_energy_[cur].get(), kHistory, sizeof(T));
   }
-  const int one = 1;
-  write_control_field(offsetof(Control, rebuild), &one, sizeof one);
 }
 
 template <class T>
@@ -262,6 +279,7 @@ void CudaEngine<T>::reset_clock(const std::vector<const KinematicsSource*>& kine
   template void CudaEngine<T>::run_piece(int, double, const std::vector<const KinematicsSource*>&); \
   template std::vector<IntervalResult> CudaEngine<T>::advance(double, const std::vector<const KinematicsSource*>&); \
   template void CudaEngine<T>::reorder();                                                      \
+  template void CudaEngine<T>::enqueue_reorder(int);                                           \
   template void CudaEngine<T>::check_guards(uint64_t, double);                                 \
   template void CudaEngine<T>::reset_clock(const std::vector<const KinematicsSource*>&);
 PDSIM_CUDA_ENGINE_RUN(float)

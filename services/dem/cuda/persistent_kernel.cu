@@ -67,12 +67,12 @@ __device__ __forceinline__ void book_aside(const DeviceState<T>& s, const StepTo
   if (s.phase_clock && threadIdx.x == 0) s.phase_clock[kClockAside] += global_ns() - start;
 }
 
-// With one block more than force blocks (a one-scene launch, persistent_grid), that last block
+// With one block more than force blocks (a one-scene launch, persistent_launch), that last block
 // books each step while the others run the next: the booking, one block's chain of L2 round
 // trips, leaves the critical path. The force blocks write their sums to alternate halves, so
 // step q's are read while step q + 1's are written.
-template <class T, class Laws>
-__global__ void __launch_bounds__(kBlock, 2) persistent_steps_kernel(const DeviceState<T>* __restrict__ state, T dt,
+template <class T, class Laws, int kBlocksPerSm>
+__global__ void __launch_bounds__(kBlock, kBlocksPerSm) persistent_steps_kernel(const DeviceState<T>* __restrict__ state, T dt,
                                                                   double book_dt, int steps) {
   const DeviceState<T>& s = *state;  // not the parameter itself (DeviceState::self says why)
   cg::grid_group grid = cg::this_grid();
@@ -109,37 +109,69 @@ __global__ void __launch_bounds__(kBlock, 2) persistent_steps_kernel(const Devic
   }
 }
 
-}  // namespace
-
+// Blocks per SM the kernel is compiled for: 2 (128 registers) keeps 10^3-10^4 free of spills;
+// 3 (85 registers, float only: double would spill hundreds of bytes) lets a scene of up to 1.5
+// times as many blocks take this path (10^5 on an H100: 47.8 -> 42.0 us a step, against graphs),
+// and is slower where 2 already fit (10^4: 19.6 -> 20.4 us; docs/PERFORMANCE.md, sixth round).
 template <class T>
-int persistent_grid(const DeviceState<T>& s) {
-  int device = 0, sms = 0, per_sm = 0;
-  check(cudaGetDevice(&device), "finding the device");
-  check(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device), "counting the SMs");
+constexpr int kWideBlocksPerSm = 0;
+template <>
+constexpr int kWideBlocksPerSm<float> = 3;
+
+template <class T, int kBlocksPerSm>
+int blocks_that_fit(const DeviceState<T>& s, int sms) {
+  int per_sm = 0;
   with_laws(s.config, s.generic_laws, [&](auto laws) {
-    check(cudaOccupancyMaxActiveBlocksPerMultiprocessor(&per_sm, persistent_steps_kernel<T, decltype(laws)>,
-                                                        kBlock, 0),
+    check(cudaOccupancyMaxActiveBlocksPerMultiprocessor(
+              &per_sm, persistent_steps_kernel<T, decltype(laws), kBlocksPerSm>, kBlock, 0),
           "sizing the persistent kernel");
   });
-  const int force_blocks = s.blocks * s.lanes, fit = per_sm * sms;
-  if (s.book_aside && s.scenes == 1 && force_blocks + 1 <= fit) return force_blocks + 1;  // a booking block
-  return force_blocks <= fit ? force_blocks : 0;
+  return per_sm * sms;
 }
 
-template <class T>
-void launch_persistent_steps(const DeviceState<T>& s, T dt, double book_dt, int steps, int grid,
-                             cudaStream_t st) {
+template <class T, int kBlocksPerSm>
+void launch_with(const DeviceState<T>& s, T dt, double book_dt, int steps, int grid, cudaStream_t st) {
   const DeviceState<T>* state = s.self;
   void* args[] = {&state, &dt, &book_dt, &steps};
   with_laws(s.config, s.generic_laws, [&](auto laws) {
-    const void* kernel = reinterpret_cast<const void*>(&persistent_steps_kernel<T, decltype(laws)>);
+    const void* kernel = reinterpret_cast<const void*>(&persistent_steps_kernel<T, decltype(laws), kBlocksPerSm>);
     check(cudaLaunchCooperativeKernel(kernel, grid, kBlock, args, 0, st), "launching the persistent steps");
   });
 }
 
-template int persistent_grid<float>(const DeviceState<float>&);
-template int persistent_grid<double>(const DeviceState<double>&);
-template void launch_persistent_steps<float>(const DeviceState<float>&, float, double, int, int, cudaStream_t);
-template void launch_persistent_steps<double>(const DeviceState<double>&, double, double, int, int, cudaStream_t);
+}  // namespace
+
+template <class T>
+PersistentLaunch persistent_launch(const DeviceState<T>& s) {
+  int device = 0, sms = 0;
+  check(cudaGetDevice(&device), "finding the device");
+  check(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device), "counting the SMs");
+  const int force_blocks = s.blocks * s.lanes;
+  // A booking block where it fits (one scene), else the force blocks alone.
+  const auto grid_within = [&](int fit) {
+    if (s.book_aside && s.scenes == 1 && force_blocks + 1 <= fit) return force_blocks + 1;
+    return force_blocks <= fit ? force_blocks : 0;
+  };
+  if (const int grid = grid_within(blocks_that_fit<T, 2>(s, sms)); grid > 0) return {grid, 2};
+  if constexpr (kWideBlocksPerSm<T> > 0)
+    if (const int grid = grid_within(blocks_that_fit<T, kWideBlocksPerSm<T>>(s, sms)); grid > 0)
+      return {grid, kWideBlocksPerSm<T>};
+  return {};
+}
+
+template <class T>
+void launch_persistent_steps(const DeviceState<T>& s, T dt, double book_dt, int steps, PersistentLaunch launch,
+                             cudaStream_t st) {
+  if constexpr (kWideBlocksPerSm<T> > 0)
+    if (launch.blocks_per_sm == kWideBlocksPerSm<T>) return launch_with<T, kWideBlocksPerSm<T>>(s, dt, book_dt, steps, launch.grid, st);
+  launch_with<T, 2>(s, dt, book_dt, steps, launch.grid, st);
+}
+
+template PersistentLaunch persistent_launch<float>(const DeviceState<float>&);
+template PersistentLaunch persistent_launch<double>(const DeviceState<double>&);
+template void launch_persistent_steps<float>(const DeviceState<float>&, float, double, int, PersistentLaunch,
+                                             cudaStream_t);
+template void launch_persistent_steps<double>(const DeviceState<double>&, double, double, int, PersistentLaunch,
+                                              cudaStream_t);
 
 }  // namespace pdsim::cuda

@@ -24,10 +24,14 @@ template <class T> void launch_kick(const DeviceState<T>& s, T half_dt, cudaStre
 // The persistent path: one cooperative kernel runs `steps` whole steps (drift, rebuild when
 // stale, forces and booking, then the closing half-kick), the phases separated by grid-wide
 // barriers instead of kernel boundaries. Only for states whose force blocks fit on the card at
-// once: persistent_grid returns the grid to launch, or 0 when they do not fit.
-template <class T> int persistent_grid(const DeviceState<T>& s);
+// once: persistent_launch says how, with grid 0 when they do not fit.
+struct PersistentLaunch {
+  int grid = 0;           // blocks; 0: the scene runs on graphs
+  int blocks_per_sm = 0;  // the kernel's register bound: 2, or 3 (float) for scenes too big for 2
+};
+template <class T> PersistentLaunch persistent_launch(const DeviceState<T>& s);
 template <class T> void launch_persistent_steps(const DeviceState<T>& s, T dt, double book_dt, int steps,
-                                                int grid, cudaStream_t st);
+                                                PersistentLaunch launch, cudaStream_t st);
 
 // Re-sorting storage by cell: keys per particle (scene-major, padding last), then the order.
 template <class T> void launch_sort_keys(const DeviceState<T>& s, unsigned long long* keys,
