@@ -1,14 +1,18 @@
 // The CUDA backend's tuning variables (PDSIM_CUDA_LANES, PDSIM_CUDA_PERSISTENT,
-// PDSIM_CUDA_GENERIC_LAWS, PDSIM_CUDA_PHASE_CLOCK): a bad value is refused with the variable, the value and the fix; the
-// phase clock, when on, prints one split line covering exactly the steps the persistent kernel ran.
+// PDSIM_CUDA_GENERIC_LAWS, PDSIM_CUDA_BOOK_ASIDE, PDSIM_CUDA_PHASE_CLOCK): a bad value is refused
+// with the variable, the value and the fix; the phase clock, when on, prints one split line
+// covering exactly the steps the persistent kernel ran; booking aside changes no bit, and neither
+// does the persistent kernel at 3 blocks per SM against graphs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
 #include "dem/core/motion.h"
 #include "dem/core/solver.h"
 #include "dem/scene/scene_io.h"
+#include "unit/colliding_scene.h"
 
 namespace pdsim {
 namespace {
@@ -27,7 +31,9 @@ class TuningEnv : public ::testing::Test {
     scene_ = load_scene_file(PDSIM_SOURCE_DIR "/scenarios/pmb-cylinder.pbtxt");
   }
   void TearDown() override {
-    for (const char* v : {"PDSIM_CUDA_LANES", "PDSIM_CUDA_PERSISTENT", "PDSIM_CUDA_GENERIC_LAWS", "PDSIM_CUDA_PHASE_CLOCK"}) unsetenv(v);
+    for (const char* v : {"PDSIM_CUDA_LANES", "PDSIM_CUDA_PERSISTENT", "PDSIM_CUDA_GENERIC_LAWS",
+                          "PDSIM_CUDA_BOOK_ASIDE", "PDSIM_CUDA_PHASE_CLOCK"})
+      unsetenv(v);
   }
   // The message creating a CUDA solver fails with, or "" when it is created.
   std::string refusal() {
@@ -53,6 +59,9 @@ TEST_F(TuningEnv, BadValuesNameTheVariableTheValueAndTheFix) {
   setenv("PDSIM_CUDA_GENERIC_LAWS", "2", 1);
   EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_GENERIC_LAWS=2: must be 0 (kernels compiled for the scene's contact laws) or 1"));
   unsetenv("PDSIM_CUDA_GENERIC_LAWS");
+  setenv("PDSIM_CUDA_BOOK_ASIDE", "-1", 1);
+  EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_BOOK_ASIDE=-1: must be 0 (the last force block books each step) or 1 (a block of its own books each step during the next)"));
+  unsetenv("PDSIM_CUDA_BOOK_ASIDE");
   setenv("PDSIM_CUDA_PHASE_CLOCK", "on", 1);
   EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_PHASE_CLOCK=on: must be 0 (unclocked) or 1 (print the persistent kernel's split"));
 }
@@ -69,6 +78,81 @@ TEST_F(TuningEnv, PhaseClockCoversTheStepsRun) {
   }
   const std::string log = ::testing::internal::GetCapturedStderr();
   EXPECT_TRUE(Holds(log, "pdsim cuda phase clock: 250 steps in 3 launches; us per step: drift "));
+}
+
+// 250 steps of the PMB cylinder (one scene of 1000 grains: the persistent kernel, 3 launches),
+// as intervals of 50 steps, so that bookings fall in every position of a launch.
+test::RunResult run_cylinder(const Scene& scene) {
+  SolverOptions o;
+  o.backend = Backend::kCuda;
+  auto solver = ParticleSolver::create(scene, o);
+  const PrescribedMotion motion(scene);
+  test::RunResult r;
+  for (int i = 0; i < 5; ++i) r.intervals.push_back(solver->advance(50 * solver->dt(), motion));
+  r.end = solver->snapshot();
+  r.ledger = solver->ledger(motion).SerializeAsString();
+  return r;
+}
+
+// The phase clock's "booked aside" figure, µs per step, from the line a closing solver prints.
+double booked_aside(const std::string& log) {
+  const std::string key = "booked aside ";
+  const size_t at = log.rfind(key);
+  return at == std::string::npos ? -1 : std::stod(log.substr(at + key.size()));
+}
+
+// The booking block sums the same block sums in the same order as the last force block would:
+// the ledger and the interval wrenches must keep every bit, and so must the particles. The
+// phase clock shows that the booking block did the booking in one run and not in the other.
+TEST_F(TuningEnv, BookingAsideKeepsEveryBit) {
+  setenv("PDSIM_CUDA_PHASE_CLOCK", "1", 1);
+  setenv("PDSIM_CUDA_BOOK_ASIDE", "0", 1);
+  ::testing::internal::CaptureStderr();
+  const test::RunResult last = run_cylinder(scene_);
+  const std::string last_log = ::testing::internal::GetCapturedStderr();
+  setenv("PDSIM_CUDA_BOOK_ASIDE", "1", 1);
+  ::testing::internal::CaptureStderr();
+  const test::RunResult aside = run_cylinder(scene_);
+  const std::string aside_log = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(booked_aside(last_log), 0.0) << last_log;
+  EXPECT_GT(booked_aside(aside_log), 0.0) << aside_log;
+  test::expect_identical(aside, last, "booked aside vs in the last force block");
+}
+
+// The PMB cylinder scaled to `particles` grains, as packed (no settling: the bits are compared,
+// not the physics).
+Scene scaled_cylinder(const Scene& base, int particles) {
+  Scene scene = base;
+  const double s = std::cbrt(particles / 1000.0);
+  Cavity* cav = scene.mutable_body(0)->mutable_cavity(0);
+  cav->mutable_cylinder()->set_radius(cav->cylinder().radius() * s);
+  cav->mutable_cylinder()->set_length(cav->cylinder().length() * s);
+  cav->mutable_cylinder()->mutable_center()->set_z(cav->cylinder().center().z() * s);
+  scene.mutable_particles(0)->set_count(particles);
+  scene.mutable_particles(0)->mutable_packing()->set_settle(false);
+  scene.set_precision(FLOAT);  // the wide kernel is float's only
+  return scene;
+}
+
+// 80 000 grains in float, one lane each: 313 force blocks and a booking block, too many for the kernel
+// at 2 blocks per SM on an H100 or H200 (132 SMs: 264), so it runs at 3 (396). Its steps must be
+// those of the graphs, bit for bit (the same device functions in the same order), and the clock
+// shows that this run, and not the graphs' run, was persistent.
+TEST_F(TuningEnv, PersistentAtThreeBlocksPerSmKeepsEveryBit) {
+  const Scene scene = scaled_cylinder(scene_, 80000);
+  setenv("PDSIM_CUDA_PHASE_CLOCK", "1", 1);
+  setenv("PDSIM_CUDA_PERSISTENT", "0", 1);
+  ::testing::internal::CaptureStderr();
+  const test::RunResult graphs = run_cylinder(scene);
+  const std::string graphs_log = ::testing::internal::GetCapturedStderr();
+  setenv("PDSIM_CUDA_PERSISTENT", "1", 1);
+  ::testing::internal::CaptureStderr();
+  const test::RunResult persistent = run_cylinder(scene);
+  const std::string persistent_log = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(graphs_log.find("phase clock"), std::string::npos) << graphs_log;
+  EXPECT_TRUE(Holds(persistent_log, "250 steps in 3 launches")) << persistent_log;
+  EXPECT_TRUE(Holds(persistent_log, "grid 314 blocks, 3 per SM")) << persistent_log;
+  test::expect_identical(persistent, graphs, "persistent at 3 blocks per SM vs graphs");
 }
 
 }  // namespace

@@ -80,23 +80,31 @@ bool generic_laws_wanted() {
                     "one kernel for all laws");
 }
 
+// PDSIM_CUDA_BOOK_ASIDE=0 books a one-scene persistent step in its last force block, on the
+// critical path, instead of in a block of its own during the next step (benchmarks).
+bool book_aside_wanted() {
+  return env_switch("PDSIM_CUDA_BOOK_ASIDE", true, "the last force block books each step",
+                    "a block of its own books each step during the next");
+}
+
 // PDSIM_CUDA_PHASE_CLOCK=1: the persistent kernel stamps its phases and the engine prints their
 // split per step when it closes (benchmarks; docs/PERFORMANCE.md).
 bool phase_clock_wanted() {
   return env_switch("PDSIM_CUDA_PHASE_CLOCK", false, "unclocked", "print the persistent kernel's split of a step by phase");
 }
 
-// The clock's sums per step, one line on stderr.
-void print_phase_clock(const std::vector<unsigned long long>& c) {
+// The clock's sums per step, one line on stderr, with the launch they came from.
+void print_phase_clock(const std::vector<unsigned long long>& c, const PersistentLaunch& launch) {
   const double steps = static_cast<double>(std::max<unsigned long long>(1, c[kClockSteps]));
   const auto us = [&](int slot) { return 1e-3 * static_cast<double>(c[static_cast<size_t>(slot)]) / steps; };
   const double rebuilds = static_cast<double>(c[kClockRebuilds]);
   std::fprintf(stderr,
                "pdsim cuda phase clock: %llu steps in %llu launches; us per step: drift %.2f, rebuild "
                "%.2f (%.1f%% of steps), forces %.2f, handoff %.2f, booking %.2f, tail %.2f; in kernels "
-               "%.2f\n",
+               "%.2f; booked aside %.2f; grid %d blocks, %d per SM\n",
                c[kClockSteps], c[kClockLaunches], us(kClockDrift), us(kClockRebuild), 100 * rebuilds / steps,
-               us(kClockForces), us(kClockHandoff), us(kClockBooking), us(kClockTail), us(kClockKernel));
+               us(kClockForces), us(kClockHandoff), us(kClockBooking), us(kClockTail), us(kClockKernel),
+               us(kClockAside), launch.grid, launch.blocks_per_sm);
 }
 
 }  // namespace
@@ -108,7 +116,7 @@ CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups)
   build_layout();
   allocate();
   upload_initial();
-  persistent_grid_ = use_persistent() ? persistent_grid(state_) : 0;
+  if (use_persistent()) persistent_ = persistent_launch(state_);
 }
 
 template <class T>
@@ -116,8 +124,10 @@ CudaEngine<T>::~CudaEngine() {
   std::vector<unsigned long long> clock(kClockSlots);
   if (phase_clock_.size() > 0 && cudaMemcpy(clock.data(), phase_clock_.get(), phase_clock_.bytes(),
                                             cudaMemcpyDeviceToHost) == cudaSuccess && clock[kClockSteps] > 0)
-    print_phase_clock(clock);
+    print_phase_clock(clock, persistent_);
   for (auto& g : graphs_) cudaGraphExecDestroy(g.second);
+  for (cudaGraphExec_t g : reorder_graphs_)
+    if (g) cudaGraphExecDestroy(g);
   if (stream_) cudaStreamDestroy(stream_);
 }
 
@@ -192,6 +202,7 @@ void CudaEngine<T>::build_layout() {
   state_.n_materials = materials;
   state_.config = s0.table.config();
   state_.generic_laws = generic_laws_wanted();
+  state_.book_aside = book_aside_wanted();
   state_.rotation = s0.needs_rotation;
   state_.history = s0.needs_history;
   state_.lanes = force_lanes(n_, state_.history);
@@ -262,7 +273,7 @@ void CudaEngine<T>::allocate() {
   take(guard_, n);
   frames_capacity_ = kPieceSteps;
   take(frames_, static_cast<size_t>(frames_capacity_) * state_.bodies);
-  take(block_sums_, static_cast<size_t>(state_.blocks) * state_.lanes * state_.stride);
+  take(block_sums_, 2 * static_cast<size_t>(state_.blocks) * state_.lanes * state_.stride);  // two halves
   take(body_end_, static_cast<size_t>(state_.bodies) * 6);
   take(body_impulse_, static_cast<size_t>(state_.bodies) * 6);
   take(scenes_rec_, slots_.size());
