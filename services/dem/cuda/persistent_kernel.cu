@@ -109,10 +109,10 @@ __global__ void __launch_bounds__(kBlock, kBlocksPerSm) persistent_steps_kernel(
   }
 }
 
-// Blocks per SM the kernel is compiled for: 2 (128 registers) keeps 10^3-10^4 free of spills;
-// 3 (85 registers, float only: double would spill hundreds of bytes) lets a scene of up to 1.5
-// times as many blocks take this path (10^5 on an H100: 47.8 -> 42.0 us a step, against graphs),
-// and is slower where 2 already fit (10^4: 19.6 -> 20.4 us; docs/PERFORMANCE.md, sixth round).
+// Blocks per SM the kernel is compiled for: 2 (128 registers), where float spills little; 3
+// (85 registers, float only: double already spills at 128) lets a scene of up to 1.5 times as
+// many blocks take this path (10^5 on an H100: 47.8 us a step on graphs, 41.0 here), and is
+// slower where 2 already fit (10^4: 19.6 -> 20.4 us; docs/PERFORMANCE.md, sixth and seventh rounds).
 template <class T>
 constexpr int kWideBlocksPerSm = 0;
 template <>
