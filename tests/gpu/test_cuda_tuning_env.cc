@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <utility>
 
 #include "dem/core/motion.h"
 #include "dem/core/solver.h"
@@ -94,6 +95,17 @@ test::RunResult run_cylinder(const Scene& scene) {
   return r;
 }
 
+// run_cylinder with what it printed on stderr (the phase clock's line, when on).
+struct LoggedRun {
+  test::RunResult result;
+  std::string log;
+};
+LoggedRun run_logged(const Scene& scene) {
+  ::testing::internal::CaptureStderr();
+  test::RunResult r = run_cylinder(scene);
+  return {std::move(r), ::testing::internal::GetCapturedStderr()};
+}
+
 // The phase clock's "booked aside" figure, µs per step, from the line a closing solver prints.
 double booked_aside(const std::string& log) {
   const std::string key = "booked aside ";
@@ -107,16 +119,12 @@ double booked_aside(const std::string& log) {
 TEST_F(TuningEnv, BookingAsideKeepsEveryBit) {
   setenv("PDSIM_CUDA_PHASE_CLOCK", "1", 1);
   setenv("PDSIM_CUDA_BOOK_ASIDE", "0", 1);
-  ::testing::internal::CaptureStderr();
-  const test::RunResult last = run_cylinder(scene_);
-  const std::string last_log = ::testing::internal::GetCapturedStderr();
+  const LoggedRun last = run_logged(scene_);
   setenv("PDSIM_CUDA_BOOK_ASIDE", "1", 1);
-  ::testing::internal::CaptureStderr();
-  const test::RunResult aside = run_cylinder(scene_);
-  const std::string aside_log = ::testing::internal::GetCapturedStderr();
-  EXPECT_EQ(booked_aside(last_log), 0.0) << last_log;
-  EXPECT_GT(booked_aside(aside_log), 0.0) << aside_log;
-  test::expect_identical(aside, last, "booked aside vs in the last force block");
+  const LoggedRun aside = run_logged(scene_);
+  EXPECT_EQ(booked_aside(last.log), 0.0) << last.log;
+  EXPECT_GT(booked_aside(aside.log), 0.0) << aside.log;
+  test::expect_identical(aside.result, last.result, "booked aside vs in the last force block");
 }
 
 // The PMB cylinder scaled to `particles` grains, as packed (no settling: the bits are compared,
@@ -142,17 +150,13 @@ TEST_F(TuningEnv, PersistentAtThreeBlocksPerSmKeepsEveryBit) {
   const Scene scene = scaled_cylinder(scene_, 80000);
   setenv("PDSIM_CUDA_PHASE_CLOCK", "1", 1);
   setenv("PDSIM_CUDA_PERSISTENT", "0", 1);
-  ::testing::internal::CaptureStderr();
-  const test::RunResult graphs = run_cylinder(scene);
-  const std::string graphs_log = ::testing::internal::GetCapturedStderr();
+  const LoggedRun graphs = run_logged(scene);
   setenv("PDSIM_CUDA_PERSISTENT", "1", 1);
-  ::testing::internal::CaptureStderr();
-  const test::RunResult persistent = run_cylinder(scene);
-  const std::string persistent_log = ::testing::internal::GetCapturedStderr();
-  EXPECT_EQ(graphs_log.find("phase clock"), std::string::npos) << graphs_log;
-  EXPECT_TRUE(Holds(persistent_log, "250 steps in 3 launches")) << persistent_log;
-  EXPECT_TRUE(Holds(persistent_log, "grid 314 blocks, 3 per SM")) << persistent_log;
-  test::expect_identical(persistent, graphs, "persistent at 3 blocks per SM vs graphs");
+  const LoggedRun persistent = run_logged(scene);
+  EXPECT_EQ(graphs.log.find("phase clock"), std::string::npos) << graphs.log;
+  EXPECT_TRUE(Holds(persistent.log, "250 steps in 3 launches"));
+  EXPECT_TRUE(Holds(persistent.log, "grid 314 blocks, 3 per SM"));
+  test::expect_identical(persistent.result, graphs.result, "persistent at 3 blocks per SM vs graphs");
 }
 
 }  // namespace
