@@ -63,7 +63,7 @@ class CudaEngine {
   void rebuild_from(const std::vector<V3d>& reference, size_t k);
   void check_guards(uint64_t piece_start_step, double piece_start_time);
   Control read_control() const;
-  void write_control_field(size_t offset, const void* value, size_t bytes);
+  void set_control_word(size_t offset, bool value);  // an int field of the clock, 0 or 1
   void download(size_t k, ParticleArrays<T>* p, std::vector<V3d>* reference) const;
   void upload(size_t k, const ParticleArrays<T>& p);
   EnergyLedger accumulated(size_t k) const;

@@ -199,12 +199,9 @@ void CudaEngine<T>::rebuild_from(const std::vector<V3d>& reference, size_t k) {
   std::vector<Ball<T>> listed = now;
   for (size_t i = 0; i < listed.size(); ++i) listed[i].x = V3<T>(reference[i]);
   balls_.upload(listed, first);
-  const int one = 1;
-  write_control_field(offsetof(Control, rebuild), &one, sizeof one);
+  set_control_word(offsetof(Control, rebuild), true);
   launch_rebuild(state_, stream_);
-  const int zero = 0;
-  check(cudaMemcpyAsync(reinterpret_cast<char*>(control_.get()) + offsetof(Control, rebuild), &zero,
-                        sizeof zero, cudaMemcpyHostToDevice, stream_), "restoring");
+  set_control_word(offsetof(Control, rebuild), false);
   check(cudaStreamSynchronize(stream_), "rebuilding the neighbour list");
   balls_.upload(now, first);
 }

@@ -38,18 +38,25 @@ Control CudaEngine<T>::read_control() const {
   return c;
 }
 
-// No wait: cudaMemcpyAsync has taken a pageable `value` before it returns, and stream order puts
-// the write before the next kernel. (A wait here cost a host round trip per re-sort.)
+namespace {
+// The sources of set_control_word: static, so each is still there whenever its copy reads it.
+// (The API promises that a pageable source has been taken on return only for the synchronous
+// copy.)
+constexpr int kControlWords[2] = {0, 1};
+}  // namespace
+
+// Sets the int field at `offset` of the clock to 0 or 1, in stream order and without a wait
+// (a wait here cost a host round trip per re-sort).
 template <class T>
-void CudaEngine<T>::write_control_field(size_t offset, const void* value, size_t bytes) {
-  check(cudaMemcpyAsync(reinterpret_cast<char*>(control_.get()) + offset, value, bytes,
-                        cudaMemcpyHostToDevice, stream_), "setting the clock");
+void CudaEngine<T>::set_control_word(size_t offset, bool value) {
+  check(cudaMemcpyAsync(reinterpret_cast<char*>(control_.get()) + offset, &kControlWords[value ? 1 : 0],
+                        sizeof(int), cudaMemcpyHostToDevice, stream_), "setting the clock");
 }
 
 // Frames for `count` instants: the clock at t0 (priming) or t0 + dt, t0 + 2 dt, ... (stepping,
 // accumulated as the CPU backend does, so both see the same instants). Not waited for: the
-// copies have taken host_frames_ (pageable) when they return, and the running piece, which reads
-// frames_, comes before them in the stream.
+// piece that reads frames_ now comes before the copy in the stream, and host_frames_ is next
+// rewritten after check_guards has waited for the stream.
 template <class T>
 void CudaEngine<T>::fill_frames(int count, double t0, bool stepping,
                                 const std::vector<const KinematicsSource*>& kinematics) {
@@ -66,9 +73,7 @@ void CudaEngine<T>::fill_frames(int count, double t0, bool stepping,
   }
   check(cudaMemcpyAsync(frames_.get(), host_frames_.data(), host_frames_.size() * sizeof(StepFrame<T>),
                         cudaMemcpyHostToDevice, stream_), "uploading the frames");
-  const int zero = 0;
-  check(cudaMemcpyAsync(reinterpret_cast<char*>(control_.get()) + offsetof(Control, frame), &zero,
-                        sizeof zero, cudaMemcpyHostToDevice, stream_), "setting the frame");
+  set_control_word(offsetof(Control, frame), false);
 }
 
 template <class T>
@@ -108,9 +113,7 @@ void CudaEngine<T>::prime(const std::vector<const KinematicsSource*>& kinematics
   const size_t n = static_cast<size_t>(n_);
   check(cudaMemcpyAsync(v_pred_.get(), v_.get(), n * sizeof(V3<T>), cudaMemcpyDeviceToDevice, stream_), "priming");
   check(cudaMemcpyAsync(w_pred_.get(), w_.get(), n * sizeof(V3<T>), cudaMemcpyDeviceToDevice, stream_), "priming");
-  const int one = 1;
-  check(cudaMemcpyAsync(reinterpret_cast<char*>(control_.get()) + offsetof(Control, rebuild), &one,
-                        sizeof one, cudaMemcpyHostToDevice, stream_), "priming");
+  set_control_word(offsetof(Control, rebuild), true);
   launch_rebuild(state_, stream_);
   launch_forces(state_, T(0), 0.0, false, stream_);
   ++evaluations_;
@@ -199,8 +202,7 @@ void CudaEngine<T>::reorder() {
   cudaGraphExec_t& graph = reorder_graphs_[cur];
   if (!graph) graph = captured("capturing the re-sort", [&] { enqueue_reorder(cur); });
   check(cudaGraphLaunch(graph, stream_), "re-sorting");
-  const int one = 1;
-  write_control_field(offsetof(Control, rebuild), &one, sizeof one);
+  set_control_word(offsetof(Control, rebuild), true);
 }
 
 template <class T>
@@ -271,7 +273,7 @@ void CudaEngine<T>::reset_clock(const std::vector<const KinematicsSource*>& kine
 
 #define PDSIM_CUDA_ENGINE_RUN(T)                                                               \
   template Control CudaEngine<T>::read_control() const;                                        \
-  template void CudaEngine<T>::write_control_field(size_t, const void*, size_t);               \
+  template void CudaEngine<T>::set_control_word(size_t, bool);               \
   template void CudaEngine<T>::fill_frames(int, double, bool, const std::vector<const KinematicsSource*>&); \
   template void CudaEngine<T>::enqueue_steps(int);                  \
   template cudaGraphExec_t CudaEngine<T>::graph_for(int);                                      \
