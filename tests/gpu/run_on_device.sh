@@ -6,14 +6,14 @@
 #  bench/run_cpu_vs_liggghts.sh on this host, for the CUDA / LIGGGHTS ratios)
 # builds for sm_90, runs every test labelled gpu (the validation suite on CUDA, restart and
 # determinism on CUDA, CPU-vs-CUDA parity) and the CUDA benchmarks, naming the card in OUT/.
+# Without time for a build there: tests/gpu/carry_prebuilt.sh here, tests/gpu/run_prebuilt.sh there.
 set -uo pipefail
 out=${1:-${OUT:-/tmp/pdsim-gpu}}
 what=${2:-all}
 mkdir -p "$out"
 [ -f .devdeps/unpack.sh ] && source .devdeps/unpack.sh
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$out/card.txt"
-targets="pdsim-dem pdsim-bench-cuda test_cpu_cuda_parity test_checkpoint test_determinism test_batch
-  test_cuda_tuning_env test_damper_level test_hertz_seed test_chung_ooi test_energy test_hard_cases"
+targets=$(cat tests/gpu/gpu_targets.txt)
 cmake -S . -B build-gpu -DCMAKE_BUILD_TYPE=Release -DCMAKE_CUDA_ARCHITECTURES=90 > "$out/configure.log" 2>&1 \
   || { tail -30 "$out/configure.log"; exit 1; }
 cmake --build build-gpu -j16 --target $targets > "$out/build.log" 2>&1 || { grep -E "error|Error" "$out/build.log" | head -40; exit 1; }

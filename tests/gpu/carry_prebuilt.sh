@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Builds the gpu tests here (nvcc, no card needed) and packs them for the GPU machine, so that its
+# device time goes to running them, not to a build:
+#   tests/gpu/carry_prebuilt.sh BUILD DIR     (here; BUILD: a build folder inside the repo,
+#                                              configured with -DCMAKE_CUDA_ARCHITECTURES=90)
+#   bash tests/gpu/run_prebuilt.sh DIR OUT    (there, from the repo root, after carrying DIR
+#                                              and .devdeps; see ../shared/device)
+# DIR gets tests.tsv (each gpu test's name, working folder, environment and command, from
+# `ctest --show-only=json-v1 -L gpu`, with paths relative to the repo root), the stripped test
+# binaries as .xz (about 43 MB in all) and source_dir, the absolute source path the tests were
+# built with (they read scenarios from it).
+set -euo pipefail
+build=${1:?usage: carry_prebuilt.sh BUILD DIR}
+dir=${2:?usage: carry_prebuilt.sh BUILD DIR}
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+build=$(realpath "$build")
+case "$build" in "$root"/*) ;; *) echo "carry_prebuilt: $build is not inside $root (only the repo travels)" >&2; exit 2 ;; esac
+grep -Eq '^CMAKE_CUDA_ARCHITECTURES:[A-Z]+=90$' "$build/CMakeCache.txt" 2>/dev/null \
+  || { echo "carry_prebuilt: $build is not configured with -DCMAKE_CUDA_ARCHITECTURES=90" >&2; exit 2; }
+cmake --build "$build" -j "$(nproc)" --target $(cat "$root/tests/gpu/gpu_targets.txt") > /dev/null
+rm -rf "$dir"; mkdir -p "$dir"
+echo "$root" > "$dir/source_dir"
+ctest --test-dir "$build" --show-only=json-v1 -L gpu | python3 -c '
+import json, sys
+root = sys.argv[1] + "/"
+for t in json.load(sys.stdin)["tests"]:
+    props = {p["name"]: p["value"] for p in t.get("properties", [])}
+    wd = props.get("WORKING_DIRECTORY", root).replace(root, "")
+    env = " ".join(props.get("ENVIRONMENT", [])) or "-"  # read splits on runs of tabs
+    cmd = "\x1f".join(c.replace(root, "") for c in t["command"])
+    print("\t".join([t["name"], wd, env, cmd]))
+' "$root" > "$dir/tests.tsv"
+for exe in $(cut -f4 "$dir/tests.tsv" | cut -d$'\x1f' -f1 | sort -u); do
+  mkdir -p "$dir/bin/$(dirname "$exe")"
+  strip -o "$dir/bin/$exe" "$root/$exe"
+  xz -T0 -3 "$dir/bin/$exe"
+done
+echo "carry_prebuilt: $(wc -l < "$dir/tests.tsv") gpu tests, $(du -sh "$dir" | cut -f1) in $dir"
