@@ -2,3 +2,4 @@
 pdsim_test(test_cpu_cuda_parity gpu test_cpu_cuda_parity.cc)
 # The CUDA backend's tuning variables: their errors and the phase clock.
 pdsim_test(test_cuda_tuning_env gpu test_cuda_tuning_env.cc)
+target_include_directories(test_cuda_tuning_env PRIVATE ${PROJECT_SOURCE_DIR})  # bench/pmb_cylinder_scaled.h

@@ -5,11 +5,11 @@
 // does the persistent kernel at 3 blocks per SM against graphs.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <utility>
 
+#include "bench/pmb_cylinder_scaled.h"
 #include "dem/core/motion.h"
 #include "dem/core/solver.h"
 #include "dem/scene/scene_io.h"
@@ -127,27 +127,14 @@ TEST_F(TuningEnv, BookingAsideKeepsEveryBit) {
   test::expect_identical(aside.result, last.result, "booked aside vs in the last force block");
 }
 
-// The PMB cylinder scaled to `particles` grains, as packed (no settling: the bits are compared,
-// not the physics).
-Scene scaled_cylinder(const Scene& base, int particles) {
-  Scene scene = base;
-  const double s = std::cbrt(particles / 1000.0);
-  Cavity* cav = scene.mutable_body(0)->mutable_cavity(0);
-  cav->mutable_cylinder()->set_radius(cav->cylinder().radius() * s);
-  cav->mutable_cylinder()->set_length(cav->cylinder().length() * s);
-  cav->mutable_cylinder()->mutable_center()->set_z(cav->cylinder().center().z() * s);
-  scene.mutable_particles(0)->set_count(particles);
-  scene.mutable_particles(0)->mutable_packing()->set_settle(false);
-  scene.set_precision(FLOAT);  // the wide kernel is float's only
-  return scene;
-}
-
-// 80 000 grains in float, one lane each: 313 force blocks and a booking block, too many for the kernel
-// at 2 blocks per SM on an H100 or H200 (132 SMs: 264), so it runs at 3 (396). Its steps must be
-// those of the graphs, bit for bit (the same device functions in the same order), and the clock
-// shows that this run, and not the graphs' run, was persistent.
+// The benchmark's PMB cylinder scaled to 80 000 grains, as packed (the bits are compared, not the
+// physics), in float, one lane each: 313 force blocks and a booking block, too many for the
+// kernel at 2 blocks per SM on an H100 or H200 (132 SMs: 264), so it runs at 3 (396). Its steps
+// must be those of the graphs, bit for bit (the same device functions in the same order), and the
+// clock shows that this run, and not the graphs' run, was persistent.
 TEST_F(TuningEnv, PersistentAtThreeBlocksPerSmKeepsEveryBit) {
-  const Scene scene = scaled_cylinder(scene_, 80000);
+  Scene scene = bench::pmb_cylinder_unsettled(bench::CylinderCase{80000});
+  scene.set_precision(FLOAT);  // the wide kernel is float's only
   setenv("PDSIM_CUDA_PHASE_CLOCK", "1", 1);
   setenv("PDSIM_CUDA_PERSISTENT", "0", 1);
   const LoggedRun graphs = run_logged(scene);
