@@ -379,6 +379,27 @@ TEST(HardCases, GrainPushedOutsideTripsEscapeGuard) {
   }
 }
 
+TEST(HardCases, StoppedRunKeepsTheOffendingStepsPositions) {
+  // At x0 = 6.5 mm the grain is at 8.5 mm after step 1 (1.5 mm from the wall, no contact) and
+  // 0.5 mm beyond it after step 2. The state stays at the offending step: the grain at 10.5 mm,
+  // the others where they were. Step 2 is the second of the piece: on the CUDA backend its state is in the
+  // second motion buffer, which the piece's end must copy back (piece_end_buffer).
+  auto solver = flying_grain(0.0065);
+  try {
+    advance_steps(*solver, 3, AtRest());
+    FAIL() << "the grain went through the wall unnoticed";
+  } catch (const GuardError& e) {
+    EXPECT_EQ(e.event().guard(), "escape") << e.what();
+    EXPECT_EQ(e.event().step(), 2u) << e.what();
+  }
+  const ParticleSnapshot s = solver->snapshot();
+  ASSERT_EQ(s.position.size(), 3u);
+  // 1e-12 m: two drifts of 2 mm in double, a few ulps of 1e-2 m.
+  EXPECT_NEAR(s.position[2].x, 0.0065 + 2 * 5 * kBigStep, 1e-12);
+  EXPECT_NEAR(s.position[0].x, -0.005, 1e-12);
+  EXPECT_NEAR(s.position[1].y, 0.005, 1e-12);
+}
+
 TEST(HardCases, TooLargeStepTripsOverlapGuard) {
   // At x0 = 7.5 mm the grain is 1.5 mm from the wall; after 1 step it is 0.5 mm from it: an
   // overlap of 0.5 r where the guard allows 0.1 r.

@@ -256,6 +256,10 @@ void CudaEngine<T>::allocate() {
   const auto take = [&](auto& buffer, size_t count) { buffer.resize(count); total += buffer.bytes(); };
   take(balls_, n);
   for (auto* b : {&v_, &w_, &a_, &wdot_, &v_pred_, &w_pred_}) take(*b, n);
+  take(next_balls_, n);
+  for (auto* b : {&next_v_, &next_v_pred_}) take(*b, n);
+  if (state_.rotation)
+    for (auto* b : {&next_w_, &next_w_pred_}) take(*b, n);
   for (auto* b : {&mass_, &inv_mass_, &inv_inertia_}) take(*b, n);
   for (auto* b : {&material_, &cavity_, &id_}) take(*b, n);
   if (state_.history)
@@ -324,12 +328,14 @@ void CudaEngine<T>::upload_initial() {
   scenes_rec_.upload(rec);
   Control c{};
   c.guard_key = kNoGuard;
-  c.rebuild = 1;
+  c.rebuild[0] = 1;  // the priming evaluation's
   control_.upload(std::vector<Control>{c});
 
   DeviceState<T>& s = state_;
-  s.ball = balls_.get(); s.v = v_.get(); s.w = w_.get(); s.a = a_.get(); s.wdot = wdot_.get();
-  s.v_pred = v_pred_.get(); s.w_pred = w_pred_.get();
+  s.motion[0] = Motion<T>{balls_.get(), v_.get(), w_.get(), v_pred_.get(), w_pred_.get()};
+  s.motion[1] = Motion<T>{next_balls_.get(), next_v_.get(), state_.rotation ? next_w_.get() : w_.get(),
+                          next_v_pred_.get(), state_.rotation ? next_w_pred_.get() : w_pred_.get()};
+  s.a = a_.get(); s.wdot = wdot_.get();
   s.mass = mass_.get(); s.inv_mass = inv_mass_.get();
   s.inv_inertia = inv_inertia_.get();
   s.material = material_.get(); s.cavity = cavity_.get(); s.id = id_.get();

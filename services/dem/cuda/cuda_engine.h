@@ -64,6 +64,7 @@ class CudaEngine {
   void check_guards(uint64_t piece_start_step, double piece_start_time);
   Control read_control() const;
   void set_control_word(size_t offset, bool value);  // an int field of the clock, 0 or 1
+  void set_rebuild(bool value);  // the staleness flag of the coming evaluation
   void download(size_t k, ParticleArrays<T>* p, std::vector<V3d>* reference) const;
   void upload(size_t k, const ParticleArrays<T>& p);
   EnergyLedger accumulated(size_t k) const;
@@ -93,8 +94,10 @@ class CudaEngine {
   ParticleArrays<T> initial_;  // the whole batch, storage order, padding included
 
   // Device buffers.
-  DeviceBuffer<Ball<T>> balls_;
+  DeviceBuffer<Ball<T>> balls_;  // motion buffer 0 (Motion): the state between pieces
   DeviceBuffer<V3<T>> v_, w_, a_, wdot_, v_pred_, w_pred_;
+  DeviceBuffer<Ball<T>> next_balls_;  // motion buffer 1, written by the drifts in the forces
+  DeviceBuffer<V3<T>> next_v_, next_w_, next_v_pred_, next_w_pred_;  // w's: with rotation only
   DeviceBuffer<T> mass_, inv_mass_, inv_inertia_;
   DeviceBuffer<int> material_, cavity_, id_;
   DeviceBuffer<int> partner_[2], contacts_[2];

@@ -199,9 +199,9 @@ void CudaEngine<T>::rebuild_from(const std::vector<V3d>& reference, size_t k) {
   std::vector<Ball<T>> listed = now;
   for (size_t i = 0; i < listed.size(); ++i) listed[i].x = V3<T>(reference[i]);
   balls_.upload(listed, first);
-  set_control_word(offsetof(Control, rebuild), true);
-  launch_rebuild(state_, stream_);
-  set_control_word(offsetof(Control, rebuild), false);
+  set_rebuild(true);
+  launch_rebuild(state_, 0, stream_);
+  set_rebuild(false);
   check(cudaStreamSynchronize(stream_), "rebuilding the neighbour list");
   balls_.upload(now, first);
 }

@@ -53,6 +53,13 @@ void CudaEngine<T>::set_control_word(size_t offset, bool value) {
                         sizeof(int), cudaMemcpyHostToDevice, stream_), "setting the clock");
 }
 
+// The flag is kept per evaluation parity (Control::rebuild); the host's count of evaluations
+// is the device's between pieces.
+template <class T>
+void CudaEngine<T>::set_rebuild(bool value) {
+  set_control_word(offsetof(Control, rebuild) + sizeof(int) * static_cast<size_t>(evaluations_ & 1), value);
+}
+
 // Frames for `count` instants: the clock at t0 (priming) or t0 + dt, t0 + 2 dt, ... (stepping,
 // accumulated as the CPU backend does, so both see the same instants). Not waited for: the
 // piece that reads frames_ now comes before the copy in the stream, and host_frames_ is next
@@ -78,12 +85,12 @@ void CudaEngine<T>::fill_frames(int count, double t0, bool stepping,
 
 template <class T>
 void CudaEngine<T>::enqueue_steps(int steps) {
-  for (int q = 0; q < steps; ++q) {
-    launch_drift(state_, dt_, q > 0, stream_);
-    launch_rebuild(state_, stream_);
-    launch_forces(state_, dt_, dt_double_, true, stream_);
+  launch_drift(state_, dt_, stream_);
+  for (int q = 0; q < steps; ++q) {  // step q reads motion buffer q & 1 and drifts into the other
+    launch_rebuild(state_, q & 1, stream_);
+    launch_forces(state_, dt_, dt_double_, true, q & 1, q + 1 < steps, stream_);
   }
-  launch_kick(state_, T(0.5) * dt_, stream_);
+  launch_kick(state_, T(0.5) * dt_, steps, stream_);
 }
 
 // What `enqueue` puts on the stream, as one graph to launch (`what` names it in errors).
@@ -113,9 +120,9 @@ void CudaEngine<T>::prime(const std::vector<const KinematicsSource*>& kinematics
   const size_t n = static_cast<size_t>(n_);
   check(cudaMemcpyAsync(v_pred_.get(), v_.get(), n * sizeof(V3<T>), cudaMemcpyDeviceToDevice, stream_), "priming");
   check(cudaMemcpyAsync(w_pred_.get(), w_.get(), n * sizeof(V3<T>), cudaMemcpyDeviceToDevice, stream_), "priming");
-  set_control_word(offsetof(Control, rebuild), true);
-  launch_rebuild(state_, stream_);
-  launch_forces(state_, T(0), 0.0, false, stream_);
+  set_rebuild(true);
+  launch_rebuild(state_, 0, stream_);
+  launch_forces(state_, T(0), 0.0, false, 0, false, stream_);
   ++evaluations_;
   check_guards(steps_, time_);
   primed_ = true;
@@ -202,7 +209,7 @@ void CudaEngine<T>::reorder() {
   cudaGraphExec_t& graph = reorder_graphs_[cur];
   if (!graph) graph = captured("capturing the re-sort", [&] { enqueue_reorder(cur); });
   check(cudaGraphLaunch(graph, stream_), "re-sorting");
-  set_control_word(offsetof(Control, rebuild), true);
+  set_rebuild(true);
 }
 
 template <class T>
@@ -273,7 +280,8 @@ void CudaEngine<T>::reset_clock(const std::vector<const KinematicsSource*>& kine
 
 #define PDSIM_CUDA_ENGINE_RUN(T)                                                               \
   template Control CudaEngine<T>::read_control() const;                                        \
-  template void CudaEngine<T>::set_control_word(size_t, bool);               \
+  template void CudaEngine<T>::set_control_word(size_t, bool);                                 \
+  template void CudaEngine<T>::set_rebuild(bool);                                              \
   template void CudaEngine<T>::fill_frames(int, double, bool, const std::vector<const KinematicsSource*>&); \
   template void CudaEngine<T>::enqueue_steps(int);                  \
   template cudaGraphExec_t CudaEngine<T>::graph_for(int);                                      \

@@ -82,8 +82,22 @@ struct Control {
   unsigned long long guard_key;  // (sequence << 24) | storage index of the first hit; kNoGuard
   int frame;                     // index of the next step's frame
   int evaluations;               // force evaluations: their parity picks the history buffer
-  int rebuild;                   // 1: rebuild the neighbour list in this step
+  // [evaluation parity]: 1 to rebuild the neighbour list before that evaluation. Two, because
+  // a step's forces phase also drifts the next step (which may flag its slot) while the clock's
+  // move clears this step's.
+  int rebuild[2];
   unsigned int books_done;       // scenes booked in this step (the last one moves the clock)
+};
+
+// What a particle's neighbours read of its motion during the forces, double-buffered: a step's
+// forces read one buffer while each particle, its own forces done, drifts into the other for the
+// next step, so no barrier separates a drift from the forces before it. Buffer 0 holds the
+// state between pieces (io, re-sort, checkpoints); a piece that ends in buffer 1 is copied back
+// by its closing kick. Without rotation w and w_pred are never written: both buffers share them.
+template <class T>
+struct Motion {
+  Ball<T>* ball;
+  V3<T> *v, *w, *v_pred, *w_pred;
 };
 
 template <class T>
@@ -97,8 +111,8 @@ struct DeviceState {
   // history, whose slots are filled in contact order). The force grid has blocks * lanes blocks.
   int lanes = 1;
   // particles, storage order; cavity < 0 marks padding
-  Ball<T>* ball;
-  V3<T> *v, *w, *a, *wdot, *v_pred, *w_pred;
+  Motion<T> motion[2];
+  V3<T> *a, *wdot;
   T *mass, *inv_mass, *inv_inertia;
   int *material, *cavity, *id;
   // Mindlin history, double-buffered by evaluation parity; partner: particle id or -1 - surface

@@ -18,20 +18,22 @@ constexpr int kForceBlocksPerSm<float> = 3;
 
 template <class T, class Laws>
 __global__ void __launch_bounds__(kBlock, kForceBlocksPerSm<T>) forces_kernel(const DeviceState<T>* __restrict__ s, T dt,
-                                                        double book_dt, bool advance) {
-  forces_block<T, Laws, false>(*s, static_cast<int>(blockIdx.x), dt, book_dt, advance, 0, true);
+                                                        double book_dt, bool advance, int buffer, bool drift_next) {
+  forces_block<T, Laws, false>(*s, static_cast<int>(blockIdx.x), dt, book_dt, advance, 0, true, buffer, drift_next);
 }
 
 }  // namespace
 
 template <class T>
-void launch_forces(const DeviceState<T>& s, T dt, double book_dt, bool advance, cudaStream_t st) {
+void launch_forces(const DeviceState<T>& s, T dt, double book_dt, bool advance, int buffer, bool drift_next,
+                   cudaStream_t st) {
   with_laws(s.config, s.generic_laws, [&](auto laws) {
-    forces_kernel<T, decltype(laws)><<<s.blocks * s.lanes, kBlock, 0, st>>>(s.self, dt, book_dt, advance);
+    forces_kernel<T, decltype(laws)><<<s.blocks * s.lanes, kBlock, 0, st>>>(s.self, dt, book_dt, advance, buffer,
+                                                                                 drift_next);
   });
 }
 
-template void launch_forces<float>(const DeviceState<float>&, float, double, bool, cudaStream_t);
-template void launch_forces<double>(const DeviceState<double>&, double, double, bool, cudaStream_t);
+template void launch_forces<float>(const DeviceState<float>&, float, double, bool, int, bool, cudaStream_t);
+template void launch_forces<double>(const DeviceState<double>&, double, double, bool, int, bool, cudaStream_t);
 
 }  // namespace pdsim::cuda

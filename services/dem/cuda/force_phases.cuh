@@ -14,6 +14,7 @@
 #include "dem/cuda/ball.cuh"
 #include "dem/cuda/block_sums.cuh"
 #include "dem/cuda/contact_laws.cuh"
+#include "dem/cuda/integrate_phases.cuh"
 #include "dem/cuda/scene_booking.cuh"
 #include "dem/cuda/step_guards.cuh"
 
@@ -42,30 +43,34 @@ struct ListReader;
 template <class T>
 struct ListReader<T, false> {
   const DeviceState<T>& s;
+  const Ball<T>* balls;
   int i;
-  __device__ ListReader(const DeviceState<T>& state, int particle, int, int, int) : s(state), i(particle) {}
+  __device__ ListReader(const DeviceState<T>& state, const Ball<T>* motion_balls, int particle, int, int, int)
+      : s(state), balls(motion_balls), i(particle) {}
   __device__ __forceinline__ void next(int k, int& j, Ball<T>& b) {
     j = s.nbr[k * s.n + i];
-    b = load_ball(&s.ball[j]);
+    b = load_ball(&balls[j]);
   }
 };
 
 template <class T>
 struct ListReader<T, true> {
   const DeviceState<T>& s;
+  const Ball<T>* balls;
   int i, lanes, listed, j_ahead = 0, j_after = 0;
   Ball<T> b_ahead{};
-  __device__ ListReader(const DeviceState<T>& state, int particle, int first, int lane_count, int count)
-      : s(state), i(particle), lanes(lane_count), listed(count) {
+  __device__ ListReader(const DeviceState<T>& state, const Ball<T>* motion_balls, int particle, int first,
+                        int lane_count, int count)
+      : s(state), balls(motion_balls), i(particle), lanes(lane_count), listed(count) {
     if (first < listed) j_ahead = s.nbr[first * s.n + i];
     if (first + lanes < listed) j_after = s.nbr[(first + lanes) * s.n + i];
-    if (first < listed) b_ahead = load_ball(&s.ball[j_ahead]);
+    if (first < listed) b_ahead = load_ball(&balls[j_ahead]);
   }
   __device__ __forceinline__ void next(int k, int& j, Ball<T>& b) {
     j = j_ahead;
     b = b_ahead;
     j_ahead = j_after;
-    if (k + lanes < listed) b_ahead = load_ball(&s.ball[j_ahead]);
+    if (k + lanes < listed) b_ahead = load_ball(&balls[j_ahead]);
     if (k + 2 * lanes < listed) j_after = s.nbr[(k + 2 * lanes) * s.n + i];
   }
 };
@@ -73,6 +78,7 @@ struct ListReader<T, true> {
 template <class T, class Laws>
 struct ParticleWork {
   const DeviceState<T>& s;
+  const Motion<T>& motion;  // the buffer this step's forces read
   int i, lane, lanes, cur, nxt, count = 0;
   unsigned long long seq;
   // This particle's share of the sums, in the step's precision (a few terms each; the block sums
@@ -84,6 +90,7 @@ struct ParticleWork {
   int order = 0, guard_order = INT_MAX, guard_partner = 0;
   GuardKind guard_kind{};
   double guard_value = 0;
+  bool guarded = false;  // a lane of the group hit a guard (settle_group)
 
   __device__ __forceinline__ void guard(GuardKind kind, double value, int partner) {
     if (guard_order != INT_MAX) return;
@@ -99,8 +106,8 @@ struct ParticleWork {
     tq = group_sum(tq, lanes);
     int first = guard_order;
     for (int off = lanes / 2; off > 0; off /= 2) first = min(first, __shfl_xor_sync(0xffffffffu, first, off, lanes));
-    if (guard_order != INT_MAX && guard_order == first)
-      record_guard(s, i, seq, guard_kind, guard_value, guard_partner);
+    guarded = first != INT_MAX;
+    if (guarded && guard_order == first) record_guard(s, i, seq, guard_kind, guard_value, guard_partner);
   }
 
   // The slot carrying the pair's tangential spring (Mindlin only), keyed by the partner's id.
@@ -131,7 +138,7 @@ struct ParticleWork {
 
   __device__ __forceinline__ void walls(T dt) {
     const int c = s.cavity[i];
-    const Ball<T> bi = load_ball(&s.ball[i]);
+    const Ball<T> bi = load_ball(&motion.ball[i]);
     const V3<T> xi = bi.x;
     const T ri = bi.r;
     V3<T> fw{}, tw{};
@@ -146,7 +153,7 @@ struct ParticleWork {
       g.arm_i = d > T(0) ? d : T(0);
       g.r_eff = ri;
       g.m_eff = s.mass[i];
-      const ContactMotion<T> m{s.v_pred[i], s.w_pred[i], V3<T>{}, s.v[i], s.w[i], V3<T>{}};
+      const ContactMotion<T> m{motion.v_pred[i], motion.w_pred[i], V3<T>{}, motion.v[i], motion.w[i], V3<T>{}};
       const PairLaw<T>& law = s.laws[s.material[i] * s.n_materials + s.cav_wall_material[c]];
       V3<T>* slot = history_slot(-1 - w);
       const ContactResult<T> r = evaluate_contact(Laws::config(s.config), law, g, m, slot, dt);
@@ -164,17 +171,17 @@ struct ParticleWork {
 
   template <bool kRunAhead>
   __device__ __forceinline__ void particles(T dt) {
-    const Ball<T> bi = load_ball(&s.ball[i]);
+    const Ball<T> bi = load_ball(&motion.ball[i]);
     const V3<T> xi = bi.x;
     const T ri = bi.r;
     const T overlap_limit = s.cav_overlap_limit[s.cavity[i]];
     const int listed = s.nbr_count[i];
-    ListReader<T, kRunAhead> list(s, i, lane, lanes, listed);
-    for (int k = lane; k < listed; k += lanes) {
-      order = kNeighbourOrder + k;
+    ListReader<T, kRunAhead> list(s, motion.ball, i, lane, lanes, listed);
+    for (int e = lane; e < listed; e += lanes) {
+      order = kNeighbourOrder + e;
       int j;
       Ball<T> bj;
-      list.next(k, j, bj);
+      list.next(e, j, bj);
       const V3<T> d = xi - bj.x;
       const T rj = bj.r;
       const T reach = ri + rj;
@@ -190,8 +197,8 @@ struct ParticleWork {
       g.arm_j = rj - T(0.5) * g.delta;
       g.r_eff = ri * rj / reach;
       g.m_eff = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
-      const ContactMotion<T> m{s.v_pred[i] - s.v_pred[j], s.w_pred[i], s.w_pred[j],
-                               s.v[i] - s.v[j], s.w[i], s.w[j]};
+      const ContactMotion<T> m{motion.v_pred[i] - motion.v_pred[j], motion.w_pred[i], motion.w_pred[j],
+                               motion.v[i] - motion.v[j], motion.w[i], motion.w[j]};
       const PairLaw<T>& law = s.laws[s.material[i] * s.n_materials + s.material[j]];
       V3<T>* slot = history_slot(s.id[j]);
       const ContactResult<T> r = evaluate_contact(Laws::config(s.config), law, g, m, slot, dt);
@@ -214,26 +221,39 @@ struct ParticleWork {
     s.contacts[nxt][i] = count;
   }
 
-  __device__ __forceinline__ void accelerations() {
+  // The accelerations, stored (a piece's last step, or the priming evaluation), or, with
+  // `drift_next`, taken straight into the next step's drift, into the other buffer. That drift
+  // does not ask whether a guard stopped the run: a guard of these forces may not be visible yet,
+  // and after any guard that buffer is never read (piece_end_buffer). Only a particle that hit
+  // one itself does not drift, so that its guard record is not overwritten by the drift's.
+  __device__ __forceinline__ void finish(T dt, bool drift_next, int buffer) {
     const FrameAcceleration<T>& fr = s.frames[s.ctl->frame * s.bodies + s.cav_body[s.cavity[i]]].accel;
-    s.a[i] = f * s.inv_mass[i] + frame_acceleration(fr, s.ball[i].x, s.v_pred[i]);
-    if (s.rotation) s.wdot[i] = tq * s.inv_inertia[i] + frame_spin_acceleration(fr, s.w_pred[i]);
+    const V3<T> a = f * s.inv_mass[i] + frame_acceleration(fr, motion.ball[i].x, motion.v_pred[i]);
+    const V3<T> wd = s.rotation ? tq * s.inv_inertia[i] + frame_spin_acceleration(fr, motion.w_pred[i]) : V3<T>{};
+    if (!drift_next || guarded) {
+      s.a[i] = a;
+      if (s.rotation) s.wdot[i] = wd;
+      return;
+    }
+    const unsigned long long next_drift = seq + 8 - kPhaseForces + kPhaseDrift;  // the next step's
+    drift_motion(s, i, dt, true, a, wd, motion, s.motion[1 - buffer], next_drift, 1);
   }
 };
 
-// Force block `force_block` (blocks * lanes of them): its particles' forces, accelerations and
-// sums (into half `half` of the block sums), then, when it is its scene's last, the clock's move
-// and, unless the step is booked aside (`book` false), the booking. Every thread of the block
-// calls it. kRunAhead: the neighbour list read ahead (ListReader), where registers allow.
+// Force block `force_block` (blocks * lanes of them): its particles' forces from motion buffer
+// `buffer`, their accelerations or next drift (ParticleWork::finish) and sums (into half `half`
+// of the block sums), then, when it is its scene's last, the clock's move and, unless the step
+// is booked aside (`book` false), the booking. Every thread of the block calls it. kRunAhead:
+// the neighbour list read ahead (ListReader), where registers allow.
 template <class T, class Laws, bool kRunAhead>
 __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_block, T dt, double book_dt,
-                                             bool advance, int half, bool book) {
+                                             bool advance, int half, bool book, int buffer, bool drift_next) {
   const unsigned long long seq = sequence(s.ctl, kPhaseForces);
   if (!stopped(s.ctl, seq)) {  // uniform: earlier phases wrote the key
     const int lanes = s.lanes, particle_block = force_block / lanes;
     const int i = particle_block * kBlock + (force_block % lanes) * (kBlock / lanes) + threadIdx.x / lanes;
     const int parity = s.ctl->evaluations & 1;
-    ParticleWork<T, Laws> p{s, i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
+    ParticleWork<T, Laws> p{s, s.motion[buffer], i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
     const bool live = s.cavity[i] >= 0;  // i < n: the grid covers the padded storage exactly
     if (live) {
       if (p.lane == 0) p.walls(dt);
@@ -243,7 +263,7 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
     int body = -1;
     if (live && p.lane == 0) {
       if (s.history) p.released_springs();
-      p.accelerations();
+      p.finish(dt, drift_next, buffer);
     }
     if (live) body = s.cav_local_body[s.cavity[i]];
     const SceneRecord& rec = s.scenes_rec[s.block_scene[particle_block]];

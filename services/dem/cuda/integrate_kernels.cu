@@ -6,15 +6,15 @@ namespace pdsim::cuda {
 namespace {
 
 template <class T>
-__global__ void drift_kernel(DeviceState<T> s, T dt, bool complete_kick) {
+__global__ void drift_kernel(DeviceState<T> s, T dt) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < s.n) drift_particle(s, i, dt, complete_kick);
+  if (i < s.n) drift_particle(s, i, dt);
 }
 
 template <class T>
-__global__ void kick_kernel(DeviceState<T> s, T half) {
+__global__ void kick_kernel(DeviceState<T> s, T half, int steps) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < s.n) kick_particle(s, i, half);
+  if (i < s.n) kick_particle(s, i, half, steps);
 }
 
 int grid_of(int n) { return (n + kBlock - 1) / kBlock; }
@@ -22,18 +22,18 @@ int grid_of(int n) { return (n + kBlock - 1) / kBlock; }
 }  // namespace
 
 template <class T>
-void launch_drift(const DeviceState<T>& s, T dt, bool complete_kick, cudaStream_t st) {
-  drift_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s, dt, complete_kick);
+void launch_drift(const DeviceState<T>& s, T dt, cudaStream_t st) {
+  drift_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s, dt);
 }
 
 template <class T>
-void launch_kick(const DeviceState<T>& s, T half_dt, cudaStream_t st) {
-  kick_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s, half_dt);
+void launch_kick(const DeviceState<T>& s, T half_dt, int steps, cudaStream_t st) {
+  kick_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s, half_dt, steps);
 }
 
-template void launch_drift<float>(const DeviceState<float>&, float, bool, cudaStream_t);
-template void launch_drift<double>(const DeviceState<double>&, double, bool, cudaStream_t);
-template void launch_kick<float>(const DeviceState<float>&, float, cudaStream_t);
-template void launch_kick<double>(const DeviceState<double>&, double, cudaStream_t);
+template void launch_drift<float>(const DeviceState<float>&, float, cudaStream_t);
+template void launch_drift<double>(const DeviceState<double>&, double, cudaStream_t);
+template void launch_kick<float>(const DeviceState<float>&, float, int, cudaStream_t);
+template void launch_kick<double>(const DeviceState<double>&, double, int, cudaStream_t);
 
 }  // namespace pdsim::cuda

@@ -1,6 +1,8 @@
 // Velocity Verlet per particle, the same arithmetic as the CPU backend: half-kick, drift,
 // predicted end-of-step velocities; the second half-kick is fused into the next step's drift.
-// Device functions shared by the one-kernel-per-phase graph path and the persistent kernel.
+// A piece's first step drifts in a phase of its own; every later step's drift runs in the forces
+// phase before it, each particle right after its own forces, from one motion buffer into the
+// other (Motion). Device functions shared by the graph path and the persistent kernel.
 #pragma once
 
 #include "dem/cuda/ball.cuh"
@@ -8,50 +10,84 @@
 
 namespace pdsim::cuda {
 
-// Second half-kick of the previous step (when `complete_kick`), first half-kick, drift,
-// predicted velocities, and the neighbour list's staleness flag.
+// Particle i's motion from buffer `from` to `to` as it stands (a stopped particle keeps its place).
 template <class T>
-__device__ __forceinline__ void drift_particle(const DeviceState<T>& s, int i, T dt, bool complete_kick) {
-  if (s.cavity[i] < 0) return;
-  const unsigned long long seq = sequence(s.ctl, kPhaseDrift);
-  if (stopped(s.ctl, seq)) return;
+__device__ __forceinline__ void copy_motion(const DeviceState<T>& s, const Motion<T>& from, const Motion<T>& to, int i) {
+  to.ball[i] = from.ball[i];
+  to.v[i] = from.v[i];
+  to.v_pred[i] = from.v_pred[i];
+  if (s.rotation) {
+    to.w[i] = from.w[i];
+    to.w_pred[i] = from.w_pred[i];
+  }
+}
+
+// Second half-kick of the previous step (when `complete_kick`), first half-kick, drift and
+// predicted velocities of particle i, whose accelerations are a and wd, from buffer `from` into
+// `to` (the same buffer for a piece's first step); then the staleness flag of the evaluation
+// `ahead` of the current one. seq: the drifted step's guard sequence.
+template <class T>
+__device__ __forceinline__ void drift_motion(const DeviceState<T>& s, int i, T dt, bool complete_kick, const V3<T>& a,
+                                             const V3<T>& wd, const Motion<T>& from, const Motion<T>& to,
+                                             unsigned long long seq, int ahead) {
   const T half = T(0.5) * dt;
-  const V3<T> a = s.a[i];
-  const Ball<T> ball = load_ball(&s.ball[i]);
-  V3<T> v = s.v[i], x = ball.x;
+  const Ball<T> ball = load_ball(&from.ball[i]);
+  V3<T> v = from.v[i], x = ball.x;
   if (complete_kick) {
     v += a * half;
     if (motion_guard(s, i, x, v, seq)) {
-      s.v[i] = v;
+      copy_motion(s, from, to, i);
+      to.v[i] = v;
       return;
     }
   }
   v += a * half;
   x += v * dt;
-  s.v[i] = v;
-  store_ball(&s.ball[i], x, ball.r);
-  s.v_pred[i] = v + a * half;
+  to.v[i] = v;
+  store_ball(&to.ball[i], x, ball.r);
+  to.v_pred[i] = v + a * half;
   if (s.rotation) {
-    const V3<T> wd = s.wdot[i];
-    V3<T> w = s.w[i];
+    V3<T> w = from.w[i];
     if (complete_kick) w += wd * half;
     w += wd * half;
-    s.w[i] = w;
-    s.w_pred[i] = w + wd * half;
+    to.w[i] = w;
+    to.w_pred[i] = w + wd * half;
   }
-  if (s.grids[s.cavity[i]].active && norm2(V3d(x) - s.x_ref[i]) > s.half_skin2) s.ctl->rebuild = 1;
+  if (s.grids[s.cavity[i]].active && norm2(V3d(x) - s.x_ref[i]) > s.half_skin2) rebuild_flag(s.ctl, ahead) = 1;
 }
 
-// The second half-kick alone (end of a piece), with the motion guards.
+// A piece's first drift, in buffer 0 (the previous piece's closing kick completed its step).
 template <class T>
-__device__ __forceinline__ void kick_particle(const DeviceState<T>& s, int i, T half) {
+__device__ __forceinline__ void drift_particle(const DeviceState<T>& s, int i, T dt) {
+  if (s.cavity[i] < 0) return;
+  const unsigned long long seq = sequence(s.ctl, kPhaseDrift);
+  if (stopped(s.ctl, seq)) return;
+  const V3<T> wd = s.rotation ? s.wdot[i] : V3<T>{};
+  drift_motion(s, i, dt, false, s.a[i], wd, s.motion[0], s.motion[0], seq, 0);
+}
+
+// The buffer a piece of `steps` steps left its state in: that of its last step, or, when a
+// guard stopped it, that of the guard's step (the state stays at the offending step). Step q of
+// the piece (from 0) reads buffer q & 1; the clock has moved `steps` times since the piece began.
+__device__ __forceinline__ int piece_end_buffer(const Control* c, unsigned long long seq, int steps) {
+  if (!stopped(c, seq)) return (steps - 1) & 1;
+  const unsigned long long guard_step = (c->guard_key >> 24) / 8, first = c->steps - static_cast<unsigned long long>(steps);
+  return static_cast<int>((guard_step - first) & 1);
+}
+
+// The second half-kick alone (end of a piece of `steps` steps), with the motion guards, into
+// buffer 0 (copied there first when the piece ended in buffer 1).
+template <class T>
+__device__ __forceinline__ void kick_particle(const DeviceState<T>& s, int i, T half, int steps) {
   if (s.cavity[i] < 0) return;
   const unsigned long long seq = sequence(s.ctl, kPhaseKick);
+  if (piece_end_buffer(s.ctl, seq, steps) == 1) copy_motion(s, s.motion[1], s.motion[0], i);
   if (stopped(s.ctl, seq)) return;
-  const V3<T> v = s.v[i] + s.a[i] * half;
-  s.v[i] = v;
-  if (s.rotation) s.w[i] = s.w[i] + s.wdot[i] * half;
-  motion_guard(s, i, s.ball[i].x, v, seq);
+  const Motion<T>& m = s.motion[0];
+  const V3<T> v = m.v[i] + s.a[i] * half;
+  m.v[i] = v;
+  if (s.rotation) m.w[i] = m.w[i] + s.wdot[i] * half;
+  motion_guard(s, i, m.ball[i].x, v, seq);
 }
 
 }  // namespace pdsim::cuda

@@ -14,22 +14,22 @@ namespace {
 // flag read per thread of a small grid, not of one thread per particle.
 template <class T>
 __global__ void clear_cells_kernel(DeviceState<T> s) {
-  if (s.ctl->rebuild) grid_stride(s.cells, [&](int c) { clear_cell(s, c); });
+  if (rebuild_flag(s.ctl)) grid_stride(s.cells, [&](int c) { clear_cell(s, c); });
 }
 
 template <class T>
-__global__ void bin_kernel(DeviceState<T> s) {
-  if (s.ctl->rebuild) grid_stride(s.n, [&](int i) { bin_particle(s, i); });
+__global__ void bin_kernel(DeviceState<T> s, int buffer) {
+  if (rebuild_flag(s.ctl)) grid_stride(s.n, [&](int i) { bin_particle(s, i, buffer); });
 }
 
 template <class T>
 __global__ void sort_cells_kernel(DeviceState<T> s) {
-  if (s.ctl->rebuild) grid_stride(s.cells, [&](int c) { sort_cell(s, c); });
+  if (rebuild_flag(s.ctl)) grid_stride(s.cells, [&](int c) { sort_cell(s, c); });
 }
 
 template <class T>
-__global__ void build_list_kernel(DeviceState<T> s) {
-  if (s.ctl->rebuild) grid_stride(s.n, [&](int i) { build_list(s, i); });
+__global__ void build_list_kernel(DeviceState<T> s, int buffer) {
+  if (rebuild_flag(s.ctl)) grid_stride(s.n, [&](int i) { build_list(s, i, buffer); });
 }
 
 template <class T>
@@ -44,7 +44,7 @@ __global__ void sort_keys_kernel(DeviceState<T> s, unsigned long long* keys, int
     cell = 0xfffffffeull;
     if (g.active) {
       int c[3];
-      grid_coords(g, s.ball[i].x, c);
+      grid_coords(g, s.motion[0].ball[i].x, c);  // between pieces: buffer 0
       cell = static_cast<unsigned long long>(grid_cell_index(g, c));
     }
   }
@@ -65,12 +65,12 @@ int grid_of(int n) { return (n + kBlock - 1) / kBlock; }
 }  // namespace
 
 template <class T>
-void launch_rebuild(const DeviceState<T>& s, cudaStream_t st) {
+void launch_rebuild(const DeviceState<T>& s, int buffer, cudaStream_t st) {
   const auto grid = [&](int count) { return std::min(grid_of(count), s.rebuild_blocks); };
   clear_cells_kernel<T><<<grid(s.cells), kBlock, 0, st>>>(s);
-  bin_kernel<T><<<grid(s.n), kBlock, 0, st>>>(s);
+  bin_kernel<T><<<grid(s.n), kBlock, 0, st>>>(s, buffer);
   sort_cells_kernel<T><<<grid(s.cells), kBlock, 0, st>>>(s);
-  build_list_kernel<T><<<grid(s.n), kBlock, 0, st>>>(s);
+  build_list_kernel<T><<<grid(s.n), kBlock, 0, st>>>(s, buffer);
 }
 
 template <class T>
@@ -85,8 +85,8 @@ void launch_gather(const void* in, void* out, const int* order, int n, int strid
                                                stride * bytes / 4);
 }
 
-template void launch_rebuild<float>(const DeviceState<float>&, cudaStream_t);
-template void launch_rebuild<double>(const DeviceState<double>&, cudaStream_t);
+template void launch_rebuild<float>(const DeviceState<float>&, int, cudaStream_t);
+template void launch_rebuild<double>(const DeviceState<double>&, int, cudaStream_t);
 template void launch_sort_keys<float>(const DeviceState<float>&, unsigned long long*, int*, cudaStream_t);
 template void launch_sort_keys<double>(const DeviceState<double>&, unsigned long long*, int*, cudaStream_t);
 

@@ -3,6 +3,7 @@
 // with the CPU backend's skin, scanned in the CPU's cell order. Each does nothing unless the
 // drift flagged the list as stale. Device functions shared by the graph path's kernels and the
 // persistent kernel; the four run in this order, each after the previous one has finished.
+// `buffer`: the motion buffer the coming forces read (Motion).
 #pragma once
 
 #include "dem/cuda/ball.cuh"
@@ -12,16 +13,16 @@ namespace pdsim::cuda {
 
 template <class T>
 __device__ __forceinline__ void clear_cell(const DeviceState<T>& s, int c) {
-  if (s.ctl->rebuild) s.cell_count[c] = 0;
+  if (rebuild_flag(s.ctl)) s.cell_count[c] = 0;
 }
 
 template <class T>
-__device__ __forceinline__ void bin_particle(const DeviceState<T>& s, int i) {
-  if (!s.ctl->rebuild || s.cavity[i] < 0) return;
+__device__ __forceinline__ void bin_particle(const DeviceState<T>& s, int i, int buffer) {
+  if (!rebuild_flag(s.ctl) || s.cavity[i] < 0) return;
   const CavityGrid& g = s.grids[s.cavity[i]];
   if (!g.active) return;
   int c[3];
-  grid_coords(g, s.ball[i].x, c);
+  grid_coords(g, s.motion[buffer].ball[i].x, c);
   const int cell = grid_cell_index(g, c);
   const int k = atomicAdd(&s.cell_count[cell], 1);
   if (k < s.cell_cap)
@@ -32,7 +33,7 @@ __device__ __forceinline__ void bin_particle(const DeviceState<T>& s, int i) {
 
 template <class T>
 __device__ __forceinline__ void sort_cell(const DeviceState<T>& s, int c) {
-  if (!s.ctl->rebuild) return;
+  if (!rebuild_flag(s.ctl)) return;
   int* slot = s.cell_slots + c * s.cell_cap;
   const int count = min(s.cell_count[c], s.cell_cap);
   for (int k = 1; k < count; ++k) {  // insertion sort: a cell holds a handful of particles
@@ -44,9 +45,10 @@ __device__ __forceinline__ void sort_cell(const DeviceState<T>& s, int c) {
 }
 
 template <class T>
-__device__ __forceinline__ void build_list(const DeviceState<T>& s, int i) {
-  if (!s.ctl->rebuild || s.cavity[i] < 0) return;
-  const Ball<T> bi = load_ball(&s.ball[i]);
+__device__ __forceinline__ void build_list(const DeviceState<T>& s, int i, int buffer) {
+  if (!rebuild_flag(s.ctl) || s.cavity[i] < 0) return;
+  const Ball<T>* balls = s.motion[buffer].ball;
+  const Ball<T> bi = load_ball(&balls[i]);
   const V3<T> xi = bi.x;
   s.x_ref[i] = V3d(xi);
   const CavityGrid& g = s.grids[s.cavity[i]];
@@ -65,7 +67,7 @@ __device__ __forceinline__ void build_list(const DeviceState<T>& s, int i) {
           for (int k = 0; k < in_cell; ++k) {
             const int j = slot[k];
             if (j == i) continue;
-            const Ball<T> bj = load_ball(&s.ball[j]);
+            const Ball<T> bj = load_ball(&balls[j]);
             const double reach = static_cast<double>(ri + bj.r) + s.skin;
             if (norm2(V3d(xi) - V3d(bj.x)) >= reach * reach) continue;
             if (count < s.nbr_cap) s.nbr[count * s.n + i] = j;

@@ -20,14 +20,14 @@ namespace {
 namespace cg = cooperative_groups;
 
 template <class T>
-__device__ __forceinline__ void rebuild_phases(const DeviceState<T>& s, cg::grid_group& grid) {
+__device__ __forceinline__ void rebuild_phases(const DeviceState<T>& s, int buffer, cg::grid_group& grid) {
   grid_stride(s.cells, [&](int c) { clear_cell(s, c); });
   grid.sync();
-  grid_stride(s.n, [&](int i) { bin_particle(s, i); });
+  grid_stride(s.n, [&](int i) { bin_particle(s, i, buffer); });
   grid.sync();
   grid_stride(s.cells, [&](int c) { sort_cell(s, c); });
   grid.sync();
-  grid_stride(s.n, [&](int i) { build_list(s, i); });
+  grid_stride(s.n, [&](int i) { build_list(s, i, buffer); });
   grid.sync();
 }
 
@@ -70,7 +70,8 @@ __device__ __forceinline__ void book_aside(const DeviceState<T>& s, const StepTo
 // With one block more than force blocks (a one-scene launch, persistent_launch), that last block
 // books each step while the others run the next: the booking, one block's chain of L2 round
 // trips, leaves the critical path. The force blocks write their sums to alternate halves, so
-// step q's are read while step q + 1's are written.
+// step q's are read while step q + 1's are written. Step q's forces read motion buffer q & 1 and
+// drift step q + 1 into the other (Motion): one barrier a step while the list is fresh.
 template <class T, class Laws, int kBlocksPerSm>
 __global__ void __launch_bounds__(kBlock, kBlocksPerSm) persistent_steps_kernel(const DeviceState<T>* __restrict__ state, T dt,
                                                                   double book_dt, int steps) {
@@ -88,21 +89,23 @@ __global__ void __launch_bounds__(kBlock, kBlocksPerSm) persistent_steps_kernel(
   for (int q = 0; q < steps; ++q) {
     const unsigned long long start = clock ? global_ns() : 0;
     if (booker && threadIdx.x == 0) to_book[q & 1] = StepToBook{sequence(s.ctl, kPhaseForces), s.ctl->frame, q & 1};
-    grid_stride(s.n, [&](int i) { drift_particle(s, i, dt, q > 0); });
-    grid.sync();
+    if (q == 0) {
+      grid_stride(s.n, [&](int i) { drift_particle(s, i, dt); });
+      grid.sync();
+    }
     const unsigned long long drifted = clock ? global_ns() : 0;
-    const bool stale = s.ctl->rebuild;  // uniform: read after the barrier
-    if (stale) rebuild_phases(s, grid);
+    const bool stale = rebuild_flag(s.ctl);  // uniform: read after the barrier
+    if (stale) rebuild_phases(s, q & 1, grid);
     const unsigned long long listed = clock ? global_ns() : 0;
     if (booker && q > 0) book_aside(s, to_book[(q - 1) & 1], book_dt);  // the barriers since published it
     // Whole blocks per force block (their sums need every thread of the block).
     for (int b = static_cast<int>(blockIdx.x); b < force_blocks; b += static_cast<int>(gridDim.x))
-      forces_block<T, Laws, true>(s, b, dt, book_dt, true, aside ? q & 1 : 0, !aside);
+      forces_block<T, Laws, true>(s, b, dt, book_dt, true, aside ? q & 1 : 0, !aside, q & 1, q + 1 < steps);
     grid.sync();
     if (clock) add_step_phases(clock, stale, start, drifted, listed, global_ns());
   }
   if (booker && steps > 0) book_aside(s, to_book[(steps - 1) & 1], book_dt);
-  grid_stride(s.n, [&](int i) { kick_particle(s, i, T(0.5) * dt); });
+  grid_stride(s.n, [&](int i) { kick_particle(s, i, T(0.5) * dt, steps); });
   if (clock) {
     clock[kClockKernel] += global_ns() - launched;
     ++clock[kClockLaunches];

@@ -10,7 +10,8 @@ namespace pdsim::cuda {
 // force blocks leave for block 0 to read after the step's last barrier.
 enum PhaseClockSlot : int {
   kClockSteps = 0,     // steps clocked
-  kClockDrift,         // step start -> after the drift's barrier
+  kClockDrift,         // step start -> after the drift's barrier (a piece's first step: later
+                       // steps drift in the forces before them)
   kClockRebuild,       // the rebuild's four phases (steps that rebuild)
   kClockRebuilds,      // how many steps rebuilt
   kClockForces,        // -> the last force block done with its particles

@@ -127,7 +127,7 @@ __device__ __forceinline__ void book_scene_step(const DeviceState<T>& s, int sce
 // closing half-kick would rank before the guard and run on the offending forces.
 template <class T>
 __device__ __forceinline__ void move_clock(const DeviceState<T>& s, bool advance) {
-  s.ctl->rebuild = 0;
+  rebuild_flag(s.ctl) = 0;  // this evaluation's; the next one's may already be set (its drift ran)
   if (advance) ++s.ctl->steps;
   ++s.ctl->frame;
   ++s.ctl->evaluations;

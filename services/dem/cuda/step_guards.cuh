@@ -11,6 +11,11 @@ __device__ __forceinline__ unsigned long long sequence(const Control* c, int pha
   return 8ull * c->steps + static_cast<unsigned long long>(phase);
 }
 
+// The neighbour list's staleness flag for evaluation `ahead` of the current one (0 or 1).
+__device__ __forceinline__ int& rebuild_flag(Control* c, int ahead = 0) {
+  return c->rebuild[(c->evaluations + ahead) & 1];
+}
+
 // True when a guard tripped in an earlier kernel: later kernels leave the state alone.
 __device__ __forceinline__ bool stopped(const Control* c, unsigned long long seq) {
   const unsigned long long key = c->guard_key;

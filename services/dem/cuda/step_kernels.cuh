@@ -8,18 +8,22 @@
 
 namespace pdsim::cuda {
 
-// Second half-kick of the previous step (when `complete_kick`), then the first half-kick, the
-// drift, the predicted velocities, and the neighbour list's staleness check.
-template <class T> void launch_drift(const DeviceState<T>& s, T dt, bool complete_kick, cudaStream_t st);
-// Rebuilds the cell bins and the neighbour list when the drift flagged it (no-ops otherwise).
-template <class T> void launch_rebuild(const DeviceState<T>& s, cudaStream_t st);
-// Contact forces, accelerations, per-block sums of losses, elastic energy and wall wrenches;
-// then, per scene, the booking of wall work (trapezoid over book_dt), losses and wrenches, and
-// the clock's move: the step counter (when `advance`), the frame and the history parity.
-template <class T> void launch_forces(const DeviceState<T>& s, T dt, double book_dt, bool advance,
-                                      cudaStream_t st);
-// The second half-kick alone (end of a piece), with the motion guards.
-template <class T> void launch_kick(const DeviceState<T>& s, T half_dt, cudaStream_t st);
+// A piece's first step (in motion buffer 0): the first half-kick, the drift, the predicted
+// velocities, and the neighbour list's staleness check. Later steps drift in the forces before.
+template <class T> void launch_drift(const DeviceState<T>& s, T dt, cudaStream_t st);
+// Rebuilds the cell bins and the neighbour list from motion buffer `buffer` when a drift flagged
+// it (no-ops otherwise).
+template <class T> void launch_rebuild(const DeviceState<T>& s, int buffer, cudaStream_t st);
+// Contact forces from motion buffer `buffer`, per-block sums of losses, elastic energy and wall
+// wrenches, and then either the accelerations (stored) or, with `drift_next`, the next step's
+// drift into the other buffer; then, per scene, the booking of wall work (trapezoid over
+// book_dt), losses and wrenches, and the clock's move: the step counter (when `advance`), the
+// frame and the history parity.
+template <class T> void launch_forces(const DeviceState<T>& s, T dt, double book_dt, bool advance, int buffer,
+                                      bool drift_next, cudaStream_t st);
+// The second half-kick alone (end of a piece of `steps` steps), with the motion guards, into
+// motion buffer 0.
+template <class T> void launch_kick(const DeviceState<T>& s, T half_dt, int steps, cudaStream_t st);
 
 // The persistent path: one cooperative kernel runs `steps` whole steps (drift, rebuild when
 // stale, forces and booking, then the closing half-kick), the phases separated by grid-wide
