@@ -2,8 +2,8 @@
 // particle (one with Mindlin history) walk its walls and its full neighbour list and call the
 // same evaluate_contact as the CPU backend. Each pair is evaluated from both sides (no atomics,
 // no reaction pass); each side books half of the pair's energies. A particle's lanes split its
-// list (lane q takes entries q, q + lanes, ...) and sum their forces in a fixed butterfly, so
-// small scenes are not one long serial chain. The last block of a scene to finish sums the
+// walls and list as one sequence (walls, then entries; lane q takes items q, q + lanes, ...) and
+// sum their forces in a fixed butterfly, so small scenes are not one long serial chain. The last block of a scene to finish sums the
 // scene's blocks in a fixed order and books it (losses, wall work, wrench); the last scene to be
 // booked moves the clock. Device functions shared by the graph path's force kernel and the
 // persistent kernel.
@@ -136,13 +136,15 @@ struct ParticleWork {
     acc[5] += share * r.elastic;
   }
 
-  __device__ __forceinline__ void walls(T dt) {
+  // This lane's walls (lane, lane + lanes, ...); returns the cavity's wall count.
+  __device__ __forceinline__ int walls(T dt) {
     const int c = s.cavity[i];
     const Ball<T> bi = load_ball(&motion.ball[i]);
     const V3<T> xi = bi.x;
     const T ri = bi.r;
     V3<T> fw{}, tw{};
-    for (int w = s.cav_first_surface[c]; w < s.cav_first_surface[c] + s.cav_surface_count[c]; ++w) {
+    const int count = s.cav_surface_count[c];
+    for (int w = s.cav_first_surface[c] + lane; w < s.cav_first_surface[c] + count; w += lanes) {
       order = w - s.cav_first_surface[c];
       ContactGeometry<T> g;
       const T d = surface_distance(s.surfaces[w], xi, &g.n);
@@ -167,17 +169,19 @@ struct ParticleWork {
     const V3<T> moment = cross(xi, fw) + tw;
     acc[6] -= fw.x; acc[7] -= fw.y; acc[8] -= fw.z;
     acc[9] -= moment.x; acc[10] -= moment.y; acc[11] -= moment.z;
+    return count;
   }
 
+  // This lane's list entries: first, first + lanes, ...
   template <bool kRunAhead>
-  __device__ __forceinline__ void particles(T dt) {
+  __device__ __forceinline__ void particles(T dt, int first) {
     const Ball<T> bi = load_ball(&motion.ball[i]);
     const V3<T> xi = bi.x;
     const T ri = bi.r;
     const T overlap_limit = s.cav_overlap_limit[s.cavity[i]];
     const int listed = s.nbr_count[i];
-    ListReader<T, kRunAhead> list(s, motion.ball, i, lane, lanes, listed);
-    for (int e = lane; e < listed; e += lanes) {
+    ListReader<T, kRunAhead> list(s, motion.ball, i, first, lanes, listed);
+    for (int e = first; e < listed; e += lanes) {
       order = kNeighbourOrder + e;
       int j;
       Ball<T> bj;
@@ -256,8 +260,9 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
     ParticleWork<T, Laws> p{s, s.motion[buffer], i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
     const bool live = s.cavity[i] >= 0;  // i < n: the grid covers the padded storage exactly
     if (live) {
-      if (p.lane == 0) p.walls(dt);
-      p.template particles<kRunAhead>(dt);
+      const int walls = p.walls(dt);
+      // Item walls + e is entry e: this lane's first is the one at its place in the sequence.
+      p.template particles<kRunAhead>(dt, (p.lane - walls) & (lanes - 1));
     }
     p.settle_group();
     int body = -1;
