@@ -1,13 +1,15 @@
 // The CUDA backend's tuning variables (PDSIM_CUDA_LANES, PDSIM_CUDA_PERSISTENT,
-// PDSIM_CUDA_GENERIC_LAWS, PDSIM_CUDA_BOOK_ASIDE, PDSIM_CUDA_PHASE_CLOCK): a bad value is refused
-// with the variable, the value and the fix; the phase clock, when on, prints one split line
-// covering exactly the steps the persistent kernel ran; booking aside changes no bit, and neither
-// does the persistent kernel at 3 blocks per SM against graphs.
+// PDSIM_CUDA_GENERIC_LAWS, PDSIM_CUDA_BOOK_ASIDE, PDSIM_CUDA_DRIFT_IN_FORCES,
+// PDSIM_CUDA_PHASE_CLOCK): a bad value is refused with the variable, the value and the fix; the
+// phase clock, when on, prints one split line covering exactly the steps the persistent kernel
+// ran; booking aside changes no bit, nor does the drift in the forces phase, nor the persistent
+// kernel at 3 blocks per SM against graphs.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "bench/pmb_cylinder_scaled.h"
 #include "dem/core/motion.h"
@@ -33,7 +35,7 @@ class TuningEnv : public ::testing::Test {
   }
   void TearDown() override {
     for (const char* v : {"PDSIM_CUDA_LANES", "PDSIM_CUDA_PERSISTENT", "PDSIM_CUDA_GENERIC_LAWS",
-                          "PDSIM_CUDA_BOOK_ASIDE", "PDSIM_CUDA_PHASE_CLOCK"})
+                          "PDSIM_CUDA_BOOK_ASIDE", "PDSIM_CUDA_DRIFT_IN_FORCES", "PDSIM_CUDA_PHASE_CLOCK"})
       unsetenv(v);
   }
   // The message creating a CUDA solver fails with, or "" when it is created.
@@ -63,6 +65,9 @@ TEST_F(TuningEnv, BadValuesNameTheVariableTheValueAndTheFix) {
   setenv("PDSIM_CUDA_BOOK_ASIDE", "-1", 1);
   EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_BOOK_ASIDE=-1: must be 0 (the last force block books each step) or 1 (a block of its own books each step during the next)"));
   unsetenv("PDSIM_CUDA_BOOK_ASIDE");
+  setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "fused", 1);
+  EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_DRIFT_IN_FORCES=fused: must be 0 (each step drifts in a phase of its own) or 1 (each step after a piece's first drifts in the forces before it)"));
+  unsetenv("PDSIM_CUDA_DRIFT_IN_FORCES");
   setenv("PDSIM_CUDA_PHASE_CLOCK", "on", 1);
   EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_PHASE_CLOCK=on: must be 0 (unclocked) or 1 (print the persistent kernel's split"));
 }
@@ -82,14 +87,15 @@ TEST_F(TuningEnv, PhaseClockCoversTheStepsRun) {
 }
 
 // 250 steps of the PMB cylinder (one scene of 1000 grains: the persistent kernel, 3 launches),
-// as intervals of 50 steps, so that bookings fall in every position of a launch.
-test::RunResult run_cylinder(const Scene& scene) {
+// as intervals of 50 steps, so that bookings fall in every position of a launch (or as
+// `intervals`, steps each).
+test::RunResult run_cylinder(const Scene& scene, const std::vector<int>& intervals = {50, 50, 50, 50, 50}) {
   SolverOptions o;
   o.backend = Backend::kCuda;
   auto solver = ParticleSolver::create(scene, o);
   const PrescribedMotion motion(scene);
   test::RunResult r;
-  for (int i = 0; i < 5; ++i) r.intervals.push_back(solver->advance(50 * solver->dt(), motion));
+  for (int steps : intervals) r.intervals.push_back(solver->advance(steps * solver->dt(), motion));
   r.end = solver->snapshot();
   r.ledger = solver->ledger(motion).SerializeAsString();
   return r;
@@ -100,9 +106,9 @@ struct LoggedRun {
   test::RunResult result;
   std::string log;
 };
-LoggedRun run_logged(const Scene& scene) {
+LoggedRun run_logged(const Scene& scene, const std::vector<int>& intervals = {50, 50, 50, 50, 50}) {
   ::testing::internal::CaptureStderr();
-  test::RunResult r = run_cylinder(scene);
+  test::RunResult r = run_cylinder(scene, intervals);
   return {std::move(r), ::testing::internal::GetCapturedStderr()};
 }
 
@@ -125,6 +131,23 @@ TEST_F(TuningEnv, BookingAsideKeepsEveryBit) {
   EXPECT_EQ(booked_aside(last.log), 0.0) << last.log;
   EXPECT_GT(booked_aside(aside.log), 0.0) << aside.log;
   test::expect_identical(aside.result, last.result, "booked aside vs in the last force block");
+}
+
+// A drift in the forces phase runs the operations of a drift phase of its own, in the same order,
+// through the second motion buffer: every bit of particles, ledger and interval wrenches must be
+// kept, on the persistent path and on graphs. The intervals make pieces of odd and even lengths
+// (ending in either buffer) and cross the re-sorts every 100 steps.
+TEST_F(TuningEnv, DriftInForcesKeepsEveryBit) {
+  const std::vector<int> intervals = {25, 40, 35, 51, 99};
+  for (const char* persistent : {"1", "0"}) {
+    setenv("PDSIM_CUDA_PERSISTENT", persistent, 1);
+    setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "0", 1);
+    const LoggedRun apart = run_logged(scene_, intervals);
+    setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "1", 1);
+    const LoggedRun inside = run_logged(scene_, intervals);
+    test::expect_identical(inside.result, apart.result,
+                           std::string("drift in the forces vs apart, PDSIM_CUDA_PERSISTENT=") + persistent);
+  }
 }
 
 // The benchmark's PMB cylinder scaled to 80 000 grains, as packed (the bits are compared, not the

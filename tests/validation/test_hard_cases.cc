@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -382,9 +383,12 @@ TEST(HardCases, GrainPushedOutsideTripsEscapeGuard) {
 TEST(HardCases, StoppedRunKeepsTheOffendingStepsPositions) {
   // At x0 = 6.5 mm the grain is at 8.5 mm after step 1 (1.5 mm from the wall, no contact) and
   // 0.5 mm beyond it after step 2. The state stays at the offending step: the grain at 10.5 mm,
-  // the others where they were. Step 2 is the second of the piece: on the CUDA backend its state is in the
-  // second motion buffer, which the piece's end must copy back (piece_end_buffer).
+  // the others where they were. Step 2 is the second of the piece: on the CUDA backend, with the
+  // drift in the forces (switched on here; the CPU backend ignores the variable), its state is in
+  // the second motion buffer, which the piece's end must copy back (piece_end_buffer).
+  setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "1", 1);
   auto solver = flying_grain(0.0065);
+  unsetenv("PDSIM_CUDA_DRIFT_IN_FORCES");
   try {
     advance_steps(*solver, 3, AtRest());
     FAIL() << "the grain went through the wall unnoticed";

@@ -87,6 +87,14 @@ bool book_aside_wanted() {
                     "a block of its own books each step during the next");
 }
 
+// PDSIM_CUDA_DRIFT_IN_FORCES=1 drifts each step after a piece's first in the forces phase before
+// it, through two motion buffers (Motion); 0 (the default until it has run on a card) drifts
+// every step in a phase of its own.
+bool drift_in_forces_wanted() {
+  return env_switch("PDSIM_CUDA_DRIFT_IN_FORCES", false, "each step drifts in a phase of its own",
+                    "each step after a piece's first drifts in the forces before it");
+}
+
 // PDSIM_CUDA_PHASE_CLOCK=1: the persistent kernel stamps its phases and the engine prints their
 // split per step when it closes (benchmarks; docs/PERFORMANCE.md).
 bool phase_clock_wanted() {
@@ -203,6 +211,7 @@ void CudaEngine<T>::build_layout() {
   state_.config = s0.table.config();
   state_.generic_laws = generic_laws_wanted();
   state_.book_aside = book_aside_wanted();
+  state_.drift_in_forces = drift_in_forces_wanted();
   state_.rotation = s0.needs_rotation;
   state_.history = s0.needs_history;
   state_.lanes = force_lanes(n_, state_.history);
@@ -256,10 +265,12 @@ void CudaEngine<T>::allocate() {
   const auto take = [&](auto& buffer, size_t count) { buffer.resize(count); total += buffer.bytes(); };
   take(balls_, n);
   for (auto* b : {&v_, &w_, &a_, &wdot_, &v_pred_, &w_pred_}) take(*b, n);
-  take(next_balls_, n);
-  for (auto* b : {&next_v_, &next_v_pred_}) take(*b, n);
-  if (state_.rotation)
-    for (auto* b : {&next_w_, &next_w_pred_}) take(*b, n);
+  if (state_.drift_in_forces) {
+    take(next_balls_, n);
+    for (auto* b : {&next_v_, &next_v_pred_}) take(*b, n);
+    if (state_.rotation)
+      for (auto* b : {&next_w_, &next_w_pred_}) take(*b, n);
+  }
   for (auto* b : {&mass_, &inv_mass_, &inv_inertia_}) take(*b, n);
   for (auto* b : {&material_, &cavity_, &id_}) take(*b, n);
   if (state_.history)
@@ -333,8 +344,10 @@ void CudaEngine<T>::upload_initial() {
 
   DeviceState<T>& s = state_;
   s.motion[0] = Motion<T>{balls_.get(), v_.get(), w_.get(), v_pred_.get(), w_pred_.get()};
-  s.motion[1] = Motion<T>{next_balls_.get(), next_v_.get(), state_.rotation ? next_w_.get() : w_.get(),
-                          next_v_pred_.get(), state_.rotation ? next_w_pred_.get() : w_pred_.get()};
+  s.motion[1] = s.motion[0];  // without drift_in_forces, never read
+  if (state_.drift_in_forces)
+    s.motion[1] = Motion<T>{next_balls_.get(), next_v_.get(), state_.rotation ? next_w_.get() : w_.get(),
+                            next_v_pred_.get(), state_.rotation ? next_w_pred_.get() : w_pred_.get()};
   s.a = a_.get(); s.wdot = wdot_.get();
   s.mass = mass_.get(); s.inv_mass = inv_mass_.get();
   s.inv_inertia = inv_inertia_.get();

@@ -85,10 +85,12 @@ void CudaEngine<T>::fill_frames(int count, double t0, bool stepping,
 
 template <class T>
 void CudaEngine<T>::enqueue_steps(int steps) {
-  launch_drift(state_, dt_, stream_);
-  for (int q = 0; q < steps; ++q) {  // step q reads motion buffer q & 1 and drifts into the other
-    launch_rebuild(state_, q & 1, stream_);
-    launch_forces(state_, dt_, dt_double_, true, q & 1, q + 1 < steps, stream_);
+  const bool fused = state_.drift_in_forces;  // step q reads motion buffer q & 1, drifts into the other
+  for (int q = 0; q < steps; ++q) {
+    if (q == 0 || !fused) launch_drift(state_, dt_, q > 0, stream_);
+    const int buffer = fused ? q & 1 : 0;
+    launch_rebuild(state_, buffer, stream_);
+    launch_forces(state_, dt_, dt_double_, true, buffer, fused && q + 1 < steps, stream_);
   }
   launch_kick(state_, T(0.5) * dt_, steps, stream_);
 }

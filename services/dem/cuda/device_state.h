@@ -93,7 +93,7 @@ struct Control {
 // forces read one buffer while each particle, its own forces done, drifts into the other for the
 // next step, so no barrier separates a drift from the forces before it. Buffer 0 holds the
 // state between pieces (io, re-sort, checkpoints); a piece that ends in buffer 1 is copied back
-// by its closing kick. Without rotation w and w_pred are never written: both buffers share them.
+// by its closing kick. Only with DeviceState::drift_in_forces; without, buffer 0 is the only one. Without rotation w and w_pred are never written: both buffers share them.
 template <class T>
 struct Motion {
   Ball<T>* ball;
@@ -106,6 +106,9 @@ struct DeviceState {
   ContactConfig config;
   bool generic_laws = false;  // host side: launch the kernels that read `config` at run time
   bool book_aside = true;     // host side: book a one-scene persistent step during the next one
+  // Each step after a piece's first drifts in the forces before it, through the two motion
+  // buffers (Motion); off: every step drifts in a phase of its own, in buffer 0.
+  bool drift_in_forces = false;
   bool rotation = false, history = false;
   // Threads per particle in the force kernel (1, 2, 4 or 8; 1 with Mindlin
   // history, whose slots are filled in contact order). The force grid has blocks * lanes blocks.

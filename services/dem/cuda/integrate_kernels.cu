@@ -6,9 +6,9 @@ namespace pdsim::cuda {
 namespace {
 
 template <class T>
-__global__ void drift_kernel(DeviceState<T> s, T dt) {
+__global__ void drift_kernel(DeviceState<T> s, T dt, bool complete_kick) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < s.n) drift_particle(s, i, dt);
+  if (i < s.n) drift_particle(s, i, dt, complete_kick);
 }
 
 template <class T>
@@ -22,8 +22,8 @@ int grid_of(int n) { return (n + kBlock - 1) / kBlock; }
 }  // namespace
 
 template <class T>
-void launch_drift(const DeviceState<T>& s, T dt, cudaStream_t st) {
-  drift_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s, dt);
+void launch_drift(const DeviceState<T>& s, T dt, bool complete_kick, cudaStream_t st) {
+  drift_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s, dt, complete_kick);
 }
 
 template <class T>
@@ -31,8 +31,8 @@ void launch_kick(const DeviceState<T>& s, T half_dt, int steps, cudaStream_t st)
   kick_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s, half_dt, steps);
 }
 
-template void launch_drift<float>(const DeviceState<float>&, float, cudaStream_t);
-template void launch_drift<double>(const DeviceState<double>&, double, cudaStream_t);
+template void launch_drift<float>(const DeviceState<float>&, float, bool, cudaStream_t);
+template void launch_drift<double>(const DeviceState<double>&, double, bool, cudaStream_t);
 template void launch_kick<float>(const DeviceState<float>&, float, int, cudaStream_t);
 template void launch_kick<double>(const DeviceState<double>&, double, int, cudaStream_t);
 

@@ -1,8 +1,9 @@
 // Velocity Verlet per particle, the same arithmetic as the CPU backend: half-kick, drift,
 // predicted end-of-step velocities; the second half-kick is fused into the next step's drift.
-// A piece's first step drifts in a phase of its own; every later step's drift runs in the forces
-// phase before it, each particle right after its own forces, from one motion buffer into the
-// other (Motion). Device functions shared by the graph path and the persistent kernel.
+// A piece's first step drifts in a phase of its own. With DeviceState::drift_in_forces every later
+// step's drift runs in the forces phase before it, each particle right after its own forces,
+// from one motion buffer into the other (Motion); without, each step drifts in a phase of its
+// own, in buffer 0. Device functions shared by the graph path and the persistent kernel.
 #pragma once
 
 #include "dem/cuda/ball.cuh"
@@ -56,14 +57,15 @@ __device__ __forceinline__ void drift_motion(const DeviceState<T>& s, int i, T d
   if (s.grids[s.cavity[i]].active && norm2(V3d(x) - s.x_ref[i]) > s.half_skin2) rebuild_flag(s.ctl, ahead) = 1;
 }
 
-// A piece's first drift, in buffer 0 (the previous piece's closing kick completed its step).
+// A drift in a phase of its own, in buffer 0: a piece's first (the previous piece's closing kick
+// completed its step), or, without drift_in_forces, each step's (`complete_kick` after the first).
 template <class T>
-__device__ __forceinline__ void drift_particle(const DeviceState<T>& s, int i, T dt) {
+__device__ __forceinline__ void drift_particle(const DeviceState<T>& s, int i, T dt, bool complete_kick) {
   if (s.cavity[i] < 0) return;
   const unsigned long long seq = sequence(s.ctl, kPhaseDrift);
   if (stopped(s.ctl, seq)) return;
   const V3<T> wd = s.rotation ? s.wdot[i] : V3<T>{};
-  drift_motion(s, i, dt, false, s.a[i], wd, s.motion[0], s.motion[0], seq, 0);
+  drift_motion(s, i, dt, complete_kick, s.a[i], wd, s.motion[0], s.motion[0], seq, 0);
 }
 
 // The buffer a piece of `steps` steps left its state in: that of its last step, or, when a
@@ -81,7 +83,7 @@ template <class T>
 __device__ __forceinline__ void kick_particle(const DeviceState<T>& s, int i, T half, int steps) {
   if (s.cavity[i] < 0) return;
   const unsigned long long seq = sequence(s.ctl, kPhaseKick);
-  if (piece_end_buffer(s.ctl, seq, steps) == 1) copy_motion(s, s.motion[1], s.motion[0], i);
+  if (s.drift_in_forces && piece_end_buffer(s.ctl, seq, steps) == 1) copy_motion(s, s.motion[1], s.motion[0], i);
   if (stopped(s.ctl, seq)) return;
   const Motion<T>& m = s.motion[0];
   const V3<T> v = m.v[i] + s.a[i] * half;

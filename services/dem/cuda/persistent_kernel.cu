@@ -70,8 +70,9 @@ __device__ __forceinline__ void book_aside(const DeviceState<T>& s, const StepTo
 // With one block more than force blocks (a one-scene launch, persistent_launch), that last block
 // books each step while the others run the next: the booking, one block's chain of L2 round
 // trips, leaves the critical path. The force blocks write their sums to alternate halves, so
-// step q's are read while step q + 1's are written. Step q's forces read motion buffer q & 1 and
-// drift step q + 1 into the other (Motion): one barrier a step while the list is fresh.
+// step q's are read while step q + 1's are written. With drift_in_forces, step q's forces read
+// motion buffer q & 1 and drift step q + 1 into the other (Motion): one barrier a step while the
+// list is fresh.
 template <class T, class Laws, int kBlocksPerSm>
 __global__ void __launch_bounds__(kBlock, kBlocksPerSm) persistent_steps_kernel(const DeviceState<T>* __restrict__ state, T dt,
                                                                   double book_dt, int steps) {
@@ -89,18 +90,20 @@ __global__ void __launch_bounds__(kBlock, kBlocksPerSm) persistent_steps_kernel(
   for (int q = 0; q < steps; ++q) {
     const unsigned long long start = clock ? global_ns() : 0;
     if (booker && threadIdx.x == 0) to_book[q & 1] = StepToBook{sequence(s.ctl, kPhaseForces), s.ctl->frame, q & 1};
-    if (q == 0) {
-      grid_stride(s.n, [&](int i) { drift_particle(s, i, dt); });
+    const bool fused = s.drift_in_forces;
+    if (q == 0 || !fused) {
+      grid_stride(s.n, [&](int i) { drift_particle(s, i, dt, q > 0); });
       grid.sync();
     }
+    const int buffer = fused ? q & 1 : 0;
     const unsigned long long drifted = clock ? global_ns() : 0;
     const bool stale = rebuild_flag(s.ctl);  // uniform: read after the barrier
-    if (stale) rebuild_phases(s, q & 1, grid);
+    if (stale) rebuild_phases(s, buffer, grid);
     const unsigned long long listed = clock ? global_ns() : 0;
     if (booker && q > 0) book_aside(s, to_book[(q - 1) & 1], book_dt);  // the barriers since published it
     // Whole blocks per force block (their sums need every thread of the block).
     for (int b = static_cast<int>(blockIdx.x); b < force_blocks; b += static_cast<int>(gridDim.x))
-      forces_block<T, Laws, true>(s, b, dt, book_dt, true, aside ? q & 1 : 0, !aside, q & 1, q + 1 < steps);
+      forces_block<T, Laws, true>(s, b, dt, book_dt, true, aside ? q & 1 : 0, !aside, buffer, fused && q + 1 < steps);
     grid.sync();
     if (clock) add_step_phases(clock, stale, start, drifted, listed, global_ns());
   }

@@ -8,9 +8,10 @@
 
 namespace pdsim::cuda {
 
-// A piece's first step (in motion buffer 0): the first half-kick, the drift, the predicted
-// velocities, and the neighbour list's staleness check. Later steps drift in the forces before.
-template <class T> void launch_drift(const DeviceState<T>& s, T dt, cudaStream_t st);
+// A drift in a kernel of its own, in motion buffer 0 (a piece's first step, or every step without
+// drift_in_forces): the second half-kick of the previous step (when `complete_kick`), the first
+// half-kick, the drift, the predicted velocities, and the neighbour list's staleness check.
+template <class T> void launch_drift(const DeviceState<T>& s, T dt, bool complete_kick, cudaStream_t st);
 // Rebuilds the cell bins and the neighbour list from motion buffer `buffer` when a drift flagged
 // it (no-ops otherwise).
 template <class T> void launch_rebuild(const DeviceState<T>& s, int buffer, cudaStream_t st);
