@@ -112,12 +112,14 @@ LoggedRun run_logged(const Scene& scene, const std::vector<int>& intervals = {50
   return {std::move(r), ::testing::internal::GetCapturedStderr()};
 }
 
-// The phase clock's "booked aside" figure, µs per step, from the line a closing solver prints.
-double booked_aside(const std::string& log) {
-  const std::string key = "booked aside ";
-  const size_t at = log.rfind(key);
+// A figure of the phase clock's line a closing solver prints ("booked aside ", "drift "), µs
+// per step; -1 when the line or the figure is missing.
+double clock_figure(const std::string& log, const std::string& key) {
+  const size_t line = log.rfind("pdsim cuda phase clock:");
+  const size_t at = line == std::string::npos ? line : log.find(key, line);
   return at == std::string::npos ? -1 : std::stod(log.substr(at + key.size()));
 }
+double booked_aside(const std::string& log) { return clock_figure(log, "booked aside "); }
 
 // The booking block sums the same block sums in the same order as the last force block would:
 // the ledger and the interval wrenches must keep every bit, and so must the particles. The
@@ -136,9 +138,12 @@ TEST_F(TuningEnv, BookingAsideKeepsEveryBit) {
 // A drift in the forces phase runs the operations of a drift phase of its own, in the same order,
 // through the second motion buffer: every bit of particles, ledger and interval wrenches must be
 // kept, on the persistent path and on graphs. The intervals make pieces of odd and even lengths
-// (ending in either buffer) and cross the re-sorts every 100 steps.
+// (ending in either buffer) and cross the re-sorts every 100 steps. On the persistent path the
+// phase clock shows the switch at work: inside the forces, only a piece's first step has a drift
+// phase (6 pieces in 250 steps), so its drift figure per step is a small part of the other's.
 TEST_F(TuningEnv, DriftInForcesKeepsEveryBit) {
   const std::vector<int> intervals = {25, 40, 35, 51, 99};
+  setenv("PDSIM_CUDA_PHASE_CLOCK", "1", 1);
   for (const char* persistent : {"1", "0"}) {
     setenv("PDSIM_CUDA_PERSISTENT", persistent, 1);
     setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "0", 1);
@@ -147,6 +152,11 @@ TEST_F(TuningEnv, DriftInForcesKeepsEveryBit) {
     const LoggedRun inside = run_logged(scene_, intervals);
     test::expect_identical(inside.result, apart.result,
                            std::string("drift in the forces vs apart, PDSIM_CUDA_PERSISTENT=") + persistent);
+    if (std::string(persistent) == "1") {
+      EXPECT_GT(clock_figure(apart.log, "drift "), 0.0) << apart.log;
+      EXPECT_GE(clock_figure(inside.log, "drift "), 0.0) << inside.log;
+      EXPECT_LT(clock_figure(inside.log, "drift "), 0.25 * clock_figure(apart.log, "drift ")) << inside.log << apart.log;
+    }
   }
 }
 

@@ -184,6 +184,7 @@ void CudaEngine<T>::restore(size_t k, std::istream& in) {
   c.steps = steps_;
   c.evaluations = evaluations_;
   c.guard_key = kNoGuard;
+  c.rebuild[0] = c.rebuild[1] = 0;  // rebuild_from builds the list; no rebuild is pending after it
   control_.upload(std::vector<Control>{c});
   rebuild_from(listed ? reference : std::vector<V3d>(p.x.begin(), p.x.end()), k);
   primed_ = true;

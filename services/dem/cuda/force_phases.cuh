@@ -226,10 +226,12 @@ struct ParticleWork {
   }
 
   // The accelerations, stored (a piece's last step, or the priming evaluation), or, with
-  // `drift_next`, taken straight into the next step's drift, into the other buffer. That drift
-  // does not ask whether a guard stopped the run: a guard of these forces may not be visible yet,
-  // and after any guard that buffer is never read (piece_end_buffer). Only a particle that hit
-  // one itself does not drift, so that its guard record is not overwritten by the drift's.
+  // `drift_next`, taken straight into the next step's drift, into the other buffer. The caller
+  // passes drift_next false once a guard is known (one of this step's rebuild, say), and a
+  // particle that hit one in these forces does not drift either: a drift's guard must not
+  // overwrite the record the winning key points to. A guard of these forces raised in another
+  // block may not be visible yet; that does no harm, as after any guard the buffer drifted into
+  // is never read (piece_end_buffer).
   __device__ __forceinline__ void finish(T dt, bool drift_next, int buffer) {
     const FrameAcceleration<T>& fr = s.frames[s.ctl->frame * s.bodies + s.cav_body[s.cavity[i]]].accel;
     const V3<T> a = f * s.inv_mass[i] + frame_acceleration(fr, motion.ball[i].x, motion.v_pred[i]);
@@ -257,6 +259,7 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
     const int lanes = s.lanes, particle_block = force_block / lanes;
     const int i = particle_block * kBlock + (force_block % lanes) * (kBlock / lanes) + threadIdx.x / lanes;
     const int parity = s.ctl->evaluations & 1;
+    const bool drift = drift_next && s.ctl->guard_key == kNoGuard;
     ParticleWork<T, Laws> p{s, s.motion[buffer], i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
     const bool live = s.cavity[i] >= 0;  // i < n: the grid covers the padded storage exactly
     if (live) {
@@ -268,7 +271,7 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
     int body = -1;
     if (live && p.lane == 0) {
       if (s.history) p.released_springs();
-      p.finish(dt, drift_next, buffer);
+      p.finish(dt, drift, buffer);
     }
     if (live) body = s.cav_local_body[s.cavity[i]];
     const SceneRecord& rec = s.scenes_rec[s.block_scene[particle_block]];

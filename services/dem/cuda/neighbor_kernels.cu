@@ -14,22 +14,22 @@ namespace {
 // flag read per thread of a small grid, not of one thread per particle.
 template <class T>
 __global__ void clear_cells_kernel(DeviceState<T> s) {
-  if (rebuild_flag(s.ctl)) grid_stride(s.cells, [&](int c) { clear_cell(s, c); });
+  if (rebuilding(s.ctl)) grid_stride(s.cells, [&](int c) { clear_cell(s, c); });
 }
 
 template <class T>
 __global__ void bin_kernel(DeviceState<T> s, int buffer) {
-  if (rebuild_flag(s.ctl)) grid_stride(s.n, [&](int i) { bin_particle(s, i, buffer); });
+  if (rebuilding(s.ctl)) grid_stride(s.n, [&](int i) { bin_particle(s, i, buffer); });
 }
 
 template <class T>
 __global__ void sort_cells_kernel(DeviceState<T> s) {
-  if (rebuild_flag(s.ctl)) grid_stride(s.cells, [&](int c) { sort_cell(s, c); });
+  if (rebuilding(s.ctl)) grid_stride(s.cells, [&](int c) { sort_cell(s, c); });
 }
 
 template <class T>
 __global__ void build_list_kernel(DeviceState<T> s, int buffer) {
-  if (rebuild_flag(s.ctl)) grid_stride(s.n, [&](int i) { build_list(s, i, buffer); });
+  if (rebuilding(s.ctl)) grid_stride(s.n, [&](int i) { build_list(s, i, buffer); });
 }
 
 template <class T>

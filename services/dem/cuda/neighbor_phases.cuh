@@ -13,12 +13,12 @@ namespace pdsim::cuda {
 
 template <class T>
 __device__ __forceinline__ void clear_cell(const DeviceState<T>& s, int c) {
-  if (rebuild_flag(s.ctl)) s.cell_count[c] = 0;
+  if (rebuilding(s.ctl)) s.cell_count[c] = 0;
 }
 
 template <class T>
 __device__ __forceinline__ void bin_particle(const DeviceState<T>& s, int i, int buffer) {
-  if (!rebuild_flag(s.ctl) || s.cavity[i] < 0) return;
+  if (!rebuilding(s.ctl) || s.cavity[i] < 0) return;
   const CavityGrid& g = s.grids[s.cavity[i]];
   if (!g.active) return;
   int c[3];
@@ -33,7 +33,7 @@ __device__ __forceinline__ void bin_particle(const DeviceState<T>& s, int i, int
 
 template <class T>
 __device__ __forceinline__ void sort_cell(const DeviceState<T>& s, int c) {
-  if (!rebuild_flag(s.ctl)) return;
+  if (!rebuilding(s.ctl)) return;
   int* slot = s.cell_slots + c * s.cell_cap;
   const int count = min(s.cell_count[c], s.cell_cap);
   for (int k = 1; k < count; ++k) {  // insertion sort: a cell holds a handful of particles
@@ -46,7 +46,7 @@ __device__ __forceinline__ void sort_cell(const DeviceState<T>& s, int c) {
 
 template <class T>
 __device__ __forceinline__ void build_list(const DeviceState<T>& s, int i, int buffer) {
-  if (!rebuild_flag(s.ctl) || s.cavity[i] < 0) return;
+  if (!rebuilding(s.ctl) || s.cavity[i] < 0) return;
   const Ball<T>* balls = s.motion[buffer].ball;
   const Ball<T> bi = load_ball(&balls[i]);
   const V3<T> xi = bi.x;

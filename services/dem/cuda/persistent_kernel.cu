@@ -97,7 +97,7 @@ __global__ void __launch_bounds__(kBlock, kBlocksPerSm) persistent_steps_kernel(
     }
     const int buffer = fused ? q & 1 : 0;
     const unsigned long long drifted = clock ? global_ns() : 0;
-    const bool stale = rebuild_flag(s.ctl);  // uniform: read after the barrier
+    const bool stale = rebuilding(s.ctl);  // uniform: read after the barrier
     if (stale) rebuild_phases(s, buffer, grid);
     const unsigned long long listed = clock ? global_ns() : 0;
     if (booker && q > 0) book_aside(s, to_book[(q - 1) & 1], book_dt);  // the barriers since published it

@@ -22,6 +22,13 @@ __device__ __forceinline__ bool stopped(const Control* c, unsigned long long seq
   return key != kNoGuard && (key >> 24) < seq;
 }
 
+// Whether this step's rebuild phases run: the list is flagged stale and no guard of an earlier
+// phase stopped the run (after one, a drift in the forces may still have flagged it, from a
+// buffer that is never read again).
+__device__ __forceinline__ bool rebuilding(Control* c) {
+  return rebuild_flag(c) && !stopped(c, 8ull * c->steps + kPhaseForces);
+}
+
 template <class T>
 __device__ __forceinline__ void record_guard(const DeviceState<T>& s, int i, unsigned long long seq,
                                              GuardKind kind, double value, int partner) {
