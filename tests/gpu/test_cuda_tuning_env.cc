@@ -141,21 +141,27 @@ TEST_F(TuningEnv, BookingAsideKeepsEveryBit) {
 // (ending in either buffer) and cross the re-sorts every 100 steps. On the persistent path the
 // phase clock shows the switch at work: inside the forces, only a piece's first step has a drift
 // phase (6 pieces in 250 steps), so its drift figure per step is a small part of the other's.
+// The scenario's COULOMB, and MINDLIN (history carried across the pieces, one lane).
 TEST_F(TuningEnv, DriftInForcesKeepsEveryBit) {
   const std::vector<int> intervals = {25, 40, 35, 51, 99};
+  Scene mindlin = scene_;
+  mindlin.mutable_contact()->set_tangential(MINDLIN);
   setenv("PDSIM_CUDA_PHASE_CLOCK", "1", 1);
-  for (const char* persistent : {"1", "0"}) {
-    setenv("PDSIM_CUDA_PERSISTENT", persistent, 1);
-    setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "0", 1);
-    const LoggedRun apart = run_logged(scene_, intervals);
-    setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "1", 1);
-    const LoggedRun inside = run_logged(scene_, intervals);
-    test::expect_identical(inside.result, apart.result,
-                           std::string("drift in the forces vs apart, PDSIM_CUDA_PERSISTENT=") + persistent);
-    if (std::string(persistent) == "1") {
-      EXPECT_GT(clock_figure(apart.log, "drift "), 0.0) << apart.log;
-      EXPECT_GE(clock_figure(inside.log, "drift "), 0.0) << inside.log;
-      EXPECT_LT(clock_figure(inside.log, "drift "), 0.25 * clock_figure(apart.log, "drift ")) << inside.log << apart.log;
+  for (const Scene* scene : {&scene_, &mindlin}) {
+    for (const char* persistent : {"1", "0"}) {
+      setenv("PDSIM_CUDA_PERSISTENT", persistent, 1);
+      setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "0", 1);
+      const LoggedRun apart = run_logged(*scene, intervals);
+      setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "1", 1);
+      const LoggedRun inside = run_logged(*scene, intervals);
+      const std::string what = std::string("drift in the forces vs apart, ") +
+                               (scene == &mindlin ? "MINDLIN" : "COULOMB") + ", PDSIM_CUDA_PERSISTENT=" + persistent;
+      test::expect_identical(inside.result, apart.result, what);
+      if (std::string(persistent) == "1") {
+        EXPECT_GT(clock_figure(apart.log, "drift "), 0.0) << apart.log;
+        EXPECT_GE(clock_figure(inside.log, "drift "), 0.0) << inside.log;
+        EXPECT_LT(clock_figure(inside.log, "drift "), 0.25 * clock_figure(apart.log, "drift ")) << inside.log << apart.log;
+      }
     }
   }
 }
