@@ -26,7 +26,7 @@ __device__ __forceinline__ bool stopped(const Control* c, unsigned long long seq
 // phase stopped the run (after one, a drift in the forces may still have flagged it, from a
 // buffer that is never read again).
 __device__ __forceinline__ bool rebuilding(Control* c) {
-  return rebuild_flag(c) && !stopped(c, 8ull * c->steps + kPhaseForces);
+  return rebuild_flag(c) && !stopped(c, sequence(c, kPhaseForces));
 }
 
 template <class T>
