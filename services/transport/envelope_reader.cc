@@ -170,13 +170,14 @@ void EnvelopeReader::writer_lost(dds_instance_handle_t writer) {
 
 void EnvelopeReader::on_requested_incompatible_qos(
     dds_entity_t, const dds_requested_incompatible_qos_status_t status, void* self) {
+  const auto policy = static_cast<dds_qos_policy_id_t>(status.last_policy_id);
+  if (is_another_run(policy)) return;
   auto* me = static_cast<EnvelopeReader*>(self);
   me->incompatible_qos_events_.fetch_add(1);
   spdlog::error(
       "reader of topic {} (run {}, service {}): a writer offers a QoS incompatible with the one "
       "requested ({}); no data flows from it - every QoS must come from the QoS table",
-      me->topic_name_, me->participant_.run_id(), me->participant_.service(),
-      qos_policy_name(static_cast<dds_qos_policy_id_t>(status.last_policy_id)));
+      me->topic_name_, me->participant_.run_id(), me->participant_.service(), qos_policy_name(policy));
 }
 
 }  // namespace pdsim::transport

@@ -71,12 +71,14 @@ bool EnvelopeWriter::wait_for_readers(int count, std::chrono::nanoseconds timeou
 void EnvelopeWriter::on_offered_incompatible_qos(dds_entity_t,
                                                  const dds_offered_incompatible_qos_status_t status,
                                                  void* self) {
+  const auto policy = static_cast<dds_qos_policy_id_t>(status.last_policy_id);
+  if (is_another_run(policy)) return;
   const auto* writer = static_cast<const EnvelopeWriter*>(self);
   spdlog::error(
       "writer of topic {} (run {}, service {}): a reader requests a QoS this writer does not "
       "offer ({}); no data flows to it - every QoS must come from the QoS table",
       writer->topic_name_, writer->participant_.run_id(), writer->participant_.service(),
-      qos_policy_name(static_cast<dds_qos_policy_id_t>(status.last_policy_id)));
+      qos_policy_name(policy));
 }
 
 }  // namespace pdsim::transport

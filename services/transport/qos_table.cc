@@ -95,4 +95,6 @@ std::string qos_policy_name(dds_qos_policy_id_t id) {
   }
 }
 
+bool is_another_run(dds_qos_policy_id_t id) { return id == DDS_PARTITION_QOS_POLICY_ID; }
+
 }  // namespace pdsim::transport

@@ -48,4 +48,9 @@ Qos partition_qos(const std::string& run_id);
 // Readable name of a DDS QoS policy id, for the incompatible-QoS log.
 std::string qos_policy_name(dds_qos_policy_id_t id);
 
+// Cyclone DDS 0.10 reports a reader and a writer of one topic in different partitions as an
+// incompatible QoS (policy PARTITION). Partitions are how runs are kept apart, so that is two
+// runs sharing a host, not a QoS outside the table: the listeners neither log nor count it.
+bool is_another_run(dds_qos_policy_id_t id);
+
 }  // namespace pdsim::transport

@@ -1,5 +1,5 @@
-// The QoS table at work: a mismatched reader is reported (by topic), a late joiner sees the
-// current status, and the handshake topics keep every step.
+// The QoS table at work: a mismatched reader is reported (by topic), another run's is not, a late
+// joiner sees the current status, and the handshake topics keep every step.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -32,6 +32,21 @@ TEST(TransportQos, IncompatibleReaderIsReportedWithItsTopic) {
   EXPECT_NE(text.find("reliability"), std::string::npos) << text;
   EXPECT_NE(text.find("writer of topic pdsim_telemetry"), std::string::npos) << text;
   EXPECT_EQ(writer.matched_readers(), 0);
+}
+
+// Cyclone DDS reports a writer of another run (another partition) as an incompatible QoS; two
+// runs on one host are the normal case (concurrent tests, sweeps), not an error to log.
+TEST(TransportQos, AnotherRunsWriterIsNeitherLoggedNorCounted) {
+  LogCapture log;
+  Participant dem(unique_run_id("run-a"), "dem-0");
+  Participant monitor(unique_run_id("run-b"), "monitor");
+  Writer<wire::Telemetry> writer(dem);
+  Reader<wire::Telemetry> reader(monitor);
+  // A real mismatch (the test above) is reported within milliseconds; wait well past that.
+  std::this_thread::sleep_for(500ms);
+  EXPECT_EQ(reader.incompatible_qos_events(), 0);
+  EXPECT_EQ(writer.matched_readers(), 0);  // the partitions still keep the runs apart
+  EXPECT_EQ(log.text().find("QoS"), std::string::npos) << log.text();
 }
 
 TEST(TransportQos, LateJoinerSeesTheCurrentStatusOfEveryService) {
