@@ -87,14 +87,6 @@ bool book_aside_wanted() {
                     "a block of its own books each step during the next");
 }
 
-// PDSIM_CUDA_DRIFT_IN_FORCES=1 drifts each step after a piece's first in the forces phase before
-// it, through two motion buffers (Motion); 0 (the default until it has run on a card) drifts
-// every step in a phase of its own.
-bool drift_in_forces_wanted() {
-  return env_switch("PDSIM_CUDA_DRIFT_IN_FORCES", false, "each step drifts in a phase of its own",
-                    "each step after a piece's first drifts in the forces before it");
-}
-
 // PDSIM_CUDA_PHASE_CLOCK=1: the persistent kernel stamps its phases and the engine prints their
 // split per step when it closes (benchmarks; docs/PERFORMANCE.md).
 bool phase_clock_wanted() {
@@ -116,6 +108,14 @@ void print_phase_clock(const std::vector<unsigned long long>& c, const Persisten
 }
 
 }  // namespace
+
+// PDSIM_CUDA_DRIFT_IN_FORCES=1 drifts each step after a piece's first in the forces phase before
+// it, through two motion buffers (Motion); 0 (the default until it has run on a card) drifts
+// every step in a phase of its own.
+bool drift_in_forces_wanted() {
+  return env_switch("PDSIM_CUDA_DRIFT_IN_FORCES", false, "each step drifts in a phase of its own",
+                    "each step after a piece's first drifts in the forces before it");
+}
 
 template <class T>
 CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups) {

@@ -24,6 +24,10 @@ struct SceneSlot {
   double initial_total = 0;              // J, the ledger's total at the clock start
 };
 
+// Whether PDSIM_CUDA_DRIFT_IN_FORCES asks for the second motion buffer (docs/PERFORMANCE.md);
+// throws SceneError naming the variable for a value other than 0 or 1.
+bool drift_in_forces_wanted();
+
 template <class T>
 class CudaEngine {
  public:

@@ -64,9 +64,9 @@ void check_memory(size_t particles, bool dbl, bool history) {
   size_t free_bytes = 0, total_bytes = 0;
   cuda::check(cudaMemGetInfo(&free_bytes, &total_bytes), "querying device memory");
   const size_t real = dbl ? 8 : 4;
-  // state 7 vectors + 4 scalars + 3 ints, motion buffer 1 (a ball, 4 vectors; counted whether
-  // PDSIM_CUDA_DRIFT_IN_FORCES takes it or not), list 32 ints, x_ref, guard, grid ~ 12 ints, sort 24 B
-  size_t per = 21 * real + 4 * real + 12 + 16 * real + 33 * 4 + 24 + 16 + 48 + 24;
+  // state 7 vectors + 4 scalars + 3 ints, list 32 ints, x_ref, guard, grid ~ 12 ints, sort 24 B
+  size_t per = 21 * real + 4 * real + 12 + 33 * 4 + 24 + 16 + 48 + 24;
+  if (cuda::drift_in_forces_wanted()) per += 16 * real;  // motion buffer 1: a ball and 4 vectors
   if (history) per += 2 * (cuda::kHistory * (4 + 4 * real) + 4);
   const size_t need = particles * per + (64u << 20);
   if (need > free_bytes)
