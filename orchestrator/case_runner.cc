@@ -48,7 +48,6 @@ CaseRunner::CaseRunner(const Scenario& case_scenario, const CaseSpec& spec, cons
       assignments_(writers.assignments),
       commands_(writers.commands),
       write_mutex_(writers.write_mutex),
-      live_cases_(writers.live_cases),
       statuses_(participant, only(spec.index)),
       setups_(participant, only(spec.index)),
       results_(participant, only(spec.index)),
@@ -92,11 +91,6 @@ void CaseRunner::say(const std::string& line) const {
 
 void CaseRunner::run() {
   launch();
-  ++live_cases_;
-  struct Live {  // until this case's services have been stopped (or the case failed)
-    std::atomic<int>& n;
-    ~Live() { --n; }
-  } live{live_cases_};
   assign(cosim::kDemService, wire::PARTICLE_SOLVER);
   assign(structure_service_, wire::STRUCTURE);
   const cosim::CouplingSetup setup = await(setups_, cosim::kDemService, 0, 600s, "the particle solver's setup");
@@ -121,11 +115,10 @@ void CaseRunner::run() {
   write_summary();
 
   // Both services read commands (the DEM for each window's length, its checkpoint and STOP):
-  // a volatile command written before they subscribed would reach no one.
-  // Other cases' services count as readers too: wait for this case's structure to be READY
-  // (it subscribed to commands when it started, long before; the DEM before its setup).
+  // a volatile command written before they subscribed would reach no one. The writer is the
+  // run's: count this case's readers only, since the other cases' come and go meanwhile.
   await_ready(structure_service_);
-  if (!commands_.wait_for_readers(2 * live_cases_.load(), 60s))
+  if (!commands_.wait_for_readers(2, 60s, spec_.index))
     throw RunFailed("the services never subscribed to WindowCommand", 1);
   CaseDriver driver(case_settings(scenario_, *model, plan.interval, plan.windows));
   const std::string excitation_unit = model->excitation().unit, output_unit = model->outputs().at(0).unit;

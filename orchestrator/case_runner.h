@@ -5,7 +5,6 @@
 // only its own case.
 #pragma once
 
-#include <atomic>
 #include <chrono>
 #include <map>
 #include <mutex>
@@ -64,10 +63,6 @@ struct RunWriters {
   transport::Writer<wire::WindowCommand> commands;
   // Writer::write serialises into the writer's one buffer: cases write from their own threads.
   std::mutex write_mutex;
-  // Cases whose services are running: the shared command writer must see 2 readers per live
-  // case before a case's first command, or that command could miss this case's services
-  // (commands are volatile; the other cases' readers would satisfy a plain count of 2).
-  std::atomic<int> live_cases{0};
 };
 
 class CaseRunner {
@@ -110,7 +105,6 @@ class CaseRunner {
   transport::Writer<wire::CaseAssignment>& assignments_;
   transport::Writer<wire::WindowCommand>& commands_;
   std::mutex& write_mutex_;  // RunWriters'; held for each write
-  std::atomic<int>& live_cases_;  // RunWriters'
   std::optional<wire::WindowCommand> last_command_;  // repeated until its window's result
   std::chrono::steady_clock::time_point last_sent_{};
   transport::Reader<wire::ServiceStatus> statuses_;

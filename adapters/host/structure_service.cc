@@ -89,7 +89,7 @@ class StructureService {
       kin = structure.start(preload.mean);
       wrench = preload;
     }
-    if (!kinematics_writer.wait_for_readers(1, kStartupTimeout))
+    if (!kinematics_writer.wait_for_readers(1, kStartupTimeout, case_id))
       throw transport::TimeoutError("no particle solver subscribed to " + kinematics_writer.topic_name());
     publish(kinematics_writer, kin, first_window > 0 ? first_window - 1 : 0);
     base_.status(wire::ServiceStatus::READY, kin.step, "");

@@ -46,6 +46,10 @@ EnvelopeReader::EnvelopeReader(Participant& participant, TopicSpec topic,
   guard_ = dds_check(dds_create_guardcondition(participant.handle()),
                      "creating the guard condition of topic " + topic_name_);
   const Qos qos = reader_qos(options.qos_kind.value_or(topic.kind));
+  if (case_id_) {
+    const std::string tag = case_user_data(*case_id_);
+    dds_qset_userdata(qos.get(), tag.data(), tag.size());
+  }
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_liveliness_changed(listener, &EnvelopeReader::on_liveliness_changed);
   dds_lset_requested_incompatible_qos(listener, &EnvelopeReader::on_requested_incompatible_qos);

@@ -3,9 +3,11 @@
 #include <spdlog/spdlog.h>
 
 #include <thread>
+#include <vector>
 
 #include "envelope.h"
 #include "transport/errors.h"
+#include "transport/qos_table.h"
 
 namespace pdsim::transport {
 namespace {
@@ -59,9 +61,37 @@ int EnvelopeWriter::matched_readers() const {
   return static_cast<int>(status.current_count);
 }
 
-bool EnvelopeWriter::wait_for_readers(int count, std::chrono::nanoseconds timeout) const {
+int EnvelopeWriter::matched_readers_of_case(uint32_t case_id) const {
+  std::vector<dds_instance_handle_t> readers(16);
+  for (;;) {  // the matched set may grow between the calls: until it fits
+    const dds_return_t n = dds_check(dds_get_matched_subscriptions(writer_, readers.data(), readers.size()),
+                                     "listing the matched readers of topic " + topic_name_);
+    if (static_cast<size_t>(n) <= readers.size()) {
+      readers.resize(static_cast<size_t>(n));
+      break;
+    }
+    readers.resize(static_cast<size_t>(n));
+  }
+  const std::string tag = case_user_data(case_id);
+  int count = 0;
+  for (dds_instance_handle_t reader : readers) {
+    dds_builtintopic_endpoint_t* endpoint = dds_get_matched_subscription_data(writer_, reader);
+    if (!endpoint) continue;  // unmatched since the listing
+    void* data = nullptr;
+    size_t size = 0;
+    if (dds_qget_userdata(endpoint->qos, &data, &size) &&
+        std::string(static_cast<const char*>(data), size) == tag)
+      ++count;
+    dds_free(data);
+    dds_builtintopic_free_endpoint(endpoint);
+  }
+  return count;
+}
+
+bool EnvelopeWriter::wait_for_readers(int count, std::chrono::nanoseconds timeout,
+                                      std::optional<uint32_t> of_case) const {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (matched_readers() < count) {
+  while ((of_case ? matched_readers_of_case(*of_case) : matched_readers()) < count) {
     if (std::chrono::steady_clock::now() >= deadline) return false;
     std::this_thread::sleep_for(kMatchPollInterval);
   }

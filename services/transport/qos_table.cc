@@ -73,6 +73,8 @@ Qos reader_qos(TopicKind kind) {
   return qos;
 }
 
+std::string case_user_data(uint32_t case_id) { return "case " + std::to_string(case_id); }
+
 Qos partition_qos(const std::string& run_id) {
   Qos qos;
   dds_qset_partition1(qos.get(), run_id.c_str());

@@ -110,13 +110,13 @@ class DemService {
       first.mean = dem.settle(scenario.scene());
       first.end = first.mean;
     }
-    if (!wrench_writer.wait_for_readers(1, kStartupTimeout))
+    if (!wrench_writer.wait_for_readers(1, kStartupTimeout, case_id))
       throw transport::TimeoutError("no structure subscribed to " + wrench_writer.topic_name());
     publish(wrench_writer, first);
-    // Another case's structure satisfies wait_for_readers too (same run, same topic): the first
-    // Wrench may have gone out before this case's structure matched the writer, and step
-    // messages are volatile. Repeat it every second until its Kinematics comes (the structure
-    // takes one Wrench per step and drops the repeats).
+    // This writer matched the structure's reader; the reader may not have matched this writer
+    // yet (discovery runs on each side), and step messages are volatile. Repeat the first Wrench
+    // every second until its Kinematics comes (the structure takes one Wrench per step and
+    // drops the repeats).
     auto sent = std::chrono::steady_clock::now();
     const auto repeat_first = [&] {
       orchestrator_gone();

@@ -49,8 +49,10 @@ class Writer {
   }
 
   int matched_readers() const { return core_.matched_readers(); }
-  bool wait_for_readers(int count, std::chrono::nanoseconds timeout) const {
-    return core_.wait_for_readers(count, timeout);
+  int matched_readers_of_case(uint32_t case_id) const { return core_.matched_readers_of_case(case_id); }
+  bool wait_for_readers(int count, std::chrono::nanoseconds timeout,
+                        std::optional<uint32_t> of_case = std::nullopt) const {
+    return core_.wait_for_readers(count, timeout, of_case);
   }
   const std::string& topic_name() const { return core_.topic_name(); }
 

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "transport/participant.h"
@@ -24,9 +25,13 @@ class EnvelopeWriter {
              const std::string& payload);
 
   int matched_readers() const;
-  // Polls until at least `count` readers matched; false at the timeout. Handshake writers call
-  // it before their first write: a volatile sample written before discovery reaches no one.
-  bool wait_for_readers(int count, std::chrono::nanoseconds timeout) const;
+  // Matched readers that take only case `case_id` (ReaderOptions::case_id).
+  int matched_readers_of_case(uint32_t case_id) const;
+  // Polls until at least `count` readers matched (of case `of_case` only, if given: a writer
+  // the run's cases share); false at the timeout. Handshake writers call it before their first
+  // write: a volatile sample written before discovery reaches no one.
+  bool wait_for_readers(int count, std::chrono::nanoseconds timeout,
+                        std::optional<uint32_t> of_case = std::nullopt) const;
 
   const std::string& topic_name() const { return topic_name_; }
   const Participant& participant() const { return participant_; }

@@ -45,6 +45,10 @@ Qos reader_qos(TopicKind kind);
 // Publisher/subscriber QoS: the run's partition, so two runs on one machine never cross.
 Qos partition_qos(const std::string& run_id);
 
+// A reader of one case carries this in its user data, so that a writer shared by the run's
+// cases can count the readers of one case (EnvelopeWriter::wait_for_readers).
+std::string case_user_data(uint32_t case_id);
+
 // Readable name of a DDS QoS policy id, for the incompatible-QoS log.
 std::string qos_policy_name(dds_qos_policy_id_t id);
 

@@ -1,6 +1,10 @@
-// Two runs on one machine never see each other's messages (their partitions differ), and a
-// reader for one case drops the others' (saying so at debug level).
+// Two runs on one machine never see each other's messages (their partitions differ), a reader
+// for one case drops the others' (saying so at debug level), and a writer can count one case's
+// readers.
 #include <gtest/gtest.h>
+
+#include <memory>
+#include <thread>
 
 #include "test_messages.h"
 #include "test_support.h"
@@ -51,6 +55,33 @@ TEST(TransportIsolation, ReaderForOneCaseDropsTheOthers) {
   EXPECT_FALSE(reader.wait_for([](const wire::Kinematics&) { return true; }, kSilence));
   EXPECT_NE(log.text().find("case 1 is not this reader's case 2"), std::string::npos) << log.text();
   EXPECT_NE(log.text().find("case 3 is not this reader's case 2"), std::string::npos) << log.text();
+}
+
+// A writer the run's cases share (the orchestrator's commands) waits for one case's readers: the
+// other cases' readers, which come and go while it waits, do not count.
+TEST(TransportIsolation, WriterCountsTheReadersOfOneCase) {
+  const std::string run = unique_run_id("count");
+  Participant orchestrator(run, "orchestrator");
+  Participant services(run, "dem-0");
+  Writer<wire::Kinematics> writer(orchestrator);
+  ReaderOptions case_one, case_two;
+  case_one.case_id = 1;
+  case_two.case_id = 2;
+  Reader<wire::Kinematics> first(services, case_one), second(services, case_one);
+  auto other = std::make_unique<Reader<wire::Kinematics>>(services, case_two);
+  Reader<wire::Kinematics> every_case(services);
+  ASSERT_TRUE(writer.wait_for_readers(4, kDeliveryTimeout));
+  EXPECT_TRUE(writer.wait_for_readers(2, kDeliveryTimeout, 1u));
+  EXPECT_EQ(writer.matched_readers_of_case(1), 2);
+  EXPECT_EQ(writer.matched_readers_of_case(2), 1);
+  EXPECT_FALSE(writer.wait_for_readers(2, kSilence, 2u));  // 3 readers matched, 1 of case 2
+  other.reset();  // a case ends: its reader goes, case 1's count stays
+  const auto deadline = std::chrono::steady_clock::now() + kDeliveryTimeout;
+  while (writer.matched_readers() > 3 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(10ms);
+  EXPECT_EQ(writer.matched_readers(), 3);
+  EXPECT_EQ(writer.matched_readers_of_case(1), 2);
+  EXPECT_EQ(writer.matched_readers_of_case(2), 0);
 }
 
 TEST(TransportIsolation, WriterRefusesAMessageOfAnotherRun) {
