@@ -2,8 +2,8 @@
 // PDSIM_CUDA_GENERIC_LAWS, PDSIM_CUDA_BOOK_ASIDE, PDSIM_CUDA_DRIFT_IN_FORCES,
 // PDSIM_CUDA_PHASE_CLOCK): a bad value is refused with the variable, the value and the fix; the
 // phase clock, when on, prints one split line covering exactly the steps the persistent kernel
-// ran; booking aside changes no bit, nor does the drift in the forces phase, nor the persistent
-// kernel at 3 blocks per SM against graphs.
+// ran; booking aside changes no bit, nor does the drift in the forces phase (one scene or a
+// batch), nor the persistent kernel at 3 blocks per SM against graphs.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -135,27 +135,34 @@ TEST_F(TuningEnv, BookingAsideKeepsEveryBit) {
   test::expect_identical(aside.result, last.result, "booked aside vs in the last force block");
 }
 
+// The intervals of the drift-in-the-forces tests: pieces of odd and even lengths (ending in
+// either motion buffer), across the re-sorts every 100 steps.
+const std::vector<int> kOddAndEvenPieces = {25, 40, 35, 51, 99};
+
 // A drift in the forces phase runs the operations of a drift phase of its own, in the same order,
 // through the second motion buffer: every bit of particles, ledger and interval wrenches must be
-// kept, on the persistent path and on graphs. The intervals make pieces of odd and even lengths
-// (ending in either buffer) and cross the re-sorts every 100 steps. On the persistent path the
-// phase clock shows the switch at work: inside the forces, only a piece's first step has a drift
-// phase (6 pieces in 250 steps), so its drift figure per step is a small part of the other's.
-// The scenario's COULOMB, and MINDLIN (history carried across the pieces, one lane).
+// kept, on the persistent path and on graphs. On the persistent path the phase clock shows the
+// switch at work: inside the forces, only a piece's first step has a drift phase (6 pieces in
+// 250 steps), so its drift figure per step is a small part of the other's. The scenario's
+// COULOMB, MINDLIN (history carried across the pieces, one lane) and no friction (no rotation:
+// the two buffers share w).
 TEST_F(TuningEnv, DriftInForcesKeepsEveryBit) {
-  const std::vector<int> intervals = {25, 40, 35, 51, 99};
+  const std::vector<int>& intervals = kOddAndEvenPieces;
   Scene mindlin = scene_;
   mindlin.mutable_contact()->set_tangential(MINDLIN);
+  Scene frictionless = scene_;
+  for (InteractionPair& pair : *frictionless.mutable_interaction()) pair.set_friction(0);
   setenv("PDSIM_CUDA_PHASE_CLOCK", "1", 1);
-  for (const Scene* scene : {&scene_, &mindlin}) {
+  for (const Scene* scene : {&scene_, &mindlin, &frictionless}) {
+    const char* name = scene == &mindlin ? "MINDLIN" : scene == &frictionless ? "no friction" : "COULOMB";
     for (const char* persistent : {"1", "0"}) {
       setenv("PDSIM_CUDA_PERSISTENT", persistent, 1);
       setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "0", 1);
       const LoggedRun apart = run_logged(*scene, intervals);
       setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "1", 1);
       const LoggedRun inside = run_logged(*scene, intervals);
-      const std::string what = std::string("drift in the forces vs apart, ") +
-                               (scene == &mindlin ? "MINDLIN" : "COULOMB") + ", PDSIM_CUDA_PERSISTENT=" + persistent;
+      const std::string what =
+          std::string("drift in the forces vs apart, ") + name + ", PDSIM_CUDA_PERSISTENT=" + persistent;
       test::expect_identical(inside.result, apart.result, what);
       if (std::string(persistent) == "1") {
         EXPECT_GT(clock_figure(apart.log, "drift "), 0.0) << apart.log;
@@ -163,6 +170,47 @@ TEST_F(TuningEnv, DriftInForcesKeepsEveryBit) {
         EXPECT_LT(clock_figure(inside.log, "drift "), 0.25 * clock_figure(apart.log, "drift ")) << inside.log << apart.log;
       }
     }
+  }
+}
+
+// The intervals of kOddAndEvenPieces for a batch of `scenes`, on the CUDA backend.
+std::vector<test::RunResult> run_batch(const std::vector<Scene>& scenes) {
+  std::vector<PrescribedMotion> motions;
+  for (const Scene& s : scenes) motions.emplace_back(s);
+  std::vector<const KinematicsSource*> kinematics;
+  for (const PrescribedMotion& m : motions) kinematics.push_back(&m);
+  SolverOptions o;
+  o.backend = Backend::kCuda;
+  const double dt = ParticleSolver::create(scenes.front(), o)->dt();  // the batch's one step
+  auto batch = SolverBatch::create(scenes, o);
+  std::vector<test::RunResult> out(scenes.size());
+  for (int steps : kOddAndEvenPieces) {
+    const std::vector<IntervalResult> done = batch->advance(steps * dt, kinematics);
+    for (size_t k = 0; k < scenes.size(); ++k) out[k].intervals.push_back(done[k]);
+  }
+  for (size_t k = 0; k < scenes.size(); ++k) {
+    out[k].end = batch->snapshot(k);
+    out[k].ledger = batch->ledger(k, motions[k]).SerializeAsString();
+  }
+  return out;
+}
+
+// The same in a batch (the cylinder, and the cylinder shaken at two thirds of the amplitude: each
+// scene its own frames and guards in the shared launches), on both paths.
+TEST_F(TuningEnv, DriftInForcesKeepsEveryBitInABatch) {
+  Scene gentler = scene_;
+  gentler.set_name("pmb-cylinder-gentler");
+  gentler.mutable_body(0)->mutable_motion()->mutable_translation(0)->set_amplitude(0.006);
+  const std::vector<Scene> scenes = {scene_, gentler};
+  for (const char* persistent : {"1", "0"}) {
+    setenv("PDSIM_CUDA_PERSISTENT", persistent, 1);
+    setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "0", 1);
+    const std::vector<test::RunResult> apart = run_batch(scenes);
+    setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "1", 1);
+    const std::vector<test::RunResult> inside = run_batch(scenes);
+    for (size_t k = 0; k < scenes.size(); ++k)
+      test::expect_identical(inside[k], apart[k], "drift in the forces vs apart, batch scene " + scenes[k].name() +
+                                                      ", PDSIM_CUDA_PERSISTENT=" + persistent);
   }
 }
 
