@@ -107,7 +107,9 @@ class DemService {
       base_.status(wire::ServiceStatus::RUNNING, head.step, "restored from " + path);
     } else {
       base_.status(wire::ServiceStatus::RUNNING, 0, "settling the packing");
+      settling_ = true;
       first.mean = dem.settle(scenario.scene());
+      settling_ = false;
       first.end = first.mean;
     }
     if (!wrench_writer.wait_for_readers(1, kStartupTimeout, case_id))
@@ -196,6 +198,8 @@ class DemService {
 
   ServiceBase& base() { return base_; }
   uint64_t last_step() const { return last_step_; }
+  // What the failure interrupted, for its message: the settling has steps but no coupling step.
+  std::string doing() const { return settling_ ? "while settling the packing, before the coupling: " : ""; }
 
  private:
   // Wrench(k+1) of the interval just run: its ledger carries the particles' energies at t_k+1
@@ -270,6 +274,7 @@ class DemService {
   std::string structure_peer_;
   std::chrono::nanoseconds step_timeout_{};
   uint64_t last_step_ = 0;
+  bool settling_ = false;
   WrenchSample last_wrench_;
   std::optional<KinematicsSample> ahead_;             // repeats: Kinematics(k+1) that ended step k
   std::optional<wire::WindowCommand> early_command_;  // repeats: a command taken while waiting for it
@@ -282,12 +287,14 @@ int serve_dem(const ServiceArgs& args) {
   try {
     return service.run();
   } catch (const GuardError& e) {
-    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), std::string("guard: ") + e.what());
-    spdlog::error("{}: guard: {}", args.service, e.what());
+    const std::string what = service.doing() + e.what();
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), "guard: " + what);
+    spdlog::error("{}: guard: {}", args.service, what);
     return 3;
   } catch (const std::exception& e) {
-    spdlog::error("{}: {}", args.service, e.what());
-    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), e.what());
+    const std::string what = service.doing() + e.what();
+    spdlog::error("{}: {}", args.service, what);
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), what);
     return 1;
   }
 }
