@@ -228,6 +228,7 @@ void CaseRunner::assign(const std::string& service, wire::Role role) {
   a.set_role(role);
   a.set_service(service);
   a.set_scene_path(context_.scenario_path);
+  a.set_results_dir(context_.dir);
   const std::lock_guard<std::mutex> lock(write_mutex_);
   assignments_.write(a);
 }

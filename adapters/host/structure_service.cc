@@ -26,6 +26,14 @@
 namespace pdsim::cosim {
 namespace {
 
+// The case's scenario with its outputs in the case's results directory (CaseAssignment), so that
+// a model's own files (MBDyn's output, by default under outputs.directory) are per case, not
+// the last case's of a run.
+Scenario in_results_dir(Scenario scenario, const std::string& results_dir) {
+  if (!results_dir.empty()) scenario.mutable_outputs()->set_directory(results_dir);
+  return scenario;
+}
+
 std::chrono::nanoseconds seconds(double s) {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
 }
@@ -37,7 +45,8 @@ class StructureService {
   int run() {
     base_.status(wire::ServiceStatus::STARTING, 0, "waiting for the case assignment");
     const wire::CaseAssignment assignment = base_.await_assignment();
-    const Scenario scenario = load_case_scenario(assignment.scene_path(), base_.args().case_id);
+    const Scenario scenario = in_results_dir(load_case_scenario(assignment.scene_path(), base_.args().case_id),
+                                             assignment.results_dir());
     step_timeout_ = seconds(scenario.coupling().step_timeout() > 0 ? scenario.coupling().step_timeout() : 30);
     transport::Participant& p = base_.participant();
     const uint32_t case_id = base_.args().case_id;

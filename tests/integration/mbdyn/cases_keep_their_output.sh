@@ -1,0 +1,20 @@
+# Two cases of one run (a friction study, one after another as MBDyn's socket requires), no
+# output_prefix: each case's MBDyn writes its files into that case's results directory
+# (OUT/cases/NNN/mbdyn/mbdyn.*), not into one directory for the run.
+source "$(dirname "$0")/common.sh"
+mbdyn_copy "$SRC/scenarios/mbdyn/sdof.mbd" "$WORK/sdof.mbd"
+sed -e "s|input_file: \"[^\"]*\"|input_file: \"$WORK/sdof.mbd\"|" \
+    -e 's/^control {.*}/control { periods_per_window: 1 windows: 1 study { parameter: FRICTION values: [0.2, 0.3] } concurrent_cases: 1 }/' \
+    -e 's/ time_series: true//' "$SRC/scenarios/mbdyn/sdof-damper.pbtxt" > "$WORK/study.pbtxt"
+grep -q "values: \[0.2, 0.3\]" "$WORK/study.pbtxt" || fail "could not add the study to the scenario"
+! grep -q output_prefix "$WORK/study.pbtxt" || fail "the scenario sets output_prefix: this test is about the default"
+"$PDSIM" run "$WORK/study.pbtxt" --out "$WORK/run" > "$WORK/run.log" 2>&1 \
+  || { cat "$WORK/run.log"; fail "the two-case MBDyn run failed"; }
+no_mbdyn_left "$WORK/sdof.mbd"
+for c in 000 001; do
+  d=$WORK/run/cases/$c/mbdyn
+  for f in mbdyn.log mbdyn.out mbdyn.stdout; do [ -s "$d/$f" ] || fail "case $c: $d/$f is missing or empty"; done
+  echo "case $c: $(ls "$d" | tr '\n' ' ')"
+done
+[ ! -e "$WORK/run/mbdyn" ] || fail "a run-level $WORK/run/mbdyn was written as well"
+echo PASS
