@@ -13,7 +13,8 @@ grep -q "values: \[0.2, 0.3\]" "$WORK/study.pbtxt" || fail "could not add the st
 no_mbdyn_left "$WORK/sdof.mbd"
 for c in 000 001; do
   d=$WORK/run/cases/$c/mbdyn
-  for f in mbdyn.log mbdyn.out mbdyn.stdout; do [ -s "$d/$f" ] || fail "case $c: $d/$f is missing or empty"; done
+  for f in mbdyn.log mbdyn.stdout; do [ -s "$d/$f" ] || fail "case $c: $d/$f is missing or empty"; done
+  [ -e "$d/mbdyn.out" ] || fail "case $c: $d/mbdyn.out is missing"  # empty: pdsim ends MBDyn first
   echo "case $c: $(ls "$d" | tr '\n' ' ')"
 done
 [ ! -e "$WORK/run/mbdyn" ] || fail "a run-level $WORK/run/mbdyn was written as well"
