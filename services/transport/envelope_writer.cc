@@ -79,7 +79,7 @@ int EnvelopeWriter::matched_readers_of_case(uint32_t case_id) const {
     if (!endpoint) continue;  // unmatched since the listing
     void* data = nullptr;
     size_t size = 0;
-    if (dds_qget_userdata(endpoint->qos, &data, &size) &&
+    if (dds_qget_userdata(endpoint->qos, &data, &size) && size > 0 &&
         std::string(static_cast<const char*>(data), size) == tag)
       ++count;
     dds_free(data);
