@@ -26,14 +26,6 @@
 namespace pdsim::cosim {
 namespace {
 
-// The case's scenario with its outputs in the case's results directory (CaseAssignment), so that
-// a model's own files (MBDyn's output, by default under outputs.directory) are per case, not
-// the last case's of a run.
-Scenario in_results_dir(Scenario scenario, const std::string& results_dir) {
-  if (!results_dir.empty()) scenario.mutable_outputs()->set_directory(results_dir);
-  return scenario;
-}
-
 std::chrono::nanoseconds seconds(double s) {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
 }

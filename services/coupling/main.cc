@@ -25,7 +25,9 @@ int main(int argc, char** argv) {
     int failed = 0;
     for (const pdsim::CaseSpec& spec : cases) {
       const std::string dir = cases.size() == 1 ? out : pdsim::case_directory(out, spec.index);
-      const pdsim::ScenarioSummary sum = pdsim::run_coupled(pdsim::case_scenario(s, spec.index), dir, {}, spec);
+      // The case's own outputs (MBDyn's files) in its directory, as under `pdsim run`.
+      const pdsim::Scenario c = pdsim::in_results_dir(pdsim::case_scenario(s, spec.index), dir);
+      const pdsim::ScenarioSummary sum = pdsim::run_coupled(c, dir, {}, spec);
       std::printf("%s\n", spec.label.c_str());
       for (const pdsim::WindowRecord& w : sum.window())
         std::printf("window %2u  t %.4f-%.4f s  f %.4g Hz  excitation %.4g  rms %.5g  in %.4g J  damper %.4g J  residual %.2g J\n",

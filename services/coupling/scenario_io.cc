@@ -267,4 +267,9 @@ Scenario load_case_scenario(const std::string& path, uint32_t case_index) {
   return prepared_scenario(case_scenario(all, case_index), path + " (case " + std::to_string(case_index) + ")");
 }
 
+Scenario in_results_dir(Scenario scenario, const std::string& results_dir) {
+  if (!results_dir.empty()) scenario.mutable_outputs()->set_directory(results_dir);
+  return scenario;
+}
+
 }  // namespace pdsim

@@ -24,5 +24,9 @@ Scenario load_scenario_file(const std::string& path);
 Scenario load_case_scenario(const std::string& path, uint32_t case_index);
 // Validates and normalises a scenario built in code; throws SceneError naming `origin`.
 Scenario prepared_scenario(Scenario scenario, const std::string& origin);
+// The scenario with its outputs in a case's results directory (empty: unchanged), so that a
+// structural model's own files (MBDyn's, by default under outputs.directory) are that case's,
+// not one path that every case of a run overwrites.
+Scenario in_results_dir(Scenario scenario, const std::string& results_dir);
 
 }  // namespace pdsim

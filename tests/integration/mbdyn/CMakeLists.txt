@@ -14,8 +14,9 @@ pdsim_mbdyn_test(mbdyn_sdof_equals_builtin sdof_equals_builtin.sh 300)
 # MBDyn failing (bad input, node-count mismatch, final time reached), a leftover socket, a
 # time-step mismatch: clear messages naming the MBDyn log, non-zero exit, nothing left running.
 pdsim_mbdyn_test(mbdyn_faults faults.sh 180)
-# Two cases (a friction study) without output_prefix: each case's MBDyn files in its results dir.
-pdsim_mbdyn_test(mbdyn_cases_keep_their_output cases_keep_their_output.sh 300)
+# Two cases (a friction study) without output_prefix: each case's MBDyn files in its results dir,
+# over DDS and in one process.
+pdsim_mbdyn_test(mbdyn_cases_keep_their_output cases_keep_their_output.sh 300 $<TARGET_FILE:pdsim-coupled>)
 # The flexible cantilever (scenarios/mbdyn/cantilever-damper.pbtxt) runs two windows.
 pdsim_mbdyn_test(mbdyn_cantilever_runs cantilever_runs.sh 300)
 # The same scenario under amplitude control (sweep 18-22 Hz at 0.5 g, zeta 0.05) with sdof and with MBDyn:

@@ -1,7 +1,9 @@
 # Two cases of one run (a friction study, one after another as MBDyn's socket requires), no
 # output_prefix: each case's MBDyn writes its files into that case's results directory
-# (OUT/cases/NNN/mbdyn/mbdyn.*), not into one directory for the run.
+# (OUT/cases/NNN/mbdyn/mbdyn.*), not into one directory for the run; over DDS (`pdsim run`) and
+# in one process (`pdsim-coupled`). Argument after common.sh's three: pdsim-coupled.
 source "$(dirname "$0")/common.sh"
+PDSIM_COUPLED=$4
 mbdyn_copy "$SRC/scenarios/mbdyn/sdof.mbd" "$WORK/sdof.mbd"
 sed -e "s|input_file: \"[^\"]*\"|input_file: \"$WORK/sdof.mbd\"|" \
     -e 's/^control {.*}/control { periods_per_window: 1 windows: 1 study { parameter: FRICTION values: [0.2, 0.3] } concurrent_cases: 1 }/' \
@@ -11,11 +13,16 @@ grep -q "values: \[0.2, 0.3\]" "$WORK/study.pbtxt" || fail "could not add the st
 "$PDSIM" run "$WORK/study.pbtxt" --out "$WORK/run" > "$WORK/run.log" 2>&1 \
   || { cat "$WORK/run.log"; fail "the two-case MBDyn run failed"; }
 no_mbdyn_left "$WORK/sdof.mbd"
-for c in 000 001; do
-  d=$WORK/run/cases/$c/mbdyn
-  for f in mbdyn.log mbdyn.stdout; do [ -s "$d/$f" ] || fail "case $c: $d/$f is missing or empty"; done
-  [ -e "$d/mbdyn.out" ] || fail "case $c: $d/mbdyn.out is missing"  # empty: pdsim ends MBDyn first
-  echo "case $c: $(ls "$d" | tr '\n' ' ')"
+"$PDSIM_COUPLED" "$WORK/study.pbtxt" --out "$WORK/inproc" > "$WORK/inproc.log" 2>&1 \
+  || { cat "$WORK/inproc.log"; fail "the two-case MBDyn run in one process failed"; }
+no_mbdyn_left "$WORK/sdof.mbd"
+for run in run inproc; do
+  for c in 000 001; do
+    d=$WORK/$run/cases/$c/mbdyn
+    for f in mbdyn.log mbdyn.stdout; do [ -s "$d/$f" ] || fail "$run, case $c: $d/$f is missing or empty"; done
+    [ -e "$d/mbdyn.out" ] || fail "$run, case $c: $d/mbdyn.out is missing"  # empty: pdsim ends MBDyn first
+    echo "$run, case $c: $(ls "$d" | tr '\n' ' ')"
+  done
+  [ ! -e "$WORK/$run/mbdyn" ] || fail "a run-level $WORK/$run/mbdyn was written as well"
 done
-[ ! -e "$WORK/run/mbdyn" ] || fail "a run-level $WORK/run/mbdyn was written as well"
 echo PASS
