@@ -385,23 +385,29 @@ TEST(HardCases, StoppedRunKeepsTheOffendingStepsPositions) {
   // 0.5 mm beyond it after step 2. The state stays at the offending step: the grain at 10.5 mm,
   // the others where they were. Step 2 is the second of the piece: on the CUDA backend, with the
   // drift in the forces (switched on here; the CPU backend ignores the variable), its state is in
-  // the second motion buffer, which the piece's end must copy back (piece_end_buffer).
-  setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "1", 1);
-  auto solver = flying_grain(0.0065);
-  unsetenv("PDSIM_CUDA_DRIFT_IN_FORCES");
-  try {
-    advance_steps(*solver, 3, AtRest());
-    FAIL() << "the grain went through the wall unnoticed";
-  } catch (const GuardError& e) {
-    EXPECT_EQ(e.event().guard(), "escape") << e.what();
-    EXPECT_EQ(e.event().step(), 2u) << e.what();
+  // the second motion buffer, which the piece's end must copy back (piece_end_buffer). On both
+  // CUDA paths: the persistent kernel and graphs (PDSIM_CUDA_PERSISTENT=0).
+  for (const char* persistent : {"1", "0"}) {
+    SCOPED_TRACE(std::string("PDSIM_CUDA_PERSISTENT=") + persistent);
+    setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "1", 1);
+    setenv("PDSIM_CUDA_PERSISTENT", persistent, 1);
+    auto solver = flying_grain(0.0065);  // both variables are read when the solver is made
+    unsetenv("PDSIM_CUDA_DRIFT_IN_FORCES");
+    unsetenv("PDSIM_CUDA_PERSISTENT");
+    try {
+      advance_steps(*solver, 3, AtRest());
+      FAIL() << "the grain went through the wall unnoticed";
+    } catch (const GuardError& e) {
+      EXPECT_EQ(e.event().guard(), "escape") << e.what();
+      EXPECT_EQ(e.event().step(), 2u) << e.what();
+    }
+    const ParticleSnapshot s = solver->snapshot();
+    ASSERT_EQ(s.position.size(), 3u);
+    // 1e-12 m: two drifts of 2 mm in double, a few ulps of 1e-2 m.
+    EXPECT_NEAR(s.position[2].x, 0.0065 + 2 * 5 * kBigStep, 1e-12);
+    EXPECT_NEAR(s.position[0].x, -0.005, 1e-12);
+    EXPECT_NEAR(s.position[1].y, 0.005, 1e-12);
   }
-  const ParticleSnapshot s = solver->snapshot();
-  ASSERT_EQ(s.position.size(), 3u);
-  // 1e-12 m: two drifts of 2 mm in double, a few ulps of 1e-2 m.
-  EXPECT_NEAR(s.position[2].x, 0.0065 + 2 * 5 * kBigStep, 1e-12);
-  EXPECT_NEAR(s.position[0].x, -0.005, 1e-12);
-  EXPECT_NEAR(s.position[1].y, 0.005, 1e-12);
 }
 
 TEST(HardCases, TooLargeStepTripsOverlapGuard) {
