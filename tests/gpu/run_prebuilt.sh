@@ -20,6 +20,8 @@ fi
 (cd "$dir/bin" && find . -name "*.xz") | while read -r f; do
   exe=${f#./}; exe=${exe%.xz}
   mkdir -p "$(dirname "$exe")"
+  # Unpacked already (a second run on a warm machine, which may be running them now): keep it.
+  [ -x "$exe" ] && [ "$exe" -nt "$dir/bin/$f" ] && continue
   xz -dc "$dir/bin/$f" > "$exe" && chmod +x "$exe"
 done
 run_one() {

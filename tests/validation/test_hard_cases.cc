@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -407,6 +408,58 @@ TEST(HardCases, StoppedRunKeepsTheOffendingStepsPositions) {
     EXPECT_NEAR(s.position[2].x, 0.0065 + 2 * 5 * kBigStep, 1e-12);
     EXPECT_NEAR(s.position[0].x, -0.005, 1e-12);
     EXPECT_NEAR(s.position[1].y, 0.005, 1e-12);
+  }
+}
+
+TEST(HardCases, AdvanceAfterAGuardThrowsItAgain) {
+  // A stopped run stays stopped: the next advance throws the same guard and moves nothing (on
+  // CUDA the guard word stays set; the CPU keeps the event), until a restore puts back a state
+  // from before it. Step 1 is sound (the grain at 8.5 mm), step 2 escapes (10.5 mm). On CUDA with
+  // the drift in the forces, on both paths: the first stopped advance asks for 3 steps and a
+  // retry for 1, so that the retry's piece starts an odd number of steps after the guard's (its
+  // closing kick must not take the second motion buffer, which the guard's step never wrote).
+  for (const char* persistent : {"1", "0"}) {
+    SCOPED_TRACE(std::string("PDSIM_CUDA_PERSISTENT=") + persistent);
+    setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "1", 1);
+    setenv("PDSIM_CUDA_PERSISTENT", persistent, 1);
+    auto solver = flying_grain(0.0065);  // both variables are read when the solver is made
+    unsetenv("PDSIM_CUDA_DRIFT_IN_FORCES");
+    unsetenv("PDSIM_CUDA_PERSISTENT");
+    advance_steps(*solver, 1, AtRest());
+    std::stringstream sound;
+    solver->checkpoint(sound);
+    std::string first;
+    try {
+      advance_steps(*solver, 3, AtRest());
+      FAIL() << "the grain went through the wall unnoticed";
+    } catch (const GuardError& e) {
+      first = e.what();
+    }
+    const ParticleSnapshot stopped = solver->snapshot();
+    for (int retry : {1, 2}) {
+      try {
+        advance_steps(*solver, retry, AtRest());
+        ADD_FAILURE() << "a stopped run stepped on " << retry << " step(s)";
+      } catch (const GuardError& e) {
+        EXPECT_EQ(std::string(e.what()), first);
+        EXPECT_EQ(e.event().step(), 2u) << e.what();
+      }
+      EXPECT_EQ(solver->steps(), 2u);
+      const ParticleSnapshot now = solver->snapshot();
+      for (size_t i = 0; i < now.position.size(); ++i)  // exactly: no step ran
+        EXPECT_EQ(now.position[i].x, stopped.position[i].x) << "grain " << i << " after a retry of " << retry;
+    }
+    solver->restore(sound);
+    EXPECT_EQ(solver->steps(), 1u);
+    // 1e-12 m: a drift of 2 mm in double, a few ulps of 1e-2 m.
+    EXPECT_NEAR(solver->snapshot().position[2].x, 0.0065 + 5 * kBigStep, 1e-12);
+    try {
+      advance_steps(*solver, 2, AtRest());
+      ADD_FAILURE() << "the restored run went through the wall unnoticed";
+    } catch (const GuardError& e) {
+      EXPECT_EQ(std::string(e.what()), first);  // the same step again, deterministically
+    }
+    EXPECT_NEAR(solver->snapshot().position[2].x, stopped.position[2].x, 1e-12);
   }
 }
 

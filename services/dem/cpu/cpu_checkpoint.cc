@@ -65,6 +65,7 @@ void CpuSolver<T>::restore(std::istream& in) {
     build_neighbors(at_build);
   }
   primed_ = true;
+  stopped_.reset();
 }
 
 template void CpuSolver<float>::checkpoint(std::ostream&) const;

@@ -282,8 +282,8 @@ typename CpuSolver<T>::StepTotals CpuSolver<T>::compute_forces(T dt) {
 
 template <class T>
 void CpuSolver<T>::trip(GuardKind kind, size_t i, double value, int partner) {
-  throw GuardError(guard_event(*setup_, GuardHit{kind, value, partner}, p_.id[i], p_.cavity[i],
-                               step_, time_));
+  stopped_ = guard_event(*setup_, GuardHit{kind, value, partner}, p_.id[i], p_.cavity[i], step_, time_);
+  throw GuardError(*stopped_);
 }
 
 template <class T>
@@ -403,6 +403,7 @@ IntervalResult CpuSolver<T>::advance(double interval, const KinematicsSource& ki
                   "(dt = %.9g s); choose the coupling interval as n * dt", interval, dt);
     throw std::invalid_argument(msg);
   }
+  if (stopped_) throw GuardError(*stopped_);
   if (!primed_) prime(kinematics);
   IntervalResult r;
   r.mean.assign(kin_.size(), BodyWrench{});

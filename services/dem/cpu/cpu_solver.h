@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "dem/core/guard_report.h"
 #include "dem/core/scene_setup.h"
@@ -89,6 +90,9 @@ class CpuSolver : public ParticleSolver {
   double time_ = 0;
   uint64_t step_ = 0;
   bool primed_ = false;
+  // The guard that stopped the run: later advances throw it again, as the CUDA backend's do
+  // (its guard word stays set), until a restore puts a sound state back.
+  std::optional<GuardEvent> stopped_;
   EnergyLedger accumulated_;           // wall work and losses since the clock started
   double elastic_ = 0;
   double wall_power_ = 0;              // W, at the last force evaluation

@@ -71,9 +71,12 @@ __device__ __forceinline__ void drift_particle(const DeviceState<T>& s, int i, T
 // The buffer a piece of `steps` steps left its state in: that of its last step, or, when a
 // guard stopped it, that of the guard's step (the state stays at the offending step). Step q of
 // the piece (from 0) reads buffer q & 1; the clock has moved `steps` times since the piece began.
+// A guard of an earlier piece (an advance after a GuardError) left its state in buffer 0 when
+// that piece closed; buffer 1 may hold drifts from after it.
 __device__ __forceinline__ int piece_end_buffer(const Control* c, unsigned long long seq, int steps) {
   if (!stopped(c, seq)) return (steps - 1) & 1;
   const unsigned long long guard_step = (c->guard_key >> 24) / 8, first = c->steps - static_cast<unsigned long long>(steps);
+  if (guard_step < first) return 0;
   return static_cast<int>((guard_step - first) & 1);
 }
 
