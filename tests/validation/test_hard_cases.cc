@@ -361,6 +361,17 @@ std::unique_ptr<ParticleSolver> flying_grain(double x0) {
   return test::make_solver(scene);
 }
 
+// The same on the CUDA backend with the drift in the forces and the path given ("1": the
+// persistent kernel, "0": graphs); the CPU backend ignores both variables.
+std::unique_ptr<ParticleSolver> flying_grain_drifting_in_forces(double x0, const char* persistent) {
+  setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "1", 1);
+  setenv("PDSIM_CUDA_PERSISTENT", persistent, 1);
+  auto solver = flying_grain(x0);  // both variables are read when the solver is made
+  unsetenv("PDSIM_CUDA_DRIFT_IN_FORCES");
+  unsetenv("PDSIM_CUDA_PERSISTENT");
+  return solver;
+}
+
 TEST(HardCases, GrainPushedOutsideTripsEscapeGuard) {
   // At x0 = 7.5 mm + 1 mm the grain is 1.5 mm (> r) from the wall; after 1 step its centre is
   // 0.5 mm beyond it; the step before it had no contact at all.
@@ -390,11 +401,7 @@ TEST(HardCases, StoppedRunKeepsTheOffendingStepsPositions) {
   // CUDA paths: the persistent kernel and graphs (PDSIM_CUDA_PERSISTENT=0).
   for (const char* persistent : {"1", "0"}) {
     SCOPED_TRACE(std::string("PDSIM_CUDA_PERSISTENT=") + persistent);
-    setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "1", 1);
-    setenv("PDSIM_CUDA_PERSISTENT", persistent, 1);
-    auto solver = flying_grain(0.0065);  // both variables are read when the solver is made
-    unsetenv("PDSIM_CUDA_DRIFT_IN_FORCES");
-    unsetenv("PDSIM_CUDA_PERSISTENT");
+    auto solver = flying_grain_drifting_in_forces(0.0065, persistent);
     try {
       advance_steps(*solver, 3, AtRest());
       FAIL() << "the grain went through the wall unnoticed";
@@ -420,11 +427,7 @@ TEST(HardCases, AdvanceAfterAGuardThrowsItAgain) {
   // closing kick must not take the second motion buffer, which the guard's step never wrote).
   for (const char* persistent : {"1", "0"}) {
     SCOPED_TRACE(std::string("PDSIM_CUDA_PERSISTENT=") + persistent);
-    setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "1", 1);
-    setenv("PDSIM_CUDA_PERSISTENT", persistent, 1);
-    auto solver = flying_grain(0.0065);  // both variables are read when the solver is made
-    unsetenv("PDSIM_CUDA_DRIFT_IN_FORCES");
-    unsetenv("PDSIM_CUDA_PERSISTENT");
+    auto solver = flying_grain_drifting_in_forces(0.0065, persistent);
     advance_steps(*solver, 1, AtRest());
     std::stringstream sound;
     solver->checkpoint(sound);
