@@ -3,7 +3,8 @@
 // PDSIM_CUDA_PHASE_CLOCK): a bad value is refused with the variable, the value and the fix; the
 // phase clock, when on, prints one split line covering exactly the steps the persistent kernel
 // ran; booking aside changes no bit, nor does the drift in the forces phase (one scene or a
-// batch), nor the persistent kernel at 3 blocks per SM against graphs.
+// batch, or the state a speed guard stops a run in), nor the persistent kernel at 3 blocks per
+// SM against graphs.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "bench/pmb_cylinder_scaled.h"
+#include "dem/core/format.h"
 #include "dem/core/motion.h"
 #include "dem/core/solver.h"
 #include "dem/scene/scene_io.h"
@@ -211,6 +213,57 @@ TEST_F(TuningEnv, DriftInForcesKeepsEveryBitInABatch) {
     for (size_t k = 0; k < scenes.size(); ++k)
       test::expect_identical(inside[k], apart[k], "drift in the forces vs apart, batch scene " + scenes[k].name() +
                                                       ", PDSIM_CUDA_PERSISTENT=" + persistent);
+  }
+}
+
+// Where a run stopped by a guard is left: the state and the guard's message, advancing in
+// intervals of 37 steps (pieces also end at the re-sorts every 100).
+struct StoppedRun {
+  ParticleSnapshot state;
+  std::string message;
+  uint64_t step = 0;
+};
+StoppedRun run_until_guard(const Scene& scene, int intervals) {
+  SolverOptions o;
+  o.backend = Backend::kCuda;
+  auto solver = ParticleSolver::create(scene, o);
+  const PrescribedMotion motion(scene);
+  try {
+    for (int k = 0; k < intervals; ++k) solver->advance(37 * solver->dt(), motion);
+  } catch (const GuardError& e) {
+    return {solver->snapshot(), e.what(), e.event().step()};
+  }
+  ADD_FAILURE() << "no guard in " << intervals * 37 << " steps";
+  return {};
+}
+
+// A speed guard trips in step q + 1's drift, which with the switch runs at the end of step q's
+// forces. As in a drift phase of its own, that guard stops no other grain's drift, though its
+// record may reach a block before the block starts: the run stops in the state after that drift,
+// every grain's, as it does without the switch. The cylinder as packed, in double, with
+// guards.max_speed 5 mm/s relative to the container: the free grains reach it together, at
+// step 418 on the CPU backend (particle 41, in the first block). 10^6 grains on graphs (the force
+// kernel runs in waves, so later blocks start after the record) and 10^4 on the persistent kernel.
+TEST_F(TuningEnv, DriftInForcesKeepsTheStateASpeedGuardStopsIn) {
+  for (const auto& [n, persistent] : {std::pair<int, const char*>{1000000, "0"}, {10000, "1"}}) {
+    bench::CylinderCase c;
+    c.particles = n;
+    c.phase = 0;
+    Scene scene = bench::pmb_cylinder_unsettled(c);
+    scene.mutable_guards()->set_max_speed(0.005);
+    setenv("PDSIM_CUDA_PERSISTENT", persistent, 1);
+    setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "0", 1);
+    const StoppedRun apart = run_until_guard(scene, 20);
+    setenv("PDSIM_CUDA_DRIFT_IN_FORCES", "1", 1);
+    const StoppedRun inside = run_until_guard(scene, 20);
+    const std::string what = strf("%d grains, PDSIM_CUDA_PERSISTENT=%s", n, persistent);
+    EXPECT_TRUE(Holds(apart.message, "guard `speed`")) << what;
+    // The guard's step must not open a piece (no drift in the forces there): else pick another limit.
+    EXPECT_TRUE(apart.step % 37 != 0 && apart.step % 100 != 0) << what << ": " << apart.message;
+    EXPECT_EQ(inside.message, apart.message) << what;
+    EXPECT_TRUE(test::same_bits(inside.state.position, apart.state.position)) << what << ": positions differ";
+    EXPECT_TRUE(test::same_bits(inside.state.velocity, apart.state.velocity)) << what << ": velocities differ";
+    EXPECT_TRUE(test::same_bits(inside.state.spin, apart.state.spin)) << what << ": spins differ";
   }
 }
 

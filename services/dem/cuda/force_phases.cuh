@@ -227,11 +227,13 @@ struct ParticleWork {
 
   // The accelerations, stored (a piece's last step, or the priming evaluation), or, with
   // `drift_next`, taken straight into the next step's drift, into the other buffer. The caller
-  // passes drift_next false once a guard is known (one of this step's rebuild, say), and a
+  // passes drift_next false once a guard of this step is known (of its rebuild, say), and a
   // particle that hit one in these forces does not drift either: a drift's guard must not
   // overwrite the record the winning key points to. A guard of these forces raised in another
-  // block may not be visible yet; that does no harm, as after any guard the buffer drifted into
-  // is never read (piece_end_buffer).
+  // block may not be visible yet; that does no harm, as the state then stays in this step's
+  // buffer (piece_end_buffer). A guard of the next step's drift does not stop the other grains'
+  // drifts, as it does not in the drift phase: the state stays in the buffer drifted into, so
+  // every grain must get there.
   __device__ __forceinline__ void finish(T dt, bool drift_next, int buffer) {
     const FrameAcceleration<T>& fr = s.frames[s.ctl->frame * s.bodies + s.cav_body[s.cavity[i]]].accel;
     const V3<T> a = f * s.inv_mass[i] + frame_acceleration(fr, motion.ball[i].x, motion.v_pred[i]);
@@ -241,8 +243,7 @@ struct ParticleWork {
       if (s.rotation) s.wdot[i] = wd;
       return;
     }
-    const unsigned long long next_drift = seq + 8 - kPhaseForces + kPhaseDrift;  // the next step's
-    drift_motion(s, i, dt, true, a, wd, motion, s.motion[1 - buffer], next_drift, 1);
+    drift_motion(s, i, dt, true, a, wd, motion, s.motion[1 - buffer], next_drift_sequence(seq), 1);
   }
 };
 
@@ -259,7 +260,7 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
     const int lanes = s.lanes, particle_block = force_block / lanes;
     const int i = particle_block * kBlock + (force_block % lanes) * (kBlock / lanes) + threadIdx.x / lanes;
     const int parity = s.ctl->evaluations & 1;
-    const bool drift = drift_next && s.ctl->guard_key == kNoGuard;
+    const bool drift = drift_next && !stopped(s.ctl, next_drift_sequence(seq));  // see finish
     ParticleWork<T, Laws> p{s, s.motion[buffer], i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
     const bool live = s.cavity[i] >= 0;  // i < n: the grid covers the padded storage exactly
     if (live) {

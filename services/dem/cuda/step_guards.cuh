@@ -11,6 +11,11 @@ __device__ __forceinline__ unsigned long long sequence(const Control* c, int pha
   return 8ull * c->steps + static_cast<unsigned long long>(phase);
 }
 
+// The sequence of the next step's drift, from this step's forces (the drift in the forces).
+__device__ __forceinline__ unsigned long long next_drift_sequence(unsigned long long forces_seq) {
+  return forces_seq + 8 - kPhaseForces + kPhaseDrift;
+}
+
 // The neighbour list's staleness flag for evaluation `ahead` of the current one (0 or 1).
 __device__ __forceinline__ int& rebuild_flag(Control* c, int ahead = 0) {
   return c->rebuild[(c->evaluations + ahead) & 1];
