@@ -37,6 +37,7 @@ CpuSolver<T>::CpuSolver(std::shared_ptr<const SceneSetup> setup)
     for (int b = 0; b < n_materials_; ++b) laws_.push_back(PairLaw<T>(s.table.law(a, b)));
   for (const WallSurface<double>& w : s.cavities.surfaces) surfaces_.push_back(to_precision<T>(w));
   for (const CavityModel& c : s.cavities.cavities) {
+    if (c.surface_count > 32) throw std::logic_error("cavity `" + c.name + "` has more than 32 surfaces (near_walls_ holds 32)");
     cavity_first_surface_.push_back(c.first_surface);
     cavity_surface_count_.push_back(c.surface_count);
     cavity_body_.push_back(c.body);
@@ -125,7 +126,8 @@ void CpuSolver<T>::wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* ac
   const V3<T> xi = p_.x[i];
   const T ri = p_.radius[i];
   V3<T> fw{}, tw{};
-  for (int s = cavity_first_surface_[c]; s < cavity_first_surface_[c] + cavity_surface_count_[c]; ++s) {
+  for (uint32_t near = near_walls_[i]; near != 0; near &= near - 1) {
+    const int s = cavity_first_surface_[c] + __builtin_ctz(near);  // ascending: the CUDA backend's order
     ContactGeometry<T> g;
     const T d = surface_distance(surfaces_[s], xi, &g.n);
     if (d >= ri) continue;
@@ -164,8 +166,7 @@ void CpuSolver<T>::particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double
     const V3<T> d = xi - p_.x[j];
     const T reach = ri + p_.radius[j];
     const T dist2 = norm2(d);
-    pair_force_[k] = V3<T>{};
-    pair_torque_[k] = V3<T>{};
+    pair_touching_[k] = 0;
     if (dist2 >= reach * reach || dist2 <= T(0)) continue;
     const T dist = std::sqrt(dist2);
     ContactGeometry<T> g;
@@ -187,6 +188,7 @@ void CpuSolver<T>::particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double
     *tq += r.torque;
     pair_force_[k] = r.force;
     pair_torque_[k] = r.torque_j;
+    pair_touching_[k] = 1;
     book_contact(r, slot, 1.0, acc);
   }
 }
@@ -233,8 +235,10 @@ template <class T>
 void CpuSolver<T>::gather_reactions(size_t i) {
   V3<T> f = force_[i], tq = torque_[i];
   for (const int* k = neighbors_.reverse_begin(i); k != neighbors_.reverse_end(i); ++k) {
-    f -= pair_force_[static_cast<size_t>(*k)];
-    tq += pair_torque_[static_cast<size_t>(*k)];
+    const size_t pair = static_cast<size_t>(*k);
+    if (!pair_touching_[pair]) continue;  // one byte read, not a zero reaction of 24 or 48
+    f -= pair_force_[pair];
+    tq += pair_torque_[pair];
   }
   const FrameAcceleration<T>& fr = frame_[cavity_body_[p_.cavity[i]]];
   p_.a[i] = f * p_.inv_mass[i] + frame_acceleration(fr, p_.x[i], p_.v_pred[i]);
@@ -392,6 +396,25 @@ void CpuSolver<T>::build_neighbors(const std::vector<V3<T>>& x) {
   neighbors_.build(x, p_.radius, p_.cavity, p_.id, &grid_);
   pair_force_.resize(neighbors_.pair_count());
   pair_torque_.resize(neighbors_.pair_count());
+  pair_touching_.resize(neighbors_.pair_count());
+  find_near_walls(x);
+}
+
+template <class T>
+void CpuSolver<T>::find_near_walls(const std::vector<V3<T>>& x) {
+  const size_t n = p_.size();
+  near_walls_.resize(n);
+  const T skin = static_cast<T>(neighbors_.skin());
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (size_t i = 0; i < n; ++i) {
+    const int c = p_.cavity[i];
+    uint32_t near = 0;
+    for (int k = 0; k < cavity_surface_count_[c]; ++k) {
+      V3<T> normal;
+      if (surface_distance(surfaces_[cavity_first_surface_[c] + k], x[i], &normal) < p_.radius[i] + skin) near |= 1u << k;
+    }
+    near_walls_[i] = near;
+  }
 }
 
 template <class T>

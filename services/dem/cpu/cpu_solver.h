@@ -66,6 +66,7 @@ class CpuSolver : public ParticleSolver {
   void kick_drift_predict(T dt);
   void refresh_neighbors();
   void build_neighbors(const std::vector<V3<T>>& x);
+  void find_near_walls(const std::vector<V3<T>>& x);
   void check_motion_guards();
   void book_step(const StepTotals& totals, double dt);
   [[noreturn]] void trip(GuardKind kind, size_t i, double value = 0, int partner = 0);
@@ -81,6 +82,12 @@ class CpuSolver : public ParticleSolver {
   std::vector<T> new_spring_energy_;
   std::vector<V3<T>> force_, torque_;             // per particle, between the two passes
   std::vector<V3<T>> pair_force_, pair_torque_;   // per owned pair: on the owner, on the partner
+  std::vector<uint8_t> pair_touching_;            // per owned pair: its reaction was written this step
+  // Per particle, bit s: surface s of its cavity was within r + skin at the neighbour list's
+  // build. The list is rebuilt before any particle moves skin/2, and a surface's distance changes
+  // no faster than the particle moves, so the others are out of reach and their checks are
+  // skipped (most grains of a bed in flight touch no wall: the checks were a third of its step).
+  std::vector<uint32_t> near_walls_;
   CellGrid grid_;
   NeighborList neighbors_;
 
