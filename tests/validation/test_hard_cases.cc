@@ -342,6 +342,9 @@ TEST(HardCases, InitialOverlapAndParticleOutsideAreReported) {
   } catch (const GuardError& e) {
     EXPECT_EQ(e.event().guard(), "overlap") << e.what();
     EXPECT_LE(e.event().particle(), 1u) << e.what();
+    // The overlap is there before any step: the priming evaluation reports it, at step 0, t = 0.
+    EXPECT_EQ(e.event().step(), 0u) << e.what();
+    EXPECT_EQ(e.event().time(), 0.0) << e.what();
   }
 }
 
@@ -463,6 +466,35 @@ TEST(HardCases, AdvanceAfterAGuardThrowsItAgain) {
       EXPECT_EQ(std::string(e.what()), first);  // the same step again, deterministically
     }
     EXPECT_NEAR(solver->snapshot().position[2].x, stopped.position[2].x, 1e-12);
+  }
+}
+
+TEST(HardCases, AGuardInABatchIsReportedAsInItsSceneAlone) {
+  // The flying grain escapes at step 1 in the second scene of a batch, after a scene of grains at
+  // rest in a box of its own (6 more wall surfaces before the flyer's in a CUDA batch's tables):
+  // the report is the one the flyer's scene gives alone, its wall numbered in that scene.
+  auto alone = flying_grain(0.0085);
+  std::string expected;
+  try {
+    advance_steps(*alone, 3, AtRest());
+    FAIL() << "the grain went through the wall unnoticed";
+  } catch (const GuardError& e) {
+    expected = e.what();
+  }
+  const std::string step = strf("absolute: %.17g allow_unsafe: true", kBigStep);
+  const std::vector<Scene> scenes = {
+      test::scene_from_text(explicit_scene({{-0.005, -0.005, 0}, {0.005, 0.005, 0}, {0, 0, 0}}, {{}, {}, {}}, step)),
+      test::scene_from_text(explicit_scene({{-0.005, -0.005, 0}, {-0.005, 0.005, 0}, {0.0085, 0, 0}},
+                                           {{0, 0, 0}, {0, 0, 0}, {5, 0, 0}}, step))};
+  auto batch = SolverBatch::create(scenes, test::test_options());
+  const AtRest rest;
+  const std::vector<const KinematicsSource*> kinematics = {&rest, &rest};
+  try {
+    for (int k = 0; k < 3; ++k) batch->advance(kBigStep, kinematics);
+    FAIL() << "the grain went through the wall unnoticed in the batch";
+  } catch (const GuardError& e) {
+    EXPECT_EQ(std::string(e.what()), expected);
+    EXPECT_TRUE(contains(e.what(), "outside wall surface 1 of cavity `box`")) << e.what();
   }
 }
 

@@ -107,8 +107,6 @@ void print_phase_clock(const std::vector<unsigned long long>& c, const Persisten
                us(kClockAside), launch.grid, launch.blocks_per_sm);
 }
 
-}  // namespace
-
 // PDSIM_CUDA_DRIFT_IN_FORCES=1 drifts each step after a piece's first in the forces phase before
 // it, through two motion buffers (Motion); 0 (the default until it has run on a card) drifts
 // every step in a phase of its own.
@@ -117,12 +115,14 @@ bool drift_in_forces_wanted() {
                     "each step after a piece's first drifts in the forces before it");
 }
 
+}  // namespace
+
 template <class T>
 CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups) {
   for (auto& s : setups) slots_.push_back(SceneSlot{std::move(s)});
-  check(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking), "creating a stream");
   build_layout();
-  allocate();
+  allocate();  // refuses a scene too large for the card before anything is allocated
+  check(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking), "creating a stream");
   upload_initial();
   if (use_persistent()) persistent_ = persistent_launch(state_);
 }
@@ -177,6 +177,7 @@ void CudaEngine<T>::build_layout() {
         laws_[static_cast<size_t>(slot.first_material + a) * materials + slot.first_material + b] =
             PairLaw<T>(s.table.law(a, b));
     const int first_surface = static_cast<int>(surfaces_.size());
+    slot.first_surface = first_surface;
     for (const WallSurface<double>& w : s.cavities.surfaces) {
       surfaces_.push_back(to_precision<T>(w));
       merged.surfaces.push_back(w);
@@ -258,11 +259,12 @@ void CudaEngine<T>::build_layout() {
   }
 }
 
+// Every buffer whose size grows with the scene, in one list: counted first (check_fits), then
+// allocated, so that the figure a refusal names is the allocation's own.
 template <class T>
-void CudaEngine<T>::allocate() {
+template <class Take>
+void CudaEngine<T>::take_state_buffers(Take take) {
   const size_t n = static_cast<size_t>(n_);
-  size_t total = 0;
-  const auto take = [&](auto& buffer, size_t count) { buffer.resize(count); total += buffer.bytes(); };
   take(balls_, n);
   for (auto* b : {&v_, &w_, &a_, &wdot_, &v_pred_, &w_pred_}) take(*b, n);
   if (state_.drift_in_forces) {
@@ -300,7 +302,33 @@ void CudaEngine<T>::allocate() {
   // The widest array permuted by a re-sort: the history's slots, or a ball, or the double reference.
   const size_t widest = std::max({state_.history ? kHistory * sizeof(V3<T>) : 0, sizeof(Ball<T>), sizeof(V3d)});
   take(scratch_, n * widest);
-  device_bytes_ = total;
+}
+
+// A scene that does not fit on the card is refused before anything is allocated, with the
+// figure it needed (the allocation's, neighbour capacity and cell bins included).
+template <class T>
+void CudaEngine<T>::check_fits(size_t bytes) const {
+  size_t free_bytes = 0, total_bytes = 0;
+  check(cudaMemGetInfo(&free_bytes, &total_bytes), "querying device memory");
+  size_t particles = 0;
+  for (const SceneSlot& slot : slots_) particles += static_cast<size_t>(slot.count);
+  const size_t need = bytes + (64u << 20);  // the kernels' own, the graphs, CUB's launch state
+  if (need <= free_bytes) return;
+  throw SceneError(strf("particles: %zu particles need about %.2f GiB of device memory (%zu B per particle), "
+                        "the card has %.2f GiB free; use fewer particles, float precision, or --backend cpu",
+                        particles, static_cast<double>(need) / 1073741824.0, bytes / std::max<size_t>(1, particles),
+                        static_cast<double>(free_bytes) / 1073741824.0));
+}
+
+template <class T>
+void CudaEngine<T>::allocate() {
+  size_t need = 0;
+  take_state_buffers([&](auto& buffer, size_t count) {
+    need += count * sizeof(typename std::decay_t<decltype(buffer)>::value_type);
+  });
+  check_fits(need);
+  take_state_buffers([](auto& buffer, size_t count) { buffer.resize(count); });
+  device_bytes_ = need;
   d_laws_.resize(laws_.size());
   d_surfaces_.resize(std::max<size_t>(1, surfaces_.size()));
   for (auto* b : {&d_cav_first_surface_, &d_cav_surface_count_, &d_cav_body_, &d_cav_local_body_,

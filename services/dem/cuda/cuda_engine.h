@@ -20,13 +20,9 @@ namespace pdsim::cuda {
 struct SceneSlot {
   std::shared_ptr<const SceneSetup> setup;
   int first = 0, count = 0, padded = 0;  // particle range [first, first + count), padded to blocks
-  int first_cavity = 0, first_material = 0, first_body = 0;
+  int first_cavity = 0, first_material = 0, first_body = 0, first_surface = 0;
   double initial_total = 0;              // J, the ledger's total at the clock start
 };
-
-// Whether PDSIM_CUDA_DRIFT_IN_FORCES asks for the second motion buffer (docs/PERFORMANCE.md);
-// throws SceneError naming the variable for a value other than 0 or 1.
-bool drift_in_forces_wanted();
 
 template <class T>
 class CudaEngine {
@@ -54,6 +50,9 @@ class CudaEngine {
  private:
   void build_layout();
   void allocate();
+  template <class Take>
+  void take_state_buffers(Take take);  // take(buffer, count) for each per-particle or per-cell buffer
+  void check_fits(size_t bytes) const;
   void upload_initial();
   void prime(const std::vector<const KinematicsSource*>& kinematics);
   void run_piece(int steps, double t0, const std::vector<const KinematicsSource*>& kinematics);

@@ -246,7 +246,9 @@ void CudaEngine<T>::check_guards(uint64_t piece_start_step, double piece_start_t
   const unsigned long long seq = c.guard_key >> 24;
   const int index = static_cast<int>(c.guard_key & 0xffffff);
   const uint64_t counter = seq / 8;
-  const uint64_t step = (seq % 8) >= kPhaseForces ? counter + 1 : counter;
+  // A guard of a step's forces names the step they follow; one of the priming evaluation (before
+  // primed_) names the state as it is: no step was taken (the CPU backend reports it so).
+  const uint64_t step = (seq % 8) >= kPhaseForces && primed_ ? counter + 1 : counter;
   double t = piece_start_time;
   for (uint64_t q = piece_start_step; q < step; ++q) t = t + dt_double_;
   steps_ = step;
@@ -258,7 +260,10 @@ void CudaEngine<T>::check_guards(uint64_t piece_start_step, double piece_start_t
   cavity_.download(&cavity, static_cast<size_t>(index), 1);
   size_t k = 0;
   while (k + 1 < slots_.size() && slots_[k + 1].first <= index) ++k;
-  const GuardHit hit{static_cast<GuardKind>(rec[0].kind), rec[0].value, rec[0].partner};
+  GuardHit hit{static_cast<GuardKind>(rec[0].kind), rec[0].value, rec[0].partner};
+  // A wall is recorded by its index in the batch; the report names it in its scene, as alone.
+  if (hit.kind == GuardKind::kEscape) hit.partner -= slots_[k].first_surface;
+  if (hit.kind == GuardKind::kOverlap && hit.partner < 0) hit.partner += slots_[k].first_surface;
   throw GuardError(guard_event(*slots_[k].setup, hit, id[0], cavity[0] - slots_[k].first_cavity, step, t));
 }
 

@@ -59,23 +59,6 @@ class CudaBatch : public SolverBatch {
   cuda::CudaEngine<T> engine_;
 };
 
-// Device memory the scene will need, from its particle count (refused up front if it won't fit).
-void check_memory(size_t particles, bool dbl, bool history) {
-  size_t free_bytes = 0, total_bytes = 0;
-  cuda::check(cudaMemGetInfo(&free_bytes, &total_bytes), "querying device memory");
-  const size_t real = dbl ? 8 : 4;
-  // state 7 vectors + 4 scalars + 3 ints, list 32 ints, x_ref, guard, grid ~ 12 ints, sort 24 B
-  size_t per = 21 * real + 4 * real + 12 + 33 * 4 + 24 + 16 + 48 + 24;
-  if (cuda::drift_in_forces_wanted()) per += 16 * real;  // motion buffer 1: a ball and 4 vectors
-  if (history) per += 2 * (cuda::kHistory * (4 + 4 * real) + 4);
-  const size_t need = particles * per + (64u << 20);
-  if (need > free_bytes)
-    throw SceneError(strf("particles: %zu particles need about %.2f GiB of device memory (%zu B per "
-                          "particle), the card has %.2f GiB free; use fewer particles, float "
-                          "precision, or --backend cpu", particles, static_cast<double>(need) / 1073741824.0, per,
-                          static_cast<double>(free_bytes) / 1073741824.0));
-}
-
 }  // namespace
 
 bool cuda_device_present(std::string* description) {
@@ -103,16 +86,12 @@ int cuda_device_count(std::string* why) {
 }
 
 std::unique_ptr<ParticleSolver> make_cuda_solver(std::shared_ptr<const SceneSetup> setup, bool dbl) {
-  check_memory(setup->particles.size(), dbl, setup->needs_history);
   if (dbl) return std::make_unique<CudaSolver<double>>(setup);
   return std::make_unique<CudaSolver<float>>(setup);
 }
 
 std::unique_ptr<SolverBatch> make_cuda_batch(const std::vector<std::shared_ptr<const SceneSetup>>& setups,
                                              bool dbl) {
-  size_t n = 0;
-  for (const auto& s : setups) n += s->particles.size();
-  check_memory(n, dbl, setups.front()->needs_history);
   if (dbl) return std::make_unique<CudaBatch<double>>(setups);
   return std::make_unique<CudaBatch<float>>(setups);
 }

@@ -18,6 +18,7 @@ inline void check(cudaError_t err, const char* what) {
 template <class V>
 class DeviceBuffer {
  public:
+  using value_type = V;
   DeviceBuffer() = default;
   explicit DeviceBuffer(size_t count) { resize(count); }
   DeviceBuffer(const DeviceBuffer&) = delete;

@@ -196,7 +196,8 @@ struct ParticleWork {
       g.n = d * (T(1) / dist);
       g.delta = reach - dist;
       const T r_small = ri < rj ? ri : rj;
-      if (g.delta > overlap_limit * r_small) guard(GuardKind::kOverlap, g.delta / r_small, s.id[j]);
+      // Raised by the pair's owner only (the smaller id), the grain the CPU's half list names.
+      if (g.delta > overlap_limit * r_small && s.id[i] < s.id[j]) guard(GuardKind::kOverlap, g.delta / r_small, s.id[j]);
       g.arm_i = ri - T(0.5) * g.delta;
       g.arm_j = rj - T(0.5) * g.delta;
       g.r_eff = ri * rj / reach;
