@@ -375,6 +375,17 @@ std::unique_ptr<ParticleSolver> flying_grain_drifting_in_forces(double x0, const
   return solver;
 }
 
+// The message of the guard that stops `steps` steps at rest ("" and a failure if none does).
+std::string guard_message(ParticleSolver& solver, int steps) {
+  try {
+    advance_steps(solver, steps, AtRest());
+  } catch (const GuardError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "the grain went through the wall unnoticed";
+  return "";
+}
+
 TEST(HardCases, GrainPushedOutsideTripsEscapeGuard) {
   // At x0 = 7.5 mm + 1 mm the grain is 1.5 mm (> r) from the wall; after 1 step its centre is
   // 0.5 mm beyond it; the step before it had no contact at all.
@@ -434,13 +445,7 @@ TEST(HardCases, AdvanceAfterAGuardThrowsItAgain) {
     advance_steps(*solver, 1, AtRest());
     std::stringstream sound;
     solver->checkpoint(sound);
-    std::string first;
-    try {
-      advance_steps(*solver, 3, AtRest());
-      FAIL() << "the grain went through the wall unnoticed";
-    } catch (const GuardError& e) {
-      first = e.what();
-    }
+    const std::string first = guard_message(*solver, 3);
     const ParticleSnapshot stopped = solver->snapshot();
     for (int retry : {1, 2}) {
       try {
@@ -473,14 +478,7 @@ TEST(HardCases, AGuardInABatchIsReportedAsInItsSceneAlone) {
   // The flying grain escapes at step 1 in the second scene of a batch, after a scene of grains at
   // rest in a box of its own (6 more wall surfaces before the flyer's in a CUDA batch's tables):
   // the report is the one the flyer's scene gives alone, its wall numbered in that scene.
-  auto alone = flying_grain(0.0085);
-  std::string expected;
-  try {
-    advance_steps(*alone, 3, AtRest());
-    FAIL() << "the grain went through the wall unnoticed";
-  } catch (const GuardError& e) {
-    expected = e.what();
-  }
+  const std::string expected = guard_message(*flying_grain(0.0085), 3);
   const std::string step = strf("absolute: %.17g allow_unsafe: true", kBigStep);
   const std::vector<Scene> scenes = {
       test::scene_from_text(explicit_scene({{-0.005, -0.005, 0}, {0.005, 0.005, 0}, {0, 0, 0}}, {{}, {}, {}}, step)),
