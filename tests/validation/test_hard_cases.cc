@@ -433,9 +433,9 @@ TEST(HardCases, StoppedRunKeepsTheOffendingStepsPositions) {
 }
 
 TEST(HardCases, AdvanceAfterAGuardThrowsItAgain) {
-  // A stopped run stays stopped: the next advance throws the same guard and moves nothing (on
-  // CUDA the guard word stays set; the CPU keeps the event), until a restore puts back a state
-  // from before it. Step 1 is sound (the grain at 8.5 mm), step 2 escapes (10.5 mm). On CUDA with
+  // A stopped run stays stopped: the next advance (or reset_clock) throws the same guard and
+  // moves nothing (on CUDA the guard word stays set; the CPU keeps the event), until a restore
+  // puts back a state from before it. Step 1 is sound (the grain at 8.5 mm), step 2 escapes (10.5 mm). On CUDA with
   // the drift in the forces, on both paths: the first stopped advance asks for 3 steps and a
   // retry for 1, so that the retry's piece starts an odd number of steps after the guard's (its
   // closing kick must not take the second motion buffer, which the guard's step never wrote).
@@ -460,6 +460,13 @@ TEST(HardCases, AdvanceAfterAGuardThrowsItAgain) {
       for (size_t i = 0; i < now.position.size(); ++i)  // exactly: no step ran
         EXPECT_EQ(now.position[i].x, stopped.position[i].x) << "grain " << i << " after a retry of " << retry;
     }
+    try {  // nor is it restarted by starting the clock afresh
+      solver->reset_clock(AtRest());
+      ADD_FAILURE() << "a stopped run's clock was started afresh";
+    } catch (const GuardError& e) {
+      EXPECT_EQ(std::string(e.what()), first);
+    }
+    EXPECT_EQ(solver->steps(), 2u);
     solver->restore(sound);
     EXPECT_EQ(solver->steps(), 1u);
     // 1e-12 m: a drift of 2 mm in double, a few ulps of 1e-2 m.

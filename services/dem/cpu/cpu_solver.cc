@@ -458,6 +458,7 @@ EnergyLedger CpuSolver<T>::ledger(const KinematicsSource& kinematics) const {
 
 template <class T>
 void CpuSolver<T>::reset_clock(const KinematicsSource& kinematics) {
+  if (stopped_) throw GuardError(*stopped_);  // a stopped run is not restarted as it is
   time_ = 0;
   step_ = 0;
   accumulated_ = EnergyLedger{};

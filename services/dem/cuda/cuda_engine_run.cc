@@ -269,6 +269,8 @@ void CudaEngine<T>::check_guards(uint64_t piece_start_step, double piece_start_t
 
 template <class T>
 void CudaEngine<T>::reset_clock(const std::vector<const KinematicsSource*>& kinematics) {
+  // A stopped run is not restarted as it is: the guard is thrown again, nothing touched (as on the CPU).
+  if (read_control().guard_key != kNoGuard) check_guards(steps_, time_);
   time_ = 0;
   steps_ = 0;
   primed_ = false;
