@@ -1,6 +1,6 @@
 # pdsim_test(NAME LABEL SOURCES...): one GoogleTest program registered with CTest.
 function(pdsim_test name label)
-  add_executable(${name} ${ARGN} ${PROJECT_SOURCE_DIR}/tests/test_backend_env.cc)
+  add_executable(${name} ${ARGN} ${PROJECT_SOURCE_DIR}/tests/test_environment.cc)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE pdsim_dem GTest::gtest GTest::gtest_main pdsim_warnings)
   target_compile_definitions(${name} PRIVATE
