@@ -88,9 +88,9 @@ TEST_F(TuningEnv, PhaseClockCoversTheStepsRun) {
   EXPECT_TRUE(Holds(log, "pdsim cuda phase clock: 250 steps in 3 launches; us per step: drift "));
 }
 
-// 250 steps of the PMB cylinder (one scene of 1000 grains: the persistent kernel, 3 launches),
-// as intervals of 50 steps, so that bookings fall in every position of a launch (or as
-// `intervals`, steps each).
+// 250 steps of the PMB cylinder (one scene of 1000 grains: the persistent kernel), as intervals
+// of 50 steps, one launch each (5 launches; a re-sort every 100 steps falls inside them), so that
+// bookings fall in every position of a launch (or as `intervals`, steps each).
 test::RunResult run_cylinder(const Scene& scene, const std::vector<int>& intervals = {50, 50, 50, 50, 50}) {
   SolverOptions o;
   o.backend = Backend::kCuda;
@@ -281,7 +281,7 @@ TEST_F(TuningEnv, PersistentAtThreeBlocksPerSmKeepsEveryBit) {
   setenv("PDSIM_CUDA_PERSISTENT", "1", 1);
   const LoggedRun persistent = run_logged(scene);
   EXPECT_EQ(graphs.log.find("phase clock"), std::string::npos) << graphs.log;
-  EXPECT_TRUE(Holds(persistent.log, "250 steps in 3 launches"));
+  EXPECT_TRUE(Holds(persistent.log, "250 steps in 5 launches"));  // one per interval of run_cylinder
   EXPECT_TRUE(Holds(persistent.log, "grid 314 blocks, 3 per SM"));
   test::expect_identical(persistent.result, graphs.result, "persistent at 3 blocks per SM vs graphs");
 }
