@@ -83,10 +83,14 @@ std::vector<CaseSpec> case_specs(const Scenario& s) {
   return cases;
 }
 
-std::string case_directory(const std::string& run_dir, uint32_t index) {
+std::string case_number(uint32_t index) {
   char name[16];
   std::snprintf(name, sizeof name, "%03u", index);
-  return run_dir + "/cases/" + name;
+  return name;
+}
+
+std::string case_directory(const std::string& run_dir, uint32_t index) {
+  return run_dir + "/cases/" + case_number(index);
 }
 
 Scenario case_scenario(const Scenario& s, uint32_t index) {
@@ -100,6 +104,11 @@ Scenario case_scenario(const Scenario& s, uint32_t index) {
   }
   if (k.studied) apply_study(s.control().study(), k.value, out.mutable_scene());
   out.mutable_control()->clear_study();
+  // A prefix of the user's own, shared by every case, would leave only the last case's MBDyn
+  // files (the default prefix is under the case's results directory already).
+  MbdynModel* mbdyn = out.mutable_structure()->has_mbdyn() ? out.mutable_structure()->mutable_mbdyn() : nullptr;
+  if (cases.size() > 1 && mbdyn && !mbdyn->output_prefix().empty())
+    mbdyn->set_output_prefix(mbdyn->output_prefix() + "-case-" + case_number(index));
   return out;
 }
 

@@ -24,9 +24,12 @@ struct CaseSpec {
 };
 
 std::vector<CaseSpec> case_specs(const Scenario& scenario);
+// A case's number as its folder and files are named: 007.
+std::string case_number(uint32_t index);
 // Where case `index` of a run of several cases writes: <run dir>/cases/NNN.
 std::string case_directory(const std::string& run_dir, uint32_t index);
-// The scenario of case `index`: the study value applied to the scene, one level left.
+// The scenario of case `index`: the study value applied to the scene, one level left; with
+// several cases, an explicit structure.mbdyn.output_prefix P becomes P-case-NNN.
 Scenario case_scenario(const Scenario& scenario, uint32_t index);
 std::string study_parameter_name(ParameterStudy::Parameter p);
 std::string level_unit_name(const Scenario& scenario);

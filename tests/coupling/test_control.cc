@@ -214,6 +214,22 @@ TEST(CaseList, TangentialModelStudy) {
   EXPECT_EQ(case_scenario(s, 1).scene().contact().tangential(), MINDLIN);
 }
 
+// Several cases each start an MBDyn: a prefix of the user's own gets the case's number, or each
+// case would overwrite the one before (one case keeps the prefix as written).
+TEST(CaseList, AnMbdynOutputPrefixOfTheUsersOwnIsEachCases) {
+  Scenario s;
+  s.mutable_structure()->mutable_mbdyn()->set_output_prefix("out/beam");
+  EXPECT_EQ(case_scenario(s, 0).structure().mbdyn().output_prefix(), "out/beam");
+  auto* study = s.mutable_control()->mutable_study();
+  study->set_parameter(ParameterStudy::FRICTION);
+  study->add_values(0.1);
+  study->add_values(0.5);
+  EXPECT_EQ(case_scenario(s, 0).structure().mbdyn().output_prefix(), "out/beam-case-000");
+  EXPECT_EQ(case_scenario(s, 1).structure().mbdyn().output_prefix(), "out/beam-case-001");
+  s.mutable_structure()->mutable_mbdyn()->clear_output_prefix();
+  EXPECT_EQ(case_scenario(s, 1).structure().mbdyn().output_prefix(), "");  // the default: per case already
+}
+
 // ---- identification -------------------------------------------------------------------------
 
 // Exact accelerance of m x'' + c x' + k x = F: H = -w^2 / (k - m w^2 + i c w).

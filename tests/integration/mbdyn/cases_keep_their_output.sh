@@ -1,7 +1,8 @@
 # Two cases of one run (a friction study, one after another as MBDyn's socket requires), no
 # output_prefix: each case's MBDyn writes its files into that case's results directory
 # (OUT/cases/NNN/mbdyn/mbdyn.*), not into one directory for the run; over DDS (`pdsim run`) and
-# in one process (`pdsim-coupled`). Argument after common.sh's three: pdsim-coupled.
+# in one process (`pdsim-coupled`). With an output_prefix P of the user's own, case NNN's files
+# are P-case-NNN.*. Argument after common.sh's three: pdsim-coupled.
 source "$(dirname "$0")/common.sh"
 PDSIM_COUPLED=$4
 mbdyn_copy "$SRC/scenarios/mbdyn/sdof.mbd" "$WORK/sdof.mbd"
@@ -25,4 +26,14 @@ for run in run inproc; do
   done
   [ ! -e "$WORK/$run/mbdyn" ] || fail "a run-level $WORK/$run/mbdyn was written as well"
 done
+sed "s|input_file: \"[^\"]*\"|& output_prefix: \"$WORK/own/beam\"|" "$WORK/study.pbtxt" > "$WORK/own.pbtxt"
+grep -q "output_prefix: \"$WORK/own/beam\"" "$WORK/own.pbtxt" || fail "could not set output_prefix"
+"$PDSIM" run "$WORK/own.pbtxt" --out "$WORK/own-run" > "$WORK/own.log" 2>&1 \
+  || { cat "$WORK/own.log"; fail "the two-case MBDyn run with an output_prefix failed"; }
+no_mbdyn_left "$WORK/sdof.mbd"
+for c in 000 001; do
+  [ -s "$WORK/own/beam-case-$c.log" ] || fail "output_prefix, case $c: $WORK/own/beam-case-$c.log is missing or empty"
+done
+[ ! -e "$WORK/own/beam.log" ] || fail "a case wrote to the shared prefix $WORK/own/beam"
+echo "output_prefix: $(ls "$WORK/own" | tr '\n' ' ')"
 echo PASS
