@@ -98,6 +98,16 @@ double cpu_rate(const pdsim::Scene& scene, int n, int steps, bool settled) {
   return static_cast<double>(n) * steps / time_steps(*host, motion, steps);
 }
 
+// Bytes a particle-step must move across DRAM, the traffic model of docs/PERFORMANCE.md (float,
+// COULOMB, no rebuild): 204 with the drift inside the forces (the engine's default), 290 with
+// PDSIM_CUDA_DRIFT_IN_FORCES=0. PDSIM_BYTES=B overrides it; double is not modelled (0).
+double model_bytes(const std::string& precision) {
+  if (const char* b = std::getenv("PDSIM_BYTES")) return std::atof(b);
+  if (precision != "FLOAT") return 0;
+  const char* drift = std::getenv("PDSIM_CUDA_DRIFT_IN_FORCES");
+  return drift && std::string(drift) == "0" ? 290 : 204;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -160,8 +170,7 @@ int main(int argc, char** argv) {
       const bool compare = cpu && n <= 100000 && lane_count == lanes.front() && path == paths.front() &&
                            law == laws.front() && booking == bookings.front();
       const double ratio = compare ? rate / cpu_rate(scene, n, std::max(50, steps / 20), settled) : 0;
-      // Bytes: PDSIM_BYTES, the kernels' traffic model per particle-step (docs/PERFORMANCE.md).
-      const double bytes = std::getenv("PDSIM_BYTES") ? std::atof(std::getenv("PDSIM_BYTES")) : 0;
+      const double bytes = model_bytes(precision);
       std::printf("%9d %5s %6s %7s %7s %8s %10.2f %14.4g %12.0f %9.1f%% %10.3g\n", n,
                   lane_count > 0 ? std::to_string(lane_count).c_str() : "auto", path.c_str(), law.c_str(), booking.c_str(),
                   settled ? "settled" : "flight",
