@@ -107,6 +107,40 @@ void print_phase_clock(const std::vector<unsigned long long>& c, const Persisten
                us(kClockAside), launch.grid, launch.blocks_per_sm);
 }
 
+template <class T>
+size_t phase_clock_warp_slots(const DeviceState<T>& s) {
+  return static_cast<size_t>(s.blocks) * s.lanes * kClockWarpsPerBlock * kWarpSlots;
+}
+
+// The force warps' split of the forces phase (WarpClock), per step: the mean over the warps and
+// the slowest warp's, one line on stderr.
+void print_warp_clock(const std::vector<unsigned long long>& c) {
+  const size_t warps = (c.size() - kClockSlots) / kWarpSlots;
+  if (warps == 0) return;
+  const double count = static_cast<double>(warps);
+  const double steps = static_cast<double>(c[kClockSteps]);
+  static const char* const names[] = {"start", "walls", "list", "settle", "finish", "sums"};
+  std::string line = "pdsim cuda warp clock: us per step, mean / slowest of " + std::to_string(warps) + " warps:";
+  double total_mean = 0, total_max = 0;
+  std::vector<double> total(warps, 0);
+  for (int k = kWarpStart; k <= kWarpSums; ++k) {
+    double sum = 0, most = 0;
+    for (size_t w = 0; w < warps; ++w) {
+      const double us = 1e-3 * static_cast<double>(c[kClockSlots + w * kWarpSlots + k]) / steps;
+      sum += us;
+      most = std::max(most, us);
+      total[w] += us;
+    }
+    char part[64];
+    std::snprintf(part, sizeof part, " %s %.2f / %.2f,", names[k], sum / count, most);
+    line += part;
+  }
+  for (double t : total) total_mean += t / count, total_max = std::max(total_max, t);
+  char end[64];
+  std::snprintf(end, sizeof end, " all %.2f / %.2f\n", total_mean, total_max);
+  std::fputs((line + end).c_str(), stderr);
+}
+
 // PDSIM_CUDA_DRIFT_IN_FORCES=1 (the default) drifts each step after a piece's first in the forces
 // phase before it, through two motion buffers (Motion). It gives the same bits as 0, which drifts
 // every step in a phase of its own, in 5-15% less time a step on an H200 (docs/PERFORMANCE.md,
@@ -130,10 +164,12 @@ CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups)
 
 template <class T>
 CudaEngine<T>::~CudaEngine() {
-  std::vector<unsigned long long> clock(kClockSlots);
+  std::vector<unsigned long long> clock(phase_clock_.size());
   if (phase_clock_.size() > 0 && cudaMemcpy(clock.data(), phase_clock_.get(), phase_clock_.bytes(),
-                                            cudaMemcpyDeviceToHost) == cudaSuccess && clock[kClockSteps] > 0)
+                                            cudaMemcpyDeviceToHost) == cudaSuccess && clock[kClockSteps] > 0) {
     print_phase_clock(clock, persistent_);
+    print_warp_clock(clock);
+  }
   for (auto& g : graphs_) cudaGraphExecDestroy(g.second);
   for (cudaGraphExec_t g : reorder_graphs_)
     if (g) cudaGraphExecDestroy(g);
@@ -297,7 +333,7 @@ void CudaEngine<T>::take_state_buffers(Take take) {
   take(scenes_rec_, slots_.size());
   take(scene_blocks_done_, slots_.size());
   take(control_, 1);
-  if (phase_clock_wanted()) take(phase_clock_, kClockSlots);
+  if (phase_clock_wanted()) take(phase_clock_, kClockSlots + phase_clock_warp_slots(state_));
   for (int q = 0; q < 2; ++q) { take(sort_keys_[q], n); take(sort_order_[q], n); }
   take(sort_temp_, cell_sort_temp_bytes(n_));
   // The widest array permuted by a re-sort: the history's slots, or a ball, or the double reference.
@@ -399,7 +435,7 @@ void CudaEngine<T>::upload_initial() {
   s.body_end = body_end_.get(); s.body_impulse = body_impulse_.get();
   s.guard = guard_.get(); s.ctl = control_.get();
   if (phase_clock_.size() > 0) {
-    phase_clock_.upload(std::vector<unsigned long long>(kClockSlots, 0));
+    phase_clock_.upload(std::vector<unsigned long long>(phase_clock_.size(), 0));
     s.phase_clock = phase_clock_.get();
   }
   d_state_.resize(1);

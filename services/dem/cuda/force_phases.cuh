@@ -235,8 +235,8 @@ struct ParticleWork {
   // buffer (piece_end_buffer). A guard of the next step's drift does not stop the other grains'
   // drifts, as it does not in the drift phase: the state stays in the buffer drifted into, so
   // every grain must get there.
-  __device__ __forceinline__ void finish(T dt, bool drift_next, int buffer) {
-    const FrameAcceleration<T>& fr = s.frames[s.ctl->frame * s.bodies + s.cav_body[s.cavity[i]]].accel;
+  __device__ __forceinline__ void finish(const StepCount& k, T dt, bool drift_next, int buffer) {
+    const FrameAcceleration<T>& fr = s.frames[k.frame * s.bodies + s.cav_body[s.cavity[i]]].accel;
     const V3<T> a = f * s.inv_mass[i] + frame_acceleration(fr, motion.ball[i].x, motion.v_pred[i]);
     const V3<T> wd = s.rotation ? tq * s.inv_inertia[i] + frame_spin_acceleration(fr, motion.w_pred[i]) : V3<T>{};
     if (!drift_next || guarded) {
@@ -244,37 +244,41 @@ struct ParticleWork {
       if (s.rotation) s.wdot[i] = wd;
       return;
     }
-    drift_motion(s, i, dt, true, a, wd, motion, s.motion[1 - buffer], next_drift_sequence(seq), 1);
+    drift_motion(s, i, dt, true, a, wd, motion, s.motion[1 - buffer], k.after(1));
   }
 };
 
-// Force block `force_block` (blocks * lanes of them): its particles' forces from motion buffer
-// `buffer`, their accelerations or next drift (ParticleWork::finish) and sums (into half `half`
-// of the block sums), then, when it is its scene's last, the clock's move and, unless the step
-// is booked aside (`book` false), the booking. Every thread of the block calls it. kRunAhead:
-// the neighbour list read ahead (ListReader), where registers allow.
+// Force block `force_block` (blocks * lanes of them) at clock k: its particles' forces from
+// motion buffer `buffer`, their accelerations or next drift (ParticleWork::finish) and sums
+// (into half `half` of the block sums), then what `close` asks of the scene's last block (the
+// booking, the clock's move). Every thread of the block calls it. kRunAhead: the neighbour list
+// read ahead (ListReader), where registers allow.
 template <class T, class Laws, bool kRunAhead>
-__device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_block, T dt, double book_dt,
-                                             bool advance, int half, bool book, int buffer, bool drift_next) {
-  const unsigned long long seq = sequence(s.ctl, kPhaseForces);
+__device__ __forceinline__ void forces_block(const DeviceState<T>& s, const StepCount& k, int force_block, T dt,
+                                             double book_dt, bool advance, int half, StepClose close, int buffer,
+                                             bool drift_next) {
+  const unsigned long long seq = sequence(k, kPhaseForces);
   if (!stopped(s.ctl, seq)) {  // uniform: earlier phases wrote the key
     const int lanes = s.lanes, particle_block = force_block / lanes;
     const int i = particle_block * kBlock + (force_block % lanes) * (kBlock / lanes) + threadIdx.x / lanes;
-    const int parity = s.ctl->evaluations & 1;
-    const bool drift = drift_next && !stopped(s.ctl, next_drift_sequence(seq));  // see finish
+    const int parity = k.evaluations & 1;
+    const bool drift = drift_next && !stopped(s.ctl, sequence(k.after(1), kPhaseDrift));  // see finish
     ParticleWork<T, Laws> p{s, s.motion[buffer], i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
+    const WarpClock clock(s.phase_clock, force_block);
     const bool live = s.cavity[i] >= 0;  // i < n: the grid covers the padded storage exactly
-    if (live) {
-      const int walls = p.walls(dt);
-      // Item walls + e is entry e: this lane's first is the one at its place in the sequence.
-      p.template particles<kRunAhead>(dt, (p.lane - walls) & (lanes - 1));
-    }
+    const int walls = live ? p.walls(dt) : 0;
+    clock.mark(kWarpWalls);
+    // Item walls + e is entry e: this lane's first is the one at its place in the sequence.
+    if (live) p.template particles<kRunAhead>(dt, (p.lane - walls) & (lanes - 1));
+    clock.mark(kWarpList);
     p.settle_group();
+    clock.mark(kWarpSettle);
     int body = -1;
     if (live && p.lane == 0) {
       if (s.history) p.released_springs();
-      p.finish(dt, drift, buffer);
+      p.finish(k, dt, drift, buffer);
     }
+    clock.mark(kWarpFinish);
     if (live) body = s.cav_local_body[s.cavity[i]];
     const SceneRecord& rec = s.scenes_rec[s.block_scene[particle_block]];
     double* out = block_sums_half(s, half) + static_cast<size_t>(force_block) * s.stride;  // here: no register held across the forces
@@ -289,8 +293,9 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, int force_
       };
       write_block_sums(value, kSceneFields + 6 * rec.body_count, out);
     }
+    clock.add();
   }
-  book_if_last(s, force_block, seq, book_dt, advance, half, book);
+  close_step(s, k, force_block, seq, book_dt, advance, half, close);
 }
 
 }  // namespace pdsim::cuda

@@ -8,13 +8,13 @@ namespace {
 template <class T>
 __global__ void drift_kernel(DeviceState<T> s, T dt, bool complete_kick) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < s.n) drift_particle(s, i, dt, complete_kick);
+  if (i < s.n) drift_particle(s, step_count(s.ctl), i, dt, complete_kick);
 }
 
 template <class T>
 __global__ void kick_kernel(DeviceState<T> s, T half, int steps) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < s.n) kick_particle(s, i, half, steps);
+  if (i < s.n) kick_particle(s, step_count(s.ctl), i, half, steps);
 }
 
 int grid_of(int n) { return (n + kBlock - 1) / kBlock; }

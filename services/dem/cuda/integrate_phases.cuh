@@ -25,12 +25,13 @@ __device__ __forceinline__ void copy_motion(const DeviceState<T>& s, const Motio
 
 // Second half-kick of the previous step (when `complete_kick`), first half-kick, drift and
 // predicted velocities of particle i, whose accelerations are a and wd, from buffer `from` into
-// `to` (the same buffer for a piece's first step); then the staleness flag of the evaluation
-// `ahead` of the current one. seq: the drifted step's guard sequence.
+// `to` (the same buffer for a piece's first step); then the staleness flag of the drifted
+// step's evaluation. `drifted`: the clock at the drifted step.
 template <class T>
 __device__ __forceinline__ void drift_motion(const DeviceState<T>& s, int i, T dt, bool complete_kick, const V3<T>& a,
                                              const V3<T>& wd, const Motion<T>& from, const Motion<T>& to,
-                                             unsigned long long seq, int ahead) {
+                                             const StepCount& drifted) {
+  const unsigned long long seq = sequence(drifted, kPhaseDrift);
   const T half = T(0.5) * dt;
   const Ball<T> ball = load_ball(&from.ball[i]);
   V3<T> v = from.v[i], x = ball.x;
@@ -54,28 +55,28 @@ __device__ __forceinline__ void drift_motion(const DeviceState<T>& s, int i, T d
     to.w[i] = w;
     to.w_pred[i] = w + wd * half;
   }
-  if (s.grids[s.cavity[i]].active && norm2(V3d(x) - s.x_ref[i]) > s.half_skin2) rebuild_flag(s.ctl, ahead) = 1;
+  if (s.grids[s.cavity[i]].active && norm2(V3d(x) - s.x_ref[i]) > s.half_skin2) rebuild_flag(s.ctl, drifted) = 1;
 }
 
 // A drift in a phase of its own, in buffer 0: a piece's first (the previous piece's closing kick
 // completed its step), or, without drift_in_forces, each step's (`complete_kick` after the first).
 template <class T>
-__device__ __forceinline__ void drift_particle(const DeviceState<T>& s, int i, T dt, bool complete_kick) {
+__device__ __forceinline__ void drift_particle(const DeviceState<T>& s, const StepCount& k, int i, T dt,
+                                               bool complete_kick) {
   if (s.cavity[i] < 0) return;
-  const unsigned long long seq = sequence(s.ctl, kPhaseDrift);
-  if (stopped(s.ctl, seq)) return;
+  if (stopped(s.ctl, sequence(k, kPhaseDrift))) return;
   const V3<T> wd = s.rotation ? s.wdot[i] : V3<T>{};
-  drift_motion(s, i, dt, complete_kick, s.a[i], wd, s.motion[0], s.motion[0], seq, 0);
+  drift_motion(s, i, dt, complete_kick, s.a[i], wd, s.motion[0], s.motion[0], k);
 }
 
 // The buffer a piece of `steps` steps left its state in: that of its last step, or, when a
 // guard stopped it, that of the guard's step (the state stays at the offending step). Step q of
-// the piece (from 0) reads buffer q & 1; the clock has moved `steps` times since the piece began.
-// A guard of an earlier piece (an advance after a GuardError) left its state in buffer 0 when
-// that piece closed; buffer 1 may hold drifts from after it.
-__device__ __forceinline__ int piece_end_buffer(const Control* c, unsigned long long seq, int steps) {
-  if (!stopped(c, seq)) return (steps - 1) & 1;
-  const unsigned long long guard_step = (c->guard_key >> 24) / 8, first = c->steps - static_cast<unsigned long long>(steps);
+// the piece (from 0) reads buffer q & 1; the clock (k) has moved `steps` times since the piece
+// began. A guard of an earlier piece (an advance after a GuardError) left its state in buffer 0
+// when that piece closed; buffer 1 may hold drifts from after it.
+__device__ __forceinline__ int piece_end_buffer(const Control* c, const StepCount& k, int steps) {
+  if (!stopped(c, sequence(k, kPhaseKick))) return (steps - 1) & 1;
+  const unsigned long long guard_step = (c->guard_key >> 24) / 8, first = k.steps - static_cast<unsigned long long>(steps);
   if (guard_step < first) return 0;
   return static_cast<int>((guard_step - first) & 1);
 }
@@ -83,10 +84,10 @@ __device__ __forceinline__ int piece_end_buffer(const Control* c, unsigned long 
 // The second half-kick alone (end of a piece of `steps` steps), with the motion guards, into
 // buffer 0 (copied there first when the piece ended in buffer 1).
 template <class T>
-__device__ __forceinline__ void kick_particle(const DeviceState<T>& s, int i, T half, int steps) {
+__device__ __forceinline__ void kick_particle(const DeviceState<T>& s, const StepCount& k, int i, T half, int steps) {
   if (s.cavity[i] < 0) return;
-  const unsigned long long seq = sequence(s.ctl, kPhaseKick);
-  if (s.drift_in_forces && piece_end_buffer(s.ctl, seq, steps) == 1) copy_motion(s, s.motion[1], s.motion[0], i);
+  const unsigned long long seq = sequence(k, kPhaseKick);
+  if (s.drift_in_forces && piece_end_buffer(s.ctl, k, steps) == 1) copy_motion(s, s.motion[1], s.motion[0], i);
   if (stopped(s.ctl, seq)) return;
   const Motion<T>& m = s.motion[0];
   const V3<T> v = m.v[i] + s.a[i] * half;

@@ -14,22 +14,26 @@ namespace {
 // flag read per thread of a small grid, not of one thread per particle.
 template <class T>
 __global__ void clear_cells_kernel(DeviceState<T> s) {
-  if (rebuilding(s.ctl)) grid_stride(s.cells, [&](int c) { clear_cell(s, c); });
+  const StepCount k = step_count(s.ctl);
+  if (rebuilding(s.ctl, k)) grid_stride(s.cells, [&](int c) { clear_cell(s, k, c); });
 }
 
 template <class T>
 __global__ void bin_kernel(DeviceState<T> s, int buffer) {
-  if (rebuilding(s.ctl)) grid_stride(s.n, [&](int i) { bin_particle(s, i, buffer); });
+  const StepCount k = step_count(s.ctl);
+  if (rebuilding(s.ctl, k)) grid_stride(s.n, [&](int i) { bin_particle(s, k, i, buffer); });
 }
 
 template <class T>
 __global__ void sort_cells_kernel(DeviceState<T> s) {
-  if (rebuilding(s.ctl)) grid_stride(s.cells, [&](int c) { sort_cell(s, c); });
+  const StepCount k = step_count(s.ctl);
+  if (rebuilding(s.ctl, k)) grid_stride(s.cells, [&](int c) { sort_cell(s, k, c); });
 }
 
 template <class T>
 __global__ void build_list_kernel(DeviceState<T> s, int buffer) {
-  if (rebuilding(s.ctl)) grid_stride(s.n, [&](int i) { build_list(s, i, buffer); });
+  const StepCount k = step_count(s.ctl);
+  if (rebuilding(s.ctl, k)) grid_stride(s.n, [&](int i) { build_list(s, k, i, buffer); });
 }
 
 template <class T>

@@ -12,41 +12,41 @@
 namespace pdsim::cuda {
 
 template <class T>
-__device__ __forceinline__ void clear_cell(const DeviceState<T>& s, int c) {
-  if (rebuilding(s.ctl)) s.cell_count[c] = 0;
+__device__ __forceinline__ void clear_cell(const DeviceState<T>& s, const StepCount& k, int c) {
+  if (rebuilding(s.ctl, k)) s.cell_count[c] = 0;
 }
 
 template <class T>
-__device__ __forceinline__ void bin_particle(const DeviceState<T>& s, int i, int buffer) {
-  if (!rebuilding(s.ctl) || s.cavity[i] < 0) return;
+__device__ __forceinline__ void bin_particle(const DeviceState<T>& s, const StepCount& k, int i, int buffer) {
+  if (!rebuilding(s.ctl, k) || s.cavity[i] < 0) return;
   const CavityGrid& g = s.grids[s.cavity[i]];
   if (!g.active) return;
   int c[3];
   grid_coords(g, s.motion[buffer].ball[i].x, c);
   const int cell = grid_cell_index(g, c);
-  const int k = atomicAdd(&s.cell_count[cell], 1);
-  if (k < s.cell_cap)
-    s.cell_slots[cell * s.cell_cap + k] = i;
-  else if (k == s.cell_cap)
-    record_guard(s, i, sequence(s.ctl, kPhaseForces), GuardKind::kCellFull, k + 1.0, 0);
+  const int slot = atomicAdd(&s.cell_count[cell], 1);
+  if (slot < s.cell_cap)
+    s.cell_slots[cell * s.cell_cap + slot] = i;
+  else if (slot == s.cell_cap)
+    record_guard(s, i, sequence(k, kPhaseForces), GuardKind::kCellFull, slot + 1.0, 0);
 }
 
 template <class T>
-__device__ __forceinline__ void sort_cell(const DeviceState<T>& s, int c) {
-  if (!rebuilding(s.ctl)) return;
+__device__ __forceinline__ void sort_cell(const DeviceState<T>& s, const StepCount& k, int c) {
+  if (!rebuilding(s.ctl, k)) return;
   int* slot = s.cell_slots + c * s.cell_cap;
   const int count = min(s.cell_count[c], s.cell_cap);
-  for (int k = 1; k < count; ++k) {  // insertion sort: a cell holds a handful of particles
-    const int v = slot[k];
-    int q = k - 1;
+  for (int m = 1; m < count; ++m) {  // insertion sort: a cell holds a handful of particles
+    const int v = slot[m];
+    int q = m - 1;
     for (; q >= 0 && slot[q] > v; --q) slot[q + 1] = slot[q];
     slot[q + 1] = v;
   }
 }
 
 template <class T>
-__device__ __forceinline__ void build_list(const DeviceState<T>& s, int i, int buffer) {
-  if (!rebuilding(s.ctl) || s.cavity[i] < 0) return;
+__device__ __forceinline__ void build_list(const DeviceState<T>& s, const StepCount& k, int i, int buffer) {
+  if (!rebuilding(s.ctl, k) || s.cavity[i] < 0) return;
   const Ball<T>* balls = s.motion[buffer].ball;
   const Ball<T> bi = load_ball(&balls[i]);
   const V3<T> xi = bi.x;
@@ -64,8 +64,8 @@ __device__ __forceinline__ void build_list(const DeviceState<T>& s, int i, int b
           const int cell = grid_cell_index(g, q);
           const int* slot = s.cell_slots + cell * s.cell_cap;
           const int in_cell = min(s.cell_count[cell], s.cell_cap);
-          for (int k = 0; k < in_cell; ++k) {
-            const int j = slot[k];
+          for (int e = 0; e < in_cell; ++e) {
+            const int j = slot[e];
             if (j == i) continue;
             const Ball<T> bj = load_ball(&balls[j]);
             const double reach = static_cast<double>(ri + bj.r) + s.skin;
@@ -76,7 +76,7 @@ __device__ __forceinline__ void build_list(const DeviceState<T>& s, int i, int b
         }
   }
   if (count > s.nbr_cap)
-    record_guard(s, i, sequence(s.ctl, kPhaseForces), GuardKind::kNeighbors, count, 0);
+    record_guard(s, i, sequence(k, kPhaseForces), GuardKind::kNeighbors, count, 0);
   s.nbr_count[i] = min(count, s.nbr_cap);
 }
 

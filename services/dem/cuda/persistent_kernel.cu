@@ -19,26 +19,34 @@ namespace {
 
 namespace cg = cooperative_groups;
 
+// The rebuild of evaluation k's list, flagged stale. Its flag is cleared once every block has
+// read it for the last time (after the last barrier): the next step's forces may flag the
+// evaluation after it, in the other slot, and nothing flags this slot again before the step's
+// closing barrier.
 template <class T>
-__device__ __forceinline__ void rebuild_phases(const DeviceState<T>& s, int buffer, cg::grid_group& grid) {
-  grid_stride(s.cells, [&](int c) { clear_cell(s, c); });
+__device__ __forceinline__ void rebuild_phases(const DeviceState<T>& s, const StepCount& k, int buffer,
+                                               cg::grid_group& grid) {
+  grid_stride(s.cells, [&](int c) { clear_cell(s, k, c); });
   grid.sync();
-  grid_stride(s.n, [&](int i) { bin_particle(s, i, buffer); });
+  grid_stride(s.n, [&](int i) { bin_particle(s, k, i, buffer); });
   grid.sync();
-  grid_stride(s.cells, [&](int c) { sort_cell(s, c); });
+  grid_stride(s.cells, [&](int c) { sort_cell(s, k, c); });
   grid.sync();
-  grid_stride(s.n, [&](int i) { build_list(s, i, buffer); });
+  grid_stride(s.n, [&](int i) { build_list(s, k, i, buffer); });
   grid.sync();
+  if (blockIdx.x == 0 && threadIdx.x == 0) rebuild_flag(s.ctl, k) = 0;
 }
 
 // Books one step's phases from block 0's stamps and those the force blocks left (the barrier
-// before made them visible), and clears the force blocks' stamp for the next step.
-__device__ __forceinline__ void add_step_phases(unsigned long long* clock, bool stale, unsigned long long start,
+// before made them visible), and clears the force blocks' stamp for the next step. A step booked
+// aside has no hand-off or booking of its own.
+__device__ __forceinline__ void add_step_phases(unsigned long long* clock, bool stale, bool aside, unsigned long long start,
                                                 unsigned long long drifted, unsigned long long listed,
                                                 unsigned long long closed) {
   volatile unsigned long long* c = clock;
   const unsigned long long forces_done = c[kClockStampForcesDone];
-  const unsigned long long book_start = c[kClockStampBookStart], book_end = c[kClockStampBookEnd];
+  const unsigned long long book_start = aside ? forces_done : c[kClockStampBookStart];
+  const unsigned long long book_end = aside ? forces_done : c[kClockStampBookEnd];
   c[kClockSteps] += 1;
   c[kClockDrift] += drifted - start;
   if (stale) {
@@ -70,9 +78,10 @@ __device__ __forceinline__ void book_aside(const DeviceState<T>& s, const StepTo
 // With one block more than force blocks (a one-scene launch, persistent_launch), that last block
 // books each step while the others run the next: the booking, one block's chain of L2 round
 // trips, leaves the critical path. The force blocks write their sums to alternate halves, so
-// step q's are read while step q + 1's are written. With drift_in_forces, step q's forces read
-// motion buffer q & 1 and drift step q + 1 into the other (Motion): one barrier a step while the
-// list is fresh.
+// step q's are read while step q + 1's are written, and a step ends at its barrier: no block
+// counts in, as every block counts the clock itself (StepCount, from the launch's values; block
+// 0 writes the piece's end to Control). With drift_in_forces, step q's forces read motion buffer
+// q & 1 and drift step q + 1 into the other (Motion): one barrier a step while the list is fresh.
 template <class T, class Laws, int kBlocksPerSm>
 __global__ void __launch_bounds__(kBlock, kBlocksPerSm) persistent_steps_kernel(const DeviceState<T>* __restrict__ state, T dt,
                                                                   double book_dt, int steps) {
@@ -87,28 +96,46 @@ __global__ void __launch_bounds__(kBlock, kBlocksPerSm) persistent_steps_kernel(
   // [q & 1]: step q as the booking block found it when the step began. In shared memory, not
   // registers: every block runs this loop, and registers held across the forces would spill.
   __shared__ StepToBook to_book[2];
+  // [q & 1]: step q's clock, thread 0 writing step q + 1's while step q runs. In shared memory
+  // too: a count held in registers across the forces made the kernel at 3 blocks per SM spill
+  // twice as much.
+  __shared__ StepCount now[2];
+  if (threadIdx.x == 0) now[0] = step_count(s.ctl);  // every block reads it before the first barrier
+  __syncthreads();
+  const StepClose close = aside ? StepClose::kNothing : StepClose::kBook;
   for (int q = 0; q < steps; ++q) {
+    const StepCount& k = now[q & 1];
+    if (threadIdx.x == 0) now[(q + 1) & 1] = k.after(1);  // read after this step's closing barrier
     const unsigned long long start = clock ? global_ns() : 0;
-    if (booker && threadIdx.x == 0) to_book[q & 1] = StepToBook{sequence(s.ctl, kPhaseForces), s.ctl->frame, q & 1};
+    if (booker && threadIdx.x == 0) to_book[q & 1] = StepToBook{sequence(k, kPhaseForces), k.frame, q & 1};
     const bool fused = s.drift_in_forces;
     if (q == 0 || !fused) {
-      grid_stride(s.n, [&](int i) { drift_particle(s, i, dt, q > 0); });
+      grid_stride(s.n, [&](int i) { drift_particle(s, k, i, dt, q > 0); });
       grid.sync();
     }
     const int buffer = fused ? q & 1 : 0;
     const unsigned long long drifted = clock ? global_ns() : 0;
-    const bool stale = rebuilding(s.ctl);  // uniform: read after the barrier
-    if (stale) rebuild_phases(s, buffer, grid);
+    const bool stale = rebuilding(s.ctl, k);  // uniform: read after the barrier
+    if (stale) rebuild_phases(s, k, buffer, grid);
     const unsigned long long listed = clock ? global_ns() : 0;
+    if (clock) clock[kClockStampListed] = listed;  // the force warps' start skew (WarpClock)
     if (booker && q > 0) book_aside(s, to_book[(q - 1) & 1], book_dt);  // the barriers since published it
     // Whole blocks per force block (their sums need every thread of the block).
     for (int b = static_cast<int>(blockIdx.x); b < force_blocks; b += static_cast<int>(gridDim.x))
-      forces_block<T, Laws, true>(s, b, dt, book_dt, true, aside ? q & 1 : 0, !aside, buffer, fused && q + 1 < steps);
+      forces_block<T, Laws, true>(s, k, b, dt, book_dt, true, aside ? q & 1 : 0, close, buffer, fused && q + 1 < steps);
     grid.sync();
-    if (clock) add_step_phases(clock, stale, start, drifted, listed, global_ns());
+    if (clock) add_step_phases(clock, stale, aside, start, drifted, listed, global_ns());
   }
   if (booker && steps > 0) book_aside(s, to_book[(steps - 1) & 1], book_dt);
-  grid_stride(s.n, [&](int i) { kick_particle(s, i, T(0.5) * dt, steps); });
+  const StepCount end = now[steps & 1];
+  grid_stride(s.n, [&](int i) { kick_particle(s, end, i, T(0.5) * dt, steps); });
+  // Control's clock at the piece's end, as the graph path's force blocks leave it; every block
+  // read its start before the first barrier.
+  if (blockIdx.x == 0 && threadIdx.x == 0 && steps > 0) {
+    s.ctl->steps = end.steps;
+    s.ctl->frame = end.frame;
+    s.ctl->evaluations = end.evaluations;
+  }
   if (clock) {
     clock[kClockKernel] += global_ns() - launched;
     ++clock[kClockLaunches];

@@ -126,23 +126,34 @@ __device__ __forceinline__ void book_scene_step(const DeviceState<T>& s, int sce
 // after a guard tripped (nothing was booked): the phase sequence must keep growing, or the
 // closing half-kick would rank before the guard and run on the offending forces.
 template <class T>
-__device__ __forceinline__ void move_clock(const DeviceState<T>& s, bool advance) {
-  rebuild_flag(s.ctl) = 0;  // this evaluation's; the next one's may already be set (its drift ran)
+__device__ __forceinline__ void move_clock(const DeviceState<T>& s, const StepCount& k, bool advance) {
+  rebuild_flag(s.ctl, k) = 0;  // this evaluation's; the next one's may already be set (its drift ran)
   if (advance) ++s.ctl->steps;
   ++s.ctl->frame;
   ++s.ctl->evaluations;
-  if (s.phase_clock) s.phase_clock[kClockStampBookEnd] = global_ns();
 }
 
-// Called by every thread of a block that has written its sums: the scene's last block (in
-// finishing order; the sums are taken in block order, so the bits do not depend on which) books
-// the scene, unless the step is booked aside (`book` false), and the batch's last scene moves
-// the clock. No fence follows the clock's move: nothing in this phase reads it (every force
-// block read the step's sequence before it counted in), and the kernel's end or the grid
-// barrier publishes it.
+// What a force block does once its sums are written (forces_block).
+enum class StepClose {
+  kBookAndMoveClock,  // graphs: the scene's last block books it, the batch's last scene moves the clock
+  kBook,              // persistent, not booked aside: the scene's last block books it (every block
+                      // counts the clock itself, persistent_kernel.cu)
+  kNothing,           // persistent, booked aside: the barrier that ends the step is the hand-off
+};
+
+// Called by every thread of a block that has written its sums (or skipped them after a guard):
+// unless `close` is kNothing, the scene's last block (in finishing order; the sums are taken in
+// block order, so the bits do not depend on which) books the scene, and with kBookAndMoveClock
+// the batch's last scene moves the clock. No fence follows the clock's move: nothing in this
+// phase reads it (every force block read the step's sequence before it counted in), and the
+// kernel's end publishes it.
 template <class T>
-__device__ __forceinline__ void book_if_last(const DeviceState<T>& s, int force_block, unsigned long long seq,
-                                             double dt, bool advance, int half, bool book) {
+__device__ __forceinline__ void close_step(const DeviceState<T>& s, const StepCount& k, int force_block,
+                                           unsigned long long seq, double dt, bool advance, int half, StepClose close) {
+  if (close == StepClose::kNothing) {  // uniform
+    if (s.phase_clock && threadIdx.x == 0) atomicMax(&s.phase_clock[kClockStampForcesDone], global_ns());
+    return;
+  }
   __shared__ bool last;
   const int scene = s.block_scene[force_block / s.lanes];
   const SceneRecord& rec = s.scenes_rec[scene];
@@ -155,18 +166,19 @@ __device__ __forceinline__ void book_if_last(const DeviceState<T>& s, int force_
   __syncthreads();
   if (!last) return;
   if (s.phase_clock && threadIdx.x == 0) s.phase_clock[kClockStampBookStart] = global_ns();
-  if (book) {
-    __threadfence();  // the other blocks' sums, counted in above, are read next
-    book_scene_step(s, scene, block_sums_half(s, half), s.ctl->frame, seq, dt);
-  }
+  __threadfence();  // the other blocks' sums, counted in above, are read next
+  book_scene_step(s, scene, block_sums_half(s, half), k.frame, seq, dt);
   if (threadIdx.x != 0) return;
   s.scene_blocks_done[scene] = 0;
-  if (s.scenes > 1) {  // uniform; the only scene is the last without counting
-    __threadfence();
-    if (atomicAdd(&s.ctl->books_done, 1u) != static_cast<unsigned>(s.scenes) - 1) return;
-    s.ctl->books_done = 0;
+  if (close == StepClose::kBookAndMoveClock) {
+    if (s.scenes > 1) {  // uniform; the only scene is the last without counting
+      __threadfence();
+      if (atomicAdd(&s.ctl->books_done, 1u) != static_cast<unsigned>(s.scenes) - 1) return;
+      s.ctl->books_done = 0;
+    }
+    move_clock(s, k, advance);
   }
-  move_clock(s, advance);
+  if (s.phase_clock) s.phase_clock[kClockStampBookEnd] = global_ns();
 }
 
 }  // namespace pdsim::cuda

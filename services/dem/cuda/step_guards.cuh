@@ -7,18 +7,31 @@
 
 namespace pdsim::cuda {
 
-__device__ __forceinline__ unsigned long long sequence(const Control* c, int phase) {
-  return 8ull * c->steps + static_cast<unsigned long long>(phase);
+// The clock's counters (Control's steps, frame and evaluations) as a phase sees them. Graph
+// kernels read them from Control as they start, and a step's last force block moves Control.
+// The persistent kernel counts them in each block from the launch's values, so no step waits
+// for its last block to move the clock (persistent_kernel.cu).
+struct StepCount {
+  unsigned long long steps;  // completed steps
+  int frame;                 // the step's frame
+  int evaluations;           // force evaluations before this one: their parity picks the buffers
+  // The count q steps on (each step advances all three).
+  __device__ __forceinline__ StepCount after(int q) const {
+    return StepCount{steps + static_cast<unsigned long long>(q), frame + q, evaluations + q};
+  }
+};
+
+__device__ __forceinline__ StepCount step_count(const Control* c) {
+  return StepCount{c->steps, c->frame, c->evaluations};
 }
 
-// The sequence of the next step's drift, from this step's forces (the drift in the forces).
-__device__ __forceinline__ unsigned long long next_drift_sequence(unsigned long long forces_seq) {
-  return forces_seq + 8 - kPhaseForces + kPhaseDrift;
+__device__ __forceinline__ unsigned long long sequence(const StepCount& k, int phase) {
+  return 8ull * k.steps + static_cast<unsigned long long>(phase);
 }
 
-// The neighbour list's staleness flag for evaluation `ahead` of the current one (0 or 1).
-__device__ __forceinline__ int& rebuild_flag(Control* c, int ahead = 0) {
-  return c->rebuild[(c->evaluations + ahead) & 1];
+// The neighbour list's staleness flag for the evaluation of count k (0 or 1).
+__device__ __forceinline__ int& rebuild_flag(Control* c, const StepCount& k) {
+  return c->rebuild[k.evaluations & 1];
 }
 
 // True when a guard tripped in an earlier kernel: later kernels leave the state alone.
@@ -30,8 +43,8 @@ __device__ __forceinline__ bool stopped(const Control* c, unsigned long long seq
 // Whether this step's rebuild phases run: the list is flagged stale and no guard of an earlier
 // phase stopped the run (after one, a drift in the forces may still have flagged it, from a
 // buffer that is never read again).
-__device__ __forceinline__ bool rebuilding(Control* c) {
-  return rebuild_flag(c) && !stopped(c, sequence(c, kPhaseForces));
+__device__ __forceinline__ bool rebuilding(Control* c, const StepCount& k) {
+  return rebuild_flag(c, k) && !stopped(c, sequence(k, kPhaseForces));
 }
 
 template <class T>
