@@ -2,7 +2,7 @@
 // PDSIM_CUDA_GENERIC_LAWS, PDSIM_CUDA_BOOK_ASIDE, PDSIM_CUDA_DRIFT_IN_FORCES,
 // PDSIM_CUDA_PHASE_CLOCK): a bad value is refused with the variable, the value and the fix; the
 // phase clock, when on, prints one split line covering exactly the steps the persistent kernel
-// ran; booking aside changes no bit, nor does the drift in the forces phase (one scene or a
+// ran, and one of its force warps; booking aside changes no bit, nor does the drift in the forces phase (one scene or a
 // batch, or the state a speed guard stops a run in), nor the persistent kernel at 3 blocks per
 // SM against graphs.
 #include <gtest/gtest.h>
@@ -86,6 +86,8 @@ TEST_F(TuningEnv, PhaseClockCoversTheStepsRun) {
   }
   const std::string log = ::testing::internal::GetCapturedStderr();
   EXPECT_TRUE(Holds(log, "pdsim cuda phase clock: 250 steps in 3 launches; us per step: drift "));
+  // Every force warp's split: 1000 grains are 4 blocks of 256, 8 lanes each, 8 warps a block.
+  EXPECT_TRUE(Holds(log, "pdsim cuda warp clock: us per step, mean / slowest of 256 warps: start "));
 }
 
 // 250 steps of the PMB cylinder (one scene of 1000 grains: the persistent kernel), as intervals
