@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Runs the gpu tests packed by tests/gpu/carry_prebuilt.sh, on the GPU machine, from the repo root:
 #   bash tests/gpu/run_prebuilt.sh DIR [OUT]
-# Each test runs with its CTest command, environment and working folder, JOBS (6) at a time.
+# Each test runs with its CTest command, environment and working folder, JOBS (6) at a time;
+# those whose names match the regex FIRST (grep -P) are started before the others, so that a
+# call cut short by the device's time has run the tests a change could break.
 # Prints the counts, every test that did not pass with the tail of its log (the device call
 # returns only a few files), and the parity figures. Exit status: 1 if any test failed.
 set -uo pipefail
@@ -40,7 +42,8 @@ run_one() {
 }
 export -f run_one; export root out
 t0=$(date +%s)
-tr '\n' '\0' < "$dir/tests.tsv" | xargs -0 -P "${JOBS:-6}" -I{} bash -c 'run_one "$@"' _ {} > "$out/results.txt"
+{ if [ -n "${FIRST:-}" ]; then grep -P "^[^\t]*(${FIRST})" "$dir/tests.tsv"; grep -vP "^[^\t]*(${FIRST})" "$dir/tests.tsv"
+  else cat "$dir/tests.tsv"; fi; } | tr '\n' '\0' | xargs -0 -P "${JOBS:-6}" -I{} bash -c 'run_one "$@"' _ {} > "$out/results.txt"
 cut -d' ' -f1 "$out/results.txt" | sed 's/(.*//' | sort | uniq -c
 echo "tests wall $(( $(date +%s) - t0 )) s"
 failed=0
