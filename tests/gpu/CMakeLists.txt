@@ -3,3 +3,8 @@ pdsim_test(test_cpu_cuda_parity gpu test_cpu_cuda_parity.cc)
 # The CUDA backend's tuning variables: their errors and the phase clock.
 pdsim_test(test_cuda_tuning_env gpu test_cuda_tuning_env.cc)
 target_include_directories(test_cuda_tuning_env PRIVATE ${PROJECT_SOURCE_DIR})  # bench/pmb_cylinder_scaled.h
+if(PDSIM_HAVE_CUDA)
+  # The memory refusal: it fills the card with an allocation of its own, so it runs alone.
+  pdsim_test(test_cuda_memory gpu SERIAL test_cuda_memory.cc)
+  target_include_directories(test_cuda_memory PRIVATE ${PROJECT_SOURCE_DIR})  # bench/pmb_cylinder_scaled.h
+endif()

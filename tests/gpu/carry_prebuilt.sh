@@ -6,7 +6,8 @@
 #   bash tests/gpu/run_prebuilt.sh DIR OUT    (there, from the repo root, after carrying DIR
 #                                              and .devdeps; see ../shared/device)
 # DIR gets tests.tsv (each gpu test's name, working folder, environment and command, from
-# `ctest --show-only=json-v1 -L gpu`, with paths relative to the repo root), the stripped test
+# `ctest --show-only=json-v1 -L gpu`, with paths relative to the repo root; those CTest runs
+# alone, RUN_SERIAL, in serial.tsv instead), the stripped test
 # binaries as .xz (about 43 MB in all) and source_dir, the absolute source path the tests were
 # built with (they read scenarios from it).
 set -euo pipefail
@@ -22,17 +23,18 @@ rm -rf "$dir"; mkdir -p "$dir"
 echo "$root" > "$dir/source_dir"
 ctest --test-dir "$build" --show-only=json-v1 -L gpu | python3 -c '
 import json, sys
-root = sys.argv[1] + "/"
-for t in json.load(sys.stdin)["tests"]:
-    props = {p["name"]: p["value"] for p in t.get("properties", [])}
-    wd = props.get("WORKING_DIRECTORY", root).replace(root, "")
-    env = " ".join(props.get("ENVIRONMENT", [])) or "-"  # read splits on runs of tabs
-    cmd = "\x1f".join(c.replace(root, "") for c in t["command"])
-    print("\t".join([t["name"], wd, env, cmd]))
-' "$root" > "$dir/tests.tsv"
-for exe in $(cut -f4 "$dir/tests.tsv" | cut -d$'\x1f' -f1 | sort -u); do
+root, dir = sys.argv[1] + "/", sys.argv[2]
+with open(dir + "/tests.tsv", "w") as together, open(dir + "/serial.tsv", "w") as alone:
+    for t in json.load(sys.stdin)["tests"]:
+        props = {p["name"]: p["value"] for p in t.get("properties", [])}
+        wd = props.get("WORKING_DIRECTORY", root).replace(root, "")
+        env = " ".join(props.get("ENVIRONMENT", [])) or "-"  # read splits on runs of tabs
+        cmd = "\x1f".join(c.replace(root, "") for c in t["command"])
+        print("\t".join([t["name"], wd, env, cmd]), file=alone if props.get("RUN_SERIAL") else together)
+' "$root" "$dir"
+for exe in $(cat "$dir/tests.tsv" "$dir/serial.tsv" | cut -f4 | cut -d$'\x1f' -f1 | sort -u); do
   mkdir -p "$dir/bin/$(dirname "$exe")"
   strip -o "$dir/bin/$exe" "$root/$exe"
   xz -T0 -3 "$dir/bin/$exe"
 done
-echo "carry_prebuilt: $(wc -l < "$dir/tests.tsv") gpu tests, $(du -sh "$dir" | cut -f1) in $dir"
+echo "carry_prebuilt: $(cat "$dir/tests.tsv" "$dir/serial.tsv" | wc -l) gpu tests ($(wc -l < "$dir/serial.tsv") alone), $(du -sh "$dir" | cut -f1) in $dir"

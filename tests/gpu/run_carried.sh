@@ -29,10 +29,12 @@ run_suites() {  # within $1 s
   local -a list
   read -r -a list <<< "$variants"
   local jobs=$(( ${JOBS:-10} / ${#list[@]} )); [ "$jobs" -ge 1 ] || jobs=1
-  echo "### gpu suite: ${#list[@]} run(s) at once, $jobs at a time each, $left s"
+  local serial=1
+  [ "${#list[@]}" -gt 1 ] && serial=0  # a test that fills the card must not share it
+  echo "### gpu suite: ${#list[@]} run(s) at once, $jobs at a time each, $left s; tests that run alone: $([ $serial = 1 ] && echo after the others || echo skipped)"
   for v in "${list[@]}"; do
     vars=; [ "$v" = - ] || vars=$v
-    ( env $vars JOBS=$jobs TEST_TIMEOUT=${TEST_TIMEOUT:-250} timeout "$left" \
+    ( env $vars JOBS=$jobs SERIAL=$serial TEST_TIMEOUT=${TEST_TIMEOUT:-250} timeout "$left" \
         bash tests/gpu/run_prebuilt.sh .devpre "$out/suite$k" > "$out/suite$k.txt" 2>&1 ) &
     k=$((k + 1))
   done
@@ -42,7 +44,7 @@ run_suites() {  # within $1 s
     echo "### suite $k (${v/#-/as built})"
     cat "$out/suite$k.txt"
     done_count=$(wc -l < "$out/suite$k/results.txt" 2>/dev/null || echo 0)
-    echo "$done_count of $(wc -l < .devpre/tests.tsv) tests finished"
+    echo "$done_count of $(cat .devpre/tests.tsv .devpre/serial.tsv 2>/dev/null | wc -l) tests finished"
     rm -rf "$out/suite$k/logs"  # the failures' tails are printed above; a call returns few files
     k=$((k + 1))
   done

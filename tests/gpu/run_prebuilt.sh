@@ -3,7 +3,9 @@
 #   bash tests/gpu/run_prebuilt.sh DIR [OUT]
 # Each test runs with its CTest command, environment and working folder, JOBS (6) at a time;
 # those whose names match the regex FIRST (grep -P) are started before the others, so that a
-# call cut short by the device's time has run the tests a change could break.
+# call cut short by the device's time has run the tests a change could break. Those of
+# serial.tsv (CTest's RUN_SERIAL: a test that fills the card) run after them, one at a time,
+# unless SERIAL=0 (another run shares the card).
 # Prints the counts, every test that did not pass with the tail of its log (the device call
 # returns only a few files), and the parity figures. Exit status: 1 if any test failed.
 set -uo pipefail
@@ -44,6 +46,7 @@ export -f run_one; export root out
 t0=$(date +%s)
 { if [ -n "${FIRST:-}" ]; then grep -P "^[^\t]*(${FIRST})" "$dir/tests.tsv"; grep -vP "^[^\t]*(${FIRST})" "$dir/tests.tsv"
   else cat "$dir/tests.tsv"; fi; } | tr '\n' '\0' | xargs -0 -P "${JOBS:-6}" -I{} bash -c 'run_one "$@"' _ {} > "$out/results.txt"
+[ -f "$dir/serial.tsv" ] && [ "${SERIAL:-1}" != 0 ] && tr '\n' '\0' < "$dir/serial.tsv" | xargs -0 -r -P 1 -I{} bash -c 'run_one "$@"' _ {} >> "$out/results.txt"
 cut -d' ' -f1 "$out/results.txt" | sed 's/(.*//' | sort | uniq -c
 echo "tests wall $(( $(date +%s) - t0 )) s"
 failed=0
