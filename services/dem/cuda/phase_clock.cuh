@@ -4,6 +4,8 @@
 // kernels this small, and it cannot split a persistent kernel by phase).
 #pragma once
 
+#include "dem/cuda/device_state.h"  // kBlock
+
 namespace pdsim::cuda {
 
 // Slots of DeviceState::phase_clock: sums in ns over the clocked steps, then the stamps the
@@ -41,7 +43,7 @@ enum WarpClockSlot : int {
   kWarpSums,       // the block's sums written (its barriers wait for the block's slowest warp)
   kWarpSlots = 8
 };
-constexpr int kClockWarpsPerBlock = 8;  // kBlock / 32
+constexpr int kClockWarpsPerBlock = kBlock / 32;
 
 #ifdef __CUDACC__
 __device__ __forceinline__ unsigned long long global_ns() {
