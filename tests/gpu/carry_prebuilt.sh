@@ -8,7 +8,7 @@
 # DIR gets tests.tsv (each gpu test's name, working folder, environment and command, from
 # `ctest --show-only=json-v1 -L gpu`, with paths relative to the repo root; those CTest runs
 # alone, RUN_SERIAL, in serial.tsv instead), the stripped test
-# binaries as .xz (about 43 MB in all) and source_dir, the absolute source path the tests were
+# binaries in bin.tar.xz (about 6 MB) and source_dir, the absolute source path the tests were
 # built with (they read scenarios from it).
 set -euo pipefail
 build=${1:?usage: carry_prebuilt.sh BUILD DIR}
@@ -32,9 +32,12 @@ with open(dir + "/tests.tsv", "w") as together, open(dir + "/serial.tsv", "w") a
         cmd = "\x1f".join(c.replace(root, "") for c in t["command"])
         print("\t".join([t["name"], wd, env, cmd]), file=alone if props.get("RUN_SERIAL") else together)
 ' "$root" "$dir"
+# One solid archive: the binaries share most of their code, so one dictionary over all of them
+# packs 130 MB into about 6 MB where one .xz each took 49 MB (a call carries 64 MiB at most).
+stage=$(mktemp -d); trap 'rm -rf "$stage"' EXIT
 for exe in $(cat "$dir/tests.tsv" "$dir/serial.tsv" | cut -f4 | cut -d$'\x1f' -f1 | sort -u); do
-  mkdir -p "$dir/bin/$(dirname "$exe")"
-  strip -o "$dir/bin/$exe" "$root/$exe"
-  xz -T0 -3 "$dir/bin/$exe"
+  mkdir -p "$stage/$(dirname "$exe")"
+  strip -o "$stage/$exe" "$root/$exe"
 done
+tar -C "$stage" -cf - $(ls "$stage") | xz -T1 -6 --lzma2=dict=192MiB > "$dir/bin.tar.xz"
 echo "carry_prebuilt: $(cat "$dir/tests.tsv" "$dir/serial.tsv" | wc -l) gpu tests ($(wc -l < "$dir/serial.tsv") alone), $(du -sh "$dir" | cut -f1) in $dir"

@@ -21,13 +21,9 @@ src=$(cat "$dir/source_dir")
 if [ "$src" != "$root" ] && [ ! -e "$src" ]; then
   mkdir -p "$(dirname "$src")" && ln -s "$root" "$src" || echo "run_prebuilt: cannot link $src to $root" >&2
 fi
-(cd "$dir/bin" && find . -name "*.xz") | while read -r f; do
-  exe=${f#./}; exe=${exe%.xz}
-  mkdir -p "$(dirname "$exe")"
-  # Unpacked already (a second run on a warm machine, which may be running them now): keep it.
-  [ -x "$exe" ] && [ "$exe" -nt "$dir/bin/$f" ] && continue
-  xz -dc "$dir/bin/$f" > "$exe" && chmod +x "$exe"
-done
+# Unpacked already (a second run on a warm machine, which may be running them now): keep them.
+stamp=/tmp/pdsim-unpacked-$(md5sum < "$dir/bin.tar.xz" | cut -c1-16)
+[ -e "$stamp" ] || { xz -dc "$dir/bin.tar.xz" | tar -C "$root" -xf - && touch "$stamp"; }
 run_one() {
   local name wd env cmd
   IFS=$'\t' read -r name wd env cmd <<< "$1"
