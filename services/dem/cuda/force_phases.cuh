@@ -252,8 +252,9 @@ struct ParticleWork {
 // motion buffer `buffer`, their accelerations or next drift (ParticleWork::finish) and sums
 // (into half `half` of the block sums), then what `close` asks of the scene's last block (the
 // booking, the clock's move). Every thread of the block calls it. kRunAhead: the neighbour list
-// read ahead (ListReader), where registers allow.
-template <class T, class Laws, bool kRunAhead>
+// read ahead (ListReader), where registers allow. kWarpClock: the warps' stamps (WarpClock), for
+// the persistent kernel only, the one that stamps the list's end for them.
+template <class T, class Laws, bool kRunAhead, bool kWarpClock = false>
 __device__ __forceinline__ void forces_block(const DeviceState<T>& s, const StepCount& k, int force_block, T dt,
                                              double book_dt, bool advance, int half, StepClose close, int buffer,
                                              bool drift_next) {
@@ -264,7 +265,7 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, const Step
     const int parity = k.evaluations & 1;
     const bool drift = drift_next && !stopped(s.ctl, sequence(k.after(1), kPhaseDrift));  // see finish
     ParticleWork<T, Laws> p{s, s.motion[buffer], i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
-    const WarpClock clock(s.phase_clock, force_block);
+    const WarpClock clock(kWarpClock ? s.phase_clock : nullptr, force_block);
     const bool live = s.cavity[i] >= 0;  // i < n: the grid covers the padded storage exactly
     const int walls = live ? p.walls(dt) : 0;
     clock.mark(kWarpWalls);

@@ -65,7 +65,8 @@ class WarpClock {
     if (threadIdx.x % 32 == 0) stamps()[threadIdx.x / 32][k] = global_ns();
   }
   // After the last mark: each warp adds its durations to its slots (kWarpStart's from block 0's
-  // stamp, which block 0 wrote before its own forces).
+  // stamp, which block 0 wrote as it left the barrier; a warp done before that, some 10 us later,
+  // would read the last step's and count a step too much).
   __device__ __forceinline__ void add() const {
     if (!clock_ || threadIdx.x % 32 != 0) return;
     const int w = threadIdx.x / 32;
