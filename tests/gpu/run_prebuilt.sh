@@ -32,7 +32,10 @@ run_one() {
   IFS=$'\x1f' read -r -a argv <<< "$cmd"
   argv[0]=$root/${argv[0]}
   [ "$env" = - ] && env=""
-  (cd "$root/$wd" && env $env timeout "${TEST_TIMEOUT:-190}" "${argv[@]}") > "$log" 2>&1
+  # --foreground: the test stays in this script's process group, so a timeout around the script
+  # (run_carried.sh's deadline) stops it too; in a group of its own it ran on into the benches
+  # that came next and shared the card with them (session 15).
+  (cd "$root/$wd" && env $env timeout --foreground "${TEST_TIMEOUT:-190}" "${argv[@]}") > "$log" 2>&1
   local rc=$?
   if [ $rc = 77 ] || grep -q "\[  SKIPPED \]" "$log"; then echo "SKIP $name"
   elif [ $rc = 0 ]; then echo "PASS $name"
