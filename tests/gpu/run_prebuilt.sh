@@ -3,7 +3,9 @@
 #   bash tests/gpu/run_prebuilt.sh DIR [OUT]
 # Each test runs with its CTest command, environment and working folder, JOBS (6) at a time;
 # those whose names match the regex FIRST (grep -P) are started before the others, so that a
-# call cut short by the device's time has run the tests a change could break.
+# call cut short by the device's time has run the tests a change could break. Those of
+# serial.tsv (CTest's RUN_SERIAL: a test that fills the card) run after them, one at a time,
+# unless SERIAL=0 (another run shares the card).
 # Prints the counts, every test that did not pass with the tail of its log (the device call
 # returns only a few files), and the parity figures. Exit status: 1 if any test failed.
 set -uo pipefail
@@ -19,13 +21,9 @@ src=$(cat "$dir/source_dir")
 if [ "$src" != "$root" ] && [ ! -e "$src" ]; then
   mkdir -p "$(dirname "$src")" && ln -s "$root" "$src" || echo "run_prebuilt: cannot link $src to $root" >&2
 fi
-(cd "$dir/bin" && find . -name "*.xz") | while read -r f; do
-  exe=${f#./}; exe=${exe%.xz}
-  mkdir -p "$(dirname "$exe")"
-  # Unpacked already (a second run on a warm machine, which may be running them now): keep it.
-  [ -x "$exe" ] && [ "$exe" -nt "$dir/bin/$f" ] && continue
-  xz -dc "$dir/bin/$f" > "$exe" && chmod +x "$exe"
-done
+# Unpacked already (a second run on a warm machine, which may be running them now): keep them.
+stamp=/tmp/pdsim-unpacked-$(md5sum < "$dir/bin.tar.xz" | cut -c1-16)
+[ -e "$stamp" ] || { xz -dc "$dir/bin.tar.xz" | tar -C "$root" -xf - && touch "$stamp"; }
 run_one() {
   local name wd env cmd
   IFS=$'\t' read -r name wd env cmd <<< "$1"
@@ -34,7 +32,10 @@ run_one() {
   IFS=$'\x1f' read -r -a argv <<< "$cmd"
   argv[0]=$root/${argv[0]}
   [ "$env" = - ] && env=""
-  (cd "$root/$wd" && env $env timeout "${TEST_TIMEOUT:-190}" "${argv[@]}") > "$log" 2>&1
+  # --foreground: the test stays in this script's process group, so a timeout around the script
+  # (run_carried.sh's deadline) stops it too; in a group of its own it ran on into the benches
+  # that came next and shared the card with them (session 15).
+  (cd "$root/$wd" && env $env timeout --foreground "${TEST_TIMEOUT:-190}" "${argv[@]}") > "$log" 2>&1
   local rc=$?
   if [ $rc = 77 ] || grep -q "\[  SKIPPED \]" "$log"; then echo "SKIP $name"
   elif [ $rc = 0 ]; then echo "PASS $name"
@@ -44,6 +45,7 @@ export -f run_one; export root out
 t0=$(date +%s)
 { if [ -n "${FIRST:-}" ]; then grep -P "^[^\t]*(${FIRST})" "$dir/tests.tsv"; grep -vP "^[^\t]*(${FIRST})" "$dir/tests.tsv"
   else cat "$dir/tests.tsv"; fi; } | tr '\n' '\0' | xargs -0 -P "${JOBS:-6}" -I{} bash -c 'run_one "$@"' _ {} > "$out/results.txt"
+[ -f "$dir/serial.tsv" ] && [ "${SERIAL:-1}" != 0 ] && tr '\n' '\0' < "$dir/serial.tsv" | xargs -0 -r -P 1 -I{} bash -c 'run_one "$@"' _ {} >> "$out/results.txt"
 cut -d' ' -f1 "$out/results.txt" | sed 's/(.*//' | sort | uniq -c
 echo "tests wall $(( $(date +%s) - t0 )) s"
 failed=0
