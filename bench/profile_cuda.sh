@@ -1,7 +1,6 @@
 #!/bin/bash
 # Per-kernel time split of the CUDA step, graph nodes one by one (Nsight Compute, one metric):
 #   bash bench/profile_cuda.sh OUT [N ...]      (after tests/gpu/run_on_device.sh built build-gpu)
-# PDSIM_PROFILE_BIN names another bench binary (a carried one: bench/carry_bench.sh).
 # prints, per N, each kernel's mean duration and share over a window of steps after warm-up.
 set -uo pipefail
 out=${1:?usage: profile_cuda.sh OUT [N ...]}; shift
@@ -14,9 +13,9 @@ for n in $sizes; do
   # PDSIM_CUDA_PERSISTENT=0, or a small scene is one kernel per piece), then time 500 kernels.
   # The card's own clocks and warm caches: ncu's defaults (base clocks, caches flushed before
   # each kernel) put the kernels of a 10^4 step at about 3x their time (docs/PERFORMANCE.md).
-  "$ncu" --metrics gpu__time_duration.sum --launch-skip ${PDSIM_PROFILE_SKIP:-40000} --launch-count ${PDSIM_PROFILE_COUNT:-500} \
+  "$ncu" --metrics gpu__time_duration.sum --launch-skip ${PDSIM_PROFILE_SKIP:-40000} --launch-count 500 \
     --clock-control none --cache-control none \
-    --csv --print-units base "${PDSIM_PROFILE_BIN:-build-gpu/bench/pdsim-bench-cuda}" --particles "$n" --steps ${PDSIM_PROFILE_STEPS:-4000} --batch 0x0 \
+    --csv --print-units base build-gpu/bench/pdsim-bench-cuda --particles "$n" --steps 4000 --batch 0x0 \
     > "$out/ncu-$n.csv" 2> "$out/ncu-$n.err" || { echo "profile: ncu failed for N=$n"; tail -5 "$out/ncu-$n.err"; continue; }
   echo "## N=$n: kernel durations (ncu, $(grep -c gpu__time_duration "$out/ncu-$n.csv") launches)"
   python3 - "$out/ncu-$n.csv" <<'PY'

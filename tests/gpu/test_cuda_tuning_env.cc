@@ -1,10 +1,10 @@
 // The CUDA backend's tuning variables (PDSIM_CUDA_LANES, PDSIM_CUDA_PERSISTENT,
 // PDSIM_CUDA_GENERIC_LAWS, PDSIM_CUDA_BOOK_ASIDE, PDSIM_CUDA_DRIFT_IN_FORCES,
-// PDSIM_CUDA_PHASE_CLOCK, PDSIM_CUDA_CONDITIONAL_REBUILD): a bad value is refused with the variable, the value and the fix; the
+// PDSIM_CUDA_PHASE_CLOCK): a bad value is refused with the variable, the value and the fix; the
 // phase clock, when on, prints one split line covering exactly the steps the persistent kernel
 // ran, and one of its force warps; booking aside changes no bit, nor does the drift in the forces phase (one scene or a
 // batch, or the state a speed guard stops a run in), nor the persistent kernel at 3 blocks per
-// SM against graphs, nor the graphs' conditional rebuild node.
+// SM against graphs.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -37,8 +37,7 @@ class TuningEnv : public ::testing::Test {
   }
   void TearDown() override {
     for (const char* v : {"PDSIM_CUDA_LANES", "PDSIM_CUDA_PERSISTENT", "PDSIM_CUDA_GENERIC_LAWS",
-                          "PDSIM_CUDA_BOOK_ASIDE", "PDSIM_CUDA_DRIFT_IN_FORCES", "PDSIM_CUDA_PHASE_CLOCK",
-                          "PDSIM_CUDA_CONDITIONAL_REBUILD"})
+                          "PDSIM_CUDA_BOOK_ASIDE", "PDSIM_CUDA_DRIFT_IN_FORCES", "PDSIM_CUDA_PHASE_CLOCK"})
       unsetenv(v);
   }
   // The message creating a CUDA solver fails with, or "" when it is created.
@@ -73,9 +72,6 @@ TEST_F(TuningEnv, BadValuesNameTheVariableTheValueAndTheFix) {
   unsetenv("PDSIM_CUDA_DRIFT_IN_FORCES");
   setenv("PDSIM_CUDA_PHASE_CLOCK", "on", 1);
   EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_PHASE_CLOCK=on: must be 0 (unclocked) or 1 (print the persistent kernel's split"));
-  unsetenv("PDSIM_CUDA_PHASE_CLOCK");
-  setenv("PDSIM_CUDA_CONDITIONAL_REBUILD", "if", 1);
-  EXPECT_TRUE(Holds(refusal(), "PDSIM_CUDA_CONDITIONAL_REBUILD=if: must be 0 (the rebuild kernels in every graph step) or 1 (behind a conditional node, run only when the list is stale); unset it to let the backend choose"));
 }
 
 TEST_F(TuningEnv, PhaseClockCoversTheStepsRun) {
@@ -290,25 +286,6 @@ TEST_F(TuningEnv, PersistentAtThreeBlocksPerSmKeepsEveryBit) {
   EXPECT_TRUE(Holds(persistent.log, "250 steps in 5 launches"));  // one per interval of run_cylinder
   EXPECT_TRUE(Holds(persistent.log, "grid 314 blocks, 3 per SM"));
   test::expect_identical(persistent.result, graphs.result, "persistent at 3 blocks per SM vs graphs");
-}
-
-// The graphs' conditional rebuild node runs the four rebuild kernels only when the list is stale;
-// without it they run in every step and return at once while it is fresh: every bit must be
-// kept. The cylinder (the list rebuilt at each re-sort, every 100 steps, from the host's flag) and
-// 20 000 grains of the benchmark's cylinder as packed, falling (the drift flags the list stale
-// between re-sorts), in odd and even pieces, on graphs.
-TEST_F(TuningEnv, ConditionalRebuildKeepsEveryBit) {
-  Scene falling = bench::pmb_cylinder_unsettled(bench::CylinderCase{20000});
-  falling.set_precision(FLOAT);
-  setenv("PDSIM_CUDA_PERSISTENT", "0", 1);
-  for (const Scene* scene : {&scene_, &falling}) {
-    setenv("PDSIM_CUDA_CONDITIONAL_REBUILD", "0", 1);
-    const test::RunResult every = run_cylinder(*scene, kOddAndEvenPieces);
-    setenv("PDSIM_CUDA_CONDITIONAL_REBUILD", "1", 1);
-    const test::RunResult conditional = run_cylinder(*scene, kOddAndEvenPieces);
-    test::expect_identical(conditional, every, "conditional rebuild node vs the rebuild kernels in every step, " +
-                                                   scene->name());
-  }
 }
 
 }  // namespace

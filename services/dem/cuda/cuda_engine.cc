@@ -150,14 +150,6 @@ bool drift_in_forces_wanted() {
                     "each step after a piece's first drifts in the forces before it");
 }
 
-// PDSIM_CUDA_CONDITIONAL_REBUILD=1 (the default) puts each graph step's four rebuild kernels
-// behind a conditional node that runs them only when the list is stale; 0 keeps them in every
-// step, returning at once while the list is fresh (the same bits; for benchmarks).
-bool conditional_rebuild_wanted() {
-  return env_switch("PDSIM_CUDA_CONDITIONAL_REBUILD", true, "the rebuild kernels in every graph step",
-                    "behind a conditional node, run only when the list is stale");
-}
-
 }  // namespace
 
 template <class T>
@@ -168,7 +160,6 @@ CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups)
   check(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking), "creating a stream");
   upload_initial();
   if (use_persistent()) persistent_ = persistent_launch(state_);
-  conditional_rebuild_ = conditional_rebuild_wanted();
 }
 
 template <class T>

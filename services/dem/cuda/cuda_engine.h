@@ -57,14 +57,10 @@ class CudaEngine {
   void prime(const std::vector<const KinematicsSource*>& kinematics);
   void run_piece(int steps, double t0, const std::vector<const KinematicsSource*>& kinematics);
   void fill_frames(int count, double t0, bool stepping, const std::vector<const KinematicsSource*>& kinematics);
-  template <class Enqueue, class Complete>
-  cudaGraphExec_t captured(const char* what, Enqueue enqueue, Complete complete);
+  template <class Enqueue>
+  cudaGraphExec_t captured(const char* what, Enqueue enqueue);
   cudaGraphExec_t graph_for(int steps);
-  struct RebuildBody {  // a step's conditional rebuild node's body, and the motion buffer it reads
-    cudaGraph_t graph;
-    int buffer;
-  };
-  void enqueue_steps(int steps, std::vector<RebuildBody>* rebuild_bodies);
+  void enqueue_steps(int steps);
   void reorder();
   void enqueue_reorder(int cur);
   void rebuild_from(const std::vector<V3d>& reference, size_t k);
@@ -88,7 +84,6 @@ class CudaEngine {
   size_t device_bytes_ = 0;
   cudaStream_t stream_ = nullptr;
   PersistentLaunch persistent_;  // grid 0: the scene runs on graphs
-  bool conditional_rebuild_ = true;  // graphs: each step's rebuild kernels behind a conditional node
   std::map<int, cudaGraphExec_t> graphs_;
   cudaGraphExec_t reorder_graphs_[2] = {};  // by the history half current at the re-sort
 

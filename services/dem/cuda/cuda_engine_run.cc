@@ -83,33 +83,26 @@ void CudaEngine<T>::fill_frames(int count, double t0, bool stepping,
   set_control_word(offsetof(Control, frame), false);
 }
 
-// With `rebuild_bodies`, each step's rebuild kernels sit behind a conditional node, whose empty
-// body is listed there with the motion buffer it reads, to be filled after the capture.
 template <class T>
-void CudaEngine<T>::enqueue_steps(int steps, std::vector<RebuildBody>* rebuild_bodies) {
+void CudaEngine<T>::enqueue_steps(int steps) {
   const bool fused = state_.drift_in_forces;  // step q reads motion buffer q & 1, drifts into the other
   for (int q = 0; q < steps; ++q) {
     if (q == 0 || !fused) launch_drift(state_, dt_, q > 0, stream_);
     const int buffer = fused ? q & 1 : 0;
-    if (rebuild_bodies)
-      rebuild_bodies->push_back({add_conditional_rebuild(state_.ctl, stream_), buffer});
-    else
-      launch_rebuild(state_, buffer, stream_);
+    launch_rebuild(state_, buffer, stream_);
     launch_forces(state_, dt_, dt_double_, true, buffer, fused && q + 1 < steps, stream_);
   }
   launch_kick(state_, T(0.5) * dt_, steps, stream_);
 }
 
-// What `enqueue` puts on the stream, as one graph to launch (`what` names it in errors);
-// `complete` runs after the capture, before the graph is instantiated.
+// What `enqueue` puts on the stream, as one graph to launch (`what` names it in errors).
 template <class T>
-template <class Enqueue, class Complete>
-cudaGraphExec_t CudaEngine<T>::captured(const char* what, Enqueue enqueue, Complete complete) {
+template <class Enqueue>
+cudaGraphExec_t CudaEngine<T>::captured(const char* what, Enqueue enqueue) {
   cudaGraph_t graph = nullptr;
   check(cudaStreamBeginCapture(stream_, cudaStreamCaptureModeThreadLocal), what);
   enqueue();
   check(cudaStreamEndCapture(stream_, &graph), what);
-  complete();
   cudaGraphExec_t exec = nullptr;
   check(cudaGraphInstantiate(&exec, graph, 0), what);
   cudaGraphDestroy(graph);
@@ -120,12 +113,7 @@ template <class T>
 cudaGraphExec_t CudaEngine<T>::graph_for(int steps) {
   auto it = graphs_.find(steps);
   if (it != graphs_.end()) return it->second;
-  std::vector<RebuildBody> bodies;
-  return graphs_[steps] = captured(
-             "capturing the steps", [&] { enqueue_steps(steps, conditional_rebuild_ ? &bodies : nullptr); },
-             [&] {
-               for (const RebuildBody& b : bodies) fill_conditional_rebuild(state_, b.graph, b.buffer, stream_);
-             });
+  return graphs_[steps] = captured("capturing the steps", [&] { enqueue_steps(steps); });
 }
 
 template <class T>
@@ -221,7 +209,7 @@ template <class T>
 void CudaEngine<T>::reorder() {
   const int cur = state_.history ? evaluations_ & 1 : 0;
   cudaGraphExec_t& graph = reorder_graphs_[cur];
-  if (!graph) graph = captured("capturing the re-sort", [&] { enqueue_reorder(cur); }, [] {});
+  if (!graph) graph = captured("capturing the re-sort", [&] { enqueue_reorder(cur); });
   check(cudaGraphLaunch(graph, stream_), "re-sorting");
   set_rebuild(true);
 }
@@ -304,7 +292,7 @@ void CudaEngine<T>::reset_clock(const std::vector<const KinematicsSource*>& kine
   template void CudaEngine<T>::set_control_word(size_t, bool);                                 \
   template void CudaEngine<T>::set_rebuild(bool);                                              \
   template void CudaEngine<T>::fill_frames(int, double, bool, const std::vector<const KinematicsSource*>&); \
-  template void CudaEngine<T>::enqueue_steps(int, std::vector<RebuildBody>*);                  \
+  template void CudaEngine<T>::enqueue_steps(int);                  \
   template cudaGraphExec_t CudaEngine<T>::graph_for(int);                                      \
   template void CudaEngine<T>::prime(const std::vector<const KinematicsSource*>&);             \
   template void CudaEngine<T>::run_piece(int, double, const std::vector<const KinematicsSource*>&); \

@@ -1,10 +1,8 @@
-// The broadphase's kernels of the graph path (neighbor_phases.cuh), grid-stride; they return at
-// once unless the list is stale, so they can sit in every step of a graph, or behind a
-// conditional node that runs them only then.
+// The broadphase's kernels of the graph path (neighbor_phases.cuh), one thread per cell or
+// particle; they return at once unless the list is stale, so they sit in every step of a graph.
 // Also the re-sort by cell: keys and the gather of each array.
 #include <algorithm>
 
-#include "dem/cuda/device_buffer.h"
 #include "dem/cuda/grid_stride.cuh"
 #include "dem/cuda/neighbor_phases.cuh"
 #include "dem/cuda/step_kernels.cuh"
@@ -68,12 +66,6 @@ __global__ void gather_kernel(const unsigned* in, unsigned* out, const int* orde
 
 int grid_of(int n) { return (n + kBlock - 1) / kBlock; }
 
-// One thread: opens the step's conditional rebuild node when the list is stale (the drift's flag,
-// or the host's after a re-sort) and no guard stopped the run.
-__global__ void decide_rebuild_kernel(Control* c, cudaGraphConditionalHandle handle) {
-  cudaGraphSetConditional(handle, rebuilding(c, step_count(c)) ? 1u : 0u);
-}
-
 }  // namespace
 
 template <class T>
@@ -83,38 +75,6 @@ void launch_rebuild(const DeviceState<T>& s, int buffer, cudaStream_t st) {
   bin_kernel<T><<<grid(s.n), kBlock, 0, st>>>(s, buffer);
   sort_cells_kernel<T><<<grid(s.cells), kBlock, 0, st>>>(s);
   build_list_kernel<T><<<grid(s.n), kBlock, 0, st>>>(s, buffer);
-}
-
-cudaGraph_t add_conditional_rebuild(Control* ctl, cudaStream_t st) {
-  const char* what = "capturing the conditional rebuild";
-  cudaStreamCaptureStatus status;
-  cudaGraph_t graph = nullptr;
-  check(cudaStreamGetCaptureInfo(st, &status, nullptr, &graph), what);
-  cudaGraphConditionalHandle handle;
-  check(cudaGraphConditionalHandleCreate(&handle, graph, 0, 0), what);
-  decide_rebuild_kernel<<<1, 1, 0, st>>>(ctl, handle);
-  const cudaGraphNode_t* deps = nullptr;
-  const cudaGraphEdgeData* edges = nullptr;
-  size_t count = 0;
-  check(cudaStreamGetCaptureInfo(st, &status, nullptr, &graph, &deps, &edges, &count), what);
-  cudaGraphNodeParams p{};
-  p.type = cudaGraphNodeTypeConditional;
-  p.conditional.handle = handle;
-  p.conditional.type = cudaGraphCondTypeIf;
-  p.conditional.size = 1;
-  cudaGraphNode_t node;
-  check(cudaGraphAddNode(&node, graph, deps, edges, count, &p), what);
-  check(cudaStreamUpdateCaptureDependencies(st, &node, nullptr, 1, cudaStreamSetCaptureDependencies), what);
-  return p.conditional.phGraph_out[0];
-}
-
-template <class T>
-void fill_conditional_rebuild(const DeviceState<T>& s, cudaGraph_t body, int buffer, cudaStream_t st) {
-  const char* what = "capturing the rebuild kernels";
-  check(cudaStreamBeginCaptureToGraph(st, body, nullptr, nullptr, 0, cudaStreamCaptureModeThreadLocal), what);
-  launch_rebuild(s, buffer, st);
-  cudaGraph_t same = nullptr;
-  check(cudaStreamEndCapture(st, &same), what);
 }
 
 template <class T>
@@ -131,8 +91,6 @@ void launch_gather(const void* in, void* out, const int* order, int n, int strid
 
 template void launch_rebuild<float>(const DeviceState<float>&, int, cudaStream_t);
 template void launch_rebuild<double>(const DeviceState<double>&, int, cudaStream_t);
-template void fill_conditional_rebuild<float>(const DeviceState<float>&, cudaGraph_t, int, cudaStream_t);
-template void fill_conditional_rebuild<double>(const DeviceState<double>&, cudaGraph_t, int, cudaStream_t);
 template void launch_sort_keys<float>(const DeviceState<float>&, unsigned long long*, int*, cudaStream_t);
 template void launch_sort_keys<double>(const DeviceState<double>&, unsigned long long*, int*, cudaStream_t);
 

@@ -15,13 +15,6 @@ template <class T> void launch_drift(const DeviceState<T>& s, T dt, bool complet
 // Rebuilds the cell bins and the neighbour list from motion buffer `buffer` when a drift flagged
 // it (no-ops otherwise).
 template <class T> void launch_rebuild(const DeviceState<T>& s, int buffer, cudaStream_t st);
-// The same behind a conditional node, inside a stream capture: a one-thread kernel reads the
-// staleness flag and sets an IF node, whose body add_conditional_rebuild returns empty, to be
-// filled by fill_conditional_rebuild once the capture has ended. A step whose list is fresh (most
-// steps) then runs one one-thread kernel, not four grid-wide kernels that return at once (about
-// 2.5 us each at 10^6 grains on an H100, docs/PERFORMANCE.md, tenth round).
-cudaGraph_t add_conditional_rebuild(Control* ctl, cudaStream_t st);
-template <class T> void fill_conditional_rebuild(const DeviceState<T>& s, cudaGraph_t body, int buffer, cudaStream_t st);
 // Contact forces from motion buffer `buffer`, per-block sums of losses, elastic energy and wall
 // wrenches, and then either the accelerations (stored) or, with `drift_next`, the next step's
 // drift into the other buffer; then, per scene, the booking of wall work (trapezoid over
