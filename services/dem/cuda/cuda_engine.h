@@ -1,7 +1,8 @@
 // The CUDA backend's engine: one or several independent scenes (a batch) advanced together, one
-// launch per kernel for all of them. Steps run as CUDA graphs of up to 64 steps, or, for a state
-// that fits on the card at once, as one persistent kernel per piece; the host only prepares each
-// piece's frame motion, waits at the end of a piece and reads the guard word.
+// launch per kernel for all of them. Steps run as one CUDA graph per piece (up to 100 steps, the
+// re-sorts' interval), or, for a state that fits on the card at once, as one persistent kernel
+// per piece; the host only prepares each piece's frame motion, waits at the end of a piece and
+// reads the guard word.
 #pragma once
 
 #include <map>

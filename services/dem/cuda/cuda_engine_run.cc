@@ -13,7 +13,6 @@ namespace pdsim::cuda {
 namespace {
 
 constexpr uint64_t kReorderInterval = 100;  // steps between re-sorts by cell (as the CPU)
-constexpr int kLongestGraph = 64;           // steps captured in the longest graph
 
 template <class T>
 StepFrame<T> frame_of(const BodyKinematics& k, const V3d& gravity) {
@@ -144,12 +143,10 @@ void CudaEngine<T>::run_piece(int steps, double t0, const std::vector<const Kine
     evaluations_ += steps;
     return;
   }
-  for (int left = steps; left > 0;) {
-    int chunk = kLongestGraph;
-    while (chunk > left) chunk /= 2;
-    check(cudaGraphLaunch(graph_for(chunk), stream_), "launching the steps");
-    left -= chunk;
-  }
+  // One graph per piece length (a piece ends at a re-sort, so at most kReorderInterval steps, and
+  // at most that many graphs): a piece cut into shorter graphs paid a closing kick and an opening
+  // drift per graph, about 1.2 us a step each at 10^6 grains (docs/PERFORMANCE.md, tenth round).
+  check(cudaGraphLaunch(graph_for(steps), stream_), "launching the steps");
   evaluations_ += steps;
 }
 
