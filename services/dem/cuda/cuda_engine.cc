@@ -332,6 +332,8 @@ void CudaEngine<T>::take_state_buffers(Take take) {
   take(body_impulse_, static_cast<size_t>(state_.bodies) * 6);
   take(scenes_rec_, slots_.size());
   take(scene_blocks_done_, slots_.size());
+  take(group_done_, static_cast<size_t>(state_.blocks) * state_.lanes);
+  take(group_sums_, static_cast<size_t>(state_.blocks) * state_.lanes * state_.stride);
   take(control_, 1);
   if (phase_clock_wanted()) take(phase_clock_, kClockSlots + phase_clock_warp_slots(state_));
   for (int q = 0; q < 2; ++q) { take(sort_keys_[q], n); take(sort_order_[q], n); }
@@ -432,6 +434,7 @@ void CudaEngine<T>::upload_initial() {
   s.frames = frames_.get();
   s.block_sums = block_sums_.get(); s.block_scene = d_block_scene_.get();
   s.scenes_rec = scenes_rec_.get(); s.scene_blocks_done = scene_blocks_done_.get();
+  s.group_done = group_done_.get(); s.group_sums = group_sums_.get();
   s.body_end = body_end_.get(); s.body_impulse = body_impulse_.get();
   s.guard = guard_.get(); s.ctl = control_.get();
   if (phase_clock_.size() > 0) {

@@ -119,7 +119,8 @@ class CudaEngine {
   DeviceBuffer<double> block_sums_, body_end_, body_impulse_;
   DeviceBuffer<int> d_block_scene_;
   DeviceBuffer<SceneRecord> scenes_rec_;
-  DeviceBuffer<unsigned> scene_blocks_done_;
+  DeviceBuffer<unsigned> scene_blocks_done_, group_done_;
+  DeviceBuffer<double> group_sums_;
   DeviceBuffer<GuardRecord> guard_;
   DeviceBuffer<Control> control_;
   DeviceBuffer<unsigned long long> phase_clock_;  // empty unless PDSIM_CUDA_PHASE_CLOCK=1

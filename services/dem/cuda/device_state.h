@@ -145,7 +145,11 @@ struct DeviceState {
   int stride = 0;         // kSceneFields + 6 * kMaxBodiesPerScene
   const int* block_scene;
   SceneRecord* scenes_rec;
-  unsigned* scene_blocks_done;  // [scene]: force blocks finished in this step (the last books)
+  unsigned* scene_blocks_done;  // [scene]: force blocks (or groups) finished in this step (the last books)
+  // A scene of more than kBlock force blocks is summed by groups of kBlock (scene_booking.cuh):
+  // [force block of the group's first] its blocks finished, and its total (stride fields).
+  unsigned* group_done;
+  double* group_sums;
   double* body_end;       // [body * 6]: wall force and moment, world frame, last evaluation
   double* body_impulse;   // [body * 6]: their time integral over the current interval
   GuardRecord* guard;     // per particle, written only on a hit

@@ -82,21 +82,21 @@ __device__ __forceinline__ void book_scene(const DeviceState<T>& s, SceneRecord&
   rec.elastic = total[kLosses];
 }
 
-// The scene's totals from its blocks' sums in `sums` (one half), block order fixed (thread t
-// sums blocks t, t + kBlock, ..., then the block tree). A one-body scene's kOwnFields loads per
-// block are unrolled so they are issued together; a run-time field count keeps them one after
+// Rows [0, count) of `rows` (row r at rows + r * step * s.stride) summed in a fixed tree: thread
+// t adds rows t, t + kBlock, ..., then the block tree. A one-body scene's kOwnFields loads per
+// row are unrolled so they are issued together; a run-time field count keeps them one after
 // another.
 template <class T>
-__device__ __forceinline__ void sum_scene_blocks(const DeviceState<T>& s, const SceneRecord& rec, const double* sums,
-                                                 double* total) {
-  const int first = rec.first_block * s.lanes, count = rec.block_count * s.lanes;
+__device__ __forceinline__ void sum_rows(const DeviceState<T>& s, const SceneRecord& rec, const double* rows,
+                                         int count, int step, double* total) {
+  const size_t row_stride = static_cast<size_t>(step) * s.stride;
   if (rec.body_count == 1) {  // uniform
     double v[kTransposed] = {};
-#pragma unroll 1  // one block's loads in flight at a time: more would raise the kernel's registers
+#pragma unroll 1  // one row's loads in flight at a time: more would raise the kernel's registers
     for (int b = static_cast<int>(threadIdx.x); b < count; b += kBlock) {
-      const double* block = sums + static_cast<size_t>(first + b) * s.stride;
+      const double* row = rows + b * row_stride;
 #pragma unroll
-      for (int q = 0; q < kOwnFields; ++q) v[q] += __ldcg(block + q);
+      for (int q = 0; q < kOwnFields; ++q) v[q] += __ldcg(row + q);
     }
     write_block_sums_one_body(v, kOwnFields, total);
     return;
@@ -104,22 +104,76 @@ __device__ __forceinline__ void sum_scene_blocks(const DeviceState<T>& s, const 
   const int fields = kSceneFields + 6 * rec.body_count;
   double mine[kMaxFields] = {};
   for (int b = static_cast<int>(threadIdx.x); b < count; b += kBlock)
-    for (int q = 0; q < fields; ++q) mine[q] += __ldcg(&sums[static_cast<size_t>(first + b) * s.stride + q]);
+    for (int q = 0; q < fields; ++q) mine[q] += __ldcg(&rows[b * row_stride + q]);
   write_block_sums([&](int q) { return mine[q]; }, fields, total);
 }
 
-// Books step `seq` of scene `scene` from its blocks' sums in `sums`, the bodies at `frame`.
-// Every thread of the block calls it. A guard of this step's forces does not stop the booking
-// of the forces it was raised on: guards of earlier phases do.
+// A scene's force blocks are summed in groups of kBlock consecutive blocks, one row per thread:
+// each group's tree, then the tree of the group totals. Where the last block of a scene summed
+// all of them, a scene of 3907 blocks (10^6 grains) held its step for 15 rounds of L2 loads in
+// one block, about 30 us of a 204 us step on an H100 (docs/PERFORMANCE.md, tenth round). Now the
+// last block of each group sums that group, while the other groups still run, and the last
+// group's block sums the group totals. A scene of one group (up to kBlock force blocks) is
+// summed as before, to the bit.
 template <class T>
-__device__ __forceinline__ void book_scene_step(const DeviceState<T>& s, int scene, const double* sums, int frame,
-                                                unsigned long long seq, double dt) {
+__device__ __forceinline__ int scene_groups(const DeviceState<T>& s, const SceneRecord& rec) {
+  return (rec.block_count * s.lanes + kBlock - 1) / kBlock;
+}
+
+// Group j's total into `total` (shared) and its row of s.group_sums (the row of its first block).
+template <class T>
+__device__ __forceinline__ void sum_group(const DeviceState<T>& s, const SceneRecord& rec, const double* sums, int j,
+                                          double* total) {
+  const int first = rec.first_block * s.lanes + j * kBlock;
+  const int count = min(kBlock, rec.block_count * s.lanes - j * kBlock);
+  sum_rows(s, rec, sums + static_cast<size_t>(first) * s.stride, count, 1, total);
+  const int fields = rec.body_count == 1 ? kOwnFields : kSceneFields + 6 * rec.body_count;
+  if (static_cast<int>(threadIdx.x) < fields) s.group_sums[static_cast<size_t>(first) * s.stride + threadIdx.x] = total[threadIdx.x];
+}
+
+// The scene's totals from its groups' rows in s.group_sums.
+template <class T>
+__device__ __forceinline__ void sum_scene_groups(const DeviceState<T>& s, const SceneRecord& rec, double* total) {
+  sum_rows(s, rec, s.group_sums + static_cast<size_t>(rec.first_block) * s.lanes * s.stride, scene_groups(s, rec),
+           kBlock, total);
+}
+
+// The scene's totals from its blocks' sums in `sums` (one half), all in this block (the booking
+// block of a persistent launch): each group, then the groups, the same tree as close_step's.
+template <class T>
+__device__ __forceinline__ void sum_scene_blocks(const DeviceState<T>& s, const SceneRecord& rec, const double* sums,
+                                                 double* total) {
+  const int groups = scene_groups(s, rec);
+  if (groups == 1) {  // uniform
+    sum_group(s, rec, sums, 0, total);
+    return;
+  }
+  for (int j = 0; j < groups; ++j) sum_group(s, rec, sums, j, total);
+  __syncthreads();  // the group rows, written by this block, are read next
+  sum_scene_groups(s, rec, total);
+}
+
+// Books step `seq` of scene `scene` from its totals, which `totals(rec, total)` writes to the
+// shared `total`, the bodies at `frame`. Every thread of the block calls it. A guard of this
+// step's forces does not stop the booking of the forces it was raised on: guards of earlier
+// phases do.
+template <class T, class Totals>
+__device__ __forceinline__ void book_scene_totals(const DeviceState<T>& s, int scene, Totals totals, int frame,
+                                                  unsigned long long seq, double dt) {
   __shared__ double total[kMaxFields];
   SceneRecord& rec = s.scenes_rec[scene];
   if (stopped(s.ctl, seq)) return;  // uniform
   const BookingInputs in = load_booking_inputs(s, rec, frame);
-  sum_scene_blocks(s, rec, sums, total);
+  totals(rec, total);
   book_scene(s, rec, total, in, dt);
+}
+
+// The same from its blocks' sums in `sums`, all summed in this block.
+template <class T>
+__device__ __forceinline__ void book_scene_step(const DeviceState<T>& s, int scene, const double* sums, int frame,
+                                                unsigned long long seq, double dt) {
+  book_scene_totals(s, scene, [&](const SceneRecord& rec, double* total) { sum_scene_blocks(s, rec, sums, total); },
+                    frame, seq, dt);
 }
 
 // The step's end on the clock: the next step's frame, history parity and sequence. It moves even
@@ -141,12 +195,29 @@ enum class StepClose {
   kNothing,           // persistent, booked aside: the barrier that ends the step is the hand-off
 };
 
+// Whether this block is the last of `count` to count in on `counter` (every thread gets the
+// answer). The fence makes what the block wrote visible before it counts in, and what the others
+// wrote visible to the last, which resets the counter for the next step.
+__device__ __forceinline__ bool last_to_count_in(unsigned* counter, unsigned count) {
+  __shared__ bool last;
+  __syncthreads();  // the block's writes are done
+  if (threadIdx.x == 0) {
+    __threadfence();
+    last = atomicAdd(counter, 1u) == count - 1;
+    if (last) *counter = 0;
+  }
+  __syncthreads();
+  if (last) __threadfence();
+  return last;
+}
+
 // Called by every thread of a block that has written its sums (or skipped them after a guard):
-// unless `close` is kNothing, the scene's last block (in finishing order; the sums are taken in
-// block order, so the bits do not depend on which) books the scene, and with kBookAndMoveClock
-// the batch's last scene moves the clock. No fence follows the clock's move: nothing in this
-// phase reads it (every force block read the step's sequence before it counted in), and the
-// kernel's end publishes it.
+// unless `close` is kNothing, the scene's blocks are summed by the last block of each group and
+// then by the last group's (scene_groups; the sums are taken in block order, so the bits do not
+// depend on which block that is), which books the scene; with kBookAndMoveClock the batch's last
+// scene moves the clock. No fence follows the clock's move: nothing in this phase reads it
+// (every force block read the step's sequence before it counted in), and the kernel's end
+// publishes it.
 template <class T>
 __device__ __forceinline__ void close_step(const DeviceState<T>& s, const StepCount& k, int force_block,
                                            unsigned long long seq, double dt, bool advance, int half, StepClose close) {
@@ -154,22 +225,35 @@ __device__ __forceinline__ void close_step(const DeviceState<T>& s, const StepCo
     if (s.phase_clock && threadIdx.x == 0) atomicMax(&s.phase_clock[kClockStampForcesDone], global_ns());
     return;
   }
-  __shared__ bool last;
   const int scene = s.block_scene[force_block / s.lanes];
   const SceneRecord& rec = s.scenes_rec[scene];
-  __syncthreads();  // this block's sums are written
-  if (threadIdx.x == 0) {
-    if (s.phase_clock) atomicMax(&s.phase_clock[kClockStampForcesDone], global_ns());
-    __threadfence();  // ... and visible before it counts in
-    last = atomicAdd(&s.scene_blocks_done[scene], 1u) == static_cast<unsigned>(rec.block_count * s.lanes) - 1;
+  if (s.phase_clock) {  // uniform
+    __syncthreads();  // this block's sums are written
+    if (threadIdx.x == 0) atomicMax(&s.phase_clock[kClockStampForcesDone], global_ns());
   }
-  __syncthreads();
-  if (!last) return;
+  const double* sums = block_sums_half(s, half);
+  const int groups = scene_groups(s, rec), first = rec.first_block * s.lanes;
+  bool booker;
+  if (groups == 1) {
+    booker = last_to_count_in(&s.scene_blocks_done[scene], static_cast<unsigned>(rec.block_count * s.lanes));
+  } else {
+    __shared__ double group_total[kMaxFields];
+    const int j = (force_block - first) / kBlock;
+    const unsigned in_group = static_cast<unsigned>(min(kBlock, rec.block_count * s.lanes - j * kBlock));
+    if (!last_to_count_in(&s.group_done[first + j * kBlock], in_group)) return;
+    sum_group(s, rec, sums, j, group_total);
+    booker = last_to_count_in(&s.scene_blocks_done[scene], static_cast<unsigned>(groups));
+  }
+  if (!booker) return;
   if (s.phase_clock && threadIdx.x == 0) s.phase_clock[kClockStampBookStart] = global_ns();
-  __threadfence();  // the other blocks' sums, counted in above, are read next
-  book_scene_step(s, scene, block_sums_half(s, half), k.frame, seq, dt);
+  book_scene_totals(
+      s, scene,
+      [&](const SceneRecord& r, double* total) {
+        if (groups == 1) sum_group(s, r, sums, 0, total);
+        else sum_scene_groups(s, r, total);
+      },
+      k.frame, seq, dt);
   if (threadIdx.x != 0) return;
-  s.scene_blocks_done[scene] = 0;
   if (close == StepClose::kBookAndMoveClock) {
     if (s.scenes > 1) {  // uniform; the only scene is the last without counting
       __threadfence();
