@@ -8,8 +8,8 @@
 // independent runs cannot be held to 1%. The windows are paired instead: the CPU runs the 16
 // periods in windows of 1000 steps, and CUDA runs each window from the CPU's state at its
 // start; what is left of the gap is the backends' own difference.
-// A scene of more force blocks than the booking sums at once (80 000 grains, in groups) books its
-// interval as the CPU does, in double to 1e-9, and with the same bits every run.
+// A scene of more force blocks than the booking sums at once (10^4 grains on 8 lanes, in groups)
+// books its interval as the CPU does, in double to 1e-9, and with the same bits every run.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -88,40 +88,43 @@ TEST_F(Parity, DoubleTrajectoriesAgreeOverThousandSteps) {
   EXPECT_LT(worst_f, 1e-9);
 }
 
-// 80 000 grains are 313 force blocks of 256, more than the 256 rows a booking block sums at once:
-// the CUDA backend sums them in two groups, each group's blocks in a tree, then the two group
-// totals (scene_booking.cuh). In double, the interval's mean wall force and its dissipated energy
+// 10^4 grains on 8 lanes each are 320 force blocks of 256 threads, more than the 256 rows a booking
+// block sums at once: the CUDA backend sums them in two groups, each group's blocks in a tree,
+// then the two group totals (scene_booking.cuh; in double the scene runs on graphs, where the
+// last block of each group sums it). The interval's mean wall force and its dissipated energy
 // must agree with the CPU's to 1e-9 relative, as the trajectories above (the backends differ in
 // summation order only), and two CUDA runs must give the same bits (the group totals are added
-// in a fixed order, whichever block finishes last). The benchmark's cylinder as packed (grains
-// settling against the walls and each other from the start), 200 steps.
+// in a fixed order, whichever block finishes last). The benchmark's cylinder, settled on the
+// CPU, shaken for 500 steps from the same state on both backends.
 TEST_F(Parity, AManyBlockSceneBooksAsTheCpuAndTheSameEveryRun) {
   bench::CylinderCase c;
-  c.particles = 80000;
+  c.particles = 10000;
   c.phase = 0;
-  Scene scene = bench::pmb_cylinder_unsettled(c);
+  Scene scene = bench::pmb_cylinder_scene(c);
   scene.set_precision(DOUBLE);
   const PrescribedMotion motion(scene);
   auto cpu = make(scene, Backend::kCpu);
-  const IntervalResult rc = cpu->advance(200 * cpu->dt(), motion);
+  const IntervalResult rc = cpu->advance(500 * cpu->dt(), motion);
+  setenv("PDSIM_CUDA_LANES", "8", 1);
   std::vector<test::RunResult> rg(2);
   for (test::RunResult& r : rg) {
     auto gpu = make(scene, Backend::kCuda);
-    r.intervals.push_back(gpu->advance(200 * gpu->dt(), motion));
+    r.intervals.push_back(gpu->advance(500 * gpu->dt(), motion));
     r.end = gpu->snapshot();
     r.ledger = gpu->ledger(motion).SerializeAsString();
   }
+  unsetenv("PDSIM_CUDA_LANES");
   const IntervalResult& g = rg[0].intervals[0];
   const double fc = norm(rc.mean[0].force), ec = test::dissipated(rc.losses);
   const double df = norm(rc.mean[0].force - g.mean[0].force) / fc;
   const double de = std::fabs(ec - test::dissipated(g.losses)) / ec;
-  std::printf("80000 grains, double, 200 steps: mean wall force %.6g N, relative gap %.3g; dissipated %.6g J, "
-              "relative gap %.3g\n", fc, df, ec, de);
+  std::printf("10000 grains on 8 lanes, double, 500 steps: mean wall force %.6g N, relative gap %.3g; "
+              "dissipated %.6g J, relative gap %.3g\n", fc, df, ec, de);
   ASSERT_GT(fc, 0.0);
   ASSERT_GT(ec, 0.0);
   EXPECT_LT(df, 1e-9);
   EXPECT_LT(de, 1e-9);
-  test::expect_identical(rg[1], rg[0], "two CUDA runs of 80000 grains");
+  test::expect_identical(rg[1], rg[0], "two CUDA runs of 10000 grains on 8 lanes");
 }
 
 // Sums over the windows of one backend: dissipated energy, and the wall force's time integral and
