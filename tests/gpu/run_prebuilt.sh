@@ -53,5 +53,5 @@ while read -r status name; do
   echo "== $status $name"
   [[ $status == FAIL* ]] && { failed=1; tail -30 "$out/logs/$(echo "$name" | tr '/"' '__').log"; }
 done < <(grep -v "^PASS" "$out/results.txt")
-grep -h "double, 1000 steps\|float, .* windows" "$out"/logs/*.log | head -4
+grep -h "double, 1000 steps\|float, .* windows\|grains on 8 lanes, double" "$out"/logs/*.log | head -6
 exit $failed

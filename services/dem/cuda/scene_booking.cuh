@@ -144,8 +144,9 @@ template <class T>
 __device__ __forceinline__ void sum_scene_blocks(const DeviceState<T>& s, const SceneRecord& rec, const double* sums,
                                                  double* total) {
   const int groups = scene_groups(s, rec);
-  if (groups == 1) {  // uniform
-    sum_group(s, rec, sums, 0, total);
+  if (groups == 1) {  // uniform; no group row to write
+    sum_rows(s, rec, sums + static_cast<size_t>(rec.first_block) * s.lanes * s.stride, rec.block_count * s.lanes, 1,
+             total);
     return;
   }
   for (int j = 0; j < groups; ++j) sum_group(s, rec, sums, j, total);
@@ -249,7 +250,7 @@ __device__ __forceinline__ void close_step(const DeviceState<T>& s, const StepCo
   book_scene_totals(
       s, scene,
       [&](const SceneRecord& r, double* total) {
-        if (groups == 1) sum_group(s, r, sums, 0, total);
+        if (groups == 1) sum_scene_blocks(s, r, sums, total);
         else sum_scene_groups(s, r, total);
       },
       k.frame, seq, dt);
