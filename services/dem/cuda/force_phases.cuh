@@ -3,9 +3,9 @@
 // same evaluate_contact as the CPU backend. Each pair is evaluated from both sides (no atomics,
 // no reaction pass); each side books half of the pair's energies. A particle's lanes split its
 // walls and list as one sequence (walls, then entries; lane q takes items q, q + lanes, ...) and
-// sum their forces in a fixed butterfly, so small scenes are not one long serial chain. The last block of a scene to finish sums the
-// scene's blocks in a fixed order and books it (losses, wall work, wrench); the last scene to be
-// booked moves the clock. Device functions shared by the graph path's force kernel and the
+// sum their forces in a fixed butterfly, so small scenes are not one long serial chain. The
+// scene's blocks are then summed in a fixed order and booked (losses, wall work, wrench;
+// scene_booking.cuh); the last scene to be booked moves the clock. Device functions shared by the graph path's force kernel and the
 // persistent kernel.
 #pragma once
 

@@ -1,6 +1,6 @@
-// The booking that closes a step: the last block of a scene to finish its forces sums the
-// scene's blocks in a fixed order and books it (losses, wall work, wrench); the last scene to be
-// booked moves the clock. A small scene's step waits on this, one block's chain of L2 round
+// The booking that closes a step: a scene's blocks are summed in a fixed order, by groups
+// (scene_groups), and the block that sums the last group books the scene (losses, wall work,
+// wrench); the last scene to be booked moves the clock. A small scene's step waits on this, one block's chain of L2 round
 // trips, so the loads it needs are issued together and the fences it does not need are left
 // out (the phase clock put it at 7.4 µs of a 23 µs step at 10^3 grains, docs/PERFORMANCE.md).
 // A one-scene persistent launch books aside instead: the last force block only moves the clock,
@@ -120,7 +120,8 @@ __device__ __forceinline__ int scene_groups(const DeviceState<T>& s, const Scene
   return (rec.block_count * s.lanes + kBlock - 1) / kBlock;
 }
 
-// Group j's total into `total` (shared) and its row of s.group_sums (the row of its first block).
+// Group j's total into `total` (shared) and, unless the scene is this one group, into its row of
+// s.group_sums (the row of its first block).
 template <class T>
 __device__ __forceinline__ void sum_group(const DeviceState<T>& s, const SceneRecord& rec, const double* sums, int j,
                                           double* total) {
@@ -128,7 +129,8 @@ __device__ __forceinline__ void sum_group(const DeviceState<T>& s, const SceneRe
   const int count = min(kBlock, rec.block_count * s.lanes - j * kBlock);
   sum_rows(s, rec, sums + static_cast<size_t>(first) * s.stride, count, 1, total);
   const int fields = rec.body_count == 1 ? kOwnFields : kSceneFields + 6 * rec.body_count;
-  if (static_cast<int>(threadIdx.x) < fields) s.group_sums[static_cast<size_t>(first) * s.stride + threadIdx.x] = total[threadIdx.x];
+  if (count < rec.block_count * s.lanes && static_cast<int>(threadIdx.x) < fields)
+    s.group_sums[static_cast<size_t>(first) * s.stride + threadIdx.x] = total[threadIdx.x];
 }
 
 // The scene's totals from its groups' rows in s.group_sums.
@@ -144,9 +146,8 @@ template <class T>
 __device__ __forceinline__ void sum_scene_blocks(const DeviceState<T>& s, const SceneRecord& rec, const double* sums,
                                                  double* total) {
   const int groups = scene_groups(s, rec);
-  if (groups == 1) {  // uniform; no group row to write
-    sum_rows(s, rec, sums + static_cast<size_t>(rec.first_block) * s.lanes * s.stride, rec.block_count * s.lanes, 1,
-             total);
+  if (groups == 1) {  // uniform
+    sum_group(s, rec, sums, 0, total);
     return;
   }
   for (int j = 0; j < groups; ++j) sum_group(s, rec, sums, j, total);
@@ -250,7 +251,7 @@ __device__ __forceinline__ void close_step(const DeviceState<T>& s, const StepCo
   book_scene_totals(
       s, scene,
       [&](const SceneRecord& r, double* total) {
-        if (groups == 1) sum_scene_blocks(s, r, sums, total);
+        if (groups == 1) sum_group(s, r, sums, 0, total);
         else sum_scene_groups(s, r, total);
       },
       k.frame, seq, dt);
