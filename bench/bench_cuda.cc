@@ -4,9 +4,12 @@
 //   pdsim-bench-cuda [--particles 1000,10000,...] [--steps 2000] [--precision FLOAT|DOUBLE]
 //                    [--batch 64x10000] [--settle-max 100000] [--cpu] [--lanes 1,4]
 //                    [--paths auto,graph] [--laws scene,generic] [--booking aside,last]
+//                    [--resort 0,100]
 // (--laws generic: the one force kernel that reads the contact laws at run time, next to the
 // kernels compiled for the scene's laws; --booking last: a one-scene persistent step booked by
-// its last force block instead of a block of its own during the next; PDSIM_CUDA_PHASE_CLOCK=1 prints the persistent kernel's
+// its last force block instead of a block of its own during the next; --resort: steps between
+// re-sorts of the storage by cell, 0 for the backend's own (SolverOptions::resort_every);
+// PDSIM_CUDA_PHASE_CLOCK=1 prints the persistent kernel's
 // split per step on stderr as each solver closes, at a small cost to the time measured)
 // N up to --settle-max start from a bed settled on the GPU; larger N from the packer's lattice
 // after a 2000-step collapse (a bed in flight: fewer contacts per grain).
@@ -81,9 +84,10 @@ double time_steps(pdsim::ParticleSolver& solver, const pdsim::KinematicsSource& 
 }
 
 // Seconds for `steps` CUDA steps after a warm-up (graphs; an unsettled bed's lattice collapse).
-double cuda_wall(const pdsim::Scene& scene, int steps, bool settled) {
+double cuda_wall(const pdsim::Scene& scene, int steps, bool settled, int resort_every) {
   pdsim::SolverOptions o;
   o.backend = pdsim::Backend::kCuda;
+  o.resort_every = resort_every;
   auto solver = pdsim::ParticleSolver::create(scene, o);
   const pdsim::PrescribedMotion motion(scene);
   time_steps(*solver, motion, settled ? 200 : 2000);
@@ -123,6 +127,7 @@ int main(int argc, char** argv) {
   // aside: a block of its own books each persistent step during the next; last: the last force
   // block books it (PDSIM_CUDA_BOOK_ASIDE=0)
   std::vector<std::string> bookings{"aside"};
+  std::vector<int> resorts{0};  // steps between re-sorts; 0: the backend's own
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i], v = i + 1 < argc ? argv[i + 1] : "";
     if (a == "--particles") sizes = parse_list(v), ++i;
@@ -135,6 +140,7 @@ int main(int argc, char** argv) {
     else if (a == "--paths") paths = parse_words(v), ++i;
     else if (a == "--laws") laws = parse_words(v), ++i;
     else if (a == "--booking") bookings = parse_words(v), ++i;
+    else if (a == "--resort") resorts = parse_list(v), ++i;
     else { std::fprintf(stderr, "pdsim-bench-cuda: unknown flag %s\n", a.c_str()); return 2; }
   }
   std::string card;
@@ -142,13 +148,13 @@ int main(int argc, char** argv) {
   const double bw = copy_bandwidth();
   std::printf("# card: %s; copy bandwidth %.0f GB/s (D2D, read + write)\n", card.c_str(), bw);
   std::printf("# PMB cylinder scaled, LSD + COULOMB, %s\n", precision.c_str());
-  std::printf("%9s %5s %6s %7s %7s %8s %10s %14s %12s %10s %10s\n", "N", "lanes", "path", "laws", "booking", "bed", "us/step", "particle-steps/s",
+  std::printf("%9s %5s %6s %7s %7s %6s %8s %10s %14s %12s %10s %10s\n", "N", "lanes", "path", "laws", "booking", "resort", "bed", "us/step", "particle-steps/s",
               "B/particle-step", "of copy BW", "cpu ratio");
   for (int n : sizes) {
     const pdsim::Scene scene = scene_for(n, precision, settle_max, pdsim::Backend::kCuda);
     const bool settled = n <= settle_max;
     for (int lane_count : lanes) for (const std::string& path : paths) for (const std::string& law : laws)
-    for (const std::string& booking : bookings) {
+    for (const std::string& booking : bookings) for (int resort : resorts) {
       if (path != "auto" && path != "graph") {
         std::fprintf(stderr, "pdsim-bench-cuda: --paths %s: each path is auto or graph\n", path.c_str());
         return 2;
@@ -166,14 +172,14 @@ int main(int argc, char** argv) {
       setenv("PDSIM_CUDA_GENERIC_LAWS", law == "generic" ? "1" : "0", 1);
       if (lane_count > 0) setenv("PDSIM_CUDA_LANES", std::to_string(lane_count).c_str(), 1);
       else unsetenv("PDSIM_CUDA_LANES");
-      const double rate = static_cast<double>(n) * steps / cuda_wall(scene, steps, settled);
+      const double rate = static_cast<double>(n) * steps / cuda_wall(scene, steps, settled, resort);
       const bool compare = cpu && n <= 100000 && lane_count == lanes.front() && path == paths.front() &&
-                           law == laws.front() && booking == bookings.front();
+                           law == laws.front() && booking == bookings.front() && resort == resorts.front();
       const double ratio = compare ? rate / cpu_rate(scene, n, std::max(50, steps / 20), settled) : 0;
       const double bytes = model_bytes(precision);
-      std::printf("%9d %5s %6s %7s %7s %8s %10.2f %14.4g %12.0f %9.1f%% %10.3g\n", n,
+      std::printf("%9d %5s %6s %7s %7s %6s %8s %10.2f %14.4g %12.0f %9.1f%% %10.3g\n", n,
                   lane_count > 0 ? std::to_string(lane_count).c_str() : "auto", path.c_str(), law.c_str(), booking.c_str(),
-                  settled ? "settled" : "flight",
+                  resort > 0 ? std::to_string(resort).c_str() : "auto", settled ? "settled" : "flight",
                   1e6 * n / rate, rate, bytes, bytes > 0 ? 100 * bytes * rate / (bw * 1e9) : 0.0, ratio);
       std::fflush(stdout);
     }
@@ -186,6 +192,7 @@ int main(int argc, char** argv) {
     std::vector<pdsim::Scene> scenes(static_cast<size_t>(batch), scene_for(batch_n, precision, settle_max, pdsim::Backend::kCuda));
     pdsim::SolverOptions o;
     o.backend = pdsim::Backend::kCuda;
+    o.resort_every = resorts.front();
     auto b = pdsim::SolverBatch::create(scenes, o);
     std::vector<pdsim::PrescribedMotion> motions;
     for (const auto& s : scenes) motions.emplace_back(s);

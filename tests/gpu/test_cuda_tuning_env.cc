@@ -22,6 +22,17 @@
 namespace pdsim {
 namespace {
 
+// The re-sort interval of these runs: every 100 steps, so that a run of a few hundred crosses
+// re-sorts (the backend's own, 1000, has a test of its own below).
+constexpr int kResortEvery = 100;
+
+SolverOptions cuda_options(int resort_every = kResortEvery) {
+  SolverOptions o;
+  o.backend = Backend::kCuda;
+  o.resort_every = resort_every;
+  return o;
+}
+
 // Whether `text` holds `part`, with the text in the failure message.
 ::testing::AssertionResult Holds(const std::string& text, const std::string& part) {
   if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
@@ -76,11 +87,9 @@ TEST_F(TuningEnv, BadValuesNameTheVariableTheValueAndTheFix) {
 
 TEST_F(TuningEnv, PhaseClockCoversTheStepsRun) {
   setenv("PDSIM_CUDA_PHASE_CLOCK", "1", 1);
-  SolverOptions o;
-  o.backend = Backend::kCuda;
   ::testing::internal::CaptureStderr();
   {
-    auto solver = ParticleSolver::create(scene_, o);
+    auto solver = ParticleSolver::create(scene_, cuda_options());
     const PrescribedMotion motion(scene_);
     solver->advance(250 * solver->dt(), motion);  // 3 pieces: re-sorts every 100 steps
   }
@@ -92,11 +101,11 @@ TEST_F(TuningEnv, PhaseClockCoversTheStepsRun) {
 
 // 250 steps of the PMB cylinder (one scene of 1000 grains: the persistent kernel), as intervals
 // of 50 steps, one launch each (5 launches; a re-sort every 100 steps falls inside them), so that
-// bookings fall in every position of a launch (or as `intervals`, steps each).
-test::RunResult run_cylinder(const Scene& scene, const std::vector<int>& intervals = {50, 50, 50, 50, 50}) {
-  SolverOptions o;
-  o.backend = Backend::kCuda;
-  auto solver = ParticleSolver::create(scene, o);
+// bookings fall in every position of a launch (or as `intervals`, steps each; re-sorting every
+// `resort_every` steps, 0 for the backend's own).
+test::RunResult run_cylinder(const Scene& scene, const std::vector<int>& intervals = {50, 50, 50, 50, 50},
+                             int resort_every = kResortEvery) {
+  auto solver = ParticleSolver::create(scene, cuda_options(resort_every));
   const PrescribedMotion motion(scene);
   test::RunResult r;
   for (int steps : intervals) r.intervals.push_back(solver->advance(steps * solver->dt(), motion));
@@ -110,9 +119,10 @@ struct LoggedRun {
   test::RunResult result;
   std::string log;
 };
-LoggedRun run_logged(const Scene& scene, const std::vector<int>& intervals = {50, 50, 50, 50, 50}) {
+LoggedRun run_logged(const Scene& scene, const std::vector<int>& intervals = {50, 50, 50, 50, 50},
+                     int resort_every = kResortEvery) {
   ::testing::internal::CaptureStderr();
-  test::RunResult r = run_cylinder(scene, intervals);
+  test::RunResult r = run_cylinder(scene, intervals, resort_every);
   return {std::move(r), ::testing::internal::GetCapturedStderr()};
 }
 
@@ -183,8 +193,7 @@ std::vector<test::RunResult> run_batch(const std::vector<Scene>& scenes) {
   for (const Scene& s : scenes) motions.emplace_back(s);
   std::vector<const KinematicsSource*> kinematics;
   for (const PrescribedMotion& m : motions) kinematics.push_back(&m);
-  SolverOptions o;
-  o.backend = Backend::kCuda;
+  const SolverOptions o = cuda_options();
   const double dt = ParticleSolver::create(scenes.front(), o)->dt();  // the batch's one step
   auto batch = SolverBatch::create(scenes, o);
   std::vector<test::RunResult> out(scenes.size());
@@ -226,9 +235,7 @@ struct StoppedRun {
   uint64_t step = 0;
 };
 StoppedRun run_until_guard(const Scene& scene, int intervals) {
-  SolverOptions o;
-  o.backend = Backend::kCuda;
-  auto solver = ParticleSolver::create(scene, o);
+  auto solver = ParticleSolver::create(scene, cuda_options());
   const PrescribedMotion motion(scene);
   try {
     for (int k = 0; k < intervals; ++k) solver->advance(37 * solver->dt(), motion);
@@ -286,6 +293,20 @@ TEST_F(TuningEnv, PersistentAtThreeBlocksPerSmKeepsEveryBit) {
   EXPECT_TRUE(Holds(persistent.log, "250 steps in 5 launches"));  // one per interval of run_cylinder
   EXPECT_TRUE(Holds(persistent.log, "grid 314 blocks, 3 per SM"));
   test::expect_identical(persistent.result, graphs.result, "persistent at 3 blocks per SM vs graphs");
+}
+
+// At the backend's own interval (1000 steps) a piece runs to the re-sort: one persistent launch,
+// or graphs of 100 steps and one of the rest. Intervals of 250 and 850 steps are pieces of 250,
+// 750 (to the re-sort at step 1000) and 100; both paths must give the same bits across them.
+TEST_F(TuningEnv, PiecesUpToTheBackendsOwnResortKeepEveryBit) {
+  const std::vector<int> intervals = {250, 850};
+  setenv("PDSIM_CUDA_PHASE_CLOCK", "1", 1);
+  setenv("PDSIM_CUDA_PERSISTENT", "0", 1);
+  const LoggedRun graphs = run_logged(scene_, intervals, 0);
+  setenv("PDSIM_CUDA_PERSISTENT", "1", 1);
+  const LoggedRun persistent = run_logged(scene_, intervals, 0);
+  EXPECT_TRUE(Holds(persistent.log, "1100 steps in 3 launches"));
+  test::expect_identical(persistent.result, graphs.result, "persistent vs graphs, re-sorting every 1000 steps");
 }
 
 }  // namespace

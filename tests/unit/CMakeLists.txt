@@ -7,6 +7,7 @@ pdsim_test(test_contact_laws unit test_contact_laws.cc)
 pdsim_test(test_checkpoint unit test_checkpoint.cc)
 pdsim_test(test_determinism unit test_determinism.cc)
 pdsim_test(test_batch unit test_batch.cc)
+pdsim_test(test_solver_options unit test_solver_options.cc)
 # The command line: messages and exit codes, outputs, restart.
 pdsim_test(test_cli unit test_cli.cc)
 add_dependencies(test_cli pdsim-dem)

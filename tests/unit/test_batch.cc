@@ -38,7 +38,7 @@ std::vector<Scene> scenes(const char* precision) {
 
 RunResult alone(const Scene& scene) {
   const PrescribedMotion motion(scene);
-  auto solver = test::make_solver(scene);
+  auto solver = test::make_solver(scene, test::kTestResortEvery);
   RunResult r;
   r.particles = solver->particle_count();
   for (int i = 0; i < kIntervals; ++i)
@@ -54,7 +54,7 @@ std::vector<RunResult> together(const std::vector<Scene>& list) {
   std::vector<const KinematicsSource*> kinematics;
   for (const PrescribedMotion& m : motions) kinematics.push_back(&m);
   const double dt = test::make_solver(list.front())->dt();  // the batch's one step
-  auto batch = SolverBatch::create(list, test::test_options());
+  auto batch = SolverBatch::create(list, test::test_options(false, test::kTestResortEvery));
   std::vector<RunResult> out(list.size());
   for (int i = 0; i < kIntervals; ++i) {
     const std::vector<IntervalResult> step = batch->advance(kStepsPerInterval * dt, kinematics);

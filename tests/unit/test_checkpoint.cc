@@ -59,7 +59,7 @@ class Checkpoint : public ::testing::TestWithParam<const char*> {};
 TEST_P(Checkpoint, RestartContinuesBitIdentically) {
   const Scene scene = checked_scene(colliding_scene("checkpoint-a", 5, 5, 4, GetParam()));
   const PrescribedMotion motion(scene);
-  auto a = test::make_solver(scene);
+  auto a = test::make_solver(scene, test::kTestResortEvery);
   ASSERT_EQ(a->precision_name(), std::string(GetParam()) == "FLOAT" ? "float" : "double");
   const double interval = kSteps * a->dt();
   a->advance(interval, motion);
@@ -73,7 +73,7 @@ TEST_P(Checkpoint, RestartContinuesBitIdentically) {
   a->checkpoint(file);
   const IntervalResult ra = a->advance(interval, motion);
 
-  auto b = test::make_solver(scene);
+  auto b = test::make_solver(scene, test::kTestResortEvery);
   std::istringstream in(file.str());
   b->restore(in);
   EXPECT_EQ(b->steps(), static_cast<uint64_t>(kSteps));

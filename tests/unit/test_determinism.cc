@@ -35,7 +35,7 @@ RunResult run(const Scene& scene, int threads) {
   omp_set_num_threads(threads);
   EXPECT_EQ(omp_get_max_threads(), threads);
   const PrescribedMotion motion(scene);
-  auto solver = test::make_solver(scene);
+  auto solver = test::make_solver(scene, test::kTestResortEvery);
   RunResult r;
   r.particles = solver->particle_count();
   for (int i = 0; i < 4; ++i) r.intervals.push_back(solver->advance(100 * solver->dt(), motion));

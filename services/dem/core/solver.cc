@@ -1,7 +1,9 @@
 #include "dem/core/solver.h"
 
 #include <cstdlib>
+#include <stdexcept>
 
+#include "dem/core/format.h"
 #include "dem/cpu/cpu_solver.h"
 #include "dem/scene/scene_io.h"
 #if PDSIM_HAVE_CUDA
@@ -85,16 +87,27 @@ std::string backend_description(const std::string& backend_used, Backend request
   return line;
 }
 
+uint64_t resort_interval(const SolverOptions& options, Backend backend) {
+  if (options.resort_every < 0)
+    throw std::invalid_argument(strf("SolverOptions.resort_every = %d: steps between re-sorts cannot be "
+                                     "negative; give 0 for the backend's own (CPU 100, CUDA 1000) or a "
+                                     "positive number of steps", options.resort_every));
+  if (options.resort_every > 0) return static_cast<uint64_t>(options.resort_every);
+  return backend == Backend::kCuda ? 1000 : 100;
+}
+
 std::unique_ptr<ParticleSolver> ParticleSolver::create(std::shared_ptr<const SceneSetup> setup,
                                                        const SolverOptions& options) {
   const bool dbl = wants_double(*setup, options);
 #if PDSIM_HAVE_CUDA
-  if (resolve(options.backend) == Backend::kCuda) return make_cuda_solver(setup, dbl);
+  if (resolve(options.backend) == Backend::kCuda)
+    return make_cuda_solver(setup, dbl, resort_interval(options, Backend::kCuda));
 #else
   resolve(options.backend);
 #endif
-  if (!dbl) return std::make_unique<CpuSolver<float>>(setup);
-  return std::make_unique<CpuSolver<double>>(setup);
+  const uint64_t resort = resort_interval(options, Backend::kCpu);
+  if (!dbl) return std::make_unique<CpuSolver<float>>(setup, resort);
+  return std::make_unique<CpuSolver<double>>(setup, resort);
 }
 
 std::unique_ptr<ParticleSolver> ParticleSolver::create(const Scene& scene, const SolverOptions& options) {
@@ -108,12 +121,14 @@ std::unique_ptr<SolverBatch> SolverBatch::create(const std::vector<Scene>& scene
   for (const Scene& s : scenes) setups.push_back(std::make_shared<const SceneSetup>(s));
 #if PDSIM_HAVE_CUDA
   if (resolve(options.backend) == Backend::kCuda)
-    return make_cuda_batch(setups, wants_double(*setups.front(), options));
+    return make_cuda_batch(setups, wants_double(*setups.front(), options), resort_interval(options, Backend::kCuda));
 #else
   resolve(options.backend);
 #endif
   std::vector<std::unique_ptr<ParticleSolver>> solvers;
-  for (auto& s : setups) solvers.push_back(ParticleSolver::create(s, SolverOptions{Backend::kCpu, options.force_double}));
+  SolverOptions on_cpu = options;
+  on_cpu.backend = Backend::kCpu;
+  for (auto& s : setups) solvers.push_back(ParticleSolver::create(s, on_cpu));
   return std::make_unique<CpuBatch>(std::move(solvers));
 }
 

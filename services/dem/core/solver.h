@@ -65,7 +65,15 @@ struct ParticleSnapshot {
 struct SolverOptions {
   Backend backend = Backend::kCpu;  // kAuto: CUDA when a device is present, else the CPU
   bool force_double = false;  // ignore scene.precision
+  // Steps between re-sorts of the particles' storage by cell (locality; LIGGGHTS' `atom_modify
+  // sort`). 0: the backend's own, 100 on the CPU and 1000 on CUDA, where each re-sort also
+  // rebuilds the list and cuts the steps into launches (docs/PERFORMANCE.md, eleventh round).
+  int resort_every = 0;
 };
+
+// The re-sort interval `options` asks of a solver on `backend` (kCpu or kCuda); throws
+// std::invalid_argument, naming the field, for a negative one.
+uint64_t resort_interval(const SolverOptions& options, Backend backend);
 
 class ParticleSolver {
  public:

@@ -12,7 +12,6 @@ namespace pdsim {
 namespace {
 
 constexpr size_t kBlock = 256;             // particles per reduction block
-constexpr uint64_t kReorderInterval = 100; // steps between re-sorts of storage by cell
 constexpr double kSkin = 0.2;              // neighbour-list skin, in largest radii
 // Below this many particles a thread team costs more than it saves (measured: one grain took
 // 150 us per step with two threads, 8 us with one).
@@ -29,8 +28,8 @@ V3d rotate(const Mat3d& r, const V3d& v) { return r.apply(v); }
 }  // namespace
 
 template <class T>
-CpuSolver<T>::CpuSolver(std::shared_ptr<const SceneSetup> setup)
-    : ParticleSolver(std::move(setup)), config_(setup_->table.config()) {
+CpuSolver<T>::CpuSolver(std::shared_ptr<const SceneSetup> setup, uint64_t resort_every)
+    : ParticleSolver(std::move(setup)), config_(setup_->table.config()), resort_every_(resort_every) {
   const SceneSetup& s = *setup_;
   n_materials_ = s.table.size();
   for (int a = 0; a < n_materials_; ++a)
@@ -377,7 +376,7 @@ void CpuSolver<T>::step(const KinematicsSource& kinematics) {
   kick(half);
   book_step(totals, setup_->time_step.dt);
   check_motion_guards();
-  if (step_ % kReorderInterval == 0) {
+  if (step_ % resort_every_ == 0) {
     grid_.build(p_.x, p_.cavity);
     if (grid_.order().size() == p_.size()) {
       p_.permute(grid_.order());

@@ -21,7 +21,8 @@ namespace pdsim {
 template <class T>
 class CpuSolver : public ParticleSolver {
  public:
-  explicit CpuSolver(std::shared_ptr<const SceneSetup> setup);
+  // resort_every: steps between re-sorts of the storage by cell (resort_interval, solver.h).
+  CpuSolver(std::shared_ptr<const SceneSetup> setup, uint64_t resort_every);
 
   IntervalResult advance(double interval, const KinematicsSource& kinematics) override;
   EnergyLedger ledger(const KinematicsSource& kinematics) const override;
@@ -96,6 +97,7 @@ class CpuSolver : public ParticleSolver {
 
   double time_ = 0;
   uint64_t step_ = 0;
+  uint64_t resort_every_ = 100;
   bool primed_ = false;
   // The guard that stopped the run: later advances throw it again, as the CUDA backend's do
   // (its guard word stays set), until a restore puts a sound state back.

@@ -153,7 +153,8 @@ bool drift_in_forces_wanted() {
 }  // namespace
 
 template <class T>
-CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups) {
+CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups, uint64_t resort_every)
+    : resort_every_(resort_every) {
   for (auto& s : setups) slots_.push_back(SceneSlot{std::move(s)});
   build_layout();
   allocate();  // refuses a scene too large for the card before anything is allocated

@@ -28,7 +28,8 @@ struct SceneSlot {
 template <class T>
 class CudaEngine {
  public:
-  explicit CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups);
+  // resort_every: steps between re-sorts of the storage by cell (resort_interval, solver.h).
+  CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups, uint64_t resort_every);
   ~CudaEngine();
   CudaEngine(const CudaEngine&) = delete;
   CudaEngine& operator=(const CudaEngine&) = delete;
@@ -80,6 +81,7 @@ class CudaEngine {
   int n_ = 0, cells_ = 0, frames_capacity_ = 0;
   double time_ = 0;
   uint64_t steps_ = 0;
+  uint64_t resort_every_ = 1000;
   int evaluations_ = 0;
   bool primed_ = false;
   size_t device_bytes_ = 0;

@@ -1,5 +1,6 @@
 // The CUDA engine's stepping: frames per piece, graphs of steps or one persistent kernel per
 // piece, re-sorting, guards, results.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -12,7 +13,9 @@
 namespace pdsim::cuda {
 namespace {
 
-constexpr uint64_t kReorderInterval = 100;  // steps between re-sorts by cell (as the CPU)
+// The longest graph: a piece (up to the re-sort interval, or kPieceSteps) runs as graphs of at
+// most this many steps, each with its own closing kick and opening drift.
+constexpr int kGraphSteps = 100;
 
 template <class T>
 StepFrame<T> frame_of(const BodyKinematics& k, const V3d& gravity) {
@@ -143,10 +146,11 @@ void CudaEngine<T>::run_piece(int steps, double t0, const std::vector<const Kine
     evaluations_ += steps;
     return;
   }
-  // One graph per piece length (a piece ends at a re-sort, so at most kReorderInterval steps, and
-  // at most that many graphs): a piece cut into shorter graphs paid a closing kick and an opening
-  // drift per graph, about 1.2 us a step each at 10^6 grains (docs/PERFORMANCE.md, tenth round).
-  check(cudaGraphLaunch(graph_for(steps), stream_), "launching the steps");
+  // Graphs of kGraphSteps, then one of the rest: one graph per length, at most kGraphSteps of them
+  // (a graph's closing kick and opening drift cost about 1.2 us a step each at 10^6 grains, so
+  // not shorter; docs/PERFORMANCE.md, tenth round).
+  for (int done = 0; done < steps; done += kGraphSteps)
+    check(cudaGraphLaunch(graph_for(std::min(kGraphSteps, steps - done)), stream_), "launching the steps");
   evaluations_ += steps;
 }
 
@@ -163,7 +167,7 @@ std::vector<IntervalResult> CudaEngine<T>::advance(double interval,
   for (size_t k = 0; k < slots_.size(); ++k) before.push_back(accumulated(k));
   check(cudaMemsetAsync(body_impulse_.get(), 0, body_impulse_.bytes(), stream_), "clearing impulses");
   for (uint64_t left = static_cast<uint64_t>(count); left > 0;) {
-    const uint64_t to_reorder = kReorderInterval - steps_ % kReorderInterval;
+    const uint64_t to_reorder = resort_every_ - steps_ % resort_every_;
     const int piece = static_cast<int>(std::min<uint64_t>({left, to_reorder, static_cast<uint64_t>(frames_capacity_)}));
     const uint64_t start_step = steps_;
     const double start_time = time_;
@@ -172,7 +176,7 @@ std::vector<IntervalResult> CudaEngine<T>::advance(double interval,
     steps_ += static_cast<uint64_t>(piece);
     left -= static_cast<uint64_t>(piece);
     check_guards(start_step, start_time);
-    if (steps_ % kReorderInterval == 0) reorder();
+    if (steps_ % resort_every_ == 0) reorder();
   }
   std::vector<double> impulse, end;
   body_impulse_.download(&impulse, 0, body_impulse_.size());

@@ -14,8 +14,8 @@ namespace {
 template <class T>
 class CudaSolver : public ParticleSolver {
  public:
-  explicit CudaSolver(std::shared_ptr<const SceneSetup> setup)
-      : ParticleSolver(setup), engine_(std::vector<std::shared_ptr<const SceneSetup>>{setup}) {}
+  CudaSolver(std::shared_ptr<const SceneSetup> setup, uint64_t resort_every)
+      : ParticleSolver(setup), engine_(std::vector<std::shared_ptr<const SceneSetup>>{setup}, resort_every) {}
 
   IntervalResult advance(double interval, const KinematicsSource& kinematics) override {
     return engine_.advance(interval, {&kinematics}).front();
@@ -38,7 +38,8 @@ class CudaSolver : public ParticleSolver {
 template <class T>
 class CudaBatch : public SolverBatch {
  public:
-  explicit CudaBatch(const std::vector<std::shared_ptr<const SceneSetup>>& setups) : engine_(setups) {}
+  CudaBatch(const std::vector<std::shared_ptr<const SceneSetup>>& setups, uint64_t resort_every)
+      : engine_(setups, resort_every) {}
   size_t size() const override { return engine_.scenes(); }
   std::vector<IntervalResult> advance(double interval,
                                       const std::vector<const KinematicsSource*>& kinematics) override {
@@ -85,15 +86,16 @@ int cuda_device_count(std::string* why) {
   return 0;
 }
 
-std::unique_ptr<ParticleSolver> make_cuda_solver(std::shared_ptr<const SceneSetup> setup, bool dbl) {
-  if (dbl) return std::make_unique<CudaSolver<double>>(setup);
-  return std::make_unique<CudaSolver<float>>(setup);
+std::unique_ptr<ParticleSolver> make_cuda_solver(std::shared_ptr<const SceneSetup> setup, bool dbl,
+                                                 uint64_t resort_every) {
+  if (dbl) return std::make_unique<CudaSolver<double>>(setup, resort_every);
+  return std::make_unique<CudaSolver<float>>(setup, resort_every);
 }
 
 std::unique_ptr<SolverBatch> make_cuda_batch(const std::vector<std::shared_ptr<const SceneSetup>>& setups,
-                                             bool dbl) {
-  if (dbl) return std::make_unique<CudaBatch<double>>(setups);
-  return std::make_unique<CudaBatch<float>>(setups);
+                                             bool dbl, uint64_t resort_every) {
+  if (dbl) return std::make_unique<CudaBatch<double>>(setups, resort_every);
+  return std::make_unique<CudaBatch<float>>(setups, resort_every);
 }
 
 }  // namespace pdsim

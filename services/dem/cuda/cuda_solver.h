@@ -9,8 +9,10 @@
 
 namespace pdsim {
 
-std::unique_ptr<ParticleSolver> make_cuda_solver(std::shared_ptr<const SceneSetup> setup, bool dbl);
+// resort_every: steps between re-sorts of the storage by cell (resort_interval, solver.h).
+std::unique_ptr<ParticleSolver> make_cuda_solver(std::shared_ptr<const SceneSetup> setup, bool dbl,
+                                                 uint64_t resort_every);
 std::unique_ptr<SolverBatch> make_cuda_batch(const std::vector<std::shared_ptr<const SceneSetup>>& setups,
-                                             bool dbl);
+                                             bool dbl, uint64_t resort_every);
 
 }  // namespace pdsim
