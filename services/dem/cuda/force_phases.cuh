@@ -14,6 +14,7 @@
 #include "dem/cuda/ball.cuh"
 #include "dem/cuda/block_sums.cuh"
 #include "dem/cuda/contact_laws.cuh"
+#include "dem/cuda/fixed_load.cuh"
 #include "dem/cuda/integrate_phases.cuh"
 #include "dem/cuda/scene_booking.cuh"
 #include "dem/cuda/step_guards.cuh"
@@ -75,7 +76,11 @@ struct ListReader<T, true> {
   }
 };
 
-template <class T, class Laws>
+// kEarlyLoads: what no kernel writes (fixed_load.cuh) on the read-only path, and the list's first
+// loads before the walls (10^4: 13.45 -> 12.5 us a step on an H100). Off where registers are too
+// tight: the persistent kernel at 3 blocks per SM spilled more with them (10^5: 33.9 -> 37.6 us).
+// docs/PERFORMANCE.md, eleventh round; both runs of 4000 steps.
+template <class T, class Laws, bool kEarlyLoads>
 struct ParticleWork {
   const DeviceState<T>& s;
   const Motion<T>& motion;  // the buffer this step's forces read
@@ -91,6 +96,10 @@ struct ParticleWork {
   GuardKind guard_kind{};
   double guard_value = 0;
   bool guarded = false;  // a lane of the group hit a guard (settle_group)
+
+  // What no kernel writes, on the read-only path with kEarlyLoads (fixed_load.cuh).
+  template <class S>
+  __device__ static __forceinline__ decltype(auto) held(const S* p) { return fixed<kEarlyLoads>(p); }
 
   __device__ __forceinline__ void guard(GuardKind kind, double value, int partner) {
     if (guard_order != INT_MAX) return;
@@ -136,27 +145,29 @@ struct ParticleWork {
     acc[5] += share * r.elastic;
   }
 
-  // This lane's walls (lane, lane + lanes, ...); returns the cavity's wall count.
-  __device__ __forceinline__ int walls(T dt) {
-    const int c = s.cavity[i];
+  __device__ __forceinline__ int wall_count() const { return held(&s.cav_surface_count[held(&s.cavity[i])]); }
+
+  // This lane's walls (lane, lane + lanes, ...).
+  __device__ __forceinline__ void walls(T dt) {
+    const int c = held(&s.cavity[i]);
     const Ball<T> bi = load_ball(&motion.ball[i]);
     const V3<T> xi = bi.x;
     const T ri = bi.r;
     V3<T> fw{}, tw{};
-    const int count = s.cav_surface_count[c];
-    for (int w = s.cav_first_surface[c] + lane; w < s.cav_first_surface[c] + count; w += lanes) {
-      order = w - s.cav_first_surface[c];
+    const int count = held(&s.cav_surface_count[c]), first = held(&s.cav_first_surface[c]);
+    for (int w = first + lane; w < first + count; w += lanes) {
+      order = w - first;
       ContactGeometry<T> g;
-      const T d = surface_distance(s.surfaces[w], xi, &g.n);
+      const T d = surface_distance(held(&s.surfaces[w]), xi, &g.n);
       if (d >= ri) continue;
       if (d < T(0)) guard(GuardKind::kEscape, d, w);
       g.delta = ri - d;
-      if (g.delta > s.cav_overlap_limit[c] * ri) guard(GuardKind::kOverlap, g.delta / ri, -1 - w);
+      if (g.delta > held(&s.cav_overlap_limit[c]) * ri) guard(GuardKind::kOverlap, g.delta / ri, -1 - w);
       g.arm_i = d > T(0) ? d : T(0);
       g.r_eff = ri;
-      g.m_eff = s.mass[i];
+      g.m_eff = held(&s.mass[i]);
       const ContactMotion<T> m{motion.v_pred[i], motion.w_pred[i], V3<T>{}, motion.v[i], motion.w[i], V3<T>{}};
-      const PairLaw<T>& law = s.laws[s.material[i] * s.n_materials + s.cav_wall_material[c]];
+      const PairLaw<T>& law = held(&s.laws[held(&s.material[i]) * s.n_materials + held(&s.cav_wall_material[c])]);
       V3<T>* slot = history_slot(-1 - w);
       const ContactResult<T> r = evaluate_contact(Laws::config(s.config), law, g, m, slot, dt);
       fw += r.force;
@@ -169,18 +180,16 @@ struct ParticleWork {
     const V3<T> moment = cross(xi, fw) + tw;
     acc[6] -= fw.x; acc[7] -= fw.y; acc[8] -= fw.z;
     acc[9] -= moment.x; acc[10] -= moment.y; acc[11] -= moment.z;
-    return count;
   }
 
-  // This lane's list entries: first, first + lanes, ...
-  template <bool kRunAhead>
-  __device__ __forceinline__ void particles(T dt, int first) {
+  // This lane's `listed` list entries: first, first + lanes, ..., from `list`, whose first loads
+  // the caller issued before the walls.
+  template <class Reader>
+  __device__ __forceinline__ void particles(T dt, int first, int listed, Reader& list) {
     const Ball<T> bi = load_ball(&motion.ball[i]);
     const V3<T> xi = bi.x;
     const T ri = bi.r;
-    const T overlap_limit = s.cav_overlap_limit[s.cavity[i]];
-    const int listed = s.nbr_count[i];
-    ListReader<T, kRunAhead> list(s, motion.ball, i, first, lanes, listed);
+    const T overlap_limit = held(&s.cav_overlap_limit[held(&s.cavity[i])]);
     for (int e = first; e < listed; e += lanes) {
       order = kNeighbourOrder + e;
       int j;
@@ -197,15 +206,17 @@ struct ParticleWork {
       g.delta = reach - dist;
       const T r_small = ri < rj ? ri : rj;
       // Raised by the pair's owner only (the smaller id), the grain the CPU's half list names.
-      if (g.delta > overlap_limit * r_small && s.id[i] < s.id[j]) guard(GuardKind::kOverlap, g.delta / r_small, s.id[j]);
+      if (g.delta > overlap_limit * r_small && held(&s.id[i]) < held(&s.id[j]))
+        guard(GuardKind::kOverlap, g.delta / r_small, held(&s.id[j]));
       g.arm_i = ri - T(0.5) * g.delta;
       g.arm_j = rj - T(0.5) * g.delta;
       g.r_eff = ri * rj / reach;
-      g.m_eff = s.mass[i] * s.mass[j] / (s.mass[i] + s.mass[j]);
+      const T mi = held(&s.mass[i]), mj = held(&s.mass[j]);
+      g.m_eff = mi * mj / (mi + mj);
       const ContactMotion<T> m{motion.v_pred[i] - motion.v_pred[j], motion.w_pred[i], motion.w_pred[j],
                                motion.v[i] - motion.v[j], motion.w[i], motion.w[j]};
-      const PairLaw<T>& law = s.laws[s.material[i] * s.n_materials + s.material[j]];
-      V3<T>* slot = history_slot(s.id[j]);
+      const PairLaw<T>& law = held(&s.laws[held(&s.material[i]) * s.n_materials + held(&s.material[j])]);
+      V3<T>* slot = history_slot(held(&s.id[j]));
       const ContactResult<T> r = evaluate_contact(Laws::config(s.config), law, g, m, slot, dt);
       f += r.force;
       tq += r.torque;
@@ -236,9 +247,9 @@ struct ParticleWork {
   // drifts, as it does not in the drift phase: the state stays in the buffer drifted into, so
   // every grain must get there.
   __device__ __forceinline__ void finish(const StepCount& k, T dt, bool drift_next, int buffer) {
-    const FrameAcceleration<T>& fr = s.frames[k.frame * s.bodies + s.cav_body[s.cavity[i]]].accel;
-    const V3<T> a = f * s.inv_mass[i] + frame_acceleration(fr, motion.ball[i].x, motion.v_pred[i]);
-    const V3<T> wd = s.rotation ? tq * s.inv_inertia[i] + frame_spin_acceleration(fr, motion.w_pred[i]) : V3<T>{};
+    const FrameAcceleration<T>& fr = held(&s.frames[k.frame * s.bodies + held(&s.cav_body[held(&s.cavity[i])])].accel);
+    const V3<T> a = f * held(&s.inv_mass[i]) + frame_acceleration(fr, motion.ball[i].x, motion.v_pred[i]);
+    const V3<T> wd = s.rotation ? tq * held(&s.inv_inertia[i]) + frame_spin_acceleration(fr, motion.w_pred[i]) : V3<T>{};
     if (!drift_next || guarded) {
       s.a[i] = a;
       if (s.rotation) s.wdot[i] = wd;
@@ -254,7 +265,7 @@ struct ParticleWork {
 // booking, the clock's move). Every thread of the block calls it. kRunAhead: the neighbour list
 // read ahead (ListReader), where registers allow. kWarpClock: the warps' stamps (WarpClock), for
 // the persistent kernel only, the one that stamps the list's end for them.
-template <class T, class Laws, bool kRunAhead, bool kWarpClock = false>
+template <class T, class Laws, bool kRunAhead, bool kWarpClock = false, bool kEarlyLoads = true>
 __device__ __forceinline__ void forces_block(const DeviceState<T>& s, const StepCount& k, int force_block, T dt,
                                              double book_dt, bool advance, int half, StepClose close, int buffer,
                                              bool drift_next) {
@@ -264,13 +275,27 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, const Step
     const int i = particle_block * kBlock + (force_block % lanes) * (kBlock / lanes) + threadIdx.x / lanes;
     const int parity = k.evaluations & 1;
     const bool drift = drift_next && !stopped(s.ctl, sequence(k.after(1), kPhaseDrift));  // see finish
-    ParticleWork<T, Laws> p{s, s.motion[buffer], i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
+    ParticleWork<T, Laws, kEarlyLoads> p{s, s.motion[buffer], i, static_cast<int>(threadIdx.x) % lanes, lanes, parity, 1 - parity, 0, seq};
     const WarpClock clock(kWarpClock ? s.phase_clock : nullptr, force_block);
-    const bool live = s.cavity[i] >= 0;  // i < n: the grid covers the padded storage exactly
-    const int walls = live ? p.walls(dt) : 0;
-    clock.mark(kWarpWalls);
-    // Item walls + e is entry e: this lane's first is the one at its place in the sequence.
-    if (live) p.template particles<kRunAhead>(dt, (p.lane - walls) & (lanes - 1));
+    const bool live = p.held(&s.cavity[i]) >= 0;  // i < n: the grid covers the padded storage exactly
+    // Item walls + e is entry e: this lane's first is the one at its place in the sequence. With
+    // kEarlyLoads the list's count and first entries (read ahead, ListReader) are loaded before
+    // the walls, so that the two chains of loads overlap.
+    if (kEarlyLoads) {
+      const int first = (p.lane - (live ? p.wall_count() : 0)) & (lanes - 1);
+      const int listed = live ? s.nbr_count[i] : 0;
+      ListReader<T, kRunAhead> list(s, p.motion.ball, i, first, lanes, listed);
+      if (live) p.walls(dt);
+      clock.mark(kWarpWalls);
+      if (live) p.particles(dt, first, listed, list);
+    } else {
+      if (live) p.walls(dt);
+      clock.mark(kWarpWalls);
+      const int first = (p.lane - (live ? p.wall_count() : 0)) & (lanes - 1);
+      const int listed = live ? s.nbr_count[i] : 0;
+      ListReader<T, kRunAhead> list(s, p.motion.ball, i, first, lanes, listed);
+      if (live) p.particles(dt, first, listed, list);
+    }
     clock.mark(kWarpList);
     p.settle_group();
     clock.mark(kWarpSettle);
@@ -280,10 +305,10 @@ __device__ __forceinline__ void forces_block(const DeviceState<T>& s, const Step
       p.finish(k, dt, drift, buffer);
     }
     clock.mark(kWarpFinish);
-    if (live) body = s.cav_local_body[s.cavity[i]];
-    const SceneRecord& rec = s.scenes_rec[s.block_scene[particle_block]];
+    if (live) body = p.held(&s.cav_local_body[p.held(&s.cavity[i])]);
+    const SceneRecord& rec = s.scenes_rec[p.held(&s.block_scene[particle_block])];
     double* out = block_sums_half(s, half) + static_cast<size_t>(force_block) * s.stride;  // here: no register held across the forces
-    if (rec.body_count == 1) {  // uniform: a block belongs to one scene
+    if (p.held(&rec.body_count) == 1) {  // uniform: a block belongs to one scene
       T v[kTransposed] = {};
       for (int q = 0; q < kOwnFields; ++q) v[q] = p.acc[q];
       write_block_sums_one_body(v, kOwnFields, out);

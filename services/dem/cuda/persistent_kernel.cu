@@ -122,7 +122,7 @@ __global__ void __launch_bounds__(kBlock, kBlocksPerSm) persistent_steps_kernel(
     if (booker && q > 0) book_aside(s, to_book[(q - 1) & 1], book_dt);  // the barriers since published it
     // Whole blocks per force block (their sums need every thread of the block).
     for (int b = static_cast<int>(blockIdx.x); b < force_blocks; b += static_cast<int>(gridDim.x))
-      forces_block<T, Laws, true, true>(s, k, b, dt, book_dt, true, aside ? q & 1 : 0, close, buffer, fused && q + 1 < steps);
+      forces_block<T, Laws, true, true, kBlocksPerSm == 2>(s, k, b, dt, book_dt, true, aside ? q & 1 : 0, close, buffer, fused && q + 1 < steps);
     grid.sync();
     if (clock) add_step_phases(clock, stale, aside, start, drifted, listed, global_ns());
   }
