@@ -33,11 +33,18 @@ __device__ __forceinline__ void drift_motion(const DeviceState<T>& s, int i, T d
                                              const StepCount& drifted) {
   const unsigned long long seq = sequence(drifted, kPhaseDrift);
   const T half = T(0.5) * dt;
+  // The cavity's speed limit and list grid, and the list's reference position, loaded with the
+  // motion: loaded where they are used, they made a chain of loads (the cavity, then its limit
+  // or grid) in the guard and after the stores, at the end of each grain's step.
+  const int c = s.cavity[i];
+  const T speed_limit2 = s.cav_speed_limit2[c];
+  const bool searched = s.grids[c].active;
+  const V3d ref = s.x_ref[i];
   const Ball<T> ball = load_ball(&from.ball[i]);
   V3<T> v = from.v[i], x = ball.x;
   if (complete_kick) {
     v += a * half;
-    if (motion_guard(s, i, x, v, seq)) {
+    if (motion_guard(s, i, x, v, seq, speed_limit2)) {
       copy_motion(s, from, to, i);
       to.v[i] = v;
       return;
@@ -55,7 +62,7 @@ __device__ __forceinline__ void drift_motion(const DeviceState<T>& s, int i, T d
     to.w[i] = w;
     to.w_pred[i] = w + wd * half;
   }
-  if (s.grids[s.cavity[i]].active && norm2(V3d(x) - s.x_ref[i]) > s.half_skin2) rebuild_flag(s.ctl, drifted) = 1;
+  if (searched && norm2(V3d(x) - ref) > s.half_skin2) rebuild_flag(s.ctl, drifted) = 1;
 }
 
 // A drift in a phase of its own, in buffer 0: a piece's first (the previous piece's closing kick
@@ -93,7 +100,7 @@ __device__ __forceinline__ void kick_particle(const DeviceState<T>& s, const Ste
   const V3<T> v = m.v[i] + s.a[i] * half;
   m.v[i] = v;
   if (s.rotation) m.w[i] = m.w[i] + s.wdot[i] * half;
-  motion_guard(s, i, m.ball[i].x, v, seq);
+  motion_guard(s, i, m.ball[i].x, v, seq, s.cav_speed_limit2[s.cavity[i]]);
 }
 
 }  // namespace pdsim::cuda

@@ -54,16 +54,17 @@ __device__ __forceinline__ void record_guard(const DeviceState<T>& s, int i, uns
   atomicMin(&s.ctl->guard_key, (seq << 24) | static_cast<unsigned long long>(i));
 }
 
-// NaN and speed guards on the state after a kick; true when one tripped.
+// NaN and speed guards on the state after a kick (speed_limit2: the particle's cavity's); true
+// when one tripped.
 template <class T>
 __device__ __forceinline__ bool motion_guard(const DeviceState<T>& s, int i, const V3<T>& x,
-                                             const V3<T>& v, unsigned long long seq) {
+                                             const V3<T>& v, unsigned long long seq, T speed_limit2) {
   const T s2 = norm2(v);
   if (!isfinite(s2) || !isfinite(norm2(x))) {
     record_guard(s, i, seq, GuardKind::kNan, 0.0, 0);
     return true;
   }
-  if (s2 > s.cav_speed_limit2[s.cavity[i]]) {
+  if (s2 > speed_limit2) {
     record_guard(s, i, seq, GuardKind::kSpeed, sqrt(static_cast<double>(s2)), 0);
     return true;
   }
