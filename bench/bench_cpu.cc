@@ -48,6 +48,11 @@ int main(int argc, char** argv) {
     else if (a == "--resort") options.resort_every = std::atoi(v.c_str());
     else { std::fprintf(stderr, "pdsim-bench-cpu: unknown flag %s\n", a.c_str()); return 2; }
   }
+  if (options.resort_every < 0) {
+    std::fprintf(stderr, "pdsim-bench-cpu: --resort %d: give 0 (the backend's own) or a positive number of steps\n",
+                 options.resort_every);
+    return 2;
+  }
   std::printf("# pdsim CPU backend, PMB cylinder scaled, LSD + %s, %d threads, re-sorted every %llu steps\n",
               tangential.c_str(), omp_get_max_threads(),
               static_cast<unsigned long long>(pdsim::resort_interval(options, pdsim::Backend::kCpu)));

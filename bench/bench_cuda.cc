@@ -8,7 +8,8 @@
 // (--laws generic: the one force kernel that reads the contact laws at run time, next to the
 // kernels compiled for the scene's laws; --booking last: a one-scene persistent step booked by
 // its last force block instead of a block of its own during the next; --resort: steps between
-// re-sorts of the storage by cell, 0 for the backend's own (SolverOptions::resort_every);
+// re-sorts of the storage by cell, 0 for the backend's own (SolverOptions::resort_every; the
+// batch runs at the first value);
 // PDSIM_CUDA_PHASE_CLOCK=1 prints the persistent kernel's
 // split per step on stderr as each solver closes, at a small cost to the time measured)
 // N up to --settle-max start from a bed settled on the GPU; larger N from the packer's lattice
@@ -143,6 +144,8 @@ int main(int argc, char** argv) {
     else if (a == "--resort") resorts = parse_list(v), ++i;
     else { std::fprintf(stderr, "pdsim-bench-cuda: unknown flag %s\n", a.c_str()); return 2; }
   }
+  for (int r : resorts)
+    if (r < 0) { std::fprintf(stderr, "pdsim-bench-cuda: --resort %d: each is 0 (the backend's own) or a positive number of steps\n", r); return 2; }
   std::string card;
   if (!pdsim::cuda_device_present(&card)) { std::fprintf(stderr, "pdsim-bench-cuda: %s\n", card.c_str()); return 2; }
   const double bw = copy_bandwidth();
