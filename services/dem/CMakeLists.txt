@@ -31,18 +31,32 @@ target_link_libraries(pdsim_dem PUBLIC pdsim_scene pdsim_messages OpenMP::OpenMP
 # The CUDA backend: kernels in .cu files (physics from physics/*.h), host engine in .cc.
 if(PDSIM_HAVE_CUDA)
   target_sources(pdsim_dem PRIVATE
-    cuda/integrate_kernels.cu
-    cuda/neighbor_kernels.cu
-    cuda/force_kernels.cu
-    cuda/persistent_kernel.cu
     cuda/cell_sort.cu
     cuda/cuda_engine.cc
     cuda/cuda_engine_run.cc
     cuda/cuda_engine_io.cc
     cuda/cuda_solver.cc)
   target_compile_definitions(pdsim_dem PRIVATE PDSIM_HAVE_CUDA=1)
-  # --fmad=false: the same roundings as the CPU backend, op for op (CPU-vs-GPU parity to 1e-9).
-  target_compile_options(pdsim_dem PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--fmad=false --expt-relaxed-constexpr>)
+  target_compile_options(pdsim_dem PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr>)
+  # Each kernel file is compiled once per precision (PDSIM_CUDA_REAL, cuda/precision_unit.cuh),
+  # each with its own rounding rules. Double: --fmad=false, the CPU backend's roundings op for op
+  # (CPU-vs-GPU trajectories agree to 1e-9). Float, whose parity is 1% on time averages: a * b + c
+  # fused into one FMA, and division and square root approximate (2 ulp, not IEEE-rounded), which
+  # drops their slow-path checks from every contact: 10^4 on an H100 10.4 -> 9.4 us a step
+  # (docs/PERFORMANCE.md, thirteenth round; the parity figures in docs/VALIDATION-CUDA.md).
+  set(PDSIM_CUDA_FLOAT_FLAGS "--fmad=true;--prec-div=false;--prec-sqrt=false" CACHE STRING
+      "nvcc options of the float kernels")
+  set(PDSIM_CUDA_DOUBLE_FLAGS "--fmad=false" CACHE STRING "nvcc options of the double kernels")
+  foreach(kernels integrate_kernels neighbor_kernels force_kernels persistent_kernel)
+    foreach(real float double)
+      string(TOUPPER ${real} REAL)
+      set(unit ${CMAKE_CURRENT_BINARY_DIR}/cuda/${kernels}_${real}.cu)
+      file(CONFIGURE OUTPUT ${unit} CONTENT "#include \"dem/cuda/${kernels}.cu\"\n")
+      target_sources(pdsim_dem PRIVATE ${unit})
+      set_source_files_properties(${unit} PROPERTIES COMPILE_DEFINITIONS PDSIM_CUDA_REAL=${real}
+                                  COMPILE_OPTIONS "${PDSIM_CUDA_${REAL}_FLAGS}")
+    endforeach()
+  endforeach()
   target_link_libraries(pdsim_dem PUBLIC CUDA::cudart PRIVATE spdlog::spdlog)
 else()
   target_compile_definitions(pdsim_dem PRIVATE PDSIM_HAVE_CUDA=0)

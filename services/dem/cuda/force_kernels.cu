@@ -1,6 +1,7 @@
 // The force kernel of the graph path: one block per force block (force_phases.cuh), compiled
 // once per set of contact laws (contact_laws.cuh).
 #include "dem/cuda/force_phases.cuh"
+#include "dem/cuda/precision_unit.cuh"
 #include "dem/cuda/step_kernels.cuh"
 
 namespace pdsim::cuda {
@@ -34,7 +35,6 @@ void launch_forces(const DeviceState<T>& s, T dt, double book_dt, bool advance, 
   });
 }
 
-template void launch_forces<float>(const DeviceState<float>&, float, double, bool, int, bool, cudaStream_t);
-template void launch_forces<double>(const DeviceState<double>&, double, double, bool, int, bool, cudaStream_t);
+template void launch_forces<Real>(const DeviceState<Real>&, Real, double, bool, int, bool, cudaStream_t);
 
 }  // namespace pdsim::cuda

@@ -1,5 +1,7 @@
 // The integrator's kernels of the graph path: one thread per particle.
+#include "dem/cuda/grid_stride.cuh"
 #include "dem/cuda/integrate_phases.cuh"
+#include "dem/cuda/precision_unit.cuh"
 #include "dem/cuda/step_kernels.cuh"
 
 namespace pdsim::cuda {
@@ -17,8 +19,6 @@ __global__ void kick_kernel(DeviceState<T> s, T half, int steps) {
   if (i < s.n) kick_particle(s, step_count(s.ctl), i, half, steps);
 }
 
-int grid_of(int n) { return (n + kBlock - 1) / kBlock; }
-
 }  // namespace
 
 template <class T>
@@ -31,9 +31,7 @@ void launch_kick(const DeviceState<T>& s, T half_dt, int steps, cudaStream_t st)
   kick_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s, half_dt, steps);
 }
 
-template void launch_drift<float>(const DeviceState<float>&, float, bool, cudaStream_t);
-template void launch_drift<double>(const DeviceState<double>&, double, bool, cudaStream_t);
-template void launch_kick<float>(const DeviceState<float>&, float, int, cudaStream_t);
-template void launch_kick<double>(const DeviceState<double>&, double, int, cudaStream_t);
+template void launch_drift<Real>(const DeviceState<Real>&, Real, bool, cudaStream_t);
+template void launch_kick<Real>(const DeviceState<Real>&, Real, int, cudaStream_t);
 
 }  // namespace pdsim::cuda

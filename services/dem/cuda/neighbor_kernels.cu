@@ -1,10 +1,11 @@
 // The broadphase's kernels of the graph path (neighbor_phases.cuh), one thread per cell or
 // particle; they return at once unless the list is stale, so they sit in every step of a graph.
-// Also the re-sort by cell: keys and the gather of each array.
+// Also the re-sort's keys.
 #include <algorithm>
 
 #include "dem/cuda/grid_stride.cuh"
 #include "dem/cuda/neighbor_phases.cuh"
+#include "dem/cuda/precision_unit.cuh"
 #include "dem/cuda/step_kernels.cuh"
 
 namespace pdsim::cuda {
@@ -56,16 +57,6 @@ __global__ void sort_keys_kernel(DeviceState<T> s, unsigned long long* keys, int
   order[i] = i;
 }
 
-__global__ void gather_kernel(const unsigned* in, unsigned* out, const int* order, int n, int words) {
-  const int k = blockIdx.x * blockDim.x + threadIdx.x;
-  if (k >= n) return;
-  const unsigned* from = in + static_cast<size_t>(order[k]) * words;
-  unsigned* to = out + static_cast<size_t>(k) * words;
-  for (int q = 0; q < words; ++q) to[q] = from[q];
-}
-
-int grid_of(int n) { return (n + kBlock - 1) / kBlock; }
-
 }  // namespace
 
 template <class T>
@@ -82,16 +73,8 @@ void launch_sort_keys(const DeviceState<T>& s, unsigned long long* keys, int* or
   sort_keys_kernel<T><<<grid_of(s.n), kBlock, 0, st>>>(s, keys, order);
 }
 
-void launch_gather(const void* in, void* out, const int* order, int n, int stride, int bytes,
-                   cudaStream_t st) {
-  gather_kernel<<<grid_of(n), kBlock, 0, st>>>(static_cast<const unsigned*>(in),
-                                               static_cast<unsigned*>(out), order, n,
-                                               stride * bytes / 4);
-}
 
-template void launch_rebuild<float>(const DeviceState<float>&, int, cudaStream_t);
-template void launch_rebuild<double>(const DeviceState<double>&, int, cudaStream_t);
-template void launch_sort_keys<float>(const DeviceState<float>&, unsigned long long*, int*, cudaStream_t);
-template void launch_sort_keys<double>(const DeviceState<double>&, unsigned long long*, int*, cudaStream_t);
+template void launch_rebuild<Real>(const DeviceState<Real>&, int, cudaStream_t);
+template void launch_sort_keys<Real>(const DeviceState<Real>&, unsigned long long*, int*, cudaStream_t);
 
 }  // namespace pdsim::cuda
