@@ -166,8 +166,10 @@ CudaEngine<T>::CudaEngine(std::vector<std::shared_ptr<const SceneSetup>> setups,
 template <class T>
 CudaEngine<T>::~CudaEngine() {
   std::vector<unsigned long long> clock(phase_clock_.size());
-  if (phase_clock_.size() > 0 && cudaMemcpy(clock.data(), phase_clock_.get(), phase_clock_.bytes(),
-                                            cudaMemcpyDeviceToHost) == cudaSuccess && clock[kClockSteps] > 0) {
+  // After the work still queued (the stream is non-blocking; see DeviceBuffer::download).
+  if (phase_clock_.size() > 0 && cudaStreamSynchronize(stream_) == cudaSuccess &&
+      cudaMemcpy(clock.data(), phase_clock_.get(), phase_clock_.bytes(), cudaMemcpyDeviceToHost) == cudaSuccess &&
+      clock[kClockSteps] > 0) {
     print_phase_clock(clock, persistent_);
     print_warp_clock(clock);
   }
@@ -383,22 +385,22 @@ void CudaEngine<T>::allocate() {
 
 template <class T>
 void CudaEngine<T>::upload_initial() {
-  d_laws_.upload(laws_);
-  d_surfaces_.upload(surfaces_);
-  d_cav_first_surface_.upload(cav_first_surface_);
-  d_cav_surface_count_.upload(cav_surface_count_);
-  d_cav_body_.upload(cav_body_);
-  d_cav_local_body_.upload(cav_local_body_);
-  d_cav_wall_material_.upload(cav_wall_material_);
-  d_cav_overlap_limit_.upload(cav_overlap_limit_);
-  d_cav_speed_limit2_.upload(cav_speed_limit2_);
-  d_grids_.upload(grids_);
-  d_block_scene_.upload(block_scene_);
+  d_laws_.upload(stream_, laws_);
+  d_surfaces_.upload(stream_, surfaces_);
+  d_cav_first_surface_.upload(stream_, cav_first_surface_);
+  d_cav_surface_count_.upload(stream_, cav_surface_count_);
+  d_cav_body_.upload(stream_, cav_body_);
+  d_cav_local_body_.upload(stream_, cav_local_body_);
+  d_cav_wall_material_.upload(stream_, cav_wall_material_);
+  d_cav_overlap_limit_.upload(stream_, cav_overlap_limit_);
+  d_cav_speed_limit2_.upload(stream_, cav_speed_limit2_);
+  d_grids_.upload(stream_, grids_);
+  d_block_scene_.upload(stream_, block_scene_);
   const ParticleArrays<T>& p = initial_;
-  balls_.upload(to_balls(p.x, p.radius)); v_.upload(p.v); w_.upload(p.w);
-  mass_.upload(p.mass); inv_mass_.upload(p.inv_mass);
-  inv_inertia_.upload(p.inv_inertia);
-  material_.upload(p.material); cavity_.upload(p.cavity); id_.upload(p.id);
+  balls_.upload(stream_, to_balls(p.x, p.radius)); v_.upload(stream_, p.v); w_.upload(stream_, p.w);
+  mass_.upload(stream_, p.mass); inv_mass_.upload(stream_, p.inv_mass);
+  inv_inertia_.upload(stream_, p.inv_inertia);
+  material_.upload(stream_, p.material); cavity_.upload(stream_, p.cavity); id_.upload(stream_, p.id);
   std::vector<SceneRecord> rec(slots_.size(), SceneRecord{});
   for (size_t k = 0; k < slots_.size(); ++k) {
     rec[k].first_body = slots_[k].first_body;
@@ -406,11 +408,11 @@ void CudaEngine<T>::upload_initial() {
     rec[k].first_block = slots_[k].first / kBlock;
     rec[k].block_count = slots_[k].padded / kBlock;
   }
-  scenes_rec_.upload(rec);
+  scenes_rec_.upload(stream_, rec);
   Control c{};
   c.guard_key = kNoGuard;
   c.rebuild[0] = 1;  // the priming evaluation's
-  control_.upload(std::vector<Control>{c});
+  control_.upload(stream_, std::vector<Control>{c});
 
   DeviceState<T>& s = state_;
   s.motion[0] = Motion<T>{balls_.get(), v_.get(), w_.get(), v_pred_.get(), w_pred_.get()};
@@ -441,12 +443,12 @@ void CudaEngine<T>::upload_initial() {
   s.body_end = body_end_.get(); s.body_impulse = body_impulse_.get();
   s.guard = guard_.get(); s.ctl = control_.get();
   if (phase_clock_.size() > 0) {
-    phase_clock_.upload(std::vector<unsigned long long>(phase_clock_.size(), 0));
+    phase_clock_.upload(stream_, std::vector<unsigned long long>(phase_clock_.size(), 0));
     s.phase_clock = phase_clock_.get();
   }
   d_state_.resize(1);
   s.self = d_state_.get();
-  d_state_.upload(std::vector<DeviceState<T>>{s});
+  d_state_.upload(stream_, std::vector<DeviceState<T>>{s});
 }
 
 template class CudaEngine<float>;

@@ -10,7 +10,7 @@ namespace pdsim::cuda {
 template <class T>
 EnergyLedger CudaEngine<T>::accumulated(size_t k) const {
   std::vector<SceneRecord> rec;
-  scenes_rec_.download(&rec, k, 1);
+  scenes_rec_.download(stream_, &rec, k, 1);
   EnergyLedger l;
   l.set_normal_damping(rec[0].losses[0]);
   l.set_tangential_damping(rec[0].losses[1]);
@@ -29,14 +29,14 @@ void CudaEngine<T>::download(size_t k, ParticleArrays<T>* p, std::vector<V3d>* r
   const SceneSlot& s = slots_[k];
   const size_t first = static_cast<size_t>(s.first), count = static_cast<size_t>(s.count);
   std::vector<Ball<T>> balls;
-  balls_.download(&balls, first, count);
+  balls_.download(stream_, &balls, first, count);
   from_balls(balls, &p->x, &p->radius);
-  v_.download(&p->v, first, count); w_.download(&p->w, first, count);
-  a_.download(&p->a, first, count); wdot_.download(&p->wdot, first, count);
-  mass_.download(&p->mass, first, count);
-  inv_mass_.download(&p->inv_mass, first, count); inv_inertia_.download(&p->inv_inertia, first, count);
-  material_.download(&p->material, first, count); cavity_.download(&p->cavity, first, count);
-  id_.download(&p->id, first, count);
+  v_.download(stream_, &p->v, first, count); w_.download(stream_, &p->w, first, count);
+  a_.download(stream_, &p->a, first, count); wdot_.download(stream_, &p->wdot, first, count);
+  mass_.download(stream_, &p->mass, first, count);
+  inv_mass_.download(stream_, &p->inv_mass, first, count); inv_inertia_.download(stream_, &p->inv_inertia, first, count);
+  material_.download(stream_, &p->material, first, count); cavity_.download(stream_, &p->cavity, first, count);
+  id_.download(stream_, &p->id, first, count);
   for (int& m : p->material) m -= s.first_material;
   for (int& c : p->cavity) c -= s.first_cavity;
   p->probe.assign(count, 0);
@@ -44,12 +44,12 @@ void CudaEngine<T>::download(size_t k, ParticleArrays<T>* p, std::vector<V3d>* r
     p->probe[i] = s.setup->particles[static_cast<size_t>(p->id[i])].probe ? 1 : 0;
   if (state_.history) {
     const int cur = evaluations_ & 1;
-    partner_[cur].download(&p->partner, first * kHistory, count * kHistory);
-    spring_[cur].download(&p->spring, first * kHistory, count * kHistory);
-    spring_energy_[cur].download(&p->spring_energy, first * kHistory, count * kHistory);
-    contacts_[cur].download(&p->contacts, first, count);
+    partner_[cur].download(stream_, &p->partner, first * kHistory, count * kHistory);
+    spring_[cur].download(stream_, &p->spring, first * kHistory, count * kHistory);
+    spring_energy_[cur].download(stream_, &p->spring_energy, first * kHistory, count * kHistory);
+    contacts_[cur].download(stream_, &p->contacts, first, count);
   }
-  if (reference) x_ref_.download(reference, first, count);
+  if (reference) x_ref_.download(stream_, reference, first, count);
 }
 
 template <class T>
@@ -59,17 +59,17 @@ void CudaEngine<T>::upload(size_t k, const ParticleArrays<T>& p) {
   std::vector<int> material = p.material, cavity = p.cavity;
   for (int& m : material) m += s.first_material;
   for (int& c : cavity) c += s.first_cavity;
-  balls_.upload(to_balls(p.x, p.radius), first); v_.upload(p.v, first); w_.upload(p.w, first);
-  a_.upload(p.a, first); wdot_.upload(p.wdot, first);
-  mass_.upload(p.mass, first);
-  inv_mass_.upload(p.inv_mass, first); inv_inertia_.upload(p.inv_inertia, first);
-  material_.upload(material, first); cavity_.upload(cavity, first); id_.upload(p.id, first);
+  balls_.upload(stream_, to_balls(p.x, p.radius), first); v_.upload(stream_, p.v, first); w_.upload(stream_, p.w, first);
+  a_.upload(stream_, p.a, first); wdot_.upload(stream_, p.wdot, first);
+  mass_.upload(stream_, p.mass, first);
+  inv_mass_.upload(stream_, p.inv_mass, first); inv_inertia_.upload(stream_, p.inv_inertia, first);
+  material_.upload(stream_, material, first); cavity_.upload(stream_, cavity, first); id_.upload(stream_, p.id, first);
   if (state_.history) {
     const int cur = evaluations_ & 1;
-    partner_[cur].upload(p.partner, first * kHistory);
-    spring_[cur].upload(p.spring, first * kHistory);
-    spring_energy_[cur].upload(p.spring_energy, first * kHistory);
-    contacts_[cur].upload(p.contacts, first);
+    partner_[cur].upload(stream_, p.partner, first * kHistory);
+    spring_[cur].upload(stream_, p.spring, first * kHistory);
+    spring_energy_[cur].upload(stream_, p.spring_energy, first * kHistory);
+    contacts_[cur].upload(stream_, p.contacts, first);
   }
 }
 
@@ -105,7 +105,7 @@ void CudaEngine<T>::checkpoint(size_t k, std::ostream& out) const {
   h.set_backend("cuda");
   write_checkpoint_header(out, h);
   std::vector<SceneRecord> rec;
-  scenes_rec_.download(&rec, k, 1);
+  scenes_rec_.download(stream_, &rec, k, 1);
   const double clock[3] = {time_, rec[0].elastic, rec[0].wall_power};
   write_block(out, clock, sizeof clock);
   write_block(out, &steps_, sizeof steps_);
@@ -114,7 +114,7 @@ void CudaEngine<T>::checkpoint(size_t k, std::ostream& out) const {
   const std::string ledger = l.SerializeAsString();
   write_block(out, ledger.data(), ledger.size());
   std::vector<double> end;
-  body_end_.download(&end, static_cast<size_t>(slots_[k].first_body) * 6, static_cast<size_t>(setup.body_count) * 6);
+  body_end_.download(stream_, &end, static_cast<size_t>(slots_[k].first_body) * 6, static_cast<size_t>(setup.body_count) * 6);
   write_block(out, end.data(), end.size() * sizeof(double));
   for (const auto* v : {&p.x, &p.v, &p.w, &p.a, &p.wdot, &p.spring}) write_vector(out, *v);
   for (const auto* v : {&p.radius, &p.mass, &p.inv_mass, &p.inv_inertia}) write_vector(out, *v);
@@ -168,7 +168,7 @@ void CudaEngine<T>::restore(size_t k, std::istream& in) {
   evaluations_ = static_cast<int>((steps_ + 1) & 1);
   upload(k, p);
   std::vector<SceneRecord> rec;
-  scenes_rec_.download(&rec, 0, scenes_rec_.size());
+  scenes_rec_.download(stream_, &rec, 0, scenes_rec_.size());
   SceneRecord& r = rec[k];
   r.losses[0] = l.normal_damping(); r.losses[1] = l.tangential_damping();
   r.losses[2] = l.sliding_friction(); r.losses[3] = l.rolling();
@@ -176,16 +176,15 @@ void CudaEngine<T>::restore(size_t k, std::istream& in) {
   r.wall_work = l.wall_work();
   r.elastic = clock[1];
   r.wall_power = clock[2];
-  scenes_rec_.upload(rec);
-  check(cudaMemcpy(body_end_.get() + static_cast<size_t>(slots_[k].first_body) * 6, end.data(),
-                   end.size() * sizeof(double), cudaMemcpyHostToDevice), "restoring the wrench");
+  scenes_rec_.upload(stream_, rec);
+  body_end_.upload(stream_, end, static_cast<size_t>(slots_[k].first_body) * 6);
   slots_[k].initial_total = l.initial_total();
   Control c = read_control();
   c.steps = steps_;
   c.evaluations = evaluations_;
   c.guard_key = kNoGuard;
   c.rebuild[0] = c.rebuild[1] = 0;  // rebuild_from builds the list; no rebuild is pending after it
-  control_.upload(std::vector<Control>{c});
+  control_.upload(stream_, std::vector<Control>{c});
   rebuild_from(listed ? reference : std::vector<V3d>(p.x.begin(), p.x.end()), k);
   primed_ = true;
 }
@@ -196,15 +195,15 @@ template <class T>
 void CudaEngine<T>::rebuild_from(const std::vector<V3d>& reference, size_t k) {
   const size_t first = static_cast<size_t>(slots_[k].first);
   std::vector<Ball<T>> now;
-  balls_.download(&now, first, reference.size());
+  balls_.download(stream_, &now, first, reference.size());
   std::vector<Ball<T>> listed = now;
   for (size_t i = 0; i < listed.size(); ++i) listed[i].x = V3<T>(reference[i]);
-  balls_.upload(listed, first);
+  balls_.upload(stream_, listed, first);
   set_rebuild(true);
   launch_rebuild(state_, 0, stream_);
   set_rebuild(false);
   check(cudaStreamSynchronize(stream_), "rebuilding the neighbour list");
-  balls_.upload(now, first);
+  balls_.upload(stream_, now, first);
 }
 
 #define PDSIM_CUDA_ENGINE_IO(T)                                                           \

@@ -179,8 +179,8 @@ std::vector<IntervalResult> CudaEngine<T>::advance(double interval,
     if (steps_ % resort_every_ == 0) reorder();
   }
   std::vector<double> impulse, end;
-  body_impulse_.download(&impulse, 0, body_impulse_.size());
-  body_end_.download(&end, 0, body_end_.size());
+  body_impulse_.download(stream_, &impulse, 0, body_impulse_.size());
+  body_end_.download(stream_, &end, 0, body_end_.size());
   std::vector<IntervalResult> out(slots_.size());
   for (size_t k = 0; k < slots_.size(); ++k) {
     IntervalResult& r = out[k];
@@ -255,10 +255,10 @@ void CudaEngine<T>::check_guards(uint64_t piece_start_step, double piece_start_t
   steps_ = step;
   time_ = t;
   std::vector<GuardRecord> rec;
-  guard_.download(&rec, static_cast<size_t>(index), 1);
+  guard_.download(stream_, &rec, static_cast<size_t>(index), 1);
   std::vector<int> id, cavity;
-  id_.download(&id, static_cast<size_t>(index), 1);
-  cavity_.download(&cavity, static_cast<size_t>(index), 1);
+  id_.download(stream_, &id, static_cast<size_t>(index), 1);
+  cavity_.download(stream_, &cavity, static_cast<size_t>(index), 1);
   size_t k = 0;
   while (k + 1 < slots_.size() && slots_[k + 1].first <= index) ++k;
   GuardHit hit{static_cast<GuardKind>(rec[0].kind), rec[0].value, rec[0].partner};
@@ -276,15 +276,15 @@ void CudaEngine<T>::reset_clock(const std::vector<const KinematicsSource*>& kine
   steps_ = 0;
   primed_ = false;
   std::vector<SceneRecord> rec;
-  scenes_rec_.download(&rec, 0, scenes_rec_.size());
+  scenes_rec_.download(stream_, &rec, 0, scenes_rec_.size());
   for (SceneRecord& r : rec) {
     for (double& l : r.losses) l = 0;
     r.wall_work = r.elastic = r.wall_power = 0;
   }
-  scenes_rec_.upload(rec);
+  scenes_rec_.upload(stream_, rec);
   Control c = read_control();
   c.steps = 0;
-  control_.upload(std::vector<Control>{c});
+  control_.upload(stream_, std::vector<Control>{c});
   prime(kinematics);
 }
 

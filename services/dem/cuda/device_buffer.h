@@ -30,16 +30,28 @@ class DeviceBuffer {
     ptr_ = nullptr;
     count_ = count;
     if (count) check(cudaMalloc(reinterpret_cast<void**>(&ptr_), count * sizeof(V)), "allocating device memory");
-    if (count) check(cudaMemset(ptr_, 0, count * sizeof(V)), "clearing device memory");
+    if (!count) return;
+    // Waited for: the transfers below run on a non-blocking stream, which a pending clear on
+    // the legacy stream would not hold back.
+    check(cudaMemset(ptr_, 0, count * sizeof(V)), "clearing device memory");
+    check(cudaStreamSynchronize(cudaStreamLegacy), "clearing device memory");
   }
-  void upload(const std::vector<V>& host, size_t offset = 0) {
-    if (!host.empty())
-      check(cudaMemcpy(ptr_ + offset, host.data(), host.size() * sizeof(V), cudaMemcpyHostToDevice), "upload");
+  // Transfers in `stream`'s order, waited for: after the work already queued on it. The engine's
+  // stream is non-blocking, so a plain cudaMemcpy would not wait for that work: a download right
+  // after an advance could read storage its closing re-sort was still permuting (one grain's
+  // position with another's id).
+  void upload(cudaStream_t stream, const std::vector<V>& host, size_t offset = 0) {
+    if (host.empty()) return;
+    check(cudaMemcpyAsync(ptr_ + offset, host.data(), host.size() * sizeof(V), cudaMemcpyHostToDevice, stream),
+          "upload");
+    check(cudaStreamSynchronize(stream), "upload");
   }
-  void download(std::vector<V>* host, size_t offset, size_t count) const {
+  void download(cudaStream_t stream, std::vector<V>* host, size_t offset, size_t count) const {
     host->resize(count);
-    if (count)
-      check(cudaMemcpy(host->data(), ptr_ + offset, count * sizeof(V), cudaMemcpyDeviceToHost), "download");
+    if (!count) return;
+    check(cudaMemcpyAsync(host->data(), ptr_ + offset, count * sizeof(V), cudaMemcpyDeviceToHost, stream),
+          "download");
+    check(cudaStreamSynchronize(stream), "download");
   }
   V* get() const { return ptr_; }
   size_t size() const { return count_; }
