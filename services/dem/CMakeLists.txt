@@ -51,7 +51,13 @@ if(PDSIM_HAVE_CUDA)
     foreach(real float double)
       string(TOUPPER ${real} REAL)
       set(unit ${CMAKE_CURRENT_BINARY_DIR}/cuda/${kernels}_${real}.cu)
-      file(CONFIGURE OUTPUT ${unit} CONTENT "#include \"dem/cuda/${kernels}.cu\"\n")
+      # A file that instantiated both precisions itself would be compiled twice, and the linker
+      # would keep one copy of each launcher, with either unit's roundings.
+      file(CONFIGURE OUTPUT ${unit} CONTENT "#include \"dem/cuda/${kernels}.cu\"
+#ifndef PDSIM_CUDA_PRECISION_UNIT
+#error \"${kernels}.cu must include dem/cuda/precision_unit.cuh and instantiate its launchers in Real only\"
+#endif
+")
       target_sources(pdsim_dem PRIVATE ${unit})
       set_source_files_properties(${unit} PROPERTIES COMPILE_DEFINITIONS PDSIM_CUDA_REAL=${real}
                                   COMPILE_OPTIONS "${PDSIM_CUDA_${REAL}_FLAGS}")

@@ -12,6 +12,7 @@
 #include "dem/cuda/integrate_phases.cuh"
 #include "dem/cuda/neighbor_phases.cuh"
 #include "dem/cuda/phase_clock.cuh"
+#include "dem/cuda/precision_unit.cuh"
 #include "dem/cuda/scene_tables.cuh"
 #include "dem/cuda/step_kernels.cuh"
 
@@ -242,11 +243,7 @@ void launch_persistent_steps(const DeviceState<T>& s, T dt, double book_dt, int 
   launch_with<T, 2>(s, dt, book_dt, steps, launch.grid, st);
 }
 
-template PersistentLaunch persistent_launch<float>(const DeviceState<float>&);
-template PersistentLaunch persistent_launch<double>(const DeviceState<double>&);
-template void launch_persistent_steps<float>(const DeviceState<float>&, float, double, int, PersistentLaunch,
-                                             cudaStream_t);
-template void launch_persistent_steps<double>(const DeviceState<double>&, double, double, int, PersistentLaunch,
-                                              cudaStream_t);
+template PersistentLaunch persistent_launch<Real>(const DeviceState<Real>&);
+template void launch_persistent_steps<Real>(const DeviceState<Real>&, Real, double, int, PersistentLaunch, cudaStream_t);
 
 }  // namespace pdsim::cuda

@@ -7,6 +7,8 @@
 #error "a kernel file is compiled once per precision, with PDSIM_CUDA_REAL set: build it through services/dem/CMakeLists.txt"
 #endif
 
+#define PDSIM_CUDA_PRECISION_UNIT 1  // the wrapper CMake generates checks that its file included this
+
 namespace pdsim::cuda {
 using Real = PDSIM_CUDA_REAL;
 }  // namespace pdsim::cuda
