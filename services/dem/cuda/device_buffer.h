@@ -29,8 +29,8 @@ class DeviceBuffer {
     if (ptr_) cudaFree(ptr_);
     ptr_ = nullptr;
     count_ = count;
-    if (count) check(cudaMalloc(reinterpret_cast<void**>(&ptr_), count * sizeof(V)), "allocating device memory");
     if (!count) return;
+    check(cudaMalloc(reinterpret_cast<void**>(&ptr_), count * sizeof(V)), "allocating device memory");
     // Waited for: the transfers below run on a non-blocking stream, which a pending clear on
     // the legacy stream would not hold back.
     check(cudaMemset(ptr_, 0, count * sizeof(V)), "clearing device memory");
