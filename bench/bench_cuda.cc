@@ -4,7 +4,7 @@
 //   pdsim-bench-cuda [--particles 1000,10000,...] [--steps 2000] [--precision FLOAT|DOUBLE]
 //                    [--batch 64x10000] [--settle-max 100000] [--cpu] [--lanes 1,4]
 //                    [--paths auto,graph] [--laws scene,generic] [--booking aside,last]
-//                    [--resort 0,100]
+//                    [--resort 0,100] [--warmup 4000]
 // (--laws generic: the one force kernel that reads the contact laws at run time, next to the
 // kernels compiled for the scene's laws; --booking last: a one-scene persistent step booked by
 // its last force block instead of a block of its own during the next; --resort: steps between
@@ -12,8 +12,11 @@
 // batch runs at the first value);
 // PDSIM_CUDA_PHASE_CLOCK=1 prints the persistent kernel's
 // split per step on stderr as each solver closes, at a small cost to the time measured)
-// N up to --settle-max start from a bed settled on the GPU; larger N from the packer's lattice
-// after a 2000-step collapse (a bed in flight: fewer contacts per grain).
+// N up to --settle-max start from a bed settled on the GPU (or read from $PDSIM_BENCH_BED_DIR);
+// larger N from the packer's lattice after a 2000-step collapse (a bed in flight: fewer contacts
+// per grain). --warmup sets the untimed steps before the timed ones (default 200 from a settled
+// bed, 2000 in flight): with $PDSIM_BENCH_MOTION_PHASE it times the windows that
+// bench/run_cpu_vs_liggghts.sh times the CPU backend and LIGGGHTS in.
 #include <cuda_runtime_api.h>
 
 #include <chrono>
@@ -84,22 +87,26 @@ double time_steps(pdsim::ParticleSolver& solver, const pdsim::KinematicsSource& 
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Seconds for `steps` CUDA steps after a warm-up (graphs; an unsettled bed's lattice collapse).
-double cuda_wall(const pdsim::Scene& scene, int steps, bool settled, int resort_every) {
+// Untimed steps before the timed ones: `warmup` where given (>= 0), else enough to reach the steady
+// launch sequence from a settled bed, or an unsettled bed's lattice collapse.
+int warmup_steps(int warmup, bool settled) { return warmup >= 0 ? warmup : settled ? 200 : 2000; }
+
+// Seconds for `steps` CUDA steps after `warmup` steps.
+double cuda_wall(const pdsim::Scene& scene, int steps, int warmup, int resort_every) {
   pdsim::SolverOptions o;
   o.backend = pdsim::Backend::kCuda;
   o.resort_every = resort_every;
   auto solver = pdsim::ParticleSolver::create(scene, o);
   const pdsim::PrescribedMotion motion(scene);
-  time_steps(*solver, motion, settled ? 200 : 2000);
+  time_steps(*solver, motion, warmup);
   return time_steps(*solver, motion, steps);
 }
 
 // Particle-steps per second of the CPU backend on the same scene (all host threads).
-double cpu_rate(const pdsim::Scene& scene, int n, int steps, bool settled) {
+double cpu_rate(const pdsim::Scene& scene, int n, int steps, int warmup) {
   auto host = pdsim::ParticleSolver::create(scene);
   const pdsim::PrescribedMotion motion(scene);
-  time_steps(*host, motion, settled ? 200 : 2000);
+  time_steps(*host, motion, warmup);
   return static_cast<double>(n) * steps / time_steps(*host, motion, steps);
 }
 
@@ -117,7 +124,7 @@ double model_bytes(const std::string& precision) {
 
 int main(int argc, char** argv) {
   std::vector<int> sizes{1000, 10000, 100000, 1000000};
-  int steps = 2000, settle_max = 100000, batch = 64, batch_n = 10000;
+  int steps = 2000, settle_max = 100000, batch = 64, batch_n = 10000, warmup = -1;
   std::string precision = "FLOAT";
   bool cpu = false;
   std::vector<int> lanes{0};  // threads per particle to try (PDSIM_CUDA_LANES); 0: the backend's choice
@@ -142,6 +149,13 @@ int main(int argc, char** argv) {
     else if (a == "--laws") laws = parse_words(v), ++i;
     else if (a == "--booking") bookings = parse_words(v), ++i;
     else if (a == "--resort") resorts = parse_list(v), ++i;
+    else if (a == "--warmup") {
+      warmup = std::atoi(v.c_str()), ++i;
+      if (warmup < 0 || v.find_first_not_of("0123456789") != std::string::npos || v.empty()) {
+        std::fprintf(stderr, "pdsim-bench-cuda: --warmup '%s': give the untimed steps as a whole number >= 0\n", v.c_str());
+        return 2;
+      }
+    }
     else { std::fprintf(stderr, "pdsim-bench-cuda: unknown flag %s\n", a.c_str()); return 2; }
   }
   for (int r : resorts)
@@ -156,6 +170,7 @@ int main(int argc, char** argv) {
   for (int n : sizes) {
     const pdsim::Scene scene = scene_for(n, precision, settle_max, pdsim::Backend::kCuda);
     const bool settled = n <= settle_max;
+    const int untimed = warmup_steps(warmup, settled);
     for (int lane_count : lanes) for (const std::string& path : paths) for (const std::string& law : laws)
     for (const std::string& booking : bookings) for (int resort : resorts) {
       if (path != "auto" && path != "graph") {
@@ -175,10 +190,10 @@ int main(int argc, char** argv) {
       setenv("PDSIM_CUDA_GENERIC_LAWS", law == "generic" ? "1" : "0", 1);
       if (lane_count > 0) setenv("PDSIM_CUDA_LANES", std::to_string(lane_count).c_str(), 1);
       else unsetenv("PDSIM_CUDA_LANES");
-      const double rate = static_cast<double>(n) * steps / cuda_wall(scene, steps, settled, resort);
+      const double rate = static_cast<double>(n) * steps / cuda_wall(scene, steps, untimed, resort);
       const bool compare = cpu && n <= 100000 && lane_count == lanes.front() && path == paths.front() &&
                            law == laws.front() && booking == bookings.front() && resort == resorts.front();
-      const double ratio = compare ? rate / cpu_rate(scene, n, std::max(50, steps / 20), settled) : 0;
+      const double ratio = compare ? rate / cpu_rate(scene, n, std::max(50, steps / 20), untimed) : 0;
       const double bytes = model_bytes(precision);
       std::printf("%9d %5s %6s %7s %7s %6s %8s %10.2f %14.4g %12.0f %9.1f%% %10.3g\n", n,
                   lane_count > 0 ? std::to_string(lane_count).c_str() : "auto", path.c_str(), law.c_str(), booking.c_str(),
@@ -202,7 +217,7 @@ int main(int argc, char** argv) {
     std::vector<const pdsim::KinematicsSource*> kin;
     for (const auto& m : motions) kin.push_back(&m);
     const double dt = pdsim::ParticleSolver::create(scenes[0])->dt();
-    b->advance(200 * dt, kin);
+    b->advance(warmup_steps(warmup, batch_n <= settle_max) * dt, kin);
     const auto t0 = Clock::now();
     b->advance(steps * dt, kin);
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -16,11 +16,15 @@
 set -euo pipefail
 out=${1:?usage: liggghts_bundle.sh OUT.tar.xz}
 command -v liggghts > /dev/null || { echo "liggghts_bundle: liggghts is not installed (apt-get install liggghts)" >&2; exit 2; }
-command -v orted > /dev/null || { echo "liggghts_bundle: orted is not installed (apt-get install openmpi-bin)" >&2; exit 2; }
+command -v orted > /dev/null && command -v mpirun > /dev/null \
+  || { echo "liggghts_bundle: orted or mpirun is not installed (apt-get install openmpi-bin)" >&2; exit 2; }
 list=$(mktemp)
 trap 'rm -f "$list" "$list.so"' EXIT
+# mpirun (for run_cpu_vs_liggghts.sh -p) is a chain of links through /etc/alternatives: each hop
+# travels, so the chain resolves there as here.
+links() { local p; p=$(command -v "$1"); while [ -L "$p" ]; do echo "$p"; p=$(cd "$(dirname "$p")" && realpath -s "$(readlink "$p")"); done; echo "$p"; }
 {
-  command -v liggghts; command -v orted
+  command -v liggghts; command -v orted; links mpirun
   find /usr/lib/x86_64-linux-gnu/openmpi /usr/lib/x86_64-linux-gnu/pmix2 /usr/lib/x86_64-linux-gnu/hwloc \
     /etc/openmpi /usr/share/openmpi /usr/share/pmix /usr/share/hwloc -type f 2>/dev/null || true
 } > "$list"

@@ -3,10 +3,13 @@
 # The numbers go into docs/PERFORMANCE.md with the machine named; this is not a test.
 #
 #   bench/run_cpu_vs_liggghts.sh [-o OUT] [-n "1000 10000 100000"] [-r REPEATS] [-b BENCH]
+#                                [-t THREADS] [-p RANKS]
 #
 # -b names a pdsim-bench-cpu built elsewhere (the GPU host: built here and carried, so no build
 # there spends its device time); without it the script builds one in build-bench. Beds already
-# in OUT/beds are used as they are.
+# in OUT/beds are used as they are. -t sets the threads of pdsim's second run (default 2). -p adds
+# LIGGGHTS on RANKS MPI processes (mpirun -np RANKS, one per hardware thread, LIGGGHTS' own domain split
+# `processors * * *`), the peer on a whole node, as a LIGGGHTS user would run it.
 #
 # Scene: scenarios/pmb-cylinder.pbtxt scaled to N (bench/pmb_cylinder_scaled.h): LSD k_n 1e5,
 # e 0.6, history-free COULOMB (gamma_t 2.0, mu 0.3), 15 Hz / 9 mm, dt = 1.6632569898374998e-06,
@@ -33,7 +36,7 @@
 #  4. LIGGGHTS (1 process) starts from exactly that state, with the fictitious acceleration at the
 #     same phase, and runs the same S steps; its "Loop time" line (set-up excluded) gives the
 #     rate. Both codes integrate the same grains, contacts and motion over the same window.
-#     Runs alternate (pdsim 1 thread, LIGGGHTS, pdsim 2 threads), REPEATS times (5 at N = 1e3,
+#     Runs alternate (pdsim 1 thread, LIGGGHTS, [LIGGGHTS on RANKS,] pdsim THREADS), REPEATS times (5 at N = 1e3,
 #     3 at 1e4, 1 at 1e5 unless -r), and the table keeps the best of each; OUT/runs.csv has all.
 #  5. Contacts: LIGGGHTS' compute contact/atom on the shared start state, on its own end state and
 #     on pdsim's end state (an extra pdsim run of W + S steps, N <= 1e4 only); neighbours: pairs
@@ -50,15 +53,28 @@ OUT="$BUILD/bench-cpu-vs-liggghts"
 SIZES="1000 10000 100000"
 REPEATS=""
 PREBUILT=""
-while getopts "o:n:r:b:h" opt; do
+THREADS=2
+RANKS=""
+while getopts "o:n:r:b:t:p:h" opt; do
   case "$opt" in
     o) OUT="$OPTARG" ;;
     n) SIZES="$OPTARG" ;;
     r) REPEATS="$OPTARG" ;;
     b) PREBUILT="$OPTARG" ;;
+    t) THREADS="$OPTARG" ;;
+    p) RANKS="$OPTARG" ;;
     *) sed -n '2,/^set -euo/p' "$0" | sed '$d'; exit 2 ;;
   esac
 done
+positive() { [[ "$2" =~ ^[1-9][0-9]*$ ]] || { echo "run_cpu_vs_liggghts: $1 '$2' is not a positive whole number ($3)" >&2; exit 2; }; }
+positive -t "$THREADS" "threads of pdsim's second run, e.g. -t 16"
+[ "$THREADS" -gt 1 ] || { echo "run_cpu_vs_liggghts: -t $THREADS: the second pdsim run needs 2 threads or more (the first has 1)" >&2; exit 2; }
+if [ -n "$RANKS" ]; then
+  positive -p "$RANKS" "MPI processes of LIGGGHTS' second run, e.g. -p 16"
+  command -v mpirun > /dev/null || { echo "run_cpu_vs_liggghts: -p $RANKS needs mpirun (Debian: apt-get install openmpi-bin)" >&2; exit 2; }
+  # Open MPI refuses root unless told; the bench hosts run as root.
+  [ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+fi
 command -v liggghts > /dev/null || { echo "liggghts is not on PATH (Debian: apt-get install liggghts)" >&2; exit 2; }
 
 # A CPU benchmark: no CUDA code to compile, even where nvcc is found (the GPU machine). Ninja
@@ -151,7 +167,7 @@ liggghts_stats() {
 import re, sys
 t = open(sys.argv[1]).read()
 rows = re.findall(r"^\s+(\d+)\s+(\S+)\s+(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$", t, re.M)
-loop = re.findall(r"Loop time of (\S+) on 1 procs for (\d+) steps with (\d+) atoms", t)
+loop = re.findall(r"Loop time of (\S+) on \d+ procs for (\d+) steps with (\d+) atoms", t)
 builds = re.findall(r"Neighbor list builds = (\d+)", t)
 n = int(rows[0][2])
 c = [float(r[3]) / n for r in rows]
@@ -162,9 +178,10 @@ EOF
 
 TABLE="$OUT/table.md"
 echo "n,window,steps,warmup,code,run,particle_steps_per_s,load1,other_cores_busy,wall_s" > "$OUT/runs.csv"
+codes="pdsim1 liggghts${RANKS:+ liggghtsmpi} pdsim$THREADS"
 {
-  echo "| N | window | S | pdsim 1 thread | pdsim 2 threads | LIGGGHTS 1 core | pdsim(1)/LIGGGHTS | contacts/ball start | LIGGGHTS end | pdsim end | neighbours/ball | wall contacts/ball | LIGGGHTS list builds |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| N | window | S | pdsim 1 thread | pdsim $THREADS threads | LIGGGHTS 1 core | pdsim(1)/LIGGGHTS |${RANKS:+ LIGGGHTS $RANKS procs | pdsim($THREADS)/LIGGGHTS($RANKS) |} contacts/ball start | LIGGGHTS end | pdsim end | neighbours/ball | wall contacts/ball | LIGGGHTS list builds |"
+  echo "|---|---|---|---|---|---|---|${RANKS:+---|---|}---|---|---|---|---|---|"
 } > "$TABLE"
 echo "# machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; $(uptime)"
 for n in $SIZES; do
@@ -172,18 +189,26 @@ for n in $SIZES; do
   reps="${REPEATS:-$(if [ "$n" -gt 10000 ]; then echo 1; elif [ "$n" -gt 1000 ]; then echo 3; else echo 5; fi)}"
   d="$OUT/n$n"; mkdir -p "$d"
   echo "== N = $n: settling (cached in $PDSIM_BENCH_BED_DIR)"
-  read -r l o w rc < <(OMP_NUM_THREADS=2 measure "$d/settle.log" "$BENCH" --particles "$n" --warmup 0 --steps 1 --tangential COULOMB)
+  read -r l o w rc < <(OMP_NUM_THREADS=$THREADS measure "$d/settle.log" "$BENCH" --particles "$n" --warmup 0 --steps 1 --tangential COULOMB)
   ok "$rc" "settling" "$d/settle.log"
   echo "   bed ready in $w s"
   for win in lifted pressed; do
     if [ "$win" = lifted ]; then phase=0; warm=4000; else phase=$PI; warm=1000; fi
     export PDSIM_BENCH_MOTION_PHASE="$phase"
     wd="$d/$win"; mkdir -p "$wd"
-    best1=0; best2=0; bestl=0
-    # pdsim 1 thread, LIGGGHTS, pdsim 2 threads, in turn, so that all three see the same machine
+    best1=0; best2=0; bestl=0; bestm=0
+    # pdsim 1 thread, LIGGGHTS (1 process, then RANKS), pdsim THREADS, in turn, so that all see
+    # the same machine
     for rep in $(seq "$reps"); do
-      for code in pdsim1 liggghts pdsim2; do
-        if [ "$code" = liggghts ]; then
+      for code in $codes; do
+        if [ "$code" = liggghtsmpi ]; then
+          [ "$rep" = 1 ] && sed 's/^processors .*/processors      * * */' "$wd/in.bench" > "$wd/in.bench-mpi"
+          read -r l o w rc < <(cd "$wd" && measure /dev/null mpirun -np "$RANKS" --use-hwthread-cpus --map-by hwthread --bind-to hwthread \
+            liggghts -in in.bench-mpi -log "log.bench-mpi-$rep" -echo none -screen none)
+          ok "$rc" "liggghts on $RANKS processes" "$wd/log.bench-mpi-$rep"
+          read -r r _ < <(liggghts_stats "$wd/log.bench-mpi-$rep")
+          bestm="$(python3 -c "print(max($bestm, $r))")"
+        elif [ "$code" = liggghts ]; then
           if [ "$rep" = 1 ]; then
             data="$wd/start/particles-$n.data"
             texp="$(head -1 "$data" | awk '{print $(NF-1)}')"
@@ -208,7 +233,7 @@ for n in $SIZES; do
     done
     pend="-"
     if [ "$n" -le 10000 ]; then  # pdsim's own end state, counted by LIGGGHTS (run 0)
-      OMP_NUM_THREADS=2 "$BENCH" --particles "$n" --warmup $((warm + s)) --steps 1 --tangential COULOMB \
+      OMP_NUM_THREADS=$THREADS "$BENCH" --particles "$n" --warmup $((warm + s)) --steps 1 --tangential COULOMB \
         --liggghts-dir "$wd/end" > "$wd/pdsim-end.log"
       edata="$wd/end/particles-$n.data"
       liggghts_deck "$n" "$edata" 0 0 0 "$wd/in.count-end"
@@ -217,7 +242,8 @@ for n in $SIZES; do
     fi
     ratio="$(python3 -c "print(f'{$best1 / $bestl:.2f}')")"
     fmt() { python3 -c "print(f'{$1:.3g}')"; }
-    echo "| $n | $win | $s | $(fmt "$best1") | $(fmt "$best2") | $(fmt "$bestl") | $ratio | $c0 | $c1 | $pend | $nb | $wc | $builds |" >> "$TABLE"
+    mpi=""; [ -n "$RANKS" ] && mpi=" $(fmt "$bestm") | $(python3 -c "print(f'{$best2 / $bestm:.2f}')") |"
+    echo "| $n | $win | $s | $(fmt "$best1") | $(fmt "$best2") | $(fmt "$bestl") | $ratio |$mpi $c0 | $c1 | $pend | $nb | $wc | $builds |" >> "$TABLE"
   done
 done
 unset PDSIM_BENCH_MOTION_PHASE
