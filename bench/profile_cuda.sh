@@ -29,7 +29,7 @@ launch = collections.defaultdict(dict)  # launch ID -> {"name", metric: value}
 for r in csv.DictReader(lines):
     # "void pdsim::cuda::(anonymous namespace)::forces_kernel<float>(...)": the last identifier
     # before the template arguments or the parameter list
-    full = r["Kernel Name"].replace("(anonymous namespace)", "anon")
+    full = r["Kernel Name"].replace("(anonymous namespace)", "anon").replace("<unnamed>", "anon")
     launch[r["ID"]]["name"] = re.split(r"[<(]", full)[0].split("::")[-1].replace("void ", "")
     launch[r["ID"]][r["Metric Name"]] = float(r["Metric Value"].replace(",", ""))
 time, dram, count = collections.Counter(), collections.Counter(), collections.Counter()
