@@ -12,10 +12,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <sstream>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "bench/bench_args.h"
 #include "bench/liggghts_export.h"
 #include "bench/pmb_cylinder_scaled.h"
 #include "dem/core/motion.h"
@@ -23,36 +24,50 @@
 
 namespace {
 
-std::vector<int> parse_list(const std::string& s) {
-  std::vector<int> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) out.push_back(std::atoi(item.c_str()));
-  return out;
+struct Flags {
+  std::vector<int> sizes{1000, 10000, 100000};
+  int steps = 2000, warmup = 2000;
+  std::string tangential = "COULOMB", liggghts_dir;
+  pdsim::SolverOptions options;
+};
+
+// The command line into *f; false (after saying which flag and value, and what to give) on bad input.
+bool parse_flags(int argc, char** argv, Flags* f) {
+  const char* me = "pdsim-bench-cpu";
+  static const std::set<std::string> valued = {"--particles", "--steps",        "--warmup",
+                                               "--tangential", "--liggghts-dir", "--resort"};
+  for (int i = 1; i < argc; i += 2) {
+    const std::string a = argv[i];
+    if (!valued.count(a)) { std::fprintf(stderr, "%s: unknown flag %s\n", me, a.c_str()); return false; }
+    if (i + 1 == argc) { std::fprintf(stderr, "%s: %s needs a value\n", me, a.c_str()); return false; }
+    const std::string v = argv[i + 1];
+    if (a == "--particles" && !pdsim::bench::parse_counts(me, a, v, 1, "each scene's particles", &f->sizes)) return false;
+    if (a == "--steps" && !pdsim::bench::parse_count(me, a, v, 1, "the timed steps", &f->steps)) return false;
+    if (a == "--warmup" && !pdsim::bench::parse_count(me, a, v, 0, "the untimed steps", &f->warmup)) return false;
+    if (a == "--resort" && !pdsim::bench::parse_count(me, a, v, 0, "the steps between re-sorts (0: the backend's own)",
+                                                      &f->options.resort_every))
+      return false;
+    if (a == "--liggghts-dir") f->liggghts_dir = v;
+    if (a == "--tangential") {
+      if (v != "COULOMB" && v != "MINDLIN") {
+        std::fprintf(stderr, "%s: --tangential '%s': give COULOMB or MINDLIN\n", me, v.c_str());
+        return false;
+      }
+      f->tangential = v;
+    }
+  }
+  return true;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<int> sizes{1000, 10000, 100000};
-  int steps = 2000, warmup = 2000;
-  std::string tangential = "COULOMB", liggghts_dir;
-  pdsim::SolverOptions options;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--particles") sizes = parse_list(v);
-    else if (a == "--steps") steps = std::atoi(v.c_str());
-    else if (a == "--warmup") warmup = std::atoi(v.c_str());
-    else if (a == "--tangential") tangential = v;
-    else if (a == "--liggghts-dir") liggghts_dir = v;
-    else if (a == "--resort") options.resort_every = std::atoi(v.c_str());
-    else { std::fprintf(stderr, "pdsim-bench-cpu: unknown flag %s\n", a.c_str()); return 2; }
-  }
-  if (options.resort_every < 0) {
-    std::fprintf(stderr, "pdsim-bench-cpu: --resort %d: give 0 (the backend's own) or a positive number of steps\n",
-                 options.resort_every);
-    return 2;
-  }
+  Flags flags;
+  if (!parse_flags(argc, argv, &flags)) return 2;
+  const std::vector<int>& sizes = flags.sizes;
+  const int steps = flags.steps, warmup = flags.warmup;
+  const std::string &tangential = flags.tangential, &liggghts_dir = flags.liggghts_dir;
+  const pdsim::SolverOptions& options = flags.options;
   std::printf("# pdsim CPU backend, PMB cylinder scaled, LSD + %s, %d threads, re-sorted every %llu steps\n",
               tangential.c_str(), omp_get_max_threads(),
               static_cast<unsigned long long>(pdsim::resort_interval(options, pdsim::Backend::kCpu)));

@@ -22,10 +22,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "bench/bench_args.h"
 #include "bench/pmb_cylinder_scaled.h"
 #include "dem/core/motion.h"
 #include "dem/core/solver.h"
@@ -42,10 +44,17 @@ std::vector<std::string> parse_words(const std::string& s) {
   return out;
 }
 
-std::vector<int> parse_list(const std::string& s) {
-  std::vector<int> out;
-  for (const std::string& item : parse_words(s)) out.push_back(std::atoi(item.c_str()));
-  return out;
+// --batch SCENESxPARTICLES (0x0: no batch).
+bool parse_batch(const std::string& v, int* scenes, int* particles) {
+  const size_t x = v.find('x');
+  if (x == std::string::npos) {
+    std::fprintf(stderr, "pdsim-bench-cuda: --batch '%s': give SCENESxPARTICLES, e.g. 64x10000 (0x0: no batch)\n", v.c_str());
+    return false;
+  }
+  const std::string label = "--batch (in '" + v + "')";
+  return pdsim::bench::parse_count("pdsim-bench-cuda", label, v.substr(0, x), 0, "the batch's scenes", scenes) &&
+         pdsim::bench::parse_count("pdsim-bench-cuda", label, v.substr(x + 1), 0, "each batch scene's particles",
+                                   particles);
 }
 
 // Device-to-device copy bandwidth, GB/s (read + write counted), best of 10 copies of 1 GiB.
@@ -136,30 +145,37 @@ int main(int argc, char** argv) {
   // block books it (PDSIM_CUDA_BOOK_ASIDE=0)
   std::vector<std::string> bookings{"aside"};
   std::vector<int> resorts{0};  // steps between re-sorts; 0: the backend's own
+  const char* me = "pdsim-bench-cuda";
+  using pdsim::bench::parse_count;
+  using pdsim::bench::parse_counts;
   for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i], v = i + 1 < argc ? argv[i + 1] : "";
-    if (a == "--particles") sizes = parse_list(v), ++i;
-    else if (a == "--steps") steps = std::atoi(v.c_str()), ++i;
-    else if (a == "--precision") precision = v, ++i;
-    else if (a == "--settle-max") settle_max = std::atoi(v.c_str()), ++i;
-    else if (a == "--batch") std::sscanf(v.c_str(), "%dx%d", &batch, &batch_n), ++i;
-    else if (a == "--cpu") cpu = true;
-    else if (a == "--lanes") lanes = parse_list(v), ++i;
-    else if (a == "--paths") paths = parse_words(v), ++i;
-    else if (a == "--laws") laws = parse_words(v), ++i;
-    else if (a == "--booking") bookings = parse_words(v), ++i;
-    else if (a == "--resort") resorts = parse_list(v), ++i;
-    else if (a == "--warmup") {
-      warmup = std::atoi(v.c_str()), ++i;
-      if (warmup < 0 || v.find_first_not_of("0123456789") != std::string::npos || v.empty()) {
-        std::fprintf(stderr, "pdsim-bench-cuda: --warmup '%s': give the untimed steps as a whole number >= 0\n", v.c_str());
+    const std::string a = argv[i];
+    if (a == "--cpu") { cpu = true; continue; }
+    static const std::set<std::string> valued = {"--particles", "--steps", "--precision", "--settle-max", "--batch",
+                                                 "--lanes", "--paths", "--laws", "--booking", "--resort", "--warmup"};
+    if (!valued.count(a)) { std::fprintf(stderr, "%s: unknown flag %s\n", me, a.c_str()); return 2; }
+    if (i + 1 == argc) { std::fprintf(stderr, "%s: %s needs a value\n", me, a.c_str()); return 2; }
+    const std::string v = argv[++i];
+    bool ok = true;
+    if (a == "--particles") ok = parse_counts(me, a, v, 1, "each scene's particles", &sizes);
+    else if (a == "--steps") ok = parse_count(me, a, v, 1, "the timed steps", &steps);
+    else if (a == "--precision") {
+      precision = v;
+      if (v != "FLOAT" && v != "DOUBLE") {
+        std::fprintf(stderr, "%s: --precision '%s': give FLOAT or DOUBLE\n", me, v.c_str());
         return 2;
       }
     }
-    else { std::fprintf(stderr, "pdsim-bench-cuda: unknown flag %s\n", a.c_str()); return 2; }
+    else if (a == "--settle-max") ok = parse_count(me, a, v, 0, "the largest N to settle", &settle_max);
+    else if (a == "--batch") ok = parse_batch(v, &batch, &batch_n);
+    else if (a == "--lanes") ok = parse_counts(me, a, v, 0, "threads per particle (0: the backend's choice)", &lanes);
+    else if (a == "--paths") paths = parse_words(v);
+    else if (a == "--laws") laws = parse_words(v);
+    else if (a == "--booking") bookings = parse_words(v);
+    else if (a == "--resort") ok = parse_counts(me, a, v, 0, "the steps between re-sorts (0: the backend's own)", &resorts);
+    else if (a == "--warmup") ok = parse_count(me, a, v, 0, "the untimed steps", &warmup);
+    if (!ok) return 2;
   }
-  for (int r : resorts)
-    if (r < 0) { std::fprintf(stderr, "pdsim-bench-cuda: --resort %d: each is 0 (the backend's own) or a positive number of steps\n", r); return 2; }
   std::string card;
   if (!pdsim::cuda_device_present(&card)) { std::fprintf(stderr, "pdsim-bench-cuda: %s\n", card.c_str()); return 2; }
   const double bw = copy_bandwidth();

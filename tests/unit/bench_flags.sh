@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # The bench tools refuse a bad flag value with the flag, the value and what to give, and exit 2
 # (before any build, run or install check).
-#   bench_flags.sh SOURCE_DIR [PDSIM_BENCH_CUDA]
+#   bench_flags.sh SOURCE_DIR PDSIM_BENCH_CPU [PDSIM_BENCH_CUDA]
 set -uo pipefail
-src=${1:?usage: bench_flags.sh SOURCE_DIR [PDSIM_BENCH_CUDA]}
+usage="usage: bench_flags.sh SOURCE_DIR PDSIM_BENCH_CPU [PDSIM_BENCH_CUDA]"
+src=${1:?$usage}
+cpu=${2:?$usage}
+cuda=${3:-}
 fails=0
 expect() {  # MESSAGE CMD...: CMD exits 2 and its stderr holds MESSAGE
   local want=$1; shift
@@ -19,9 +22,25 @@ lig=$src/bench/run_cpu_vs_liggghts.sh
 expect "-t 'two' is not a positive whole number (threads of pdsim's second run, e.g. -t 16)" bash "$lig" -t two
 expect "-t 1: the second pdsim run needs 2 threads or more" bash "$lig" -t 1
 expect "-p '0' is not a positive whole number (MPI processes of LIGGGHTS' second run, e.g. -p 16)" bash "$lig" -p 0
-if [ -n "${2:-}" ]; then
-  expect "--warmup '-5': give the untimed steps as a whole number >= 0" "$2" --warmup -5
-  expect "--warmup '4k': give the untimed steps as a whole number >= 0" "$2" --warmup 4k
+expect "pdsim-bench-cpu: --steps 'x': give the timed steps as a whole number >= 1" "$cpu" --steps x
+expect "pdsim-bench-cpu: --steps '0': give the timed steps as a whole number >= 1" "$cpu" --steps 0
+expect "pdsim-bench-cpu: --particles (in '1000,,10') '': give each scene's particles as a whole number >= 1" \
+  "$cpu" --particles 1000,,10
+expect "pdsim-bench-cpu: --resort '-1': give the steps between re-sorts (0: the backend's own) as a whole number >= 0" \
+  "$cpu" --resort -1
+expect "pdsim-bench-cpu: --tangential 'HERTZ': give COULOMB or MINDLIN" "$cpu" --tangential HERTZ
+expect "pdsim-bench-cpu: --warmup needs a value" "$cpu" --warmup
+expect "pdsim-bench-cpu: unknown flag --thread" "$cpu" --thread 4
+if [ -n "$cuda" ]; then
+  expect "pdsim-bench-cuda: --warmup '-5': give the untimed steps as a whole number >= 0" "$cuda" --warmup -5
+  expect "pdsim-bench-cuda: --warmup '4k': give the untimed steps as a whole number >= 0" "$cuda" --warmup 4k
+  expect "pdsim-bench-cuda: --batch '64': give SCENESxPARTICLES, e.g. 64x10000 (0x0: no batch)" "$cuda" --batch 64
+  expect "pdsim-bench-cuda: --batch (in '64xk') 'k': give each batch scene's particles as a whole number >= 0" \
+    "$cuda" --batch 64xk
+  expect "pdsim-bench-cuda: --precision 'HALF': give FLOAT or DOUBLE" "$cuda" --precision HALF
+  expect "pdsim-bench-cuda: --lanes (in '2,x') 'x': give threads per particle (0: the backend's choice) as a whole number >= 0" \
+    "$cuda" --lanes 2,x
+  expect "pdsim-bench-cuda: unknown flag --bogus" "$cuda" --bogus
 else
   echo "pdsim-bench-cuda not built (no CUDA toolkit): its --warmup check is not run"
 fi

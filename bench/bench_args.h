@@ -1,0 +1,50 @@
+// Whole-number flag values of the bench programs. atoi would read "4k" as 4 and "x" as 0, and a
+// bench would then time something else than asked; a value that is not a whole number in range
+// is refused instead, with the program, the flag, the value and what to give (exit 2 by the
+// caller).
+#pragma once
+
+#include <cerrno>
+#include <climits>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace pdsim::bench {
+
+// `value` of `flag` as a whole number >= `least` into *out; false (after saying why on stderr)
+// otherwise. `what` names what the number is, for the message.
+inline bool parse_count(const char* program, const std::string& flag, const std::string& value, int least,
+                        const char* what, int* out) {
+  errno = 0;
+  char* end = nullptr;
+  const long v = value.empty() ? 0 : std::strtol(value.c_str(), &end, 10);
+  if (value.empty() || *end != '\0' || errno == ERANGE || v < least || v > INT_MAX) {
+    std::fprintf(stderr, "%s: %s '%s': give %s as a whole number >= %d\n", program, flag.c_str(), value.c_str(),
+                 what, least);
+    return false;
+  }
+  *out = static_cast<int>(v);
+  return true;
+}
+
+// A comma-separated list of such numbers (--particles 1000,10000), each >= `least`.
+inline bool parse_counts(const char* program, const std::string& flag, const std::string& value, int least,
+                         const char* what, std::vector<int>* out) {
+  std::vector<int> list;
+  std::stringstream in(value);
+  std::string item;
+  const std::string label = flag + " (in '" + value + "')";
+  while (std::getline(in, item, ',')) {
+    int v = 0;
+    if (!parse_count(program, label, item, least, what, &v)) return false;
+    list.push_back(v);
+  }
+  if (list.empty()) return parse_count(program, flag, value, least, what, &list.emplace_back());
+  *out = list;
+  return true;
+}
+
+}  // namespace pdsim::bench
