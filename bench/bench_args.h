@@ -8,7 +8,6 @@
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -34,15 +33,15 @@ inline bool parse_count(const char* program, const std::string& flag, const std:
 inline bool parse_counts(const char* program, const std::string& flag, const std::string& value, int least,
                          const char* what, std::vector<int>* out) {
   std::vector<int> list;
-  std::stringstream in(value);
-  std::string item;
   const std::string label = flag + " (in '" + value + "')";
-  while (std::getline(in, item, ',')) {
+  for (size_t from = 0;; ) {  // every item, an empty one too ("1000,,10", "1000,")
+    const size_t comma = value.find(',', from);
     int v = 0;
-    if (!parse_count(program, label, item, least, what, &v)) return false;
+    if (!parse_count(program, label, value.substr(from, comma - from), least, what, &v)) return false;
     list.push_back(v);
+    if (comma == std::string::npos) break;
+    from = comma + 1;
   }
-  if (list.empty()) return parse_count(program, flag, value, least, what, &list.emplace_back());
   *out = list;
   return true;
 }

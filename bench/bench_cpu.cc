@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <exception>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -61,7 +62,7 @@ bool parse_flags(int argc, char** argv, Flags* f) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run_bench(int argc, char** argv) {
   Flags flags;
   if (!parse_flags(argc, argv, &flags)) return 2;
   const std::vector<int>& sizes = flags.sizes;
@@ -94,4 +95,15 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   return 0;
+}
+
+// A scene the flags asked for that cannot be built (e.g. --particles 10: the scaled cavity holds
+// none) is bad input too: its message and exit 2, not an abort.
+int main(int argc, char** argv) {
+  try {
+    return run_bench(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pdsim-bench-cpu: %s\n", e.what());
+    return 2;
+  }
 }

@@ -20,6 +20,7 @@
 #include <cuda_runtime_api.h>
 
 #include <chrono>
+#include <exception>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
@@ -131,7 +132,7 @@ double model_bytes(const std::string& precision) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run_bench(int argc, char** argv) {
   std::vector<int> sizes{1000, 10000, 100000, 1000000};
   int steps = 2000, settle_max = 100000, batch = 64, batch_n = 10000, warmup = -1;
   std::string precision = "FLOAT";
@@ -241,4 +242,15 @@ int main(int argc, char** argv) {
                 1e6 * wall / steps, static_cast<double>(batch) * batch_n * steps / wall);
   }
   return 0;
+}
+
+// A scene the flags asked for that cannot be built (e.g. --particles 10: the scaled cavity holds
+// none) is bad input too: its message and exit 2, not an abort.
+int main(int argc, char** argv) {
+  try {
+    return run_bench(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pdsim-bench-cuda: %s\n", e.what());
+    return 2;
+  }
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The bench tools refuse a bad flag value with the flag, the value and what to give, and exit 2
-# (before any build, run or install check).
+# (before any build, run or install check); a scene they cannot build is refused the same way.
 #   bench_flags.sh SOURCE_DIR PDSIM_BENCH_CPU [PDSIM_BENCH_CUDA]
 set -uo pipefail
 usage="usage: bench_flags.sh SOURCE_DIR PDSIM_BENCH_CPU [PDSIM_BENCH_CUDA]"
@@ -31,6 +31,7 @@ expect "pdsim-bench-cpu: --resort '-1': give the steps between re-sorts (0: the 
 expect "pdsim-bench-cpu: --tangential 'HERTZ': give COULOMB or MINDLIN" "$cpu" --tangential HERTZ
 expect "pdsim-bench-cpu: --warmup needs a value" "$cpu" --warmup
 expect "pdsim-bench-cpu: unknown flag --thread" "$cpu" --thread 4
+expect "pdsim-bench-cpu: field \`particles[0].count\`: only 0 of 10 particles fit in cavity" "$cpu" --particles 10 --steps 1 --warmup 0
 if [ -n "$cuda" ]; then
   expect "pdsim-bench-cuda: --warmup '-5': give the untimed steps as a whole number >= 0" "$cuda" --warmup -5
   expect "pdsim-bench-cuda: --warmup '4k': give the untimed steps as a whole number >= 0" "$cuda" --warmup 4k
