@@ -8,6 +8,7 @@
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,18 @@ inline bool parse_counts(const char* program, const std::string& flag, const std
   }
   *out = list;
   return true;
+}
+
+// main's body: `run`, with an exception it throws (a scene the flags asked for that cannot be
+// built, e.g. --particles 10: the scaled cavity holds none) turned into its message and exit 2,
+// as for any bad input, not an abort.
+inline int run_guarded(const char* program, int (*run)(int, char**), int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return 2;
+  }
 }
 
 }  // namespace pdsim::bench

@@ -20,7 +20,6 @@
 #include <cuda_runtime_api.h>
 
 #include <chrono>
-#include <exception>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
@@ -244,13 +243,4 @@ int run_bench(int argc, char** argv) {
   return 0;
 }
 
-// A scene the flags asked for that cannot be built (e.g. --particles 10: the scaled cavity holds
-// none) is bad input too: its message and exit 2, not an abort.
-int main(int argc, char** argv) {
-  try {
-    return run_bench(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "pdsim-bench-cuda: %s\n", e.what());
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return pdsim::bench::run_guarded("pdsim-bench-cuda", run_bench, argc, argv); }
