@@ -24,7 +24,7 @@ add_library(pdsim_structural_models STATIC
   mbdyn/mbdyn_structure.cc
   mbdyn/mbdyn_validate.cc)
 target_link_libraries(pdsim_structural_models PRIVATE spdlog::spdlog)  # mbdyn: start/stop messages
-target_link_libraries(pdsim_structural_models PUBLIC pdsim_adapter_sdk PRIVATE pdsim_warnings)
+target_link_libraries(pdsim_structural_models PUBLIC pdsim_adapter_sdk PRIVATE pdsim_process pdsim_warnings)
 
 add_library(pdsim_builtin_models INTERFACE)
 target_link_libraries(pdsim_builtin_models INTERFACE

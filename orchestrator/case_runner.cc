@@ -14,6 +14,7 @@
 #include "cosim/await.h"
 #include "cosim/checkpoint_io.h"
 #include "cosim/service_args.h"
+#include "process/spawn.h"
 
 namespace pdsim::orchestrator {
 namespace {
@@ -342,7 +343,7 @@ void CaseRunner::watch() {
   for (const wire::ServiceStatus& s : statuses_.take()) last_status_[s.header().sender()] = s;
   throw_if_failed("");
   if (std::optional<Child> dead = children_.reap()) {
-    std::string why = dead->service + " (pid " + std::to_string(dead->pid) + ") " + describe_exit(dead->status);
+    std::string why = dead->service + " (pid " + std::to_string(dead->pid) + ") " + process::describe_exit(dead->status);
     const auto it = last_status_.find(dead->service);
     if (it != last_status_.end()) why += "; its last reported coupling step: " + std::to_string(it->second.header().step());
     // A service that fails says why (FAILED) just before it exits, and that status can land a

@@ -1,11 +1,8 @@
 #include "children.h"
 
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <set>
@@ -13,15 +10,9 @@
 #include <thread>
 
 #include "cosim/service_args.h"
+#include "process/spawn.h"
 
 namespace pdsim::orchestrator {
-
-std::string describe_exit(int status) {
-  if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status))
-    return "was killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
-  return "stopped (status " + std::to_string(status) + ")";
-}
 
 Children::~Children() { stop(std::chrono::milliseconds(0)); }
 
@@ -46,8 +37,7 @@ void mark_ended(const std::string& service) {
   if (it != g_running.end()) g_running.erase(it);
 }
 
-// This process's environment with `env` set on top, as execve takes it. Built before fork: a
-// child of a threaded process may call only async-signal-safe functions (no setenv) before exec.
+// This process's environment with `env` set on top, as execve takes it.
 std::vector<std::string> child_environment(const std::vector<std::pair<std::string, std::string>>& env) {
   std::vector<std::string> out;
   for (char** e = environ; *e; ++e) {
@@ -60,13 +50,6 @@ std::vector<std::string> child_environment(const std::vector<std::pair<std::stri
   return out;
 }
 
-std::vector<char*> pointers(std::vector<std::string>& strings) {
-  std::vector<char*> out;
-  for (std::string& s : strings) out.push_back(s.data());
-  out.push_back(nullptr);
-  return out;
-}
-
 }  // namespace
 
 bool child_running(const std::string& service) {
@@ -76,23 +59,24 @@ bool child_running(const std::string& service) {
 
 const Child& Children::start(const std::string& service, const std::string& program,
                              const std::vector<std::string>& args,
-                             const std::vector<std::pair<std::string, std::string>>& env) {
+                             const std::vector<std::pair<std::string, std::string>>& env,
+                             const std::vector<int>& pass_fds) {
   if (access(program.c_str(), X_OK) != 0)
     throw std::runtime_error("cannot start " + service + ": `" + program +
                              "` is not an executable (build it, or install it next to pdsim)");
-  std::vector<std::string> argv_storage{program};
-  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
-  const std::vector<char*> argv = pointers(argv_storage);
+  std::vector<std::string> argv{program};
+  argv.insert(argv.end(), args.begin(), args.end());
   // The child trusts a lapsed lease of a peer only once this process is gone (peer_check.h).
   auto with_parent = env;
   with_parent.emplace_back(cosim::kOrchestratorPidVariable, std::to_string(getpid()));
-  std::vector<std::string> env_storage = child_environment(with_parent);
-  const std::vector<char*> envp = pointers(env_storage);
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("cannot start " + service + ": fork: " + std::strerror(errno));
-  if (pid == 0) {
-    execve(program.c_str(), argv.data(), envp.data());
-    _exit(127);  // exec failed; the parent reports the exit status
+  process::SpawnOptions options;
+  options.environment = child_environment(with_parent);
+  options.pass_fds = pass_fds;
+  pid_t pid = -1;
+  try {
+    pid = process::spawn(argv, options);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(service + ": " + e.what());
   }
   children_.push_back({service, pid, false, 0});
   mark_running(service);
@@ -102,10 +86,9 @@ const Child& Children::start(const std::string& service, const std::string& prog
 std::optional<Child> Children::reap() {
   for (Child& c : children_) {
     if (c.exited) continue;
-    int status = 0;
-    if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
+    if (const std::optional<int> status = process::poll_exit(c.pid)) {
       c.exited = true;
-      c.status = status;
+      c.status = *status;
       mark_ended(c.service);
       return c;
     }

@@ -24,19 +24,17 @@ struct Child {
 // writers' lapsed lease is then load, not death (a death is seen by waitpid in reap()).
 bool child_running(const std::string& service);
 
-// "exited with status 1", "was killed by signal 9 (Killed)".
-std::string describe_exit(int status);
-
 class Children {
  public:
   ~Children();  // stops whatever still runs
   // The directory of the running executable (where the service binaries are built/installed).
   static std::string executable_dir();
   // Starts `program` (a path) with `args` and this process's environment, `env` (NAME, value)
-  // set on top (device placement: CUDA_VISIBLE_DEVICES); throws std::runtime_error if it
-  // cannot be started.
+  // set on top (device placement: CUDA_VISIBLE_DEVICES); `pass_fds` are inherited (the run's
+  // secret), no other descriptor above 2 is. Throws std::runtime_error if it cannot be started.
   const Child& start(const std::string& service, const std::string& program, const std::vector<std::string>& args,
-                     const std::vector<std::pair<std::string, std::string>>& env = {});
+                     const std::vector<std::pair<std::string, std::string>>& env = {},
+                     const std::vector<int>& pass_fds = {});
   // The first child that exited since the last call (without blocking), if any.
   std::optional<Child> reap();
   // Waits up to `grace` for every child to exit by itself, then SIGTERM (+SIGCONT for a

@@ -34,7 +34,7 @@ class MbdynProcess {
   std::string where_to_look() const;
 
  private:
-  bool reap(bool block);
+  bool reap();  // true once exited (status_ set)
 
   std::string exe_, log_, stdout_;
   pid_t pid_ = -1;

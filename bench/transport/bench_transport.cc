@@ -2,8 +2,6 @@
 //   1. encoding: protobuf serialise + parse of a 1-body Kinematics and Wrench, ns per message;
 //   2. round trip: the structure side writes Kinematics(k), a second process (this program with
 //      --responder) answers Wrench(k); median and 99th percentile over N exchanges.
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,9 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include "process/spawn.h"
 #include "transport/transport.h"
-
-extern char** environ;
 
 namespace pdsim::transport {
 namespace {
@@ -95,15 +92,11 @@ double percentile(std::vector<double> values, double fraction) {
 }
 
 pid_t spawn_responder(const std::string& run_id, uint64_t last_step, long spin_us) {
-  std::vector<std::string> args{"/proc/self/exe", "--responder", run_id, std::to_string(last_step),
-                                std::to_string(spin_us)};
-  std::vector<char*> argv;
-  for (std::string& arg : args) argv.push_back(arg.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
-    throw TransportError("cannot start the responder process");
-  return pid;
+  try {
+    return process::spawn({"/proc/self/exe", "--responder", run_id, std::to_string(last_step), std::to_string(spin_us)});
+  } catch (const std::exception& e) {
+    throw TransportError(std::string("cannot start the responder process: ") + e.what());
+  }
 }
 
 // The structure side: returns the round-trip times of the measured exchanges, in us.
@@ -128,7 +121,7 @@ std::vector<double> round_trips(int warmup, int exchanges, long spin_us) {
     const std::chrono::duration<double, std::micro> elapsed = Clock::now() - start;
     if (step > static_cast<uint64_t>(warmup)) times.push_back(elapsed.count());
   }
-  ::waitpid(responder, nullptr, 0);
+  if (!process::wait_exit(responder, kTimeout)) process::stop(responder, std::chrono::milliseconds(0));
   return times;
 }
 

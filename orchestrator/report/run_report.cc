@@ -1,6 +1,7 @@
 #include "report/run_report.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -9,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "process/spawn.h"
 
 namespace pdsim::orchestrator {
 namespace {
@@ -105,6 +108,27 @@ std::vector<std::string> write_damping_series(const CasesSummary& run, const std
   return series;
 }
 
+// A gnuplot string literal: single quotes (no backquote substitution or escapes inside), a
+// quote doubled as gnuplot reads it, a line break (which would end the command) as a space.
+std::string gnuplot_quoted(const std::string& text) {
+  std::string out = "'";
+  for (const char ch : text) {
+    if (ch == '\'') out += "''";
+    else if (ch == '\n' || ch == '\r') out += ' ';
+    else out += ch;
+  }
+  return out + "'";
+}
+
+// True when some case identified a damping ratio (by energy, half-power or the SDOF fit).
+bool any_damping_ratio(const CasesSummary& run) {
+  for (const ScenarioSummary& c : run.cases()) {
+    const Identification& id = c.identification();
+    if (id.energy_damping_ratio() > 0 || id.half_power_damping_ratio() > 0 || id.fit_damping_ratio() > 0) return true;
+  }
+  return false;
+}
+
 // damping.png's plot: per study value, zeta from energy, and half-power and fit where the run
 // identified any (a single-frequency run has none; absent values are not drawn as zeros).
 std::string damping_plot(const CasesSummary& run, const std::string& file, const std::vector<std::string>& series) {
@@ -115,11 +139,10 @@ std::string damping_plot(const CasesSummary& run, const std::string& file, const
   }
   std::string clauses;
   const auto add = [&](size_t i, int column, const std::string& what) {
-    std::string name = series[i];
-    for (char& ch : name) ch = ch == '\'' ? ' ' : ch;
-    clauses += std::string(clauses.empty() ? "plot '" + file + "'" : ", ''") + " index " + std::to_string(i) +
+    const std::string& name = series[i];
+    clauses += std::string(clauses.empty() ? "plot " + gnuplot_quoted(file) : ", ''") + " index " + std::to_string(i) +
                " using 1:($" + std::to_string(column) + " > 0 ? $" + std::to_string(column) +
-               " : 1/0) with linespoints title '" + what + (name.empty() ? "" : ", " + name) + "'";
+               " : 1/0) with linespoints title " + gnuplot_quoted(what + (name.empty() ? "" : ", " + name));
   };
   for (size_t i = 0; i < series.size(); ++i) {
     add(i, 2, "energy (at the peak)");
@@ -132,48 +155,64 @@ std::string damping_plot(const CasesSummary& run, const std::string& file, const
 // "plot 'file' index 0 using U title 'case 0', '' index 1 ...": one clause per case.
 std::string per_case(const CasesSummary& run, const std::string& file, const std::string& using_style) {
   std::string clauses;
-  for (int i = 0; i < run.cases_size(); ++i) {
-    std::string label = run.cases(i).case_label();
-    for (char& ch : label) ch = ch == '\'' ? ' ' : ch;
-    clauses += std::string(i ? ", " : "plot ") + (i ? "''" : "'" + file + "'") + " index " + std::to_string(i) + " using " +
-               using_style + " title '" + label + "'";
-  }
+  for (int i = 0; i < run.cases_size(); ++i)
+    clauses += std::string(i ? ", " : "plot ") + (i ? "''" : gnuplot_quoted(file)) + " index " + std::to_string(i) +
+               " using " + using_style + " title " + gnuplot_quoted(run.cases(i).case_label());
   return clauses + "\n";
 }
 
-std::string plot_script(const CasesSummary& run, const std::string& dir, bool several,
-                        const std::vector<std::string>& series) {
+// The plots' script. gnuplot runs in the results directory: every file name in it is one of
+// pdsim's own relative names, so no part of the directory's name is ever read as gnuplot code.
+std::string plot_script(const CasesSummary& run, bool several, const std::vector<std::string>& series) {
   std::ostringstream g;
-  const std::string d = dir + "/plots/";
   g << "set terminal pngcairo size 1000,700 noenhanced\nset grid\nset key outside right\n";
-  g << "set output '" << dir << "/frf.png'\nset multiplot layout 2,1 title 'FRF at controlled amplitude'\n"
-    << "set ylabel '|H| (response / excitation)'\n" << per_case(run, d + "points.dat", "1:2 with linespoints")
-    << "set xlabel 'frequency (Hz)'\nset ylabel 'phase (deg)'\n" << per_case(run, d + "points.dat", "1:3 with linespoints")
+  g << "set output 'frf.png'\nset multiplot layout 2,1 title 'FRF at controlled amplitude'\n"
+    << "set ylabel '|H| (response / excitation)'\n" << per_case(run, "plots/points.dat", "1:2 with linespoints")
+    << "set xlabel 'frequency (Hz)'\nset ylabel 'phase (deg)'\n" << per_case(run, "plots/points.dat", "1:3 with linespoints")
     << "unset multiplot\nunset xlabel\n";
-  g << "set output '" << dir << "/control.png'\nset multiplot layout 2,1 title 'amplitude control, window by window'\n"
-    << "set ylabel 'RMS / target'\n" << per_case(run, d + "control.dat", "1:2 with lines")
-    << "set xlabel 'window'\nset ylabel 'excitation amplitude'\n" << per_case(run, d + "control.dat", "1:3 with lines")
+  g << "set output 'control.png'\nset multiplot layout 2,1 title 'amplitude control, window by window'\n"
+    << "set ylabel 'RMS / target'\n" << per_case(run, "plots/control.dat", "1:2 with lines")
+    << "set xlabel 'window'\nset ylabel 'excitation amplitude'\n" << per_case(run, "plots/control.dat", "1:3 with lines")
     << "unset multiplot\nunset xlabel\n";
-  g << "set output '" << dir << "/damping.png'\nset title 'damping ratio against level'\nset xlabel '"
-    << (several ? "level (or case)" : "case") << "'\nset ylabel 'damping ratio'\n"
-    << damping_plot(run, d + "damping.dat", series);
-  g << "set output '" << dir << "/energy.png'\nset title 'energy dissipated per cycle in the damper, by mechanism (at the peak)'\n"
+  if (any_damping_ratio(run))
+    g << "set output 'damping.png'\nset title 'damping ratio against level'\nset xlabel '"
+      << (several ? "level (or case)" : "case") << "'\nset ylabel 'damping ratio'\n"
+      << damping_plot(run, "plots/damping.dat", series);
+  g << "set output 'energy.png'\nset title 'energy dissipated per cycle in the damper, by mechanism (at the peak)'\n"
     << "set ylabel 'J per cycle'\nset style data histograms\nset style histogram rowstacked\nset style fill solid 0.8\n"
-    << "set xtics rotate by -30\nplot '" << d << "levels.dat' using 3:xtic(2) title 'normal damping', '' using 4 "
+    << "set xtics rotate by -30\nplot 'plots/levels.dat' using 3:xtic(2) title 'normal damping', '' using 4 "
     << "title 'tangential damping', '' using 5 title 'sliding friction', '' using 6 title 'rolling'\n";
   return g.str();
 }
 
-// Runs gnuplot; "" on success, else why the plots are missing.
+constexpr const char* kPlots[] = {"frf.png", "control.png", "damping.png", "energy.png"};
+
+// Runs gnuplot (found on PATH, started without a shell, in `dir`); "" on success, else why the
+// plots are missing. A plot gnuplot could not finish is removed rather than left empty, and so
+// is an earlier run's damping.png when this run has no damping ratio to draw.
 std::string make_plots(const CasesSummary& run, const std::string& dir, bool several) {
-  const std::string script = dir + "/plots/report.gp";
   const std::vector<std::string> series = write_damping_series(run, dir + "/plots/damping.dat");
-  open(script) << plot_script(run, dir, several, series);
+  open(dir + "/plots/report.gp") << plot_script(run, several, series);
+  std::error_code ec;
+  for (const char* png : kPlots) fs::remove(fs::path(dir) / png, ec);
+  const std::string gnuplot = process::find_program("gnuplot");
+  if (gnuplot.empty()) return "gnuplot is not installed (apt-get install gnuplot-nox)";
   const std::string log = dir + "/plots/gnuplot.log";
-  const std::string cmd = "gnuplot '" + script + "' > '" + log + "' 2>&1";
-  if (std::system(cmd.c_str()) != 0)
-    return "gnuplot failed or is not installed (apt-get install gnuplot-nox); see " + log;
-  return "";
+  std::string failure;
+  try {
+    const process::UniqueFd out = process::open_output_file(log);
+    process::SpawnOptions options;
+    options.work_dir = dir;
+    options.stdin_null = true;
+    options.stdout_fd = options.stderr_fd = out.get();
+    const int status = process::run_to_end({gnuplot, "plots/report.gp"}, options, std::chrono::seconds(120));
+    if (!process::succeeded(status)) failure = "gnuplot " + process::describe_exit(status) + "; see " + log;
+  } catch (const std::exception& e) {
+    failure = std::string(e.what()) + "; see " + log;
+  }
+  for (const char* png : kPlots)
+    if (fs::exists(fs::path(dir) / png, ec) && fs::file_size(fs::path(dir) / png, ec) == 0) fs::remove(fs::path(dir) / png, ec);
+  return failure;
 }
 
 // " Particle solver: cuda on <card>, device 1 (CUDA_VISIBLE_DEVICES=1)." (placement, issue 7).
@@ -258,11 +297,15 @@ void write_run_report(const CasesSummary& run, const std::string& dir, bool seve
   md << ". Every number here is in `summary.json`"
      << (several ? " (and per case in `cases/NNN/summary.json`)" : "") << ".\n\n## Damping ratio by case\n\n"
      << damping_table_markdown(run) << "\n";
-  if (plots.empty())
-    md << "![damping ratio against level](damping.png)\n\n![FRF](frf.png)\n\n![energy by mechanism](energy.png)\n\n"
-       << "![controller convergence](control.png)\n";
-  else
+  if (plots.empty()) {
+    if (any_damping_ratio(run))
+      md << "![damping ratio against level](damping.png)\n\n";
+    else
+      md << "No damping ratio was identified in any case (every ζ above is —), so there is no damping.png.\n\n";
+    md << "![FRF](frf.png)\n\n![energy by mechanism](energy.png)\n\n![controller convergence](control.png)\n";
+  } else {
     md << "Plots not made: " << plots << "\n";
+  }
   for (const ScenarioSummary& c : run.cases()) case_section(c, md);
   if (!md) throw std::runtime_error("cannot write `" + dir + "/report.md`");
 }

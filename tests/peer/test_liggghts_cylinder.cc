@@ -12,18 +12,22 @@
 // Budget: pdsim ~1.5 min and LIGGGHTS ~1.5 min on this 2-core machine, run at the same time.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <future>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "dem/core/motion.h"
 #include "dem/core/settling.h"
 #include "dem/core/solver.h"
 #include "dem/scene/scene_io.h"
+#include "process/spawn.h"
 
 namespace pdsim {
 namespace {
@@ -37,32 +41,45 @@ double total_loss(const EnergyLedger& l) {
 }
 
 // The LIGGGHTS deck's options, read off the scene so that both codes run the same one.
-std::string liggghts_options(const Scene& s) {
+std::vector<std::string> liggghts_options(const Scene& s) {
   const CylinderWall& cyl = s.body(0).cavity(0).cylinder();
   const SineTranslation& drive = s.body(0).motion().translation(0);
   const ParticleSet& balls = s.particles(0);
   const double period = 1 / drive.frequency(), dt = s.time_step().absolute();
-  std::ostringstream o;
-  o.precision(12);
-  o << " --radius " << balls.radius() << " --density " << s.material(0).density()
-    << " --count " << balls.count() << " --cyl-radius " << cyl.radius() << " --cyl-length "
-    << cyl.length() << " --kn " << s.contact().lsd_stiffness() << " --restitution "
-    << s.interaction(0).restitution() << " --restitution-wall " << s.interaction(1).restitution()
-    << " --friction " << s.interaction(0).friction() << " --gammat "
-    << s.contact().coulomb_viscosity() << " --gravity " << -s.gravity().z() << " --freq "
-    << drive.frequency() << " --amplitude " << drive.amplitude() << " --steps-per-period "
-    << std::lround(period / dt) << " --settle " << balls.packing().settle_time()
-    << " --transient " << kWindowStart << " --window " << s.duration() - kWindowStart
-    << " --nwindows 1";
-  return o.str();
+  const auto text = [](double v) {
+    std::ostringstream o;
+    o.precision(12);
+    o << v;
+    return o.str();
+  };
+  return {"--radius", text(balls.radius()), "--density", text(s.material(0).density()),
+          "--count", std::to_string(balls.count()), "--cyl-radius", text(cyl.radius()),
+          "--cyl-length", text(cyl.length()), "--kn", text(s.contact().lsd_stiffness()),
+          "--restitution", text(s.interaction(0).restitution()),
+          "--restitution-wall", text(s.interaction(1).restitution()),
+          "--friction", text(s.interaction(0).friction()),
+          "--gammat", text(s.contact().coulomb_viscosity()), "--gravity", text(-s.gravity().z()),
+          "--freq", text(drive.frequency()), "--amplitude", text(drive.amplitude()),
+          "--steps-per-period", std::to_string(std::lround(period / dt)),
+          "--settle", text(balls.packing().settle_time()), "--transient", text(kWindowStart),
+          "--window", text(s.duration() - kWindowStart), "--nwindows", "1"};
 }
 
 // Runs LIGGGHTS through tests/peer/liggghts/run_liggghts.sh; returns P_DISS_W (W), or -1.
-double run_liggghts(const std::string& options, const std::string& work) {
+double run_liggghts(const std::vector<std::string>& options, const std::string& work) {
   const std::string log = work + "/run.out";
-  const std::string cmd = "bash " PDSIM_SOURCE_DIR "/tests/peer/liggghts/run_liggghts.sh -o " +
-                          work + options + " > " + log + " 2>&1";
-  if (std::system(cmd.c_str()) != 0) return -1;
+  std::vector<std::string> argv{process::find_program("bash"), PDSIM_SOURCE_DIR "/tests/peer/liggghts/run_liggghts.sh",
+                                "-o", work};
+  argv.insert(argv.end(), options.begin(), options.end());
+  try {
+    const process::UniqueFd out = process::open_output_file(log);
+    process::SpawnOptions redirect;
+    redirect.stdout_fd = redirect.stderr_fd = out.get();
+    if (!process::succeeded(process::run_to_end(argv, redirect, std::chrono::minutes(20)))) return -1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return -1;
+  }
   std::ifstream in(log);
   std::string line;
   while (std::getline(in, line)) {
@@ -73,11 +90,11 @@ double run_liggghts(const std::string& options, const std::string& work) {
 }
 
 TEST(LiggghtsPeer, PmbCylinderDissipatedPower) {
-  if (std::system("command -v liggghts > /dev/null 2>&1") != 0)
+  if (process::find_program("liggghts").empty())
     GTEST_SKIP() << "LIGGGHTS is not on PATH: install Debian's liggghts (deploy/setup.sh does)";
   const Scene scene = load_scene_file(PDSIM_SOURCE_DIR "/scenarios/pmb-cylinder.pbtxt");
   const std::string work = PDSIM_BINARY_DIR "/peer-liggghts";
-  std::system(("mkdir -p " + work).c_str());
+  std::filesystem::create_directories(work);
   auto reference = std::async(std::launch::async, run_liggghts, liggghts_options(scene), work);
 
   auto solver = ParticleSolver::create(scene);

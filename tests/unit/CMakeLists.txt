@@ -10,6 +10,7 @@ pdsim_test(test_batch unit test_batch.cc)
 pdsim_test(test_solver_options unit test_solver_options.cc)
 # The command line: messages and exit codes, outputs, restart.
 pdsim_test(test_cli unit test_cli.cc)
+target_link_libraries(test_cli PRIVATE pdsim_process)
 add_dependencies(test_cli pdsim-dem)
 # Restart bit for bit, run-to-run reproducibility and batches, on the CUDA backend too.
 pdsim_gpu_copy(test_checkpoint)
@@ -22,3 +23,14 @@ set_tests_properties(bench_flags PROPERTIES LABELS unit)
 # The MBDyn socket protocol against a scripted peer (no MBDyn needed).
 pdsim_test(test_mbc_codec unit test_mbc_codec.cc)
 target_link_libraries(test_mbc_codec PRIVATE pdsim_builtin_models)
+# Child processes from argument vectors: only the standard streams and the passed descriptors
+# reach them, arguments verbatim (no shell), failures named.
+add_executable(pdsim-test-fd-lister fd_lister.cc)
+pdsim_test(test_spawn unit test_spawn.cc)
+target_link_libraries(test_spawn PRIVATE pdsim_process)
+target_compile_definitions(test_spawn PRIVATE PDSIM_FD_LISTER="$<TARGET_FILE:pdsim-test-fd-lister>")
+add_dependencies(test_spawn pdsim-test-fd-lister)
+# The run's report: gnuplot without a shell (hostile directory names are text), no empty plots,
+# no damping.png without a damping ratio.
+pdsim_test(test_run_report unit test_run_report.cc)
+target_link_libraries(test_run_report PRIVATE pdsim_report pdsim_process)

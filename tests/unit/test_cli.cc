@@ -4,13 +4,16 @@
 #include <gtest/gtest.h>
 
 #include "dem/core/solver.h"
+#include "process/spawn.h"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -24,14 +27,32 @@ struct Result {
   std::string output;
 };
 
-Result run(const std::string& args) {
+// pdsim-dem with these arguments, its stdout and stderr captured in one file.
+Result run_args(const std::vector<std::string>& args) {
   // One file per process: ctest runs these tests in parallel.
   const std::string out = fs::temp_directory_path() / ("pdsim-cli-" + std::to_string(getpid()) + ".txt");
-  const int status = std::system((kExe + " " + args + " > " + out + " 2>&1").c_str());
+  std::vector<std::string> argv{kExe};
+  argv.insert(argv.end(), args.begin(), args.end());
+  int status = -1;
+  {
+    const pdsim::process::UniqueFd file = pdsim::process::open_output_file(out);
+    pdsim::process::SpawnOptions options;
+    options.stdout_fd = options.stderr_fd = file.get();
+    status = pdsim::process::run_to_end(argv, options, std::chrono::minutes(5));
+  }
   std::ifstream in(out);
   std::stringstream text;
   text << in.rdbuf();
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+// The same with the arguments as one line, split at spaces (no quoting: every path here is
+// free of spaces).
+Result run(const std::string& line) {
+  std::vector<std::string> args;
+  std::istringstream words(line);
+  for (std::string word; words >> word;) args.push_back(word);
+  return run_args(args);
 }
 
 std::string write_scene(const std::string& name, const std::string& text) {

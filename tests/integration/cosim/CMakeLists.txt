@@ -32,3 +32,5 @@ pdsim_cosim_test(cosim_controlled_cases controlled_cases.sh 240)
 pdsim_cosim_test(cosim_resume resume.sh 240)  # three runs of 3 cases; ~50 s on 2 idle cores
 # Device placement: four cases over --devices 0,1 on CPU particle solvers, and bad device lists.
 pdsim_cosim_test(cosim_device_placement device_placement.sh 90)
+# Quotes, ; and $( ) in the scenario's name, outputs.directory and --out: data, never a command.
+pdsim_cosim_test(cosim_hostile_names hostile_names.sh 120)

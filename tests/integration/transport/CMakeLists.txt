@@ -6,7 +6,7 @@ target_link_libraries(pdsim-transport-peer PRIVATE pdsim_transport pdsim_warning
 # pdsim_transport_test(NAME SOURCES...)
 function(pdsim_transport_test name)
   add_executable(${name} ${ARGN} test_messages.cc test_support.cc)
-  target_link_libraries(${name} PRIVATE pdsim_transport GTest::gtest GTest::gtest_main
+  target_link_libraries(${name} PRIVATE pdsim_transport pdsim_process GTest::gtest GTest::gtest_main
                                         pdsim_envelope pdsim_warnings)
   target_compile_definitions(${name} PRIVATE
     PDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

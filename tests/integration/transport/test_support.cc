@@ -1,16 +1,12 @@
 #include "test_support.h"
 
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
-#include <stdexcept>
 
 #include <spdlog/sinks/ostream_sink.h>
 
-extern char** environ;
+#include "process/spawn.h"
 
 namespace pdsim::transport::testing {
 
@@ -37,21 +33,16 @@ std::string LogCapture::text() const {
 }
 
 PeerProcess::PeerProcess(const std::vector<std::string>& arguments) {
-  std::vector<std::string> args{PDSIM_TRANSPORT_PEER};
-  args.insert(args.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (std::string& arg : args) argv.push_back(arg.data());
-  argv.push_back(nullptr);
-  if (posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
-    throw std::runtime_error(std::string("cannot start ") + PDSIM_TRANSPORT_PEER);
+  std::vector<std::string> argv{PDSIM_TRANSPORT_PEER};
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
+  pid_ = process::spawn(argv);
 }
 
 PeerProcess::~PeerProcess() { kill_hard(); }
 
 void PeerProcess::kill_hard() {
   if (pid_ <= 0) return;
-  ::kill(pid_, SIGKILL);
-  ::waitpid(pid_, nullptr, 0);
+  process::stop(pid_, std::chrono::milliseconds(0));  // grace 0: SIGKILL at once
   pid_ = -1;
 }
 
