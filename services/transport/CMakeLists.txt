@@ -25,6 +25,7 @@ add_library(pdsim_transport STATIC
   envelope_reader.cc
   envelope_writer.cc
   errors.cc
+  loopback_bind.cc
   participant.cc
   peer_check.cc
   qos_table.cc)

@@ -4,9 +4,12 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
+#include <sstream>
 
 #include "transport/errors.h"
+#include "transport/loopback_bind.h"
 
 namespace pdsim::transport {
 namespace {
@@ -31,19 +34,47 @@ std::string file_uri(const fs::path& file) {
   return "file://" + fs::absolute(file).lexically_normal().string();
 }
 
+std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The XML a Cyclone URI stands for: its comma-separated items are file:// URIs, file paths or
+// XML fragments.
+std::string config_text(const std::string& uri) {
+  std::string text;
+  std::stringstream items(uri);
+  for (std::string item; std::getline(items, item, ',');) {
+    if (item.rfind("file://", 0) == 0) text += file_text(item.substr(7));
+    else if (!item.empty() && item.front() == '<') text += item;
+    else text += file_text(item);
+  }
+  return text;
+}
+
+// Sockets bound to loopback only when the configuration in effect selects loopback only.
+std::string restrict_binds(const std::string& uri) {
+  const bool loopback = selects_loopback_only(config_text(uri));
+  bind_to_loopback(loopback);
+  spdlog::debug("DDS config {}: sockets bound to {}", uri, loopback ? "loopback only" : "the wildcard address");
+  return uri;
+}
+
 std::string set_uri(const std::string& uri) {
   // Process-local and before the first domain: Cyclone reads it when the domain is created.
   ::setenv(kUriVariable, uri.c_str(), 1);
   configured = true;
   spdlog::debug("DDS config: {}", uri);
-  return uri;
+  return restrict_binds(uri);
 }
 
 std::string configure_locked(const std::string& flag_value) {
   if (!flag_value.empty()) return set_uri(file_uri(flag_value));
   if (const char* from_environment = std::getenv(kUriVariable)) {
     configured = true;
-    return from_environment;
+    return restrict_binds(from_environment);
   }
   return set_uri(file_uri(default_dds_config_path()));
 }

@@ -10,7 +10,9 @@ namespace pdsim::transport {
 //  * flag_value non-empty (the --dds-config FILE flag): file://FILE, overriding the environment;
 //  * else CYCLONEDDS_URI already set: left as the user set it;
 //  * else the loopback config found by default_dds_config_path().
-// Returns the URI in effect. Throws TransportError when the file does not exist.
+// Returns the URI in effect. Throws TransportError when the file does not exist. When that
+// configuration selects only the loopback interface, the process's sockets are bound to the
+// loopback address too (transport/loopback_bind.h).
 std::string configure_dds(const std::string& flag_value = "");
 
 // Called by Participant: configure_dds("") unless the process already called configure_dds.

@@ -34,3 +34,5 @@ pdsim_cosim_test(cosim_resume resume.sh 240)  # three runs of 3 cases; ~50 s on 
 pdsim_cosim_test(cosim_device_placement device_placement.sh 90)
 # Quotes, ; and $( ) in the scenario's name, outputs.directory and --out: data, never a command.
 pdsim_cosim_test(cosim_hostile_names hostile_names.sh 120)
+# Every socket of the run's processes on 127.0.0.1; gnuplot and MBDyn inherit 0, 1, 2 only.
+pdsim_cosim_test(cosim_loopback_sockets loopback_sockets.sh 180 $<TARGET_FILE:pdsim-test-fd-lister>)

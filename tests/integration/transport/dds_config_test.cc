@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "test_support.h"
+#include "transport/loopback_bind.h"
 #include "transport/transport.h"
 
 namespace pdsim::transport::testing {
@@ -93,6 +94,35 @@ TEST(TransportConfig, EnvironmentIsKeptWhenNoFlagIsGiven) {
   const std::string uri = "file://" + default_dds_config_path();
   ::setenv("CYCLONEDDS_URI", uri.c_str(), 1);
   EXPECT_EQ(configure_dds(""), uri);
+}
+
+// Cyclone 0.10 binds its unicast receive sockets to 0.0.0.0 whatever the configuration; pdsim's
+// processes bind them to loopback themselves when the configuration selects only loopback.
+TEST(TransportConfig, OnlyAConfigurationOfLoopbackInterfacesRestrictsTheBinds) {
+  EXPECT_TRUE(selects_loopback_only(read_file(default_dds_config_path())));
+  EXPECT_TRUE(selects_loopback_only(R"(<Interfaces><NetworkInterface address="127.0.0.1"/></Interfaces>)"));
+  EXPECT_TRUE(selects_loopback_only(R"(<NetworkInterfaceAddress>lo</NetworkInterfaceAddress>)"));
+  EXPECT_FALSE(selects_loopback_only(R"(<Interfaces><NetworkInterface name="eth0"/></Interfaces>)"));
+  EXPECT_FALSE(selects_loopback_only(
+      R"(<Interfaces><NetworkInterface name="lo"/><NetworkInterface address="10.0.0.2"/></Interfaces>)"));
+  EXPECT_FALSE(selects_loopback_only(R"(<Interfaces><NetworkInterface autodetermine="true"/></Interfaces>)"));
+  EXPECT_FALSE(selects_loopback_only("<General><AllowMulticast>true</AllowMulticast></General>"));  // Cyclone picks
+  EXPECT_FALSE(selects_loopback_only(R"(<NetworkInterfaceAddress>192.168.1.4</NetworkInterfaceAddress>)"));
+}
+
+TEST(TransportConfig, TheLoopbackConfigurationBindsToLoopbackAndAnotherDoesNot) {
+  ::unsetenv("CYCLONEDDS_URI");
+  configure_dds("");
+  EXPECT_TRUE(binds_to_loopback());
+  const std::string other = std::filesystem::temp_directory_path() / (unique_run_id("eth") + ".xml");
+  std::ofstream(other) << R"(<CycloneDDS><Domain><General><Interfaces><NetworkInterface name="eth0"/>)"
+                          R"(</Interfaces></General></Domain></CycloneDDS>)";
+  configure_dds(other);
+  EXPECT_FALSE(binds_to_loopback());
+  ::setenv("CYCLONEDDS_URI", loopback_uri().c_str(), 1);
+  configure_dds("");  // the environment's URI is read the same way
+  EXPECT_TRUE(binds_to_loopback());
+  std::filesystem::remove(other);
 }
 
 TEST(TransportConfig, ParticipantComesUpOnTheLoopbackConfig) {
