@@ -9,6 +9,8 @@ find_package(Threads REQUIRED)
 # Cyclone DDS (C API, Debian's 0.10) carries the co-simulation's messages (services/transport).
 find_package(CycloneDDS REQUIRED)
 message(STATUS "pdsim: Cyclone DDS found (${CycloneDDS_VERSION})")
+# OpenSSL's libcrypto: the HMAC-SHA256 every envelope of a run carries (services/transport).
+find_package(OpenSSL REQUIRED)
 
 # The CUDA toolkit is optional: found -> the CUDA backend is built (CI compiles it; it runs
 # where a card is). Configure for the card you run on: -DCMAKE_CUDA_ARCHITECTURES=90 (H100/H200).

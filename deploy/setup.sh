@@ -8,8 +8,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${PDSIM_BUILD_DIR:-$root/build}
 
 packages=(cmake ninja-build g++ pkg-config protobuf-compiler libprotobuf-dev libeigen3-dev
-          libspdlog-dev libgtest-dev googletest cyclonedds-dev cyclonedds-tools liggghts gnuplot-nox
-          python3)
+          libspdlog-dev libgtest-dev googletest cyclonedds-dev cyclonedds-tools libssl-dev liggghts
+          gnuplot-nox python3)
 
 install_missing() {
   local missing=()

@@ -156,6 +156,7 @@ void CaseRunner::run() {
     const cosim::WindowResult result =
         await(results_, structure_service_, step + request.exchanges, 3600s, "the end of window " + std::to_string(window));
     const WindowRecord& w = result.record();
+    if (const std::string wrong = excitation_mismatch(w, request); !wrong.empty()) throw RunFailed(wrong, 1);
     driver.record(w);
     *summary_.add_window() = w;
     summary_.set_exchanges(result.header().step());
@@ -208,7 +209,7 @@ void CaseRunner::launch() {
     if (context_.resume) args.insert(args.end(), {"--restore", context_.resume->prefix});
     std::vector<std::pair<std::string, std::string>> env;
     if (context_.device >= 0) env.emplace_back("CUDA_VISIBLE_DEVICES", context_.visible_devices);
-    const Child& c = children_.start(cosim::kDemService, dir + "/pdsim-dem-serve", args, env);
+    const Child& c = start_service(cosim::kDemService, dir + "/pdsim-dem-serve", args, env);
     say("started " + c.service + " (pid " + std::to_string(c.pid) + ")" +
         (context_.device >= 0 ? " on device " + std::to_string(context_.device) + " (CUDA_VISIBLE_DEVICES=" +
                                     context_.visible_devices + ")"
@@ -218,9 +219,18 @@ void CaseRunner::launch() {
     std::vector<std::string> args = common;
     args.insert(args.end(), {"--service", structure_service_});
     if (context_.resume) args.insert(args.end(), {"--restore", context_.resume->prefix});
-    const Child& c = children_.start(structure_service_, dir + "/pdsim-adapter", args);
+    const Child& c = start_service(structure_service_, dir + "/pdsim-adapter", args);
     say("started " + c.service + " (pid " + std::to_string(c.pid) + ")");
   }
+}
+
+const Child& CaseRunner::start_service(const std::string& service, const std::string& program,
+                                      std::vector<std::string> args,
+                                      const std::vector<std::pair<std::string, std::string>>& env) {
+  // The child reads the secret at start-up and closes its end; this end closes on return.
+  const process::UniqueFd secret(transport::secret_pipe(*context_.secret));
+  args.insert(args.end(), {"--secret-fd", std::to_string(secret.get())});
+  return children_.start(service, program, args, env, {secret.get()});
 }
 
 void CaseRunner::assign(const std::string& service, wire::Role role) {

@@ -53,6 +53,7 @@ struct CaseContext {
   std::optional<CaseResume> resume;  // set: continue from this checkpoint
   int device = -1;              // placement: the device of this case's particle solver (-1: none)
   std::string visible_devices;  // and the CUDA_VISIBLE_DEVICES it gets for it
+  const transport::RunSecret* secret = nullptr;  // the run's: handed to each service it launches
 };
 
 // The run's writers, shared by its cases for the whole run: a writer deleted when its case ends
@@ -78,6 +79,9 @@ class CaseRunner {
 
  private:
   void launch();
+  // Starts one service with the run's secret on an inherited pipe (--secret-fd).
+  const Child& start_service(const std::string& service, const std::string& program, std::vector<std::string> args,
+                             const std::vector<std::pair<std::string, std::string>>& env = {});
   void assign(const std::string& service, wire::Role role);
   void command(wire::WindowCommand::Action action, uint64_t step, uint32_t window, const WindowRequest& r,
                const std::string& checkpoint = "");

@@ -161,6 +161,35 @@ class RunStatus {
   transport::Writer<wire::ServiceStatus> writer_;
 };
 
+// A service started by hand (mode EXTERNAL) gets the run's secret from DIR/run.secret (mode
+// 0600), written for the run's length and removed at its end; the orchestrator says how to start it.
+class ExternalSecret {
+ public:
+  ExternalSecret(const Scenario& s, const std::string& out, const transport::RunSecret& secret,
+                 const std::string& run_id, size_t cases) {
+    std::vector<std::string> external;
+    if (s.services().dem().mode() == ServiceLaunch::EXTERNAL) external.push_back("pdsim-dem-serve --service " + std::string(cosim::kDemService));
+    if (s.services().structure().mode() == ServiceLaunch::EXTERNAL)
+      external.push_back("pdsim-adapter --service " + cosim::structure_service_name(s));
+    if (external.empty()) return;
+    path_ = fs::absolute(fs::path(out) / "run.secret").string();
+    transport::write_run_secret_file(path_, secret);
+    const std::string each = cases == 1 ? "" : " once for each case N from 0 to " + std::to_string(cases - 1);
+    for (const std::string& command : external)
+      std::printf("waiting for an external service: start `%s --run-id %s --case %s --secret-file %s`%s\n",
+                  command.c_str(), run_id.c_str(), cases == 1 ? "0" : "N", path_.c_str(), each.c_str());
+  }
+  ~ExternalSecret() {
+    std::error_code ec;
+    if (!path_.empty()) fs::remove(path_, ec);
+  }
+  ExternalSecret(const ExternalSecret&) = delete;
+  ExternalSecret& operator=(const ExternalSecret&) = delete;
+
+ private:
+  std::string path_;
+};
+
 struct CaseOutcome {
   ScenarioSummary summary;
   int code = 0;  // 0 finished, else the case's exit code
@@ -175,7 +204,8 @@ class Run {
         out_(out),
         cases_(case_specs(scenario)),
         run_id_(make_run_id(scenario.name())),
-        participant_(run_id_, cosim::kOrchestratorService),
+        secret_(transport::generate_run_secret()),
+        participant_(run_id_, cosim::kOrchestratorService, secret_),
         status_(participant_),
         writers_(participant_),
         outcomes_(cases_.size()),
@@ -202,6 +232,7 @@ class Run {
     std::printf("run %s: scenario %s, %zu case(s), %u at once, results in %s\n", run_id_.c_str(),
                 options_.scenario_path.c_str(), cases_.size(), workers, out_.c_str());
     if (!placement_.note.empty()) std::printf("%s\n", placement_.note.c_str());
+    const ExternalSecret external(scenario_, out_, secret_, run_id_, cases_.size());
     std::fflush(stdout);
     status_.publish(wire::ServiceStatus::RUNNING, 0, "");
     std::vector<std::thread> pool;
@@ -307,6 +338,7 @@ class Run {
     c.dir = several() ? case_directory(out_, spec.index) : out_;
     c.tag_lines = several();
     c.resume = resumes_[spec.index];
+    c.secret = &secret_;
     // Only a particle solver this run launches can be placed (not one started elsewhere).
     if (device >= 0 && scenario_.services().dem().mode() == ServiceLaunch::LOCAL) {
       c.device = device;
@@ -375,6 +407,7 @@ class Run {
   std::string out_;
   std::vector<CaseSpec> cases_;
   std::string run_id_;
+  transport::RunSecret secret_;  // every envelope of the run is signed with it
   transport::Participant participant_;
   RunStatus status_;
   RunWriters writers_;

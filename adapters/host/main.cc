@@ -1,5 +1,6 @@
-// pdsim-adapter --run-id R --case N [--service adapter-<model>] [--dds-config FILE]: hosts the
-// scenario's registered StructuralModel (sdof, prescribed, ...) as a DDS service (docs/cosim.md).
+// pdsim-adapter --run-id R --case N (--secret-fd N | --secret-file FILE) --service adapter-<model>
+// [--dds-config FILE]: hosts the scenario's registered StructuralModel (sdof, prescribed, ...) as
+// a DDS service (docs/cosim.md).
 #include <cstdio>
 #include <exception>
 
@@ -11,7 +12,7 @@ int main(int argc, char** argv) {
     args = pdsim::cosim::parse_service_args(argc, argv, "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pdsim-adapter: %s\nusage: pdsim-adapter --run-id R --case N "
-                 "--service adapter-<model> [--dds-config FILE]\n", e.what());
+                 "(--secret-fd N | --secret-file FILE) --service adapter-<model> [--dds-config FILE]\n", e.what());
     return 2;
   }
   if (args.service.empty()) {

@@ -3,12 +3,38 @@
 #include <stdexcept>
 
 #include "adapters/sdk/registry.h"
+#include "transport/errors.h"
 
 namespace pdsim::cosim {
+
+namespace {
+
+// The secret from the one source named (read now: --secret-fd's pipe is then closed).
+transport::RunSecret read_secret(const std::string& fd, const std::string& file) {
+  if (!fd.empty() && !file.empty()) throw std::invalid_argument("give --secret-fd or --secret-file, not both");
+  if (fd.empty() && file.empty())
+    throw std::invalid_argument(
+        "missing --secret-fd N or --secret-file FILE: the run's secret (`pdsim run` passes --secret-fd to the "
+        "services it starts; for a service you start yourself, give the --secret-file it printed, docs/cosim.md)");
+  try {
+    if (!file.empty()) return transport::read_run_secret_file(file);
+    size_t end = 0;
+    const int number = std::stoi(fd, &end);
+    if (end != fd.size() || number < 3) throw std::invalid_argument("");
+    return transport::read_run_secret_fd(number);
+  } catch (const transport::TransportError& e) {
+    throw std::invalid_argument(e.what());
+  } catch (const std::logic_error&) {
+    throw std::invalid_argument("--secret-fd " + fd + ": not a descriptor number above 2");
+  }
+}
+
+}  // namespace
 
 ServiceArgs parse_service_args(int argc, char** argv, const std::string& default_service) {
   ServiceArgs a;
   a.service = default_service;
+  std::string secret_fd, secret_file;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
@@ -20,9 +46,12 @@ ServiceArgs parse_service_args(int argc, char** argv, const std::string& default
     else if (flag == "--backend") a.backend = v;
     else if (flag == "--assignment-timeout") a.assignment_timeout = std::stod(v);
     else if (flag == "--restore") a.restore = v;
+    else if (flag == "--secret-fd") secret_fd = v;
+    else if (flag == "--secret-file") secret_file = v;
     else throw std::invalid_argument("unknown flag `" + flag + "`");
   }
   if (a.run_id.empty()) throw std::invalid_argument("missing --run-id (the orchestrator's run)");
+  a.secret = read_secret(secret_fd, secret_file);
   return a;
 }
 

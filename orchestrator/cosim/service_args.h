@@ -1,12 +1,13 @@
 // The command line every service process takes from the orchestrator (or a user starting one
-// by hand): --run-id R --case N [--service NAME] [--dds-config FILE] [--backend B]
-// [--restore PREFIX].
+// by hand): --run-id R --case N (--secret-fd N | --secret-file FILE) [--service NAME]
+// [--dds-config FILE] [--backend B] [--restore PREFIX].
 #pragma once
 
 #include <cstdint>
 #include <string>
 
 #include "scenario.pb.h"
+#include "transport/run_secret.h"
 
 namespace pdsim::cosim {
 
@@ -24,9 +25,12 @@ struct ServiceArgs {
   // Start from the checkpoint <restore>.<service>.ckpt (a window's first step) instead of step 0
   // (`pdsim run --resume`, docs/cosim.md).
   std::string restore;
+  // The run's secret, read at start-up from the pipe of --secret-fd (`pdsim run` passes one to
+  // each service it starts) or from --secret-file (a service started by hand).
+  transport::RunSecret secret{};
 };
 
-// Throws std::invalid_argument naming the bad flag.
+// Throws std::invalid_argument naming the bad flag (or saying why the secret is unusable).
 ServiceArgs parse_service_args(int argc, char** argv, const std::string& default_service);
 
 // The service's status line on the state topic; role/state are wire::ServiceStatus values.

@@ -36,7 +36,7 @@ std::string configured_run_id(const ServiceArgs& args) {
 ServiceBase::ServiceBase(const ServiceArgs& args, wire::Role role)
     : args_(args),
       role_(role),
-      participant_(configured_run_id(args), args.service),
+      participant_(configured_run_id(args), args.service, args.secret),
       status_(participant_),
       assignments_(participant_, for_case(args.case_id)),
       commands_(participant_, for_case(args.case_id)) {}

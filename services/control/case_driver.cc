@@ -20,6 +20,17 @@ uint64_t window_exchanges(double frequency, unsigned periods, double duration, d
   return static_cast<uint64_t>(std::max(1.0, std::round(span / interval)));
 }
 
+std::string excitation_mismatch(const WindowRecord& window, const WindowRequest& requested) {
+  if (window.excitation_amplitude() == requested.amplitude && window.frequency() == requested.frequency) return "";
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "window %u ran at an excitation of %.17g %s at %.17g Hz, but it was commanded %.17g %s at %.17g Hz: "
+                "the structure ran a command this run did not send",
+                window.index(), window.excitation_amplitude(), window.excitation_unit().c_str(), window.frequency(),
+                requested.amplitude, window.excitation_unit().c_str(), requested.frequency);
+  return text;
+}
+
 OperatingPoint operating_point(const std::vector<WindowRecord>& windows, double target) {
   OperatingPoint p;
   const double n = static_cast<double>(windows.size());

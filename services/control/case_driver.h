@@ -36,6 +36,10 @@ struct WindowRequest {
 // Whole exchanges closest to `periods` excitation periods (or `duration` s when f = 0).
 uint64_t window_exchanges(double frequency, unsigned periods, double duration, double interval);
 
+// "" when `window` ran at the requested excitation (amplitude and frequency, exactly: the
+// structure reports the values it was sent), else a message saying what ran and what was asked.
+std::string excitation_mismatch(const WindowRecord& window, const WindowRequest& requested);
+
 // The mean of `windows` as one operating point (target 0: uncontrolled).
 OperatingPoint operating_point(const std::vector<WindowRecord>& windows, double target);
 

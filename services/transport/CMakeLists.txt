@@ -22,16 +22,18 @@ set_target_properties(pdsim_envelope PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(pdsim_transport STATIC
   dds_config.cc
+  envelope_mac.cc
   envelope_reader.cc
   envelope_writer.cc
   errors.cc
   loopback_bind.cc
   participant.cc
   peer_check.cc
-  qos_table.cc)
+  qos_table.cc
+  run_secret.cc)
 target_include_directories(pdsim_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pdsim_transport
   PUBLIC pdsim_messages CycloneDDS::ddsc spdlog::spdlog
-  PRIVATE pdsim_envelope pdsim_warnings)
+  PRIVATE pdsim_envelope OpenSSL::Crypto pdsim_warnings)
 target_compile_definitions(pdsim_transport PRIVATE PDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(pdsim_transport PROPERTIES POSITION_INDEPENDENT_CODE ON)

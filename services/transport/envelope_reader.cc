@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "envelope.h"
+#include "transport/envelope_mac.h"
 #include "transport/errors.h"
 #include "transport/peer_check.h"
 
@@ -13,6 +14,16 @@ namespace pdsim::transport {
 namespace {
 
 constexpr int32_t kTakeBatch = 32;
+// A forger chooses its sender names: at most this many are named in warnings, per reader.
+constexpr size_t kWarnedSendersMax = 8;
+
+// A name from the wire as a log line may show it: no control characters, at most 64 of them.
+std::string printable(const char* text) {
+  std::string out;
+  for (const char* c = text; *c != '\0' && out.size() < 64; ++c)
+    out += static_cast<unsigned char>(*c) < 0x20 || *c == 0x7f ? '?' : *c;
+  return out;
+}
 
 std::string handle_text(dds_instance_handle_t handle) {
   char text[32];
@@ -88,6 +99,7 @@ size_t EnvelopeReader::take_batch(std::vector<ReceivedEnvelope>& out) {
     if (!infos[i].valid_data) continue;  // an instance state change, no sample
     const auto* envelope = static_cast<const pdsim_Envelope*>(samples[i]);
     if (!accept(envelope->run_id, envelope->case_id, envelope->step, envelope->sender)) continue;
+    if (!authentic(*envelope)) continue;
     ReceivedEnvelope& sample = out.emplace_back();
     sample.case_id = envelope->case_id;
     sample.step = envelope->step;
@@ -114,6 +126,28 @@ bool EnvelopeReader::accept(const char* run_id, uint32_t case_id, uint64_t step,
     return false;
   }
   return true;
+}
+
+bool EnvelopeReader::authentic(const pdsim_Envelope& envelope) {
+  const RunSecret* secret = participant_.secret();
+  if (secret == nullptr) return true;
+  const EnvelopeFields fields{envelope.run_id, envelope.case_id, envelope.instance, envelope.sender, envelope.step,
+                              topic_name_,
+                              std::string_view(reinterpret_cast<const char*>(envelope.payload._buffer),
+                                               envelope.payload._length)};
+  const MacVerdict verdict = check_envelope_mac(*secret, fields, envelope.mac._buffer, envelope.mac._length);
+  if (verdict == MacVerdict::kValid) return true;
+  rejected_samples_.fetch_add(1);
+  const std::string sender = printable(envelope.sender);
+  // The first refusal of each sender and verdict is a warning.
+  const bool first = warned_senders_.size() < kWarnedSendersMax &&
+                     warned_senders_.insert(sender + " " + verdict_name(verdict)).second;
+  spdlog::log(first ? spdlog::level::warn : spdlog::level::debug,
+              "{} (run {}, service {}): dropped step {} from \"{}\": its MAC is {}, so no process of this run "
+              "sent it{}",
+              topic_name_, participant_.run_id(), participant_.service(), envelope.step, sender,
+              verdict_name(verdict), first ? " (further such drops are counted, logged at debug)" : "");
+  return false;
 }
 
 void EnvelopeReader::wait_until(std::chrono::steady_clock::time_point deadline) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "envelope.h"
+#include "transport/envelope_mac.h"
 #include "transport/errors.h"
 #include "transport/qos_table.h"
 
@@ -49,6 +50,14 @@ void EnvelopeWriter::write(uint32_t case_id, uint64_t step, const std::string& i
   envelope.payload._length = static_cast<uint32_t>(payload.size());
   envelope.payload._maximum = envelope.payload._length;
   envelope.payload._release = false;
+  EnvelopeMac mac{};
+  if (const RunSecret* secret = participant_.secret()) {
+    mac = envelope_mac(*secret, EnvelopeFields{participant_.run_id(), case_id, instance, participant_.service(), step,
+                                               topic_name_, payload});
+    envelope.mac._buffer = mac.data();
+    envelope.mac._length = envelope.mac._maximum = static_cast<uint32_t>(mac.size());
+    envelope.mac._release = false;
+  }
   dds_check(dds_write(writer_, &envelope),
             "writing step " + std::to_string(step) + " of case " + std::to_string(case_id) +
                 " on topic " + topic_name_);

@@ -22,8 +22,9 @@ void check_run_id(const std::string& run_id) {
 
 }  // namespace
 
-Participant::Participant(std::string run_id, std::string service, dds_domainid_t domain)
-    : run_id_(std::move(run_id)), service_(std::move(service)) {
+Participant::Participant(std::string run_id, std::string service, std::optional<RunSecret> secret,
+                         dds_domainid_t domain)
+    : run_id_(std::move(run_id)), service_(std::move(service)), secret_(secret) {
   check_run_id(run_id_);
   if (service_.empty()) throw TransportError("a participant needs a service name");
   ensure_dds_configured();

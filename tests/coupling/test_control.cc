@@ -133,6 +133,20 @@ WindowRecord window_at(uint32_t index, const WindowRequest& r, double rms) {
   return w;
 }
 
+// The orchestrator's check of each finished window: it ran at the excitation commanded, exactly.
+TEST(CaseDriver, AWindowAtAnotherExcitationThanCommandedIsNamed) {
+  const WindowRequest commanded{3, 20, 1030};
+  EXPECT_EQ(excitation_mismatch(window_at(4, commanded, 1), commanded), "");
+  WindowRecord forged = window_at(4, WindowRequest{6, 20, 1030}, 1);
+  EXPECT_EQ(excitation_mismatch(forged, commanded),
+            "window 4 ran at an excitation of 6 N at 20 Hz, but it was commanded 3 N at 20 Hz: the structure ran a "
+            "command this run did not send");
+  forged = window_at(4, WindowRequest{3, 20.000000000000004, 1030}, 1);  // one ulp off
+  EXPECT_EQ(excitation_mismatch(forged, commanded),
+            "window 4 ran at an excitation of 3 N at 20.000000000000004 Hz, but it was commanded 3 N at 20 Hz: the "
+            "structure ran a command this run did not send");
+}
+
 TEST(CaseDriver, SweepsFrequenciesInOrderContinuingTheAmplitude) {
   CaseSettings s;
   s.controlled = true;

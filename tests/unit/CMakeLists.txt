@@ -30,6 +30,10 @@ pdsim_test(test_spawn unit test_spawn.cc)
 target_link_libraries(test_spawn PRIVATE pdsim_process)
 target_compile_definitions(test_spawn PRIVATE PDSIM_FD_LISTER="$<TARGET_FILE:pdsim-test-fd-lister>")
 add_dependencies(test_spawn pdsim-test-fd-lister)
+# The run's secret and the envelopes' MAC: wrong key, changed fields, missing MAC; the secret's
+# pipe and file and the services' flags for them, with their messages.
+pdsim_test(test_run_secret unit test_run_secret.cc)
+target_link_libraries(test_run_secret PRIVATE pdsim_cosim)
 # The run's report: gnuplot without a shell (hostile directory names are text), no empty plots,
 # no damping.png without a damping ratio.
 pdsim_test(test_run_report unit test_run_report.cc)

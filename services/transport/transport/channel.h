@@ -135,6 +135,7 @@ class Reader {
   std::vector<std::string> lost_writers() const { return core_->lost_writers(); }
   bool peer_gone() const { return core_->peer_gone(); }
   int incompatible_qos_events() const { return core_->incompatible_qos_events(); }
+  long rejected_samples() const { return core_->rejected_samples(); }
   const std::string& topic_name() const { return core_->topic_name(); }
   // Blocks until something may have arrived (or a writer was lost), at most until deadline.
   void wait_until(std::chrono::steady_clock::time_point deadline) { core_->wait_until(deadline); }

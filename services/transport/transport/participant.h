@@ -6,8 +6,10 @@
 
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 
+#include "transport/run_secret.h"
 #include "wire.pb.h"
 
 namespace pdsim::transport {
@@ -16,14 +18,20 @@ class Participant {
  public:
   // run_id: [A-Za-z0-9._-]+ (it names the partition, where '*' and '?' would be wildcards);
   // service: this process's name, e.g. "dem-0", written into every envelope as the sender.
+  // secret: the run's (run_secret.h); with it every writer of this participant signs its
+  // envelopes and every reader takes only signed ones. Without it (a transport test, a tool)
+  // nothing is signed or checked.
   // Configures DDS (loopback by default, see dds_config.h) if the process has not yet.
-  Participant(std::string run_id, std::string service, dds_domainid_t domain = DDS_DOMAIN_DEFAULT);
+  Participant(std::string run_id, std::string service, std::optional<RunSecret> secret = std::nullopt,
+              dds_domainid_t domain = DDS_DOMAIN_DEFAULT);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
   const std::string& run_id() const { return run_id_; }
   const std::string& service() const { return service_; }
+  // The run's secret, or null without one.
+  const RunSecret* secret() const { return secret_ ? &*secret_ : nullptr; }
   dds_entity_t handle() const { return participant_; }
   dds_entity_t publisher() const { return publisher_; }
   dds_entity_t subscriber() const { return subscriber_; }
@@ -37,6 +45,7 @@ class Participant {
  private:
   std::string run_id_;
   std::string service_;
+  std::optional<RunSecret> secret_;
   dds_entity_t participant_ = 0;
   dds_entity_t publisher_ = 0;
   dds_entity_t subscriber_ = 0;

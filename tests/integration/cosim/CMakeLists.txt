@@ -3,6 +3,9 @@
 # multi-case runs: several times their time on 2 idle cores, for a loaded machine).
 add_executable(cosim_compare_summaries compare_summaries.cc)
 target_link_libraries(cosim_compare_summaries PRIVATE pdsim_messages pdsim_warnings)
+# A process outside the run that forges its WindowCommands (forged_commands.sh).
+add_executable(pdsim-test-forger forger.cc)
+target_link_libraries(pdsim-test-forger PRIVATE pdsim_transport pdsim_warnings)
 
 # pdsim_cosim_test(NAME SCRIPT TIMEOUT [EXTRA...]):
 #   bash SCRIPT PDSIM PDSIM_COUPLED COMPARE SOURCE_DIR WORK_DIR [EXTRA...]
@@ -32,7 +35,11 @@ pdsim_cosim_test(cosim_controlled_cases controlled_cases.sh 240)
 pdsim_cosim_test(cosim_resume resume.sh 240)  # three runs of 3 cases; ~50 s on 2 idle cores
 # Device placement: four cases over --devices 0,1 on CPU particle solvers, and bad device lists.
 pdsim_cosim_test(cosim_device_placement device_placement.sh 90)
-# Quotes, ; and $( ) in the scenario's name, outputs.directory and --out: data, never a command.
-pdsim_cosim_test(cosim_hostile_names hostile_names.sh 120)
+# Forged WindowCommands from a process outside the run: refused, the results unchanged.
+pdsim_cosim_test(cosim_forged_commands forged_commands.sh 180 $<TARGET_FILE:pdsim-test-forger>)
 # Every socket of the run's processes on 127.0.0.1; gnuplot and MBDyn inherit 0, 1, 2 only.
 pdsim_cosim_test(cosim_loopback_sockets loopback_sockets.sh 180 $<TARGET_FILE:pdsim-test-fd-lister>)
+# Quotes, ; and $( ) in the scenario's name, outputs.directory and --out: data, never a command.
+pdsim_cosim_test(cosim_hostile_names hostile_names.sh 120)
+# A particle solver started by hand with the run's secret file; refused without it.
+pdsim_cosim_test(cosim_external_service external_service.sh 120)
