@@ -1,7 +1,9 @@
 // pdsim-bench-transport [--exchanges N] [--warmup N] [--spin-us US] [--dds-config FILE]
-//   1. encoding: protobuf serialise + parse of a 1-body Kinematics and Wrench, ns per message;
+//   1. encoding: protobuf serialise + parse of a 1-body Kinematics and Wrench, ns per message,
+//      and the envelope's MAC;
 //   2. round trip: the structure side writes Kinematics(k), a second process (this program with
-//      --responder) answers Wrench(k); median and 99th percentile over N exchanges.
+//      --responder) answers Wrench(k); median and 99th percentile over N exchanges. Both sides
+//      hold a run's secret, as a run's services do: every envelope is signed and checked.
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "process/spawn.h"
+#include "transport/envelope_mac.h"
 #include "transport/transport.h"
 
 namespace pdsim::transport {
@@ -71,9 +74,23 @@ double encode_ns(const Msg& message) {
   return elapsed.count() / kEncodeIterations;
 }
 
+// The MAC a run's writer adds to an envelope carrying `message` (a reader computes it again).
+template <class Msg>
+double mac_ns(const Msg& message) {
+  const std::string payload = message.SerializeAsString();
+  const RunSecret secret = generate_run_secret();
+  const EnvelopeFields fields{"bench-run", 0, "bench-structure", "bench-structure", 1, "pdsim_kinematics", payload};
+  uint8_t sink = 0;
+  const auto start = Clock::now();
+  for (int i = 0; i < kEncodeIterations; ++i) sink ^= envelope_mac(secret, fields)[0];
+  const std::chrono::duration<double, std::nano> elapsed = Clock::now() - start;
+  if (sink == 0x5a) std::printf(" ");  // keeps the loop
+  return elapsed.count() / kEncodeIterations;
+}
+
 // The DEM side: answers every Kinematics(k) with Wrench(k) until the last step.
-int respond(const std::string& run_id, uint64_t last_step, long spin_us) {
-  Participant dem(run_id, "bench-dem");
+int respond(const std::string& run_id, uint64_t last_step, long spin_us, int secret_fd) {
+  Participant dem(run_id, "bench-dem", read_run_secret_fd(secret_fd));
   ReaderOptions options;
   options.spin = std::chrono::microseconds(spin_us);
   Reader<wire::Kinematics> kinematics(dem, options);
@@ -91,9 +108,14 @@ double percentile(std::vector<double> values, double fraction) {
   return values[static_cast<size_t>(fraction * static_cast<double>(values.size() - 1))];
 }
 
-pid_t spawn_responder(const std::string& run_id, uint64_t last_step, long spin_us) {
+pid_t spawn_responder(const std::string& run_id, uint64_t last_step, long spin_us, const RunSecret& secret) {
   try {
-    return process::spawn({"/proc/self/exe", "--responder", run_id, std::to_string(last_step), std::to_string(spin_us)});
+    const process::UniqueFd pipe(secret_pipe(secret));
+    process::SpawnOptions options;
+    options.pass_fds = {pipe.get()};
+    return process::spawn({"/proc/self/exe", "--responder", run_id, std::to_string(last_step), std::to_string(spin_us),
+                           std::to_string(pipe.get())},
+                          options);
   } catch (const std::exception& e) {
     throw TransportError(std::string("cannot start the responder process: ") + e.what());
   }
@@ -103,12 +125,13 @@ pid_t spawn_responder(const std::string& run_id, uint64_t last_step, long spin_u
 std::vector<double> round_trips(int warmup, int exchanges, long spin_us) {
   const std::string run_id = "bench-" + std::to_string(::getpid());
   const uint64_t last_step = static_cast<uint64_t>(warmup + exchanges);
-  Participant structure(run_id, "bench-structure");
+  const RunSecret secret = generate_run_secret();
+  Participant structure(run_id, "bench-structure", secret);
   Writer<wire::Kinematics> kinematics(structure);
   ReaderOptions options;
   options.spin = std::chrono::microseconds(spin_us);
   Reader<wire::Wrench> wrench(structure, options);
-  const pid_t responder = spawn_responder(run_id, last_step, spin_us);
+  const pid_t responder = spawn_responder(run_id, last_step, spin_us, secret);
   if (!kinematics.wait_for_readers(1, kTimeout)) throw TransportError("no responder reader");
   while (wrench.alive_writers() < 1) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   std::vector<double> times;
@@ -131,6 +154,8 @@ int bench(int warmup, int exchanges, long spin_us) {
               encode_ns(one_body_kinematics(local, 1)), encode_ns(one_body_wrench(local, 1)));
   std::printf("wire size: Kinematics %zu B, Wrench %zu B\n",
               one_body_kinematics(local, 1).ByteSizeLong(), one_body_wrench(local, 1).ByteSizeLong());
+  std::printf("envelope MAC (HMAC-SHA256, made by the writer, again by each reader): Kinematics %.0f ns, Wrench %.0f ns\n",
+              mac_ns(one_body_kinematics(local, 1)), mac_ns(one_body_wrench(local, 1)));
   const std::vector<double> times = round_trips(warmup, exchanges, spin_us);
   std::printf("round trip Kinematics -> Wrench (reader spin %ld us) over %zu exchanges (after %d warm-up): "
               "median %.1f us, p90 %.1f us, p99 %.1f us, max %.1f us\n",
@@ -145,8 +170,8 @@ int bench(int warmup, int exchanges, long spin_us) {
 int main(int argc, char** argv) {
   using namespace pdsim::transport;
   try {
-    if (argc == 5 && std::string(argv[1]) == "--responder")
-      return respond(argv[2], std::strtoull(argv[3], nullptr, 10), std::atol(argv[4]));
+    if (argc == 6 && std::string(argv[1]) == "--responder")
+      return respond(argv[2], std::strtoull(argv[3], nullptr, 10), std::atol(argv[4]), std::atoi(argv[5]));
     int warmup = 2000, exchanges = 20000;
     long spin_us = 0;
     std::string dds_config;

@@ -33,7 +33,7 @@ add_dependencies(test_spawn pdsim-test-fd-lister)
 # The run's secret and the envelopes' MAC: wrong key, changed fields, missing MAC; the secret's
 # pipe and file and the services' flags for them, with their messages.
 pdsim_test(test_run_secret unit test_run_secret.cc)
-target_link_libraries(test_run_secret PRIVATE pdsim_cosim)
+target_link_libraries(test_run_secret PRIVATE pdsim_cosim OpenSSL::Crypto)
 # The run's report: gnuplot without a shell (hostile directory names are text), no empty plots,
 # no damping.png without a damping ratio.
 pdsim_test(test_run_report unit test_run_report.cc)

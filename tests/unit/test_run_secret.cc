@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <openssl/evp.h>
+#include <openssl/hmac.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -42,6 +44,25 @@ TEST(EnvelopeMac, TheRunsKeyAndUnchangedFieldsPass) {
   const EnvelopeMac mac = envelope_mac(secret_of(1), fields());
   EXPECT_EQ(verdict(secret_of(1), fields(), mac), MacVerdict::kValid);
   EXPECT_EQ(mac, envelope_mac(secret_of(1), fields()));  // deterministic
+}
+
+// The layout docs/protocol.md describes, by hand: a tag, then each field (texts after their
+// 4-byte little-endian length, the case as 4 bytes, the step as 8), under plain HMAC-SHA256.
+TEST(EnvelopeMac, IsHmacSha256OfTheDocumentedLayout) {
+  const EnvelopeFields f{"r1", 2, "in", "me", 0x0102, "t", "pay"};
+  const std::string bytes = std::string("pdsim envelope mac 1") + std::string("\x02\0\0\0r1", 6) +
+                            std::string("\x02\0\0\0", 4) + std::string("\x02\0\0\0in", 6) +
+                            std::string("\x02\0\0\0me", 6) + std::string("\x02\x01\0\0\0\0\0\0", 8) +
+                            std::string("\x01\0\0\0t", 5) + std::string("\x03\0\0\0pay", 7);
+  EnvelopeMac expected{};
+  unsigned int size = 0;
+  const RunSecret k = secret_of(3);
+  ASSERT_NE(HMAC(EVP_sha256(), k.data(), static_cast<int>(k.size()), reinterpret_cast<const unsigned char*>(bytes.data()),
+                 bytes.size(), expected.data(), &size),
+            nullptr);
+  EXPECT_EQ(envelope_mac(k, f), expected);
+  EXPECT_NE(envelope_mac(secret_of(4), f), expected);
+  EXPECT_EQ(envelope_mac(k, f), expected);  // the same key again, after another one
 }
 
 TEST(EnvelopeMac, AnotherKeyIsRefused) {
