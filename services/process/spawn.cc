@@ -25,11 +25,16 @@ enum ChildStep : int { kSetpgid = 1, kRedirect, kPassFd, kChdir, kExec };
 
 const char* step_name(int step) {
   switch (step) {
-    case kSetpgid: return "setpgid";
-    case kRedirect: return "redirecting its standard streams";
-    case kPassFd: return "passing a descriptor";
-    case kChdir: return "chdir";
-    default: return "exec";
+    case kSetpgid:
+      return "setpgid";
+    case kRedirect:
+      return "redirecting its standard streams";
+    case kPassFd:
+      return "passing a descriptor";
+    case kChdir:
+      return "chdir";
+    default:
+      return "exec";
   }
 }
 
@@ -54,12 +59,12 @@ struct ChildPlan {
   const char* work_dir;  // nullptr: stay
   int streams[3];        // the sources of 0, 1, 2; -1: inherited
   bool own_group;
-  const int* keep;       // sorted: the passed descriptors and the report pipe
+  const int* keep;  // sorted: the passed descriptors and the report pipe
   size_t keep_count;
   const int* pass;
   size_t pass_count;
-  int report;            // write end of the report pipe (close-on-exec)
-  int max_fd;            // for the close() loop where close_range is missing
+  int report;  // write end of the report pipe (close-on-exec)
+  int max_fd;  // for the close() loop where close_range is missing
 };
 
 [[noreturn]] void child_fail(const ChildPlan& p, int step) {
@@ -137,7 +142,9 @@ UniqueFd open_output_file(const std::string& path) {
 pid_t spawn(const std::vector<std::string>& argv, const SpawnOptions& options) {
   if (argv.empty()) throw std::invalid_argument("spawn: an empty argument vector");
   for (int fd : options.pass_fds)
-    if (fd <= 2) throw std::invalid_argument("spawn: descriptor " + std::to_string(fd) + " is a standard stream, not one to pass");
+    if (fd <= 2)
+      throw std::invalid_argument("spawn: descriptor " + std::to_string(fd) +
+                                  " is a standard stream, not one to pass");
   std::vector<std::string> arguments = argv;
   std::vector<std::string> environment;
   if (options.environment) {
@@ -150,14 +157,16 @@ pid_t spawn(const std::vector<std::string>& argv, const SpawnOptions& options) {
   UniqueFd null_input;
   if (options.stdin_null) {
     null_input = UniqueFd(::open("/dev/null", O_RDONLY | O_CLOEXEC));
-    if (null_input.get() < 0) throw std::runtime_error(std::string("cannot open /dev/null: ") + std::strerror(errno));
+    if (null_input.get() < 0)
+      throw std::runtime_error(std::string("cannot open /dev/null: ") + std::strerror(errno));
   }
   int report_pipe[2];
   if (::pipe2(report_pipe, O_CLOEXEC) != 0)
     throw std::runtime_error("cannot start " + argv[0] + ": pipe: " + std::strerror(errno));
   UniqueFd report_read(report_pipe[0]), report_write(report_pipe[1]);
   // Above the standard streams, which the child's redirections overwrite.
-  if (report_write.get() <= 2) report_write = UniqueFd(::fcntl(report_write.get(), F_DUPFD_CLOEXEC, 3));
+  if (report_write.get() <= 2)
+    report_write = UniqueFd(::fcntl(report_write.get(), F_DUPFD_CLOEXEC, 3));
   std::vector<int> keep = options.pass_fds;
   keep.push_back(report_write.get());
   std::sort(keep.begin(), keep.end());
@@ -167,7 +176,8 @@ pid_t spawn(const std::vector<std::string>& argv, const SpawnOptions& options) {
                        argv_pointers.data(),
                        envp_pointers.data(),
                        options.work_dir.empty() ? nullptr : options.work_dir.c_str(),
-                       {options.stdin_null ? null_input.get() : options.stdin_fd, options.stdout_fd, options.stderr_fd},
+                       {options.stdin_null ? null_input.get() : options.stdin_fd, options.stdout_fd,
+                        options.stderr_fd},
                        options.own_process_group,
                        keep.data(),
                        keep.size(),
@@ -176,7 +186,8 @@ pid_t spawn(const std::vector<std::string>& argv, const SpawnOptions& options) {
                        report_write.get(),
                        open_max > 0 && open_max < INT_MAX ? static_cast<int>(open_max) : 65536};
   const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("cannot start " + argv[0] + ": fork: " + std::strerror(errno));
+  if (pid < 0)
+    throw std::runtime_error("cannot start " + argv[0] + ": fork: " + std::strerror(errno));
   if (pid == 0) run_child(plan);
   report_write.reset();
   ChildFailure failure{};
@@ -186,10 +197,12 @@ pid_t spawn(const std::vector<std::string>& argv, const SpawnOptions& options) {
   } while (got < 0 && errno == EINTR);
   if (got <= 0) return pid;  // end of file: exec closed the pipe, the program runs
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
   std::string where = step_name(failure.step);
   if (failure.step == kChdir) where += " " + options.work_dir;
-  throw std::runtime_error("cannot start " + argv[0] + ": " + where + ": " + std::strerror(failure.error));
+  throw std::runtime_error("cannot start " + argv[0] + ": " + where + ": " +
+                           std::strerror(failure.error));
 }
 
 std::optional<int> poll_exit(pid_t pid) {
@@ -198,7 +211,8 @@ std::optional<int> poll_exit(pid_t pid) {
     const pid_t r = ::waitpid(pid, &status, WNOHANG);
     if (r == pid) return status;
     if (r == 0) return std::nullopt;
-    if (errno != EINTR) throw std::runtime_error("waitpid " + std::to_string(pid) + ": " + std::strerror(errno));
+    if (errno != EINTR)
+      throw std::runtime_error("waitpid " + std::to_string(pid) + ": " + std::strerror(errno));
   }
 }
 
@@ -221,7 +235,8 @@ int stop(pid_t pid, std::chrono::milliseconds grace, bool group) {
   }
   ::kill(target, SIGKILL);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
   return status;
 }
 
@@ -238,7 +253,8 @@ int run_to_end(const std::vector<std::string>& argv, const SpawnOptions& options
 std::string describe_exit(int status) {
   if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status))
-    return "was killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+    return "was killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
+           strsignal(WTERMSIG(status)) + ")";
   return "stopped (status " + std::to_string(status) + ")";
 }
 
@@ -249,7 +265,8 @@ std::string find_program(const std::string& name, const std::string& search_path
   if (name.find('/') != std::string::npos) return is_executable_file(name) ? name : "";
   for (size_t start = 0; start <= search_path.size();) {
     const size_t end = search_path.find(':', start);
-    const std::string dir = search_path.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    const std::string dir =
+        search_path.substr(start, end == std::string::npos ? std::string::npos : end - start);
     // An empty entry would mean the working directory: never searched.
     if (!dir.empty() && is_executable_file(dir + "/" + name)) return dir + "/" + name;
     if (end == std::string::npos) break;

@@ -17,7 +17,9 @@ namespace {
 // a keyed context costs a fraction of that.
 class Hmac {
  public:
-  Hmac() : mac_(EVP_MAC_fetch(nullptr, "HMAC", nullptr)), ctx_(mac_ != nullptr ? EVP_MAC_CTX_new(mac_) : nullptr) {}
+  Hmac()
+      : mac_(EVP_MAC_fetch(nullptr, "HMAC", nullptr)),
+        ctx_(mac_ != nullptr ? EVP_MAC_CTX_new(mac_) : nullptr) {}
   ~Hmac() {
     EVP_MAC_CTX_free(ctx_);
     EVP_MAC_free(mac_);
@@ -31,8 +33,9 @@ class Hmac {
       ok = EVP_MAC_init(ctx_, nullptr, 0, nullptr) == 1;  // the same key again
     } else if (ok) {
       char digest[] = "SHA256";
-      const OSSL_PARAM params[] = {OSSL_PARAM_construct_utf8_string(OSSL_MAC_PARAM_DIGEST, digest, 0),
-                                   OSSL_PARAM_construct_end()};
+      const OSSL_PARAM params[] = {
+          OSSL_PARAM_construct_utf8_string(OSSL_MAC_PARAM_DIGEST, digest, 0),
+          OSSL_PARAM_construct_end()};
       ok = EVP_MAC_init(ctx_, key.data(), key.size(), params) == 1;
       keyed_ = ok;
       key_ = key;
@@ -91,19 +94,23 @@ EnvelopeMac envelope_mac(const RunSecret& secret, const EnvelopeFields& f) {
   return hmac.finish();
 }
 
-MacVerdict check_envelope_mac(const RunSecret& secret, const EnvelopeFields& fields, const uint8_t* mac,
-                              size_t size) {
+MacVerdict check_envelope_mac(const RunSecret& secret, const EnvelopeFields& fields,
+                              const uint8_t* mac, size_t size) {
   if (size == 0) return MacVerdict::kMissing;
   if (size != kEnvelopeMacSize) return MacVerdict::kWrong;
   const EnvelopeMac expected = envelope_mac(secret, fields);
-  return CRYPTO_memcmp(expected.data(), mac, kEnvelopeMacSize) == 0 ? MacVerdict::kValid : MacVerdict::kWrong;
+  return CRYPTO_memcmp(expected.data(), mac, kEnvelopeMacSize) == 0 ? MacVerdict::kValid
+                                                                    : MacVerdict::kWrong;
 }
 
 const char* verdict_name(MacVerdict verdict) {
   switch (verdict) {
-    case MacVerdict::kValid: return "valid";
-    case MacVerdict::kMissing: return "missing";
-    default: return "wrong";
+    case MacVerdict::kValid:
+      return "valid";
+    case MacVerdict::kMissing:
+      return "missing";
+    default:
+      return "wrong";
   }
 }
 

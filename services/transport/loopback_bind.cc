@@ -30,16 +30,19 @@ std::string attribute(const std::string& attributes, const std::string& name) {
 bool selects_loopback_only(const std::string& config_text) {
   int interfaces = 0;
   const std::regex element(R"(<NetworkInterface\b([^>]*)>)");
-  for (std::sregex_iterator it(config_text.begin(), config_text.end(), element), end; it != end; ++it) {
+  for (std::sregex_iterator it(config_text.begin(), config_text.end(), element), end; it != end;
+       ++it) {
     const std::string attributes = (*it)[1].str();
-    const std::string name = attribute(attributes, "name"), address = attribute(attributes, "address");
+    const std::string name = attribute(attributes, "name"),
+                      address = attribute(attributes, "address");
     if (attribute(attributes, "autodetermine") == "true") return false;
     if (name != "lo" && !is_loopback_address(address)) return false;
     ++interfaces;
   }
   // Cyclone's older form of the same setting.
   const std::regex legacy(R"(<NetworkInterfaceAddress>\s*([^<\s]*)\s*</NetworkInterfaceAddress>)");
-  for (std::sregex_iterator it(config_text.begin(), config_text.end(), legacy), end; it != end; ++it) {
+  for (std::sregex_iterator it(config_text.begin(), config_text.end(), legacy), end; it != end;
+       ++it) {
     if ((*it)[1].str() != "lo" && !is_loopback_address((*it)[1].str())) return false;
     ++interfaces;
   }

@@ -38,8 +38,9 @@ RunSecret read_exactly(int fd, const std::string& source) {
     throw TransportError(source + ": " + e.what());
   }
   if (got != kRunSecretSize)
-    throw TransportError(source + ": the run's secret is " + std::to_string(kRunSecretSize) + " bytes, " +
-                         (got > kRunSecretSize ? "this holds more" : "this holds " + std::to_string(got)));
+    throw TransportError(
+        source + ": the run's secret is " + std::to_string(kRunSecretSize) + " bytes, " +
+        (got > kRunSecretSize ? "this holds more" : "this holds " + std::to_string(got)));
   RunSecret secret;
   std::memcpy(secret.data(), buffer, kRunSecretSize);
   return secret;
@@ -62,7 +63,8 @@ void write_all(int fd, const RunSecret& secret, const std::string& target) {
   while (done < secret.size()) {
     const ssize_t n = ::write(fd, secret.data() + done, secret.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw TransportError("cannot write the run's secret to " + target + ": " + error_text());
+    if (n < 0)
+      throw TransportError("cannot write the run's secret to " + target + ": " + error_text());
     done += static_cast<size_t>(n);
   }
 }
@@ -85,9 +87,10 @@ RunSecret read_run_secret_fd(int fd) {
   const std::string source = "--secret-fd " + std::to_string(fd);
   struct stat st {};
   if (::fstat(fd, &st) != 0)
-    throw TransportError(source + ": " + error_text() +
-                         " (the descriptor is not open: `pdsim run` passes it to the services it starts; a "
-                         "service started by hand takes --secret-file FILE)");
+    throw TransportError(
+        source + ": " + error_text() +
+        " (the descriptor is not open: `pdsim run` passes it to the services it starts; a "
+        "service started by hand takes --secret-file FILE)");
   return read_and_close(fd, source);
 }
 
@@ -95,8 +98,9 @@ RunSecret read_run_secret_file(const std::string& path) {
   const std::string source = "--secret-file " + path;
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
   if (fd < 0)
-    throw TransportError(source + ": " + (errno == ELOOP ? std::string("is a symbolic link; give the file itself")
-                                                         : error_text()));
+    throw TransportError(
+        source + ": " +
+        (errno == ELOOP ? std::string("is a symbolic link; give the file itself") : error_text()));
   struct stat st {};
   std::string wrong;
   if (::fstat(fd, &st) != 0) {
@@ -109,7 +113,8 @@ RunSecret read_run_secret_file(const std::string& path) {
   } else if ((st.st_mode & 077) != 0) {
     char mode[8];
     std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
-    wrong = std::string("has mode ") + mode + ": other users can read or change it; chmod 600 " + path;
+    wrong =
+        std::string("has mode ") + mode + ": other users can read or change it; chmod 600 " + path;
   }
   if (!wrong.empty()) {
     ::close(fd);
@@ -123,19 +128,22 @@ void write_run_secret_file(const std::string& path, const RunSecret& secret) {
   if (::unlink(path.c_str()) != 0 && errno != ENOENT)
     throw TransportError("cannot replace `" + path + "`: " + error_text());
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
-  if (fd < 0) throw TransportError("cannot write the run's secret to `" + path + "`: " + error_text());
+  if (fd < 0)
+    throw TransportError("cannot write the run's secret to `" + path + "`: " + error_text());
   try {
     write_all(fd, secret, "`" + path + "`");
   } catch (...) {
     ::close(fd);
     throw;
   }
-  if (::close(fd) != 0) throw TransportError("cannot write the run's secret to `" + path + "`: " + error_text());
+  if (::close(fd) != 0)
+    throw TransportError("cannot write the run's secret to `" + path + "`: " + error_text());
 }
 
 int secret_pipe(const RunSecret& secret) {
   int ends[2];
-  if (::pipe2(ends, O_CLOEXEC) != 0) throw TransportError("cannot make the secret's pipe: " + error_text());
+  if (::pipe2(ends, O_CLOEXEC) != 0)
+    throw TransportError("cannot make the secret's pipe: " + error_text());
   try {
     write_all(ends[1], secret, "its pipe");  // 32 bytes: far below a pipe's capacity, never blocks
   } catch (...) {

@@ -3,7 +3,6 @@
 // identified no damping ratio gets no damping.png (and the report says why) instead of an empty
 // one, and no plot file is ever left empty.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -47,7 +46,8 @@ CasesSummary one_case(double zeta, const std::string& label = "case 0") {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("pdsim-report-" + std::to_string(getpid())) / name;
+  const fs::path dir =
+      fs::temp_directory_path() / ("pdsim-report-" + std::to_string(getpid())) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -65,19 +65,24 @@ bool made(const fs::path& png) { return fs::exists(png) && fs::file_size(png) > 
 class RunReport : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (process::find_program("gnuplot").empty()) GTEST_SKIP() << "gnuplot is not installed (apt-get install gnuplot-nox)";
+    if (process::find_program("gnuplot").empty())
+      GTEST_SKIP() << "gnuplot is not installed (apt-get install gnuplot-nox)";
   }
 };
 
 TEST_F(RunReport, NoDampingRatioMeansNoDampingPlotAndTheReportSaysWhy) {
   const fs::path dir = scratch("no-zeta");
-  std::ofstream(dir / "damping.png");  // an earlier run's: it must not stay as if it were this one's
+  std::ofstream(dir /
+                "damping.png");  // an earlier run's: it must not stay as if it were this one's
   write_run_report(one_case(0), dir.string(), false);
   EXPECT_FALSE(fs::exists(dir / "damping.png"));
-  for (const char* png : {"frf.png", "control.png", "energy.png"}) EXPECT_TRUE(made(dir / png)) << png << "\n" << read(dir / "plots/gnuplot.log");
+  for (const char* png : {"frf.png", "control.png", "energy.png"})
+    EXPECT_TRUE(made(dir / png)) << png << "\n" << read(dir / "plots/gnuplot.log");
   const std::string report = read(dir / "report.md");
-  EXPECT_NE(report.find("No damping ratio was identified in any case (every ζ above is —), so there is no damping.png."),
-            std::string::npos) << report;
+  EXPECT_NE(report.find("No damping ratio was identified in any case (every ζ above is —), so "
+                        "there is no damping.png."),
+            std::string::npos)
+      << report;
   EXPECT_EQ(report.find("](damping.png)"), std::string::npos);
 }
 
@@ -86,7 +91,8 @@ TEST_F(RunReport, AnIdentifiedDampingRatioIsPlotted) {
   write_run_report(one_case(0.012), dir.string(), false);
   for (const char* png : {"damping.png", "frf.png", "control.png", "energy.png"})
     EXPECT_TRUE(made(dir / png)) << png << "\n" << read(dir / "plots/gnuplot.log");
-  EXPECT_NE(read(dir / "report.md").find("![damping ratio against level](damping.png)"), std::string::npos);
+  EXPECT_NE(read(dir / "report.md").find("![damping ratio against level](damping.png)"),
+            std::string::npos);
 }
 
 TEST_F(RunReport, QuotesInTheDirectoryAndLabelsAreTextNotCode) {

@@ -1,9 +1,8 @@
 // The run's secret and the envelopes' MAC: a sample is taken only with the MAC of the run's key
 // over every field a reader trusts; the secret reaches a service only from a pipe or a file no
 // other user can read, and every way of getting that wrong is refused with what to do.
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <openssl/evp.h>
 #include <openssl/hmac.h>
 #include <sys/stat.h>
@@ -33,7 +32,8 @@ RunSecret secret_of(uint8_t seed) {
 const std::string kPayload("\x0a\x05hello\x11\x00\x00\x00\x00\x00\x00\x08\x40", 16);
 
 EnvelopeFields fields() {
-  return EnvelopeFields{"sdof-damper-1-abc", 3, "adapter-sdof", "orchestrator", 1030, "pdsim_window_command", kPayload};
+  return EnvelopeFields{"sdof-damper-1-abc",    3,       "adapter-sdof", "orchestrator", 1030,
+                        "pdsim_window_command", kPayload};
 }
 
 MacVerdict verdict(const RunSecret& key, const EnvelopeFields& f, const EnvelopeMac& mac) {
@@ -52,13 +52,15 @@ TEST(EnvelopeMac, IsHmacSha256OfTheDocumentedLayout) {
   const EnvelopeFields f{"r1", 2, "in", "me", 0x0102, "t", "pay"};
   const std::string bytes = std::string("pdsim envelope mac 1") + std::string("\x02\0\0\0r1", 6) +
                             std::string("\x02\0\0\0", 4) + std::string("\x02\0\0\0in", 6) +
-                            std::string("\x02\0\0\0me", 6) + std::string("\x02\x01\0\0\0\0\0\0", 8) +
-                            std::string("\x01\0\0\0t", 5) + std::string("\x03\0\0\0pay", 7);
+                            std::string("\x02\0\0\0me", 6) +
+                            std::string("\x02\x01\0\0\0\0\0\0", 8) + std::string("\x01\0\0\0t", 5) +
+                            std::string("\x03\0\0\0pay", 7);
   EnvelopeMac expected{};
   unsigned int size = 0;
   const RunSecret k = secret_of(3);
-  ASSERT_NE(HMAC(EVP_sha256(), k.data(), static_cast<int>(k.size()), reinterpret_cast<const unsigned char*>(bytes.data()),
-                 bytes.size(), expected.data(), &size),
+  ASSERT_NE(HMAC(EVP_sha256(), k.data(), static_cast<int>(k.size()),
+                 reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(),
+                 expected.data(), &size),
             nullptr);
   EXPECT_EQ(envelope_mac(k, f), expected);
   EXPECT_NE(envelope_mac(secret_of(4), f), expected);
@@ -158,8 +160,10 @@ TEST(RunSecret, WritingReplacesALinkInsteadOfFollowingIt) {
 TEST(RunSecret, AFileOthersCanReadIsRefusedWithTheFix) {
   const fs::path path = scratch() / "open.secret";
   write_run_secret_file(path, secret_of(1));
-  fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
-  EXPECT_EQ(refusal(path), "--secret-file " + path.string() + ": has mode 0644: other users can read or change it; chmod 600 " +
+  fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read |
+                            fs::perms::others_read);
+  EXPECT_EQ(refusal(path), "--secret-file " + path.string() +
+                               ": has mode 0644: other users can read or change it; chmod 600 " +
                                path.string());
 }
 
@@ -168,11 +172,14 @@ TEST(RunSecret, ALinkAMissingFileAndAFolderAreRefused) {
   write_run_secret_file(dir / "real.secret", secret_of(1));
   fs::remove(dir / "link.secret");
   fs::create_symlink(dir / "real.secret", dir / "link.secret");
-  EXPECT_EQ(refusal(dir / "link.secret"), "--secret-file " + (dir / "link.secret").string() + ": is a symbolic link; give the file itself");
-  EXPECT_EQ(refusal(dir / "none"), "--secret-file " + (dir / "none").string() + ": No such file or directory");
+  EXPECT_EQ(refusal(dir / "link.secret"), "--secret-file " + (dir / "link.secret").string() +
+                                              ": is a symbolic link; give the file itself");
+  EXPECT_EQ(refusal(dir / "none"),
+            "--secret-file " + (dir / "none").string() + ": No such file or directory");
   fs::create_directories(dir / "folder");
   fs::permissions(dir / "folder", fs::perms::owner_all);
-  EXPECT_EQ(refusal(dir / "folder"), "--secret-file " + (dir / "folder").string() + ": is not a regular file");
+  EXPECT_EQ(refusal(dir / "folder"),
+            "--secret-file " + (dir / "folder").string() + ": is not a regular file");
 }
 
 TEST(RunSecret, ASecretOfAnotherSizeIsRefused) {
@@ -185,7 +192,8 @@ TEST(RunSecret, ASecretOfAnotherSizeIsRefused) {
     ASSERT_EQ(::write(fd, bytes.data(), bytes.size()), static_cast<ssize_t>(size));
     ::close(fd);
     EXPECT_EQ(refusal(path), "--secret-file " + path.string() + ": the run's secret is 32 bytes, " +
-                                 (size > 32 ? std::string("this holds more") : "this holds " + std::to_string(size)));
+                                 (size > 32 ? std::string("this holds more")
+                                            : "this holds " + std::to_string(size)));
   }
 }
 
@@ -202,8 +210,10 @@ TEST(RunSecret, ADescriptorThatIsNotOpenOrShortIsRefused) {
     read_run_secret_fd(250);
     FAIL() << "accepted";
   } catch (const TransportError& e) {
-    EXPECT_STREQ(e.what(), "--secret-fd 250: Bad file descriptor (the descriptor is not open: `pdsim run` passes it "
-                           "to the services it starts; a service started by hand takes --secret-file FILE)");
+    EXPECT_STREQ(
+        e.what(),
+        "--secret-fd 250: Bad file descriptor (the descriptor is not open: `pdsim run` passes it "
+        "to the services it starts; a service started by hand takes --secret-file FILE)");
   }
   int ends[2];
   ASSERT_EQ(::pipe(ends), 0);
@@ -213,7 +223,8 @@ TEST(RunSecret, ADescriptorThatIsNotOpenOrShortIsRefused) {
     read_run_secret_fd(ends[0]);
     FAIL() << "accepted";
   } catch (const TransportError& e) {
-    EXPECT_EQ(std::string(e.what()), "--secret-fd " + std::to_string(ends[0]) + ": the run's secret is 32 bytes, this holds 5");
+    EXPECT_EQ(std::string(e.what()), "--secret-fd " + std::to_string(ends[0]) +
+                                         ": the run's secret is 32 bytes, this holds 5");
   }
 }
 
@@ -233,26 +244,33 @@ std::string service_args_error(std::vector<std::string> args) {
 
 TEST(ServiceSecretFlags, ASecretIsRequiredFromOneSource) {
   EXPECT_EQ(service_args_error({"--run-id", "r1", "--case", "0"}),
-            "missing --secret-fd N or --secret-file FILE: the run's secret (`pdsim run` passes --secret-fd to the "
-            "services it starts; for a service you start yourself, give the --secret-file it printed, docs/cosim.md)");
+            "missing --secret-fd N or --secret-file FILE: the run's secret (`pdsim run` passes "
+            "--secret-fd to the "
+            "services it starts; for a service you start yourself, give the --secret-file it "
+            "printed, docs/cosim.md)");
   EXPECT_EQ(service_args_error({"--run-id", "r1", "--secret-fd", "5", "--secret-file", "/x"}),
             "give --secret-fd or --secret-file, not both");
-  EXPECT_EQ(service_args_error({"--run-id", "r1", "--secret-fd", "five"}), "--secret-fd five: not a descriptor number above 2");
-  EXPECT_EQ(service_args_error({"--run-id", "r1", "--secret-fd", "1"}), "--secret-fd 1: not a descriptor number above 2");
+  EXPECT_EQ(service_args_error({"--run-id", "r1", "--secret-fd", "five"}),
+            "--secret-fd five: not a descriptor number above 2");
+  EXPECT_EQ(service_args_error({"--run-id", "r1", "--secret-fd", "1"}),
+            "--secret-fd 1: not a descriptor number above 2");
   const fs::path path = scratch() / "flags.secret";
   write_run_secret_file(path, secret_of(3));
   ::chmod(path.c_str(), 0640);
   EXPECT_EQ(service_args_error({"--run-id", "r1", "--secret-file", path.string()}),
-            "--secret-file " + path.string() + ": has mode 0640: other users can read or change it; chmod 600 " + path.string());
+            "--secret-file " + path.string() +
+                ": has mode 0640: other users can read or change it; chmod 600 " + path.string());
 }
 
 TEST(ServiceSecretFlags, TheSecretFileIsRead) {
   const fs::path path = scratch() / "good.secret";
   write_run_secret_file(path, secret_of(4));
-  std::vector<std::string> args{"pdsim-dem-serve", "--run-id", "r1", "--case", "2", "--secret-file", path.string()};
+  std::vector<std::string> args{"pdsim-dem-serve", "--run-id",   "r1", "--case", "2",
+                                "--secret-file",   path.string()};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
-  const cosim::ServiceArgs parsed = cosim::parse_service_args(static_cast<int>(argv.size()), argv.data(), "dem-0");
+  const cosim::ServiceArgs parsed =
+      cosim::parse_service_args(static_cast<int>(argv.size()), argv.data(), "dem-0");
   EXPECT_EQ(parsed.secret, secret_of(4));
   EXPECT_EQ(parsed.case_id, 2u);
 }

@@ -1,9 +1,8 @@
 // Child processes from argument vectors (services/process): a child gets descriptors 0, 1, 2 and
 // the passed ones only; arguments reach it verbatim, never through a shell; a program that
 // cannot start is named with the reason; a child past its time is stopped.
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
@@ -27,14 +26,16 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("pdsim-spawn-" + std::to_string(getpid()) + "-" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("pdsim-spawn-" + std::to_string(getpid()) + "-" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
 }
 
 // The lister's report ("fds 0 1 2", "cwd /x", "arg ..."): each key's lines.
-std::multimap<std::string, std::string> run_lister(const std::vector<std::string>& args, SpawnOptions options) {
+std::multimap<std::string, std::string> run_lister(const std::vector<std::string>& args,
+                                                   SpawnOptions options) {
   const fs::path out = scratch("out") / "report.txt";
   std::vector<std::string> argv{PDSIM_FD_LISTER};
   argv.insert(argv.end(), args.begin(), args.end());
@@ -78,7 +79,8 @@ TEST(Spawn, ChildGetsOnlyTheStandardStreamsAndThePassedDescriptors) {
 
 TEST(Spawn, ArgumentsArriveVerbatimAndNoShellRunsThem) {
   const fs::path dir = scratch("args");
-  const std::vector<std::string> hostile = {"';touch PWNED;'", "$(touch PWNED)", "`touch PWNED`", "a b", "\"; touch PWNED"};
+  const std::vector<std::string> hostile = {"';touch PWNED;'", "$(touch PWNED)", "`touch PWNED`",
+                                            "a b", "\"; touch PWNED"};
   SpawnOptions options;
   options.work_dir = dir;
   const auto report = run_lister(hostile, options);

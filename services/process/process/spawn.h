@@ -57,7 +57,8 @@ std::optional<int> poll_exit(pid_t pid);
 // As poll_exit, waiting up to `timeout`.
 std::optional<int> wait_exit(pid_t pid, std::chrono::milliseconds timeout);
 // SIGTERM (with SIGCONT: a stopped child must run to see it), SIGKILL after `grace` (at once
-// for a grace of 0); reaps it and returns its wait status. `group`: signal the child's process group (own_process_group).
+// for a grace of 0); reaps it and returns its wait status. `group`: signal the child's process
+// group (own_process_group).
 int stop(pid_t pid, std::chrono::milliseconds grace, bool group = false);
 
 // Runs argv to its end and returns the wait status; a child still running after `timeout` is

@@ -29,8 +29,8 @@ EnvelopeMac envelope_mac(const RunSecret& secret, const EnvelopeFields& fields);
 
 enum class MacVerdict { kValid, kMissing, kWrong };
 // Compares in constant time; an empty `mac` is kMissing, any other mismatch kWrong.
-MacVerdict check_envelope_mac(const RunSecret& secret, const EnvelopeFields& fields, const uint8_t* mac,
-                              size_t size);
+MacVerdict check_envelope_mac(const RunSecret& secret, const EnvelopeFields& fields,
+                              const uint8_t* mac, size_t size);
 // "missing", "wrong" (for log lines).
 const char* verdict_name(MacVerdict verdict);
 

@@ -38,12 +38,14 @@ wire::WindowCommand next_window(const wire::WindowCommand& real, double amplitud
   return forged;
 }
 
-int forge(const std::string& run_id, uint32_t case_id, double amplitude, double seconds, bool random_key) {
+int forge(const std::string& run_id, uint32_t case_id, double amplitude, double seconds,
+          bool random_key) {
   // Reads without a secret (nothing is checked); writes under the name the services take
   // commands from.
   Participant listener(run_id, "forger");
-  Participant participant(run_id, "orchestrator",
-                          random_key ? std::optional<RunSecret>(generate_run_secret()) : std::nullopt);
+  Participant participant(
+      run_id, "orchestrator",
+      random_key ? std::optional<RunSecret>(generate_run_secret()) : std::nullopt);
   ReaderOptions only_case;
   only_case.case_id = case_id;
   Reader<wire::WindowCommand> commands(listener, only_case);
@@ -86,6 +88,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: pdsim-test-forger RUN_ID CASE AMPLITUDE SECONDS [random-key]\n");
     return 2;
   }
-  return pdsim::transport::forge(argv[1], static_cast<uint32_t>(std::atoi(argv[2])), std::atof(argv[3]),
-                                 std::atof(argv[4]), random_key);
+  return pdsim::transport::forge(argv[1], static_cast<uint32_t>(std::atoi(argv[2])),
+                                 std::atof(argv[3]), std::atof(argv[4]), random_key);
 }

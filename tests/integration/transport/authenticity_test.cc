@@ -28,7 +28,8 @@ std::vector<uint64_t> steps(Reader<wire::Kinematics>& reader, size_t count) {
   std::vector<uint64_t> out;
   const auto deadline = std::chrono::steady_clock::now() + kDeliveryTimeout;
   while (out.size() < count && std::chrono::steady_clock::now() < deadline) {
-    if (auto m = reader.wait_for([](const wire::Kinematics&) { return true; }, kSilence)) out.push_back(m->header().step());
+    if (auto m = reader.wait_for([](const wire::Kinematics&) { return true; }, kSilence))
+      out.push_back(m->header().step());
   }
   return out;
 }
@@ -50,8 +51,8 @@ TEST(TransportAuthenticity, UnsignedAndOtherwiseSignedSamplesAreDroppedCountedAn
   LogCapture log;
   Participant dem(run, "dem-0", key(1));
   Participant adapter(run, "adapter-sdof", key(1));
-  Participant unsigned_forger(run, "adapter-sdof");        // no secret: no MAC
-  Participant keyed_forger(run, "adapter-sdof", key(2));   // a key of its own: a wrong MAC
+  Participant unsigned_forger(run, "adapter-sdof");       // no secret: no MAC
+  Participant keyed_forger(run, "adapter-sdof", key(2));  // a key of its own: a wrong MAC
   Reader<wire::Kinematics> reader(dem);
   Writer<wire::Kinematics> real(adapter), forged(unsigned_forger), keyed(keyed_forger);
   for (auto* w : {&real, &forged, &keyed}) ASSERT_TRUE(w->wait_for_readers(1, kDeliveryTimeout));
@@ -67,11 +68,16 @@ TEST(TransportAuthenticity, UnsignedAndOtherwiseSignedSamplesAreDroppedCountedAn
   const std::string head = "pdsim_kinematics \\(run " + run + ", service dem-0\\): dropped step ";
   for (const char* verdict : {"missing", "wrong"}) {
     const std::regex line(head + "[0-9]+ from \"adapter-sdof\": its MAC is " + verdict);
-    const auto all = std::distance(std::sregex_iterator(text.begin(), text.end(), line), std::sregex_iterator());
+    const auto all =
+        std::distance(std::sregex_iterator(text.begin(), text.end(), line), std::sregex_iterator());
     EXPECT_EQ(all, 5) << verdict << "\n" << text;  // every drop is logged (debug)...
-    const std::regex warning("\\[warning\\] " + head + "[0-9]+ from \"adapter-sdof\": its MAC is " + verdict);
-    EXPECT_EQ(std::distance(std::sregex_iterator(text.begin(), text.end(), warning), std::sregex_iterator()), 1)
-        << verdict << "\n" << text;  // ...the first one of each kind as a warning
+    const std::regex warning("\\[warning\\] " + head + "[0-9]+ from \"adapter-sdof\": its MAC is " +
+                             verdict);
+    EXPECT_EQ(std::distance(std::sregex_iterator(text.begin(), text.end(), warning),
+                            std::sregex_iterator()),
+              1)
+        << verdict << "\n"
+        << text;  // ...the first one of each kind as a warning
   }
 }
 
@@ -82,7 +88,8 @@ TEST(TransportAuthenticity, AParticipantWithoutASecretTakesEverything) {
   Participant plain(run, "adapter-sdof");
   Reader<wire::Kinematics> reader(monitor);
   Writer<wire::Kinematics> signed_writer(signer), plain_writer(plain);
-  for (auto* w : {&signed_writer, &plain_writer}) ASSERT_TRUE(w->wait_for_readers(1, kDeliveryTimeout));
+  for (auto* w : {&signed_writer, &plain_writer})
+    ASSERT_TRUE(w->wait_for_readers(1, kDeliveryTimeout));
   signed_writer.write(sample_kinematics(run, 0, 1));
   plain_writer.write(sample_kinematics(run, 0, 2));
   std::vector<uint64_t> got = steps(reader, 2);
