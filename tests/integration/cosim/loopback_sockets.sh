@@ -1,16 +1,21 @@
 # With the default (loopback) DDS configuration every socket of the run's processes, the
 # orchestrator, both services and an attached monitor, is bound to 127.0.0.1: none listens on
-# 0.0.0.0 or ::, where the network could reach it. And the programs they start, gnuplot from the
-# orchestrator and MBDyn from the adapter, get descriptors 0, 1 and 2 only, not their DDS sockets
-# (a stand-in for each prints what it was given).
+# 0.0.0.0 or ::, where the network could reach it. And the programs they start get none of their
+# sockets: the services hold no socket of the orchestrator's, and gnuplot (from the orchestrator)
+# and MBDyn (from the adapter) get descriptors 0, 1 and 2 only (a stand-in for each prints what
+# it was given).
 source "$(dirname "$0")/common.sh"
 LISTER=$6
+
+# socket_inodes PID: the inodes of PID's sockets, one per line.
+socket_inodes() {
+  for fd in /proc/$1/fd/*; do readlink "$fd"; done 2>/dev/null | sed -n 's/^socket:\[\([0-9]*\)\]$/\1/p' | sort -u
+}
 
 # sockets_of PID: "PROTO LOCAL_ADDRESS" (hex, as /proc/net has it) of each inet socket of PID.
 sockets_of() {
   local inodes
-  inodes=" $(for fd in /proc/$1/fd/*; do readlink "$fd"; done 2>/dev/null |
-             sed -n 's/^socket:\[\([0-9]*\)\]$/\1/p' | tr '\n' ' ') "
+  inodes=" $(socket_inodes "$1" | tr '\n' ' ') "
   for proto in udp udp6 tcp tcp6; do
     awk -v proto=$proto -v want="$inodes" 'NR > 1 && index(want, " " $10 " ") { print proto, $2 }' /proc/$1/net/$proto
   done
@@ -42,6 +47,11 @@ check_loopback orchestrator $orchestrator
 check_loopback dem-0 "$dem"
 check_loopback adapter-sdof "$adapter"
 check_loopback monitor $monitor
+# A service has sockets of its own only, none inherited from the orchestrator.
+for pid in "$dem" "$adapter"; do
+  shared=$(comm -12 <(socket_inodes $orchestrator) <(socket_inodes "$pid") | tr '\n' ' ')
+  [ -z "$shared" ] || fail "service pid $pid holds the orchestrator's sockets (inodes $shared)"
+done
 rc=0; wait $orchestrator || rc=$?
 wait $monitor || true
 [ $rc -eq 0 ] || { cat "$WORK/run.log"; fail "the run exited $rc"; }
