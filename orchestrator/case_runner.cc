@@ -14,6 +14,7 @@
 #include "cosim/await.h"
 #include "cosim/checkpoint_io.h"
 #include "cosim/service_args.h"
+#include "process/spawn.h"
 
 namespace pdsim::orchestrator {
 namespace {
@@ -155,6 +156,7 @@ void CaseRunner::run() {
     const cosim::WindowResult result =
         await(results_, structure_service_, step + request.exchanges, 3600s, "the end of window " + std::to_string(window));
     const WindowRecord& w = result.record();
+    if (const std::string wrong = excitation_mismatch(w, request); !wrong.empty()) throw RunFailed(wrong, 1);
     driver.record(w);
     *summary_.add_window() = w;
     summary_.set_exchanges(result.header().step());
@@ -207,7 +209,7 @@ void CaseRunner::launch() {
     if (context_.resume) args.insert(args.end(), {"--restore", context_.resume->prefix});
     std::vector<std::pair<std::string, std::string>> env;
     if (context_.device >= 0) env.emplace_back("CUDA_VISIBLE_DEVICES", context_.visible_devices);
-    const Child& c = children_.start(cosim::kDemService, dir + "/pdsim-dem-serve", args, env);
+    const Child& c = start_service(cosim::kDemService, dir + "/pdsim-dem-serve", args, env);
     say("started " + c.service + " (pid " + std::to_string(c.pid) + ")" +
         (context_.device >= 0 ? " on device " + std::to_string(context_.device) + " (CUDA_VISIBLE_DEVICES=" +
                                     context_.visible_devices + ")"
@@ -217,9 +219,18 @@ void CaseRunner::launch() {
     std::vector<std::string> args = common;
     args.insert(args.end(), {"--service", structure_service_});
     if (context_.resume) args.insert(args.end(), {"--restore", context_.resume->prefix});
-    const Child& c = children_.start(structure_service_, dir + "/pdsim-adapter", args);
+    const Child& c = start_service(structure_service_, dir + "/pdsim-adapter", args);
     say("started " + c.service + " (pid " + std::to_string(c.pid) + ")");
   }
+}
+
+const Child& CaseRunner::start_service(const std::string& service, const std::string& program,
+                                      std::vector<std::string> args,
+                                      const std::vector<std::pair<std::string, std::string>>& env) {
+  // The child reads the secret at start-up and closes its end; this end closes on return.
+  const process::UniqueFd secret(transport::secret_pipe(*context_.secret));
+  args.insert(args.end(), {"--secret-fd", std::to_string(secret.get())});
+  return children_.start(service, program, args, env, {secret.get()});
 }
 
 void CaseRunner::assign(const std::string& service, wire::Role role) {
@@ -342,7 +353,7 @@ void CaseRunner::watch() {
   for (const wire::ServiceStatus& s : statuses_.take()) last_status_[s.header().sender()] = s;
   throw_if_failed("");
   if (std::optional<Child> dead = children_.reap()) {
-    std::string why = dead->service + " (pid " + std::to_string(dead->pid) + ") " + describe_exit(dead->status);
+    std::string why = dead->service + " (pid " + std::to_string(dead->pid) + ") " + process::describe_exit(dead->status);
     const auto it = last_status_.find(dead->service);
     if (it != last_status_.end()) why += "; its last reported coupling step: " + std::to_string(it->second.header().step());
     // A service that fails says why (FAILED) just before it exits, and that status can land a
