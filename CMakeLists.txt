@@ -17,6 +17,7 @@ include(cmake/Warnings.cmake)
 
 enable_testing()
 add_subdirectory(messages)
+add_subdirectory(services/files)
 add_subdirectory(services/dem)
 add_subdirectory(services/transport)
 add_subdirectory(adapters)

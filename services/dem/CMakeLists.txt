@@ -6,7 +6,7 @@ add_library(pdsim_scene STATIC
   scene/scene_validate.cc
   scene/cavity_geometry.cc)
 target_include_directories(pdsim_scene PUBLIC ${PROJECT_SOURCE_DIR}/services)
-target_link_libraries(pdsim_scene PUBLIC pdsim_messages PRIVATE pdsim_warnings)
+target_link_libraries(pdsim_scene PUBLIC pdsim_messages pdsim_files PRIVATE pdsim_warnings)
 
 # The solver core: set-up of a scene, the CPU reference backend and the library API.
 add_library(pdsim_dem STATIC
@@ -20,6 +20,7 @@ add_library(pdsim_dem STATIC
   core/settling.cc
   core/solver.cc
   core/checkpoint.cc
+  core/checkpoint_state.cc
   core/guard_report.cc
   cpu/cell_grid.cc
   cpu/cpu_solver.cc

@@ -5,6 +5,8 @@ pdsim_test(test_scene_io unit test_scene_io.cc)
 pdsim_test(test_scene_errors unit test_scene_errors.cc)
 pdsim_test(test_contact_laws unit test_contact_laws.cc)
 pdsim_test(test_checkpoint unit test_checkpoint.cc)
+# Corrupted checkpoints: refused with what is wrong, or harmless (a fixed seed, ~1000 files).
+pdsim_test(test_checkpoint_fuzz unit test_checkpoint_fuzz.cc)
 pdsim_test(test_determinism unit test_determinism.cc)
 pdsim_test(test_batch unit test_batch.cc)
 pdsim_test(test_solver_options unit test_solver_options.cc)
@@ -13,6 +15,7 @@ pdsim_test(test_cli unit test_cli.cc)
 add_dependencies(test_cli pdsim-dem)
 # Restart bit for bit, run-to-run reproducibility and batches, on the CUDA backend too.
 pdsim_gpu_copy(test_checkpoint)
+pdsim_gpu_copy(test_checkpoint_fuzz)
 pdsim_gpu_copy(test_determinism)
 pdsim_gpu_copy(test_batch)
 # The bench tools' flags: a bad value is refused with the flag, the value and what to give.

@@ -1,6 +1,8 @@
 // Checkpoint and restore of the CPU backend: the whole state, storage order included, so that a
-// restart continues bit for bit.
+// restart continues bit for bit. A restore checks everything first (core/checkpoint_state.h)
+// and changes nothing when it refuses the file.
 #include "dem/core/checkpoint.h"
+#include "dem/core/checkpoint_state.h"
 #include "dem/cpu/cpu_solver.h"
 
 namespace pdsim {
@@ -8,7 +10,7 @@ namespace pdsim {
 template <class T>
 void CpuSolver<T>::checkpoint(std::ostream& out) const {
   CheckpointHeader h;
-  h.set_version(1);
+  h.set_version(kCheckpointFormat);
   h.set_scene_name(setup_->scene.name());
   h.set_step(step_);
   h.set_time(time_);
@@ -16,54 +18,48 @@ void CpuSolver<T>::checkpoint(std::ostream& out) const {
   h.set_precision(precision_name());
   h.set_scene_hash(setup_->scene_hash);
   h.set_backend(backend_name());
-  write_checkpoint_header(out, h);
-  const double clock[3] = {time_, elastic_, wall_power_};
-  write_block(out, clock, sizeof clock);
-  write_block(out, &step_, sizeof step_);
-  const std::string ledger = accumulated_.SerializeAsString();
-  write_block(out, ledger.data(), ledger.size());
-  write_vector(out, wrench_);
-  for (const auto* v : {&p_.x, &p_.v, &p_.w, &p_.a, &p_.wdot, &p_.spring}) write_vector(out, *v);
-  for (const auto* v : {&p_.radius, &p_.mass, &p_.inv_mass, &p_.inv_inertia}) write_vector(out, *v);
-  for (const auto* v : {&p_.material, &p_.cavity, &p_.id, &p_.partner, &p_.contacts}) write_vector(out, *v);
-  write_vector(out, p_.probe);
-  write_vector(out, p_.spring_energy);
-  const uint8_t listed = neighbors_.built() ? 1 : 0;
-  write_block(out, &listed, 1);
-  if (listed) write_vector(out, neighbors_.reference());
+  CheckpointClock clock;
+  clock.time = time_;
+  clock.elastic = elastic_;
+  clock.wall_power = wall_power_;
+  clock.step = step_;
+  clock.ledger = accumulated_;
+  for (const BodyWrench& w : wrench_) clock.wrench.insert(clock.wrench.end(), {w.force.x, w.force.y, w.force.z, w.moment.x, w.moment.y, w.moment.z});
+  write_checkpoint(out, h, [&](std::ostream& o) {
+    write_clock_blocks(o, clock);
+    write_particle_blocks(o, p_, neighbors_.built() ? &neighbors_.reference() : nullptr);
+  });
 }
 
 template <class T>
 void CpuSolver<T>::restore(std::istream& in) {
-  const CheckpointHeader h = read_checkpoint_header(in);
-  check_checkpoint_header(h, setup_->scene_hash, p_.size(), precision_name(), backend_name(),
-                          setup_->needs_history);
-  double clock[3];
-  read_block(in, clock, sizeof clock, "clock");
-  time_ = clock[0]; elastic_ = clock[1]; wall_power_ = clock[2];
-  read_block(in, &step_, sizeof step_, "step");
-  uint64_t size = 0;
-  in.read(reinterpret_cast<char*>(&size), sizeof size);
-  if (!in || size > (1u << 16)) throw std::runtime_error("checkpoint: ledger block is corrupt");
-  std::string ledger(size, '\0');
-  in.read(ledger.data(), static_cast<std::streamsize>(size));
-  if (!in || !accumulated_.ParseFromString(ledger)) throw std::runtime_error("checkpoint: ledger is corrupt");
-  read_vector(in, &wrench_, "wrench");
-  for (auto* v : {&p_.x, &p_.v, &p_.w, &p_.a, &p_.wdot, &p_.spring}) read_vector(in, v, "particle vectors");
-  for (auto* v : {&p_.radius, &p_.mass, &p_.inv_mass, &p_.inv_inertia}) read_vector(in, v, "particle scalars");
-  for (auto* v : {&p_.material, &p_.cavity, &p_.id, &p_.partner, &p_.contacts}) read_vector(in, v, "particle ids");
-  read_vector(in, &p_.probe, "probes");
-  read_vector(in, &p_.spring_energy, "spring energies");
-  // Rebuild the neighbour list exactly as it was built: from the positions of its last build.
-  uint8_t listed = 0;
-  read_block(in, &listed, 1, "neighbour list flag");
-  neighbors_.invalidate();
-  if (listed) {
-    std::vector<V3d> reference(p_.size());
-    read_vector(in, &reference, "neighbour list reference");
-    std::vector<V3<T>> at_build(reference.begin(), reference.end());
-    build_neighbors(at_build);
+  CheckpointReader file(in);
+  check_checkpoint_header(file.header(), setup_->scene.name(), setup_->scene_hash, p_.size(), precision_name(),
+                          backend_name(), setup_->needs_history);
+  const CheckpointClock clock = read_clock_blocks(file.state(), wrench_.size());
+  ParticleArrays<T> p;
+  std::vector<V3d> reference;
+  const bool listed = read_particle_blocks(file.state(), p_.size(), setup_->needs_history, &p, &reference);
+  file.expect_end();
+  check_clock(clock, file.header(), *setup_);
+  check_particles(p, p_, *setup_, setup_->needs_history);
+  if (listed) check_reference(reference, p, *setup_);
+
+  time_ = clock.time;
+  elastic_ = clock.elastic;
+  wall_power_ = clock.wall_power;
+  step_ = clock.step;
+  accumulated_ = clock.ledger;
+  for (size_t b = 0; b < wrench_.size(); ++b) {
+    const double* w = &clock.wrench[b * 6];
+    wrench_[b] = BodyWrench{{w[0], w[1], w[2]}, {w[3], w[4], w[5]}};
   }
+  p.v_pred.swap(p_.v_pred);
+  p.w_pred.swap(p_.w_pred);
+  p_ = std::move(p);
+  // Rebuild the neighbour list exactly as it was built: from the positions of its last build.
+  neighbors_.invalidate();
+  if (listed) build_neighbors(std::vector<V3<T>>(reference.begin(), reference.end()));
   primed_ = true;
   stopped_.reset();
 }

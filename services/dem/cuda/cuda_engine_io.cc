@@ -1,6 +1,7 @@
 // The CUDA engine's host views: ledger, snapshot, checkpoint and restore of one scene, through
 // a host copy in the CPU backend's layout (the checkpoint file is laid out as the CPU's).
 #include "dem/core/checkpoint.h"
+#include "dem/core/checkpoint_state.h"
 #include "dem/core/particle_ledger.h"
 #include "dem/cuda/cuda_engine.h"
 #include "dem/cuda/step_kernels.cuh"
@@ -95,7 +96,7 @@ void CudaEngine<T>::checkpoint(size_t k, std::ostream& out) const {
   std::vector<V3d> reference;
   download(k, &p, &reference);
   CheckpointHeader h;
-  h.set_version(1);
+  h.set_version(kCheckpointFormat);
   h.set_scene_name(setup.scene.name());
   h.set_step(steps_);
   h.set_time(time_);
@@ -103,81 +104,59 @@ void CudaEngine<T>::checkpoint(size_t k, std::ostream& out) const {
   h.set_precision(sizeof(T) == sizeof(double) ? "double" : "float");
   h.set_scene_hash(setup.scene_hash);
   h.set_backend("cuda");
-  write_checkpoint_header(out, h);
   std::vector<SceneRecord> rec;
   scenes_rec_.download(stream_, &rec, k, 1);
-  const double clock[3] = {time_, rec[0].elastic, rec[0].wall_power};
-  write_block(out, clock, sizeof clock);
-  write_block(out, &steps_, sizeof steps_);
-  EnergyLedger l = accumulated(k);
-  l.clear_elastic();
-  const std::string ledger = l.SerializeAsString();
-  write_block(out, ledger.data(), ledger.size());
-  std::vector<double> end;
-  body_end_.download(stream_, &end, static_cast<size_t>(slots_[k].first_body) * 6, static_cast<size_t>(setup.body_count) * 6);
-  write_block(out, end.data(), end.size() * sizeof(double));
-  for (const auto* v : {&p.x, &p.v, &p.w, &p.a, &p.wdot, &p.spring}) write_vector(out, *v);
-  for (const auto* v : {&p.radius, &p.mass, &p.inv_mass, &p.inv_inertia}) write_vector(out, *v);
-  for (const auto* v : {&p.material, &p.cavity, &p.id, &p.partner, &p.contacts}) write_vector(out, *v);
-  write_vector(out, p.probe);
-  write_vector(out, p.spring_energy);
-  const uint8_t listed = primed_ ? 1 : 0;
-  write_block(out, &listed, 1);
-  if (listed) write_vector(out, reference);
+  CheckpointClock clock;
+  clock.time = time_;
+  clock.elastic = rec[0].elastic;
+  clock.wall_power = rec[0].wall_power;
+  clock.step = steps_;
+  clock.ledger = accumulated(k);
+  clock.ledger.clear_elastic();
+  body_end_.download(stream_, &clock.wrench, static_cast<size_t>(slots_[k].first_body) * 6, static_cast<size_t>(setup.body_count) * 6);
+  write_checkpoint(out, h, [&](std::ostream& o) {
+    write_clock_blocks(o, clock);
+    write_particle_blocks(o, p, primed_ ? &reference : nullptr);
+  });
 }
 
+// Checks everything before it uploads anything (core/checkpoint_state.h): a refused file leaves
+// the engine as it was.
 template <class T>
 void CudaEngine<T>::restore(size_t k, std::istream& in) {
   const SceneSetup& setup = *slots_[k].setup;
   const size_t n = static_cast<size_t>(slots_[k].count);
-  const CheckpointHeader h = read_checkpoint_header(in);
-  check_checkpoint_header(h, setup.scene_hash, n, sizeof(T) == sizeof(double) ? "double" : "float", "cuda",
-                          setup.needs_history);
-  double clock[3];
-  read_block(in, clock, sizeof clock, "clock");
-  read_block(in, &steps_, sizeof steps_, "step");
-  time_ = clock[0];
-  uint64_t size = 0;
-  in.read(reinterpret_cast<char*>(&size), sizeof size);
-  if (!in || size > (1u << 16)) throw std::runtime_error("checkpoint: ledger block is corrupt");
-  std::string text(size, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(size));
-  EnergyLedger l;
-  if (!in || !l.ParseFromString(text)) throw std::runtime_error("checkpoint: ledger is corrupt");
-  std::vector<double> end(static_cast<size_t>(setup.body_count) * 6);
-  read_block(in, end.data(), end.size() * sizeof(double), "wrench");
+  CheckpointReader file(in);
+  check_checkpoint_header(file.header(), setup.scene.name(), setup.scene_hash, n,
+                          sizeof(T) == sizeof(double) ? "double" : "float", "cuda", setup.needs_history);
+  const CheckpointClock clock = read_clock_blocks(file.state(), static_cast<size_t>(setup.body_count));
   ParticleArrays<T> p;
-  for (auto* v : {&p.x, &p.v, &p.w, &p.a, &p.wdot}) v->resize(n);
-  for (auto* v : {&p.radius, &p.mass, &p.inv_mass, &p.inv_inertia}) v->resize(n);
-  for (auto* v : {&p.material, &p.cavity, &p.id}) v->resize(n);
-  p.probe.resize(n);
-  if (state_.history) {
-    p.spring.resize(n * kHistory); p.partner.resize(n * kHistory);
-    p.spring_energy.resize(n * kHistory); p.contacts.resize(n);
-  }
-  for (auto* v : {&p.x, &p.v, &p.w, &p.a, &p.wdot, &p.spring}) read_vector(in, v, "particle vectors");
-  for (auto* v : {&p.radius, &p.mass, &p.inv_mass, &p.inv_inertia}) read_vector(in, v, "particle scalars");
-  for (auto* v : {&p.material, &p.cavity, &p.id, &p.partner, &p.contacts}) read_vector(in, v, "particle ids");
-  read_vector(in, &p.probe, "probes");
-  read_vector(in, &p.spring_energy, "spring energies");
-  uint8_t listed = 0;
-  read_block(in, &listed, 1, "neighbour list flag");
-  std::vector<V3d> reference(n);
-  if (listed) read_vector(in, &reference, "neighbour list reference");
+  std::vector<V3d> reference;
+  const bool listed = read_particle_blocks(file.state(), n, state_.history, &p, &reference);
+  file.expect_end();
+  ParticleArrays<T> scene;
+  download(k, &scene, nullptr);
+  check_clock(clock, file.header(), setup);
+  check_particles(p, scene, setup, state_.history);
+  if (listed) check_reference(reference, p, setup);
+
+  steps_ = clock.step;
+  time_ = clock.time;
   // The evaluation parity picks the history buffer: restart on the parity the steps imply.
   evaluations_ = static_cast<int>((steps_ + 1) & 1);
   upload(k, p);
   std::vector<SceneRecord> rec;
   scenes_rec_.download(stream_, &rec, 0, scenes_rec_.size());
   SceneRecord& r = rec[k];
+  const EnergyLedger& l = clock.ledger;
   r.losses[0] = l.normal_damping(); r.losses[1] = l.tangential_damping();
   r.losses[2] = l.sliding_friction(); r.losses[3] = l.rolling();
   r.losses[4] = l.tangential_stiffness();
   r.wall_work = l.wall_work();
-  r.elastic = clock[1];
-  r.wall_power = clock[2];
+  r.elastic = clock.elastic;
+  r.wall_power = clock.wall_power;
   scenes_rec_.upload(stream_, rec);
-  body_end_.upload(stream_, end, static_cast<size_t>(slots_[k].first_body) * 6);
+  body_end_.upload(stream_, clock.wrench, static_cast<size_t>(slots_[k].first_body) * 6);
   slots_[k].initial_total = l.initial_total();
   Control c = read_control();
   c.steps = steps_;
