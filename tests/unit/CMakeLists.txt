@@ -13,6 +13,9 @@ pdsim_test(test_solver_options unit test_solver_options.cc)
 # The command line: messages and exit codes, outputs, restart.
 pdsim_test(test_cli unit test_cli.cc)
 add_dependencies(test_cli pdsim-dem)
+# pdsim-dem's results directory: corrupt --restart files, the lock, --force.
+pdsim_test(test_dem_results_dir unit test_dem_results_dir.cc)
+add_dependencies(test_dem_results_dir pdsim-dem)
 # Restart bit for bit, run-to-run reproducibility and batches, on the CUDA backend too.
 pdsim_gpu_copy(test_checkpoint)
 pdsim_gpu_copy(test_checkpoint_fuzz)

@@ -193,7 +193,8 @@ TEST(Cli, RestartContinuesBitForBit) {
   EXPECT_EQ(last_line(tmp + "/pdsim-cli-rest/energy.csv"), last_line(tmp + "/pdsim-cli-full/energy.csv"));
   // A checkpoint of another scene is refused, naming the fix.
   const std::string other = write_scene("cli-other.pbtxt", box_scene(0.04, "time_step { fraction_of_contact: 0.01 }"));
-  const Result refused = run("run " + other + " --out " + tmp + "/pdsim-cli-rest --quiet --restart " + tmp +
+  fs::remove_all(tmp + "/pdsim-cli-other");
+  const Result refused = run("run " + other + " --out " + tmp + "/pdsim-cli-other --quiet --restart " + tmp +
                              "/pdsim-cli-half/checkpoint.bin");
   EXPECT_EQ(refused.code, 2);
   EXPECT_NE(refused.output.find("restart from a checkpoint of the same scene file"), std::string::npos)

@@ -1,6 +1,6 @@
 // pdsim-dem: the particle solver's command line.
 //   pdsim-dem run SCENE.pbtxt --out DIR [--backend auto|cpu|cuda] [--restart CHECKPOINT]
-//                                       [--allow-unsafe-step] [--quiet]
+//                                       [--allow-unsafe-step] [--force] [--quiet]
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -13,7 +13,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: pdsim-dem run SCENE.pbtxt --out DIR [--backend auto|cpu|cuda] [--restart CHECKPOINT]\n"
-    "                 [--allow-unsafe-step] [--quiet]\n";
+    "                 [--allow-unsafe-step] [--force] [--quiet]\n";
 
 int usage_error(const std::string& what) {
   std::fprintf(stderr, "pdsim-dem: %s\n%s", what.c_str(), kUsage);
@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
       opt.quiet = true;
     } else if (a == "--allow-unsafe-step") {
       opt.allow_unsafe_step = true;
+    } else if (a == "--force") {
+      opt.force = true;
     } else if (!a.empty() && a[0] == '-') {
       return usage_error("unknown flag `" + a + "`");
     } else if (opt.scene_path.empty()) {

@@ -5,22 +5,27 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "files/atomic_file.h"
+
 namespace pdsim {
+namespace {
 
-CsvWriter::CsvWriter(const std::string& path, const std::string& header) : out_(path) {
-  if (!out_) throw std::runtime_error("cannot write " + path + ": check that --out is writable");
-  out_ << header << '\n';
-}
-
-void CsvWriter::row(const std::vector<double>& values) {
+std::string csv_row(const std::vector<double>& values) {
+  std::string row;
   char buf[32];
   for (size_t i = 0; i < values.size(); ++i) {
     std::snprintf(buf, sizeof buf, "%.10g", values[i]);
-    out_ << (i ? "," : "") << buf;
+    row += (i ? "," : "");
+    row += buf;
   }
-  out_ << '\n';
-  out_.flush();
+  return row + '\n';
 }
+
+}  // namespace
+
+CsvWriter::CsvWriter(const std::string& path, const std::string& header) : file_(path) { file_.write(header + '\n'); }
+
+void CsvWriter::row(const std::vector<double>& values) { file_.write(csv_row(values)); }
 
 std::string wrench_header(size_t bodies) {
   return bodies > 1 ? "t,body,fx,fy,fz,mx,my,mz" : "t,fx,fy,fz,mx,my,mz";
@@ -58,12 +63,13 @@ void write_probe_rows(CsvWriter& csv, double t, const ParticleSnapshot& s) {
 }
 
 void write_state_dump(const std::string& path, const ParticleSnapshot& s) {
-  CsvWriter csv(path, "id,x,y,z,vx,vy,vz,wx,wy,wz,radius,cavity");
+  std::string csv = "id,x,y,z,vx,vy,vz,wx,wy,wz,radius,cavity\n";
   for (size_t i = 0; i < s.position.size(); ++i) {
     const V3d &x = s.position[i], &v = s.velocity[i], &w = s.spin[i];
-    csv.row({static_cast<double>(i), x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y, w.z, s.radius[i],
-             static_cast<double>(s.cavity[i])});
+    csv += csv_row({static_cast<double>(i), x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y, w.z, s.radius[i],
+                    static_cast<double>(s.cavity[i])});
   }
+  write_file_atomically(path, csv);
 }
 
 void write_summary(const std::string& path, const RunSummary& summary) {
@@ -72,13 +78,9 @@ void write_summary(const std::string& path, const RunSummary& summary) {
   options.add_whitespace = true;
   options.always_print_primitive_fields = true;
   options.preserve_proto_field_names = true;
-  (void)google::protobuf::util::MessageToJsonString(summary, &json, options);
-  std::ofstream out(path + ".tmp");
-  out << json;
-  out.close();
-  // Write then rename: a reader never sees half a summary.
-  if (!out || std::rename((path + ".tmp").c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot write " + path);
+  if (!google::protobuf::util::MessageToJsonString(summary, &json, options).ok())
+    throw std::logic_error(path + ": the summary does not serialise");
+  write_file_atomically(path, json);  // a reader never sees half a summary
 }
 
 }  // namespace pdsim

@@ -1,22 +1,23 @@
-// The standalone run's files: CSV time series (flushed row by row, so a stopped run keeps what
-// it finished), summary.json, guard dumps.
+// The standalone run's files: CSV time series (written row by row, each row whole, so a stopped
+// run keeps what it finished), summary.json and guard dumps (whole or absent). A write that
+// fails throws FileWriteError naming the file and errno (files/file_errors.h).
 #pragma once
 
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "dem/core/solver.h"
+#include "files/append_file.h"
 
 namespace pdsim {
 
 class CsvWriter {
  public:
-  CsvWriter(const std::string& path, const std::string& header);  // throws on failure
+  CsvWriter(const std::string& path, const std::string& header);
   void row(const std::vector<double>& values);
 
  private:
-  std::ofstream out_;
+  AppendFile file_;
 };
 
 void write_wrench_row(CsvWriter& csv, double t, const std::vector<BodyWrench>& mean);

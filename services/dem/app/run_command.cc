@@ -15,6 +15,8 @@
 #include "dem/core/settling.h"
 #include "dem/core/solver.h"
 #include "dem/scene/scene_io.h"
+#include "files/atomic_file.h"
+#include "files/run_directory.h"
 
 namespace pdsim {
 namespace {
@@ -73,21 +75,44 @@ void fill_summary(RunSummary* sum, const ParticleSolver& solver, const EnergyLed
   for (const std::string& note : solver.setup().table.calibration_notes()) sum->add_calibration(note);
 }
 
+// What `pdsim-dem run` writes into --out: a directory holding any of these holds another run.
+const std::vector<std::string> kResults = {"summary.json", "checkpoint.bin", "wrench.csv", "energy.csv",
+                                           "particles.csv", "cavity.vtk", "vtk", "guard-dump.csv",
+                                           "run.json", "windows.csv"};
+
+// --restart: the checkpoint is checked whole before the solver takes it (dem/core/checkpoint.h).
+void restart_from(ParticleSolver& solver, const std::string& path) {
+  if (!fs::is_regular_file(path)) throw SceneError("--restart " + path + ": not a checkpoint file (no such file, or not a file)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError("--restart " + path + ": cannot read the checkpoint file");
+  try {
+    solver.restore(in);
+    if (in.peek() != std::char_traits<char>::eof())
+      throw BadFileError("checkpoint", "bytes follow the end of the checkpoint: the file is corrupt");
+  } catch (const BadFileError& e) {
+    throw e.in(path);
+  }
+}
+
+void write_checkpoint_file(const std::string& path, const ParticleSolver& solver) {
+  write_file_atomically(path, [&](std::ostream& out) { solver.checkpoint(out); });
+}
+
 int run_loaded(const RunOptions& opt, const Scene& scene) {
+  // One run at a time in --out, and none over another run's results unless --force.
+  const RunDirectoryLock lock(opt.out_dir);
+  refuse_previous_results(opt.out_dir, kResults, opt.force, "give another --out, or --force to replace them");
   SolverOptions options;
   options.backend = parse_backend(opt.backend);
   std::unique_ptr<ParticleSolver> solver = ParticleSolver::create(scene, options);
   spdlog::info("backend {}", backend_description(solver->backend_name(), options.backend));
   const PrescribedMotion motion(scene);
-  fs::create_directories(opt.out_dir);
   const std::string dir = opt.out_dir + "/";
   spdlog::info("scene `{}`: {} particles, backend {} ({}), dt = {:.4g} s ({})", scene.name(),
                solver->particle_count(), solver->backend_name(), solver->precision_name(),
                solver->dt(), solver->time_step().reason);
   if (!opt.restart.empty()) {
-    std::ifstream in(opt.restart, std::ios::binary);
-    if (!in) throw SceneError("--restart " + opt.restart + ": cannot read the checkpoint file");
-    solver->restore(in);
+    restart_from(*solver, opt.restart);
     spdlog::info("restarted from {} at t = {:.6g} s", opt.restart, solver->time());
   } else {
     const double settled = settle_packing(*solver, scene);
@@ -125,16 +150,15 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
       write_energy_row(energy, solver->time(), solver->ledger(motion));
       write_probe_rows(probes, solver->time(), solver->snapshot());
       if (ckp_every > 0 && solver->time() >= next_ckp - 0.5 * solver->dt()) {
-        std::ofstream out(dir + "checkpoint.bin", std::ios::binary);
-        solver->checkpoint(out);
+        write_checkpoint_file(dir + "checkpoint.bin", *solver);  // the last one stays until this is whole
         next_ckp += ckp_every;
       }
       progress.show(*solver, scene.duration(), t0);
     }
   } catch (const GuardError& e) {
     if (progress.enabled) std::fputc('\n', stderr);
+    spdlog::error("{}", e.what());
     const std::string dump = dir + "guard-dump.csv";
-    write_state_dump(dump, solver->snapshot());
     GuardEvent* ev = summary.add_guard_events();
     *ev = e.event();
     ev->set_dump(dump);
@@ -142,9 +166,31 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
     fill_summary(&summary, *solver, solver->ledger(motion), seconds_since(t0),
                  {total.force * (1 / span), total.moment * (1 / span)});
     summary.set_completed(false);
-    write_summary(dir + "summary.json", summary);
-    spdlog::error("{}; state dumped to {}", e.what(), dump);
+    summary.set_stopped_because(e.what());
+    try {
+      write_state_dump(dump, solver->snapshot());
+      write_summary(dir + "summary.json", summary);
+    } catch (const FileWriteError& w) {
+      spdlog::error("{}", w.what());
+      return 2;
+    }
+    spdlog::error("state dumped to {}", dump);
     return 3;
+  } catch (const FileWriteError& e) {
+    // The first write that fails stops the run: what was written before it stays whole.
+    if (progress.enabled) std::fputc('\n', stderr);
+    spdlog::error("{}; the run stopped at t = {:.6g} s", e.what(), solver->time());
+    const double span = std::max(solver->time() - t_start, 1e-300);
+    fill_summary(&summary, *solver, solver->ledger(motion), seconds_since(t0),
+                 {total.force * (1 / span), total.moment * (1 / span)});
+    summary.set_completed(false);
+    summary.set_stopped_because(e.what());
+    try {
+      write_summary(dir + "summary.json", summary);
+    } catch (const FileWriteError& again) {
+      spdlog::error("{}", again.what());
+    }
+    return 2;
   }
   if (progress.enabled) std::fputc('\n', stderr);
   const double wall = seconds_since(t0);
@@ -152,10 +198,7 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
   fill_summary(&summary, *solver, solver->ledger(motion), wall,
                {total.force * (1 / span), total.moment * (1 / span)});
   summary.set_completed(true);
-  {
-    std::ofstream out(dir + "checkpoint.bin", std::ios::binary);
-    solver->checkpoint(out);
-  }
+  write_checkpoint_file(dir + "checkpoint.bin", *solver);
   write_summary(dir + "summary.json", summary);
   spdlog::info("done: {} steps in {:.3g} s ({:.3g} particle-steps/s); results in {}",
                solver->steps(), wall, summary.particle_steps_per_second(), opt.out_dir);

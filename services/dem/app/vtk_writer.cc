@@ -1,26 +1,11 @@
 #include "dem/app/vtk_writer.h"
 
 #include <cmath>
-#include <fstream>
-#include <stdexcept>
 #include <vector>
 
-namespace pdsim {
+#include "files/atomic_file.h"
 
-void write_particles_vtk(const std::string& path, const ParticleSnapshot& s, double t) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  const size_t n = s.position.size();
-  out << "# vtk DataFile Version 3.0\npdsim particles t=" << t << "\nASCII\nDATASET POLYDATA\n";
-  out << "POINTS " << n << " double\n";
-  for (const V3d& p : s.position) out << p.x << ' ' << p.y << ' ' << p.z << '\n';
-  out << "VERTICES " << n << ' ' << 2 * n << '\n';
-  for (size_t i = 0; i < n; ++i) out << "1 " << i << '\n';
-  out << "POINT_DATA " << n << "\nSCALARS radius double 1\nLOOKUP_TABLE default\n";
-  for (double r : s.radius) out << r << '\n';
-  out << "VECTORS velocity double\n";
-  for (const V3d& v : s.velocity) out << v.x << ' ' << v.y << ' ' << v.z << '\n';
-}
+namespace pdsim {
 
 namespace {
 
@@ -81,13 +66,20 @@ void add_cavity_mesh(Mesh* m, const CavitySet& set, const CavityModel& c) {
   }
 }
 
-}  // namespace
+void write_particles(std::ostream& out, const ParticleSnapshot& s, double t) {
+  const size_t n = s.position.size();
+  out << "# vtk DataFile Version 3.0\npdsim particles t=" << t << "\nASCII\nDATASET POLYDATA\n";
+  out << "POINTS " << n << " double\n";
+  for (const V3d& p : s.position) out << p.x << ' ' << p.y << ' ' << p.z << '\n';
+  out << "VERTICES " << n << ' ' << 2 * n << '\n';
+  for (size_t i = 0; i < n; ++i) out << "1 " << i << '\n';
+  out << "POINT_DATA " << n << "\nSCALARS radius double 1\nLOOKUP_TABLE default\n";
+  for (double r : s.radius) out << r << '\n';
+  out << "VECTORS velocity double\n";
+  for (const V3d& v : s.velocity) out << v.x << ' ' << v.y << ' ' << v.z << '\n';
+}
 
-void write_cavities_vtk(const std::string& path, const SceneSetup& setup) {
-  Mesh mesh;
-  for (const CavityModel& c : setup.cavities.cavities) add_cavity_mesh(&mesh, setup.cavities, c);
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
+void write_mesh(std::ostream& out, const Mesh& mesh) {
   out << "# vtk DataFile Version 3.0\npdsim cavities (body frame)\nASCII\nDATASET POLYDATA\n";
   out << "POINTS " << mesh.points.size() << " double\n";
   for (const V3d& p : mesh.points) out << p.x << ' ' << p.y << ' ' << p.z << '\n';
@@ -99,6 +91,19 @@ void write_cavities_vtk(const std::string& path, const SceneSetup& setup) {
     for (int i : p) out << ' ' << i;
     out << '\n';
   }
+}
+
+}  // namespace
+
+// Each file whole or absent (files/atomic_file.h): a full disk leaves no empty snapshot.
+void write_particles_vtk(const std::string& path, const ParticleSnapshot& s, double t) {
+  write_file_atomically(path, [&](std::ostream& out) { write_particles(out, s, t); });
+}
+
+void write_cavities_vtk(const std::string& path, const SceneSetup& setup) {
+  Mesh mesh;
+  for (const CavityModel& c : setup.cavities.cavities) add_cavity_mesh(&mesh, setup.cavities, c);
+  write_file_atomically(path, [&](std::ostream& out) { write_mesh(out, mesh); });
 }
 
 }  // namespace pdsim
