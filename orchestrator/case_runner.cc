@@ -1,6 +1,7 @@
 #include "case_runner.h"
 
 #include <atomic>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <mutex>
@@ -14,6 +15,7 @@
 #include "cosim/await.h"
 #include "cosim/checkpoint_io.h"
 #include "cosim/service_args.h"
+#include "files/run_directory.h"
 
 namespace pdsim::orchestrator {
 namespace {
@@ -55,16 +57,20 @@ CaseRunner::CaseRunner(const Scenario& case_scenario, const CaseSpec& spec, cons
   checkpoint_every_ = std::max(1u, case_scenario.control().checkpoint_every());
   // A fresh case starts without checkpoints (an old run's in this directory would not match).
   // A resumed one keeps only the checkpoint it starts from: a file of a later window left by
-  // the interrupted run would otherwise pass for one the new services wrote.
-  if (!context.resume) {
-    std::error_code ec;
-    fs::remove_all(fs::path(context.dir) / "checkpoints", ec);
-  } else {
+  // the interrupted run would otherwise pass for one the new services wrote. Either way only
+  // files of pdsim's checkpoint names go.
+  if (!context.resume)
+    remove_checkpoints();
+  else
     remove_checkpoints_except(static_cast<uint32_t>(context.resume->summary.window_size()));
-  }
+  // A resumed case's files hold the windows its checkpoint holds, from the start: a resume that
+  // fails before its first window keeps them (and both files agree).
+  if (context.resume) summary_ = context.resume->summary;
+  for (const WindowRecord& w : summary_.window()) files_.add_window(w);
   summary_.set_case_label(spec.label);
   summary_.set_case_index(spec.index);
   if (context.device >= 0) placement_.set_device(context.device);
+  if (context.resume) write_summary();
 }
 
 ScenarioSummary CaseRunner::summary() const {
@@ -75,6 +81,16 @@ ScenarioSummary CaseRunner::summary() const {
 }
 
 void CaseRunner::write_summary() { files_.write_summary(summary()); }
+
+// A finished window goes into both files at this one point, windows.csv first: a failure in
+// between leaves its row in windows.csv alone, never the window in summary.json alone.
+void CaseRunner::record_pending() {
+  if (!pending_) return;
+  files_.add_window(pending_->window(pending_->window_size() - 1));
+  summary_ = std::move(*pending_);
+  pending_.reset();
+  write_summary();
+}
 
 // Where the particle solver says it runs: the run's records of the placement.
 void CaseRunner::record_setup(const cosim::CouplingSetup& setup) {
@@ -125,17 +141,14 @@ void CaseRunner::run() {
   uint64_t step = 0;
   uint32_t window = 0;
   if (context_.resume) {
-    // The windows before the checkpoint: their rows again, and the driver replayed through
-    // them (deterministic), which must give back the controller state the summary recorded.
+    // The windows before the checkpoint (in the files since the start): the driver replayed
+    // through them (deterministic) must give back the controller state the summary recorded.
     const ScenarioSummary& before = context_.resume->summary;
     if (before.dem_steps_per_exchange() != plan.dem_steps_per_exchange || before.exchange_interval() != plan.interval)
       throw RunFailed("resume: the checkpoint was made with another coupling plan (" +
                       std::to_string(before.dem_steps_per_exchange()) + " DEM steps per exchange, now " +
                       std::to_string(plan.dem_steps_per_exchange) + ")", 2);
-    for (const WindowRecord& w : before.window()) {
-      driver.record(w);
-      files_.add_window(w);
-    }
+    for (const WindowRecord& w : before.window()) driver.record(w);
     ScenarioSummary replayed = summary_;
     *replayed.mutable_window() = before.window();
     replayed.set_exchanges(before.exchanges());
@@ -149,23 +162,24 @@ void CaseRunner::run() {
     write_summary();
     say("resumed at window " + std::to_string(window) + " (step " + std::to_string(step) + ") from " + context_.resume->prefix);
   }
-  if (!driver.done()) start_window(window, step, driver.next());
+  if (!driver.done()) start_window(window, step, driver.next(), summary_);
   while (!driver.done()) {
     const WindowRequest request = driver.next();
     const cosim::WindowResult result =
         await(results_, structure_service_, step + request.exchanges, 3600s, "the end of window " + std::to_string(window));
     const WindowRecord& w = result.record();
     driver.record(w);
-    *summary_.add_window() = w;
-    summary_.set_exchanges(result.header().step());
-    record_case_results(driver, spec_, excitation_unit, output_unit, &summary_);
+    pending_ = summary_;
+    *pending_->add_window() = w;
+    pending_->set_exchanges(result.header().step());
+    record_case_results(driver, spec_, excitation_unit, output_unit, &*pending_);
     step += request.exchanges;
     ++window;
-    // The next window (and its checkpoint, committed with this window's record) before this
-    // window's files: a window in summary.json always has the checkpoint after it.
-    if (!driver.done()) start_window(window, step, driver.next());
-    files_.add_window(w);
-    write_summary();
+    // The next window (and its checkpoint, committed with this window in its summary) before
+    // this window goes into the files: a recorded window always has the checkpoint after it.
+    // A failure or an interrupt meanwhile records it in fail().
+    if (!driver.done()) start_window(window, step, driver.next(), *pending_);
+    record_pending();
     std::snprintf(line, sizeof line, "window %2u  t %.4f-%.4f s  f %.4g Hz  excitation %.4g %s  rms %.5g  in %.4g J  damper %.4g J  residual %.2g J%s",
                   w.index(), w.t_start(), w.t_end(), w.frequency(), w.excitation_amplitude(), excitation_unit.c_str(),
                   w.response_rms(), w.energy_in(), w.damper().total(), w.balance_residual(),
@@ -176,8 +190,7 @@ void CaseRunner::run() {
   for (const std::string& s : children_.stop(10s)) say(s + " did not stop by itself; signalled");
   for (int i = 0; i < summary_.point_size(); ++i) say(point_line(summary_.point(i), static_cast<size_t>(i)));
   // The case has ended (as it would again): its checkpoints are of no more use.
-  std::error_code ec;
-  fs::remove_all(fs::path(context_.dir) / "checkpoints", ec);
+  remove_checkpoints();
   if (!driver.failure().empty()) {
     summary_.set_completed(false);
     write_summary();
@@ -187,11 +200,21 @@ void CaseRunner::run() {
   write_summary();
 }
 
+// Never throws: it runs in the failure path (a full disk fails these writes too).
 void CaseRunner::fail(const std::string& why) {
   children_.stop(0ms);
+  try {
+    record_pending();  // the window that finished while its successor's checkpoint was awaited
+  } catch (const FileWriteError& e) {
+    std::fprintf(stderr, "pdsim: %s\n", e.what());
+  }
   summary_.set_completed(false);
   summary_.set_stopped_because(why);
-  write_summary();
+  try {
+    write_summary();
+  } catch (const FileWriteError& e) {
+    std::fprintf(stderr, "pdsim: %s (the last summary written stays)\n", e.what());
+  }
 }
 
 void CaseRunner::launch() {
@@ -265,7 +288,8 @@ bool CaseRunner::checkpoints_enabled() const {
          scenario_.services().structure().mode() == ServiceLaunch::LOCAL;
 }
 
-void CaseRunner::start_window(uint32_t window, uint64_t step, const WindowRequest& request) {
+void CaseRunner::start_window(uint32_t window, uint64_t step, const WindowRequest& request,
+                              const ScenarioSummary& so_far) {
   const bool resumed_here = context_.resume && window == static_cast<uint32_t>(context_.resume->summary.window_size());
   if (!checkpoints_enabled() || window % checkpoint_every_ != 0 || resumed_here) {
     command(wire::WindowCommand::CONTINUE, step, window, request);
@@ -286,7 +310,7 @@ void CaseRunner::start_window(uint32_t window, uint64_t step, const WindowReques
     if (std::chrono::steady_clock::now() > until) throw RunFailed("the services never wrote the checkpoint " + prefix, 1);
     std::this_thread::sleep_for(5ms);
   }
-  ScenarioSummary before = summary_;
+  ScenarioSummary before = so_far;
   before.set_exchanges(step);
   cosim::write_checkpoint_file(cosim::checkpoint_path(prefix, kCheckpointCommit), [&](std::ostream& out) {
     cosim::put_head(out, cosim::CheckpointHead{kCheckpointCommit, step, window});
@@ -297,20 +321,37 @@ void CaseRunner::start_window(uint32_t window, uint64_t step, const WindowReques
 
 // Keeps one checkpoint (window `keep`'s); the older ones and any half-written file go.
 void CaseRunner::remove_checkpoints_except(uint32_t keep) const {
-  const fs::path dir = fs::path(context_.dir) / "checkpoints";
-  const std::string mine = fs::path(checkpoint_prefix(context_.dir, keep)).filename().string() + ".";
-  std::error_code ec;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind(mine, 0) == 0 && name.find(".part") == std::string::npos) continue;
-    fs::remove(e.path(), ec);
-  }
+  remove_own_files((fs::path(context_.dir) / "checkpoints").string(), [keep](const std::string& name) {
+    uint32_t window = 0;
+    return is_checkpoint_name(name, &window) && (window != keep || is_aside_name(name));
+  });
+}
+
+void CaseRunner::remove_checkpoints() const {
+  remove_own_files((fs::path(context_.dir) / "checkpoints").string(),
+                   [](const std::string& name) { return is_checkpoint_name(name, nullptr); });
 }
 
 std::string checkpoint_prefix(const std::string& case_dir, uint32_t window) {
   char name[32];
   std::snprintf(name, sizeof name, "w%05u", window);
   return (fs::absolute(case_dir) / "checkpoints" / name).string();
+}
+
+bool is_checkpoint_name(const std::string& name, uint32_t* window) {
+  const std::string base = is_aside_name(name) ? name.substr(0, name.rfind(".part")) : name;
+  const std::string suffix = ".ckpt";
+  if (base.size() < 7 + 1 + suffix.size() || base[0] != 'w' || base[6] != '.' ||
+      base.compare(base.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return false;
+  for (size_t i = 1; i < 6; ++i)
+    if (!std::isdigit(static_cast<unsigned char>(base[i]))) return false;
+  for (size_t i = 7; i + suffix.size() < base.size(); ++i) {
+    const char c = base[i];
+    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '-')) return false;
+  }
+  if (window) *window = static_cast<uint32_t>(std::stoul(base.substr(1, 5)));
+  return true;
 }
 
 void CaseRunner::await_ready(const std::string& service) {
@@ -329,9 +370,11 @@ void CaseRunner::await_ready(const std::string& service) {
 void CaseRunner::throw_if_failed(const std::string& context) const {
   for (const auto& [service, s] : last_status_)
     if (s.state() == wire::ServiceStatus::FAILED) {
+      // The service says what its failure means (a guard 3, a file 2); older ones said nothing.
       const bool guard = s.message().rfind("guard:", 0) == 0;
+      const int code = s.exit_code() != 0 ? static_cast<int>(s.exit_code()) : guard ? 3 : 1;
       const std::string what = service + " failed at coupling step " + std::to_string(s.header().step()) + ": " + s.message();
-      throw RunFailed(context.empty() ? what : context + "; " + what, guard ? 3 : 1);
+      throw RunFailed(context.empty() ? what : context + "; " + what, code);
     }
 }
 

@@ -40,6 +40,9 @@ struct CaseResume {
 
 // <case dir>/checkpoints/wNNNNN: the checkpoint of window `window`'s first step.
 std::string checkpoint_prefix(const std::string& case_dir, uint32_t window);
+// Whether `name` is one of pdsim's checkpoint files, wNNNNN.<service>.ckpt, or the aside file
+// of one (NAME.part<pid>); `window` gets NNNNN. Clean-up removes only files of such names.
+bool is_checkpoint_name(const std::string& name, uint32_t* window);
 // The orchestrator's own file of a checkpoint, written once both services' files exist: a
 // checkpoint counts only with it (run_command.cc reads it back).
 inline constexpr const char* kCheckpointCommit = "orchestrator";
@@ -83,9 +86,12 @@ class CaseRunner {
                const std::string& checkpoint = "");
   // Starts window `window` at `step`: the command, with a checkpoint when one is due, then
   // (checkpoint) waits for both services' files and commits it with the summary so far.
-  void start_window(uint32_t window, uint64_t step, const WindowRequest& request);
+  // `so_far`: the summary the checkpoint commits (the windows before this one).
+  void start_window(uint32_t window, uint64_t step, const WindowRequest& request, const ScenarioSummary& so_far);
   bool checkpoints_enabled() const;
   void remove_checkpoints_except(uint32_t keep) const;
+  void remove_checkpoints() const;
+  void record_pending();
   void watch();
   void throw_if_failed(const std::string& context) const;
   void repeat_command();
@@ -118,6 +124,9 @@ class CaseRunner {
   // The windows and results: what a checkpoint commits and a resume replays, so it holds
   // nothing that differs between the run and its resumption (wall time, devices)...
   ScenarioSummary summary_;
+  // The summary with a window that finished but is not in the files yet (its successor's
+  // checkpoint is being taken); record_pending() makes it summary_.
+  std::optional<ScenarioSummary> pending_;
   // ...which are here: device and dem_* fields only, merged into summary().
   ScenarioSummary placement_;
 };

@@ -1,5 +1,5 @@
 // pdsim: the co-simulation orchestrator's command line.
-//   pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda] [--devices LIST|auto|none]
+//   pdsim run SCENARIO.pbtxt [--out DIR] [--force] [--dds-config FILE] [--backend auto|cpu|cuda] [--devices LIST|auto|none]
 //   pdsim run --resume DIR [--dds-config FILE] [--devices LIST|auto|none]
 //   pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]
 #include <cstdio>
@@ -15,7 +15,7 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda]\n"
+    "usage: pdsim run SCENARIO.pbtxt [--out DIR] [--force] [--dds-config FILE] [--backend auto|cpu|cuda]\n"
     "                [--devices 0,1,...|0-3|auto|none]\n"
     "       pdsim run --resume DIR [--dds-config FILE] [--devices ...]\n"
     "       pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]\n";
@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
                              : opt.resume_dir) = argv[++i];
       if (a == "--devices" && opt.devices.empty()) return usage_error("--devices needs a value: 0,1,... or 0-3, auto or none");
       if (a == "--backend") backend_given = true;
+    } else if (a == "--force") {
+      opt.force = true;
     } else if (!a.empty() && a[0] == '-') {
       return usage_error("unknown flag `" + a + "`");
     } else if (opt.scenario_path.empty()) {
@@ -83,9 +85,9 @@ int main(int argc, char** argv) {
   if (!opt.resume_dir.empty()) {
     // The run directory says what ran: another scenario, directory or backend would not
     // continue the same numbers.
-    if (!opt.scenario_path.empty() || !opt.out_dir.empty() || backend_given)
-      return usage_error("--resume DIR takes the scenario, --out and --backend from DIR/run.json; give only --dds-config "
-                         "(and --devices)");
+    if (!opt.scenario_path.empty() || !opt.out_dir.empty() || backend_given || opt.force)
+      return usage_error("--resume DIR takes the scenario, --out and --backend from DIR/run.json (and continues, never "
+                         "replaces: no --force); give only --dds-config (and --devices)");
     return pdsim::orchestrator::resume_run(opt);
   }
   if (opt.scenario_path.empty()) return usage_error("missing the scenario file");

@@ -7,13 +7,18 @@
 
 namespace pdsim::orchestrator {
 
-ResultsFiles::ResultsFiles(const std::string& out_dir) : dir_(out_dir) {
-  std::filesystem::create_directories(out_dir);
-  windows_.open(out_dir + "/windows.csv");
-  if (!windows_) throw std::runtime_error("cannot write `" + out_dir + "/windows.csv`; check --out");
-  windows_.precision(10);
-  write_window_header(windows_);
+namespace {
+// The directory first: the table opens in it.
+const std::string& created(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw FileWriteError(dir + "/windows.csv", ec.value());
+  return dir;
 }
+}  // namespace
+
+ResultsFiles::ResultsFiles(const std::string& out_dir)
+    : dir_(created(out_dir)), windows_(open_window_table(out_dir + "/windows.csv")) {}
 
 void ResultsFiles::add_window(const WindowRecord& w) { write_window_row(windows_, w); }
 

@@ -1,11 +1,12 @@
 // The run directory, written as the run goes: windows.csv gains a row per finished window
-// (flushed), summary.json is rewritten after each window, so nothing finished is lost when a
-// service dies. Same columns and JSON as the in-process runner (services/coupling).
+// (whole, at once), summary.json is rewritten after each window (aside and renamed), so nothing
+// finished is lost when a service dies or the disk fills. Same columns and JSON as the
+// in-process runner (services/coupling). Writes that fail throw FileWriteError.
 #pragma once
 
-#include <fstream>
 #include <string>
 
+#include "files/append_file.h"
 #include "scenario.pb.h"
 
 namespace pdsim::orchestrator {
@@ -19,7 +20,7 @@ class ResultsFiles {
 
  private:
   std::string dir_;
-  std::ofstream windows_;
+  AppendFile windows_;
 };
 
 }  // namespace pdsim::orchestrator

@@ -35,6 +35,8 @@
 #include "cosim/service_args.h"
 #include "cosim/topics.h"
 #include "dem/scene/scene_io.h"
+#include "files/atomic_file.h"
+#include "files/run_directory.h"
 #include "report/run_report.h"
 
 namespace pdsim::orchestrator {
@@ -65,6 +67,10 @@ std::string file_checksum(const std::string& path) {
 }
 
 constexpr const char* kRunFile = "run.json";
+// What `pdsim run` writes into its directory (and pdsim-dem's main files): a fresh run refuses
+// a directory holding any of them unless --force.
+const std::vector<std::string> kResults = {kRunFile, "summary.json", "windows.csv", "cases", "report.md",
+                                           "checkpoints", "checkpoint.bin", "energy.csv", "wrench.csv"};
 
 // DIR/run.json: what `pdsim run --resume DIR` needs to run the same again.
 void write_run_file(const std::string& out, const RunOptions& o, const std::string& run_id, size_t cases) {
@@ -82,13 +88,7 @@ void write_run_file(const std::string& out, const RunOptions& o, const std::stri
   google::protobuf::util::JsonPrintOptions print;
   print.add_whitespace = true;
   (void)google::protobuf::util::MessageToJsonString(run, &text, print);
-  const std::string path = out + "/" + kRunFile, aside = path + ".part";
-  {
-    std::ofstream file(aside);
-    file << text;
-    if (!file) throw std::runtime_error("cannot write `" + aside + "`");
-  }
-  fs::rename(aside, path);
+  write_file_atomically(out + "/" + kRunFile, text);
 }
 
 bool read_json(const std::string& path, google::protobuf::Message* m) {
@@ -101,36 +101,42 @@ bool read_json(const std::string& path, google::protobuf::Message* m) {
   return google::protobuf::util::JsonStringToMessage(text.str(), m, parse).ok();
 }
 
-// The case's latest committed checkpoint (its orchestrator file, and both services' files).
+// The case's latest committed checkpoint: its orchestrator file and both services' files, each
+// checked whole (frame and checksum) before anything starts; a file that fails is refused with
+// what is wrong and how to go on (BadFileError, exit 2).
 std::optional<CaseResume> latest_checkpoint(const std::string& case_dir, const std::vector<std::string>& services) {
   std::vector<uint32_t> windows;
   std::error_code ec;
-  const std::string suffix = std::string(".") + kCheckpointCommit + ".ckpt";
+  const std::string commit = std::string(".") + kCheckpointCommit + ".ckpt";
   for (const fs::directory_entry& e : fs::directory_iterator(fs::path(case_dir) / "checkpoints", ec)) {
     const std::string name = e.path().filename().string();
-    unsigned w = 0;
-    char tail[64] = {};
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0 &&
-        std::sscanf(name.c_str(), "w%5u%63s", &w, tail) == 2 && suffix == tail)
+    uint32_t w = 0;
+    if (is_checkpoint_name(name, &w) && !is_aside_name(name) && name.size() > commit.size() &&
+        name.compare(name.size() - commit.size(), commit.size(), commit) == 0)
       windows.push_back(w);
   }
   std::sort(windows.rbegin(), windows.rend());
+  const std::string fix = "; remove " + (fs::path(case_dir) / "checkpoints").string() + " to run the case from its start";
   for (uint32_t w : windows) {
     CaseResume r;
     r.prefix = checkpoint_prefix(case_dir, w);
     bool complete = true;
     for (const std::string& s : services) complete = complete && fs::exists(cosim::checkpoint_path(r.prefix, s));
-    if (!complete) continue;
+    if (!complete) continue;  // the commit comes after both files: not the case for a commit of pdsim's
     try {
-      const std::string path = cosim::checkpoint_path(r.prefix, kCheckpointCommit);
-      std::ifstream in(path, std::ios::binary);
-      const cosim::CheckpointHead head = cosim::get_head(in, kCheckpointCommit, path);
-      cosim::get_proto(in, &r.summary);
-      if (head.window != w || static_cast<uint32_t>(r.summary.window_size()) != w) continue;
-      return r;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "pdsim: checkpoint %s not used: %s\n", r.prefix.c_str(), e.what());
+      cosim::CheckpointFile file(cosim::checkpoint_path(r.prefix, kCheckpointCommit));
+      file.read([&](std::istream& in) {
+        const cosim::CheckpointHead head = cosim::get_head(in, kCheckpointCommit);
+        cosim::get_proto(in, &r.summary);
+        if (head.window != w || static_cast<uint32_t>(r.summary.window_size()) != w)
+          cosim::refuse("the commit of window " + std::to_string(head.window) + " with " +
+                        std::to_string(r.summary.window_size()) + " windows, in the file of window " + std::to_string(w));
+      });
+      for (const std::string& s : services) cosim::CheckpointFile check(cosim::checkpoint_path(r.prefix, s));
+    } catch (const BadFileError& e) {
+      throw BadFileError(e.file(), e.detail() + fix);
     }
+    return r;
   }
   return std::nullopt;
 }
@@ -261,8 +267,8 @@ class Run {
     if (!driver.done()) return false;
     record_case_results(driver, spec, model->excitation().unit, model->outputs().at(0).unit, s);
     s->set_completed(driver.failure().empty());
-    std::error_code ec;
-    fs::remove_all(fs::path(dir) / "checkpoints", ec);
+    remove_own_files((fs::path(dir) / "checkpoints").string(),
+                     [](const std::string& name) { return is_checkpoint_name(name, nullptr); });
     ResultsFiles files(dir);  // windows.csv again, whole
     for (const WindowRecord& w : s->window()) files.add_window(w);
     files.write_summary(*s);
@@ -320,6 +326,8 @@ class Run {
       outcome.summary = runner->summary();
     } catch (const RunFailed& e) {
       report_failure(spec, runner.get(), e.what(), e.code, &outcome);
+    } catch (const FileWriteError& e) {  // a full disk, no permission: exit 2
+      report_failure(spec, runner.get(), e.what(), 2, &outcome);
     } catch (const std::exception& e) {
       report_failure(spec, runner.get(), e.what(), 1, &outcome);
     }
@@ -352,7 +360,13 @@ class Run {
       if (o.code != 0) ++failed, code = code == 0 ? o.code : code;
     }
     all.set_completed(!interrupted());
-    if (several()) write_cases_summary_json(out_ + "/summary.json", all);
+    try {
+      if (several()) write_cases_summary_json(out_ + "/summary.json", all);
+    } catch (const FileWriteError& e) {
+      std::fprintf(stderr, "pdsim: %s\n", e.what());
+      ++failed;
+      if (code == 0) code = 2;
+    }
     try {
       write_run_report(all, out_, several());
     } catch (const std::exception& e) {
@@ -416,8 +430,23 @@ int start(const RunOptions& options, bool resume) {
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   try {
+    // One run at a time in a results directory, held to the end; a fresh run does not write
+    // over another's results unless --force (docs/cosim.md, Results directory).
+    const RunDirectoryLock lock(out);
+    if (!resume)
+      refuse_previous_results(out, kResults, options.force,
+                              "give another --out, `pdsim run --resume " + out + "` to continue it, or --force to replace its results");
     Run run(scenario, options, out, resume, std::move(placement));
     return run.run();
+  } catch (const RunDirectoryError& e) {
+    std::fprintf(stderr, "pdsim run: %s\n", e.what());
+    return 2;
+  } catch (const BadFileError& e) {
+    std::fprintf(stderr, "pdsim run --resume: %s\n", e.what());
+    return 2;
+  } catch (const FileWriteError& e) {
+    std::fprintf(stderr, "pdsim: run failed: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pdsim: run failed: %s\n", e.what());
     return 1;

@@ -15,10 +15,13 @@ struct RunOptions {
   std::string backend = "auto";
   std::string resume_dir;  // set: resume that run (scenario, out and backend from DIR/run.json)
   std::string devices;     // --devices: "0,1", "0-3", "auto", "none"; "": the scenario's control.devices
+  bool force = false;      // --force: write over the results of an earlier run in the directory
 };
 
 // Exit codes: 0 finished, 1 the run failed (a service died, failed or timed out), 2 bad input
-// (nothing was started), 3 a guard stopped the particle solver.
+// (nothing was started; or the results directory is in use by another run or holds one's
+// results without --force, a checkpoint cannot be used, a write failed), 3 a guard stopped the
+// particle solver.
 int run_scenario(const RunOptions& options);
 // The same exit codes; 2 also when DIR is not a run directory or its scenario changed.
 int resume_run(const RunOptions& options);

@@ -65,16 +65,19 @@ class StructureService {
       // The state at a window's first step s (written below): the model, Kinematics(s) and the
       // wrench W(s) it advances with next. The DEM restores the same step and sends W(s) again.
       const std::string path = checkpoint_path(base_.args().restore, base_.args().service);
-      std::ifstream in(path, std::ios::binary);
-      if (!in) throw std::runtime_error("cannot read the checkpoint `" + path + "`");
-      const CheckpointHead head = get_head(in, base_.args().service, path);
-      structure.restore(in);
-      kin = get_kinematics_sample(in);
-      wrench = get_wrench_sample(in);
-      get(in, &progress.dissipated_energy);
-      get(in, &progress.response_rms);
-      if (!in || kin.step != head.step || structure.next_step() != head.step)
-        throw std::runtime_error("`" + path + "` is truncated or inconsistent");
+      CheckpointFile file(path);
+      CheckpointHead head;
+      file.read([&](std::istream& in) {
+        head = get_head(in, base_.args().service);
+        structure.restore(in);
+        kin = get_kinematics_sample(in, static_cast<size_t>(bodies));
+        wrench = get_wrench_sample(in, static_cast<size_t>(bodies));
+        progress.dissipated_energy = get_finite(in, "the dissipated energy");
+        progress.response_rms = get_finite(in, "the response RMS");
+        if (kin.step != head.step || structure.next_step() != head.step)
+          refuse("its structure is at step " + std::to_string(structure.next_step()) + " and its kinematics of step " +
+                 std::to_string(kin.step) + ", its head says step " + std::to_string(head.step));
+      });
       first_window = head.window;
       last_step_ = kin.step;
       base_.status(wire::ServiceStatus::STARTING, kin.step, "restored window " + std::to_string(first_window) + " from " + path);
@@ -216,9 +219,11 @@ int serve_structure(const ServiceArgs& args) {
   try {
     return service.run();
   } catch (const std::exception& e) {
-    spdlog::error("{}: {}", args.service, e.what());
-    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), e.what());
-    return 1;
+    const std::string what = e.what();
+    const uint32_t code = failure_code(e);
+    spdlog::error("{}: {}", args.service, what);
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), what, code);
+    return static_cast<int>(code);
   }
 }
 

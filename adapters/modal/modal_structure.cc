@@ -192,12 +192,20 @@ void ModalStructure::restore(std::istream& in) {
     throw std::runtime_error("modal restore: the checkpoint has " + std::to_string(count) +
                              " modes, this scenario " + std::to_string(modes_.size()) +
                              "; restore it with the scenario that wrote it");
-  for (double* v : {&t_, &amplitude_, &frequency_, &phase_, &energy_.input, &energy_.damping,
-                    &energy_.damper_work, &energy_.stored})
-    get(in, v);
-  for (size_t n = 0; n < modes_.size(); ++n)
-    for (double* v : {&state_[n].q, &state_[n].v, &p_[n]}) get(in, v);
   if (!in) throw std::runtime_error("modal restore: the checkpoint is truncated");
+  const auto v = get_finite_values<8>(in, "modal", {"time", "amplitude", "frequency", "phase", "energy input",
+                                                   "damping energy", "damper work", "stored energy"});
+  check_time_and_frequency("modal", v[0], v[2]);
+  std::vector<std::array<double, 3>> modes(modes_.size());
+  for (auto& m : modes) m = get_finite_values<3>(in, "modal", {"modal coordinate", "modal velocity", "modal force"});
+  double* const state[] = {&t_, &amplitude_, &frequency_, &phase_, &energy_.input, &energy_.damping,
+                           &energy_.damper_work, &energy_.stored};
+  for (size_t i = 0; i < v.size(); ++i) *state[i] = v[i];
+  for (size_t n = 0; n < modes_.size(); ++n) {
+    state_[n].q = modes[n][0];
+    state_[n].v = modes[n][1];
+    p_[n] = modes[n][2];
+  }
 }
 
 PDSIM_REGISTER_STRUCTURAL_MODEL("modal", ModalStructure)

@@ -93,10 +93,12 @@ void PrescribedStructure::restore(std::istream& in) {
   if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
     throw std::runtime_error("prescribed restore: not a prescribed checkpoint (expected header `" +
                              std::string(kMagic) + "`)");
-  double amplitude = 0, frequency = 0;
-  for (double* v : {&t_, &amplitude, &frequency, &energy_.input, &energy_.damper_work}) get(in, v);
-  if (!in) throw std::runtime_error("prescribed restore: the checkpoint is truncated");
-  if (driving_term() != nullptr) set_excitation(amplitude, frequency);
+  const auto v = get_finite_values<5>(in, "prescribed", {"time", "amplitude", "frequency", "energy input", "damper work"});
+  check_time_and_frequency("prescribed", v[0], v[2]);
+  t_ = v[0];
+  energy_.input = v[3];
+  energy_.damper_work = v[4];
+  if (driving_term() != nullptr) set_excitation(v[1], v[2]);
 }
 
 PDSIM_REGISTER_STRUCTURAL_MODEL("prescribed", PrescribedStructure)

@@ -2,8 +2,12 @@
 // is a restart file, not an exchange format).
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <istream>
 #include <ostream>
+#include <stdexcept>
+#include <string>
 
 namespace pdsim {
 
@@ -14,6 +18,27 @@ void put(std::ostream& out, const T& v) {
 template <class T>
 void get(std::istream& in, T* v) {
   in.read(reinterpret_cast<char*>(v), sizeof *v);
+}
+
+// Reads a model checkpoint's numbers, each of which must be finite (`names` for the message): a
+// corrupt or forged file is refused before the model takes any of them. Throws
+// std::runtime_error "<model> restore: the checkpoint's <name> is nan" (or "... is truncated").
+template <size_t N>
+std::array<double, N> get_finite_values(std::istream& in, const char* model, const std::array<const char*, N>& names) {
+  std::array<double, N> v{};
+  for (double& x : v) get(in, &x);
+  if (!in) throw std::runtime_error(std::string(model) + " restore: the checkpoint is truncated");
+  for (size_t i = 0; i < N; ++i)
+    if (!std::isfinite(v[i]))
+      throw std::runtime_error(std::string(model) + " restore: the checkpoint's " + names[i] + " is " + std::to_string(v[i]));
+  return v;
+}
+
+// Throws unless the restored time and frequency can be a run's (>= 0).
+inline void check_time_and_frequency(const char* model, double t, double frequency) {
+  if (t < 0 || frequency < 0)
+    throw std::runtime_error(std::string(model) + " restore: the checkpoint's time " + std::to_string(t) + " s or frequency " +
+                             std::to_string(frequency) + " Hz is negative");
 }
 
 }  // namespace pdsim

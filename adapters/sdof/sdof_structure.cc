@@ -330,10 +330,13 @@ void SdofStructure::restore(std::istream& in) {
   if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
     throw std::runtime_error("sdof restore: not an sdof checkpoint (expected header `" +
                              std::string(kMagic) + "`)");
-  for (double* v : {&t_, &state_.q, &state_.v, &p_, &amplitude_, &frequency_, &phase_,
-                    &energy_.input, &energy_.damping, &energy_.damper_work, &energy_.stored})
-    get(in, v);
-  if (!in) throw std::runtime_error("sdof restore: the checkpoint is truncated");
+  const auto v = get_finite_values<11>(in, "sdof", {"time", "displacement", "velocity", "force", "amplitude",
+                                                   "frequency", "phase", "energy input", "damping energy",
+                                                   "damper work", "stored energy"});
+  check_time_and_frequency("sdof", v[0], v[5]);
+  double* const state[] = {&t_, &state_.q, &state_.v, &p_, &amplitude_, &frequency_, &phase_,
+                           &energy_.input, &energy_.damping, &energy_.damper_work, &energy_.stored};
+  for (size_t i = 0; i < v.size(); ++i) *state[i] = v[i];
 }
 
 PDSIM_REGISTER_STRUCTURAL_MODEL("sdof", SdofStructure)

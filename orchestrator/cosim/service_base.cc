@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "files/file_errors.h"
+
 namespace pdsim::cosim {
 
 namespace {
@@ -33,6 +35,10 @@ std::string configured_run_id(const ServiceArgs& args) {
 }
 }  // namespace
 
+uint32_t failure_code(const std::exception& e) {
+  return dynamic_cast<const BadFileError*>(&e) != nullptr || dynamic_cast<const FileWriteError*>(&e) != nullptr ? 2 : 1;
+}
+
 ServiceBase::ServiceBase(const ServiceArgs& args, wire::Role role)
     : args_(args),
       role_(role),
@@ -41,12 +47,14 @@ ServiceBase::ServiceBase(const ServiceArgs& args, wire::Role role)
       assignments_(participant_, for_case(args.case_id)),
       commands_(participant_, for_case(args.case_id)) {}
 
-void ServiceBase::status(wire::ServiceStatus::State state, uint64_t step, const std::string& message) {
+void ServiceBase::status(wire::ServiceStatus::State state, uint64_t step, const std::string& message,
+                         uint32_t exit_code) {
   wire::ServiceStatus s;
   *s.mutable_header() = participant_.header(args_.case_id, step);
   s.set_role(role_);
   s.set_state(state);
   s.set_message(message);
+  s.set_exit_code(exit_code);
   status_.write(s);
 }
 

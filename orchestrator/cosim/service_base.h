@@ -3,6 +3,7 @@
 // CaseAssignment, and the STOP command watch.
 #pragma once
 
+#include <exception>
 #include <memory>
 #include <string>
 
@@ -11,11 +12,16 @@
 
 namespace pdsim::cosim {
 
+// The exit code a service's failure means for the run (its own and ServiceStatus.exit_code): 2
+// for a file (a checkpoint it cannot use, a write that failed: files/file_errors.h), else 1.
+uint32_t failure_code(const std::exception& e);
+
 class ServiceBase {
  public:
   ServiceBase(const ServiceArgs& args, wire::Role role);
 
-  void status(wire::ServiceStatus::State state, uint64_t step, const std::string& message);
+  // `exit_code`: with FAILED, what the failure means for the run (wire.proto ServiceStatus).
+  void status(wire::ServiceStatus::State state, uint64_t step, const std::string& message, uint32_t exit_code = 0);
   // This service's assignment (its scene_path is the validated scenario file).
   wire::CaseAssignment await_assignment();
   // True once the orchestrator sent STOP for this case.

@@ -4,8 +4,8 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <memory>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "adapters/sdk/registry.h"
@@ -19,11 +19,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::ofstream open_file(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write `" + path + "`; check the run directory");
+// One exchanges.csv row (outputs.time_series), at the windows' precision.
+std::string exchange_row(const ExchangeRecord& r) {
+  const BodyKinematics& k = r.body;
+  std::ostringstream out;
   out.precision(10);
-  return out;
+  out << r.step << ',' << r.time << ',' << r.measured.at(0) << ',' << k.position.x << ',' << k.position.y << ','
+      << k.position.z << ',' << k.velocity.x << ',' << k.velocity.y << ',' << k.velocity.z << ',' << k.acceleration.x
+      << ',' << k.acceleration.y << ',' << k.acceleration.z << ',' << r.wrench.force.x << ',' << r.wrench.force.y
+      << ',' << r.wrench.force.z << '\n';
+  return out.str();
 }
 
 }  // namespace
@@ -42,20 +47,12 @@ ScenarioSummary run_coupled(const Scenario& scenario, const std::string& out_dir
   summary.set_exchange_interval(run.plan().interval);
   summary.set_dem_time_step(run.particles().dt());
   summary.set_particles(run.particles().particle_count());
-  std::ofstream windows = open_file(dir + "windows.csv");
-  write_window_header(windows);
-  std::unique_ptr<std::ofstream> series;
+  AppendFile windows = open_window_table(dir + "windows.csv");
+  std::optional<AppendFile> series;
   if (scenario.outputs().time_series()) {
-    series = std::make_unique<std::ofstream>(open_file(dir + "exchanges.csv"));
-    *series << "step,t,measured,x,y,z,vx,vy,vz,ax,ay,az,fx,fy,fz\n";
-    run.on_exchange([&series](const ExchangeRecord& r) {
-      const BodyKinematics& k = r.body;
-      *series << r.step << ',' << r.time << ',' << r.measured.at(0) << ',' << k.position.x << ','
-              << k.position.y << ',' << k.position.z << ',' << k.velocity.x << ',' << k.velocity.y
-              << ',' << k.velocity.z << ',' << k.acceleration.x << ',' << k.acceleration.y << ','
-              << k.acceleration.z << ',' << r.wrench.force.x << ',' << r.wrench.force.y << ','
-              << r.wrench.force.z << '\n';
-    });
+    series.emplace(dir + "exchanges.csv");
+    series->write("step,t,measured,x,y,z,vx,vy,vz,ax,ay,az,fx,fy,fz\n");
+    run.on_exchange([&series](const ExchangeRecord& r) { series->write(exchange_row(r)); });
   }
   auto finish = [&](bool completed, const std::string& why) {
     summary.set_exchanges(run.exchanges());

@@ -2,22 +2,26 @@
 
 #include <google/protobuf/util/json_util.h>
 
-#include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
+
+#include "files/atomic_file.h"
 
 namespace pdsim {
 
-void write_window_header(std::ostream& out) {
-  out << "window,t_start,t_end,frequency,excitation_amplitude,response_rms,response_amplitude,"
+AppendFile open_window_table(const std::string& path) {
+  AppendFile table(path);
+  table.write("window,t_start,t_end,frequency,excitation_amplitude,response_rms,response_amplitude,"
          "response_phase,response_mean,energy_in,structural_damping,damper_dissipation,"
          "normal_damping,tangential_damping,sliding_friction,rolling,damper_work,wall_work,"
-         "structure_energy_change,particle_energy_change,balance_residual\n";
-  out.flush();
+         "structure_energy_change,particle_energy_change,balance_residual\n");
+  return table;
 }
 
-void write_window_row(std::ostream& out, const WindowRecord& w) {
+void write_window_row(AppendFile& table, const WindowRecord& w) {
   const DamperDissipation& d = w.damper();
+  std::ostringstream out;
+  out.precision(10);
   out << w.index() << ',' << w.t_start() << ',' << w.t_end() << ',' << w.frequency() << ','
       << w.excitation_amplitude() << ',' << w.response_rms() << ',' << w.response_amplitude() << ','
       << w.response_phase() << ',' << w.response_mean() << ',' << w.energy_in() << ','
@@ -25,7 +29,7 @@ void write_window_row(std::ostream& out, const WindowRecord& w) {
       << d.tangential_damping() << ',' << d.sliding_friction() << ',' << d.rolling() << ','
       << w.damper_work() << ',' << w.wall_work() << ',' << w.structure_energy_change() << ','
       << w.particle_energy_change() << ',' << w.balance_residual() << '\n';
-  out.flush();
+  table.write(out.str());
 }
 
 namespace {
@@ -36,15 +40,8 @@ void write_json(const std::string& path, const google::protobuf::Message& messag
   options.add_whitespace = true;
   options.always_print_primitive_fields = true;
   if (!google::protobuf::util::MessageToJsonString(message, &json, options).ok())
-    throw std::runtime_error(path + ": cannot serialise the summary");
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << json << '\n';
-    if (!out) throw std::runtime_error("cannot write `" + tmp + "`; check the run directory");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot rename `" + tmp + "` to `" + path + "`");
+    throw std::logic_error(path + ": cannot serialise the summary");
+  write_file_atomically(path, json + '\n');
 }
 
 }  // namespace

@@ -20,12 +20,13 @@ class FileWriteError : public std::runtime_error {
 class BadFileError : public std::runtime_error {
  public:
   BadFileError(const std::string& file, const std::string& detail)
-      : std::runtime_error(file + ": " + detail), detail_(detail) {}
+      : std::runtime_error(file + ": " + detail), file_(file), detail_(detail) {}
+  const std::string& file() const { return file_; }
   const std::string& detail() const { return detail_; }
   BadFileError in(const std::string& path) const { return BadFileError(path, detail_); }
 
  private:
-  std::string detail_;
+  std::string file_, detail_;
 };
 
 }  // namespace pdsim

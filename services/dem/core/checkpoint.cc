@@ -1,5 +1,9 @@
 #include "dem/core/checkpoint.h"
 
+#include <google/protobuf/descriptor.h>
+
+#include <cmath>
+
 namespace pdsim {
 namespace {
 
@@ -59,6 +63,16 @@ CheckpointReader::CheckpointReader(std::istream& in)
 void CheckpointReader::expect_end() {
   if (bytes_left(in_) > 0)
     throw bad(std::to_string(bytes_left(in_)) + " bytes follow the last block: the file is corrupt");
+}
+
+void check_finite_fields(const google::protobuf::Message& m, const std::string& what) {
+  const google::protobuf::Descriptor* d = m.GetDescriptor();
+  for (int f = 0; f < d->field_count(); ++f) {
+    const google::protobuf::FieldDescriptor* field = d->field(f);
+    if (field->cpp_type() != google::protobuf::FieldDescriptor::CPPTYPE_DOUBLE || field->is_repeated()) continue;
+    const double v = m.GetReflection()->GetDouble(m, field);
+    if (!std::isfinite(v)) throw bad(what + "'s " + field->name() + " " + std::to_string(v) + " is not finite");
+  }
 }
 
 void check_checkpoint_header(const CheckpointHeader& h, const std::string& scene_name, uint64_t scene_hash,

@@ -49,6 +49,9 @@ void read_block(std::istream& in, void* data, uint64_t bytes, const char* what);
 void write_message_block(std::ostream& out, const google::protobuf::Message& m);
 void read_message_block(std::istream& in, google::protobuf::Message* m, uint64_t max_bytes, const char* what);
 
+// Refuses `m` unless each of its (singular) double fields is finite; `what` names it.
+void check_finite_fields(const google::protobuf::Message& m, const std::string& what);
+
 template <class V>
 void write_vector(std::ostream& out, const std::vector<V>& v) {
   write_block(out, v.data(), v.size() * sizeof(V));

@@ -4,9 +4,6 @@
 #include <cstdio>
 #include <string>
 
-#include <google/protobuf/descriptor.h>
-#include <google/protobuf/message.h>
-
 namespace pdsim {
 namespace {
 
@@ -178,13 +175,7 @@ void check_clock(const CheckpointClock& c, const CheckpointHeader& h, const Scen
     refuse("the time " + num(c.time) + " s is not step " + std::to_string(c.step) + " times dt " + num(dt) + " s");
   if (!std::isfinite(c.elastic) || c.elastic < 0) refuse("the elastic energy " + num(c.elastic) + " J is not an energy >= 0");
   if (!std::isfinite(c.wall_power)) refuse("the wall power " + num(c.wall_power) + " W is not finite");
-  const google::protobuf::Descriptor* d = c.ledger.GetDescriptor();
-  for (int f = 0; f < d->field_count(); ++f) {
-    const google::protobuf::FieldDescriptor* field = d->field(f);
-    if (field->cpp_type() != google::protobuf::FieldDescriptor::CPPTYPE_DOUBLE || field->is_repeated()) continue;
-    const double v = c.ledger.GetReflection()->GetDouble(c.ledger, field);
-    if (!std::isfinite(v)) refuse("the energy ledger's " + field->name() + " " + num(v) + " is not finite");
-  }
+  check_finite_fields(c.ledger, "the energy ledger");
   for (size_t i = 0; i < c.wrench.size(); ++i)
     if (!std::isfinite(c.wrench[i])) refuse("the wall wrench of body " + std::to_string(i / 6) + " is not finite");
 }

@@ -95,15 +95,19 @@ class DemService {
     double energy = 0;  // the particles' energy at the current step (Wrench initial_total)
     WrenchSample first;  // Wrench(s) of the starting step s: the settled preload, or restored
     if (!base_.args().restore.empty()) {
+      // Checked whole before the solver takes it (cosim/checkpoint_io.h, dem/core/checkpoint.h).
       const std::string path = checkpoint_path(base_.args().restore, base_.args().service);
-      std::ifstream in(path, std::ios::binary);
-      if (!in) throw std::runtime_error("cannot read the checkpoint `" + path + "`");
-      const CheckpointHead head = get_head(in, base_.args().service, path);
-      first = get_wrench_sample(in);
-      get(in, &energy);
-      dem.restore(in);
-      if (!in || dem.next_step() != head.step || first.step != head.step)
-        throw std::runtime_error("`" + path + "` is truncated or inconsistent");
+      CheckpointFile file(path);
+      CheckpointHead head;
+      file.read([&](std::istream& in) {
+        head = get_head(in, base_.args().service);
+        first = get_wrench_sample(in, static_cast<size_t>(bodies));
+        energy = get_finite(in, "the particles' energy");
+        dem.restore(in);
+        if (dem.next_step() != head.step || first.step != head.step)
+          refuse("its particles are of step " + std::to_string(dem.next_step()) + " and its wrench of step " +
+                 std::to_string(first.step) + ", its head says step " + std::to_string(head.step));
+      });
       base_.status(wire::ServiceStatus::RUNNING, head.step, "restored from " + path);
     } else {
       base_.status(wire::ServiceStatus::RUNNING, 0, "settling the packing");
@@ -288,14 +292,15 @@ int serve_dem(const ServiceArgs& args) {
     return service.run();
   } catch (const GuardError& e) {
     const std::string what = service.doing() + e.what();
-    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), "guard: " + what);
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), "guard: " + what, 3);
     spdlog::error("{}: guard: {}", args.service, what);
     return 3;
   } catch (const std::exception& e) {
     const std::string what = service.doing() + e.what();
+    const uint32_t code = failure_code(e);
     spdlog::error("{}: {}", args.service, what);
-    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), what);
-    return 1;
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), what, code);
+    return static_cast<int>(code);
   }
 }
 

@@ -30,5 +30,10 @@ pdsim_cosim_test(cosim_prescribed_equals_standalone prescribed_equals_standalone
 pdsim_cosim_test(cosim_controlled_cases controlled_cases.sh 240)
 # pdsim run --resume after kill -9 of the orchestrator: the same windows bit for bit, none redone.
 pdsim_cosim_test(cosim_resume resume.sh 240)  # three runs of 3 cases; ~50 s on 2 idle cores
+# An interrupt in a checkpoint wait: both results files agree; corrupt checkpoints refused by
+# --resume (exit 2, the file and what is wrong); the good one resumes bit for bit.
+pdsim_cosim_test(cosim_interrupted_checkpoint interrupted_checkpoint.sh 180)
+# One run per results directory: the lock, --force, only pdsim's files replaced.
+pdsim_cosim_test(cosim_results_dir results_dir.sh 120)
 # Device placement: four cases over --devices 0,1 on CPU particle solvers, and bad device lists.
 pdsim_cosim_test(cosim_device_placement device_placement.sh 90)
