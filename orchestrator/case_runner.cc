@@ -59,10 +59,12 @@ CaseRunner::CaseRunner(const Scenario& case_scenario, const CaseSpec& spec, cons
   // A resumed one keeps only the checkpoint it starts from: a file of a later window left by
   // the interrupted run would otherwise pass for one the new services wrote. Either way only
   // files of pdsim's checkpoint names go.
-  if (!context.resume)
+  if (!context.resume) {
     remove_checkpoints();
-  else
-    remove_checkpoints_except(static_cast<uint32_t>(context.resume->summary.window_size()));
+  } else {
+    committed_ = static_cast<uint32_t>(context.resume->summary.window_size());
+    remove_checkpoints_except(*committed_);
+  }
   // A resumed case's files hold the windows its checkpoint holds, from the start: a resume that
   // fails before its first window keeps them (and both files agree).
   if (context.resume) summary_ = context.resume->summary;
@@ -203,6 +205,12 @@ void CaseRunner::run() {
 // Never throws: it runs in the failure path (a full disk fails these writes too).
 void CaseRunner::fail(const std::string& why) {
   children_.stop(0ms);
+  // Files of a checkpoint never committed are of no use (and on a full disk their space is what
+  // the summary needs now).
+  if (committed_)
+    remove_checkpoints_except(*committed_);
+  else
+    remove_checkpoints();
   try {
     record_pending();  // the window that finished while its successor's checkpoint was awaited
   } catch (const FileWriteError& e) {
@@ -316,6 +324,7 @@ void CaseRunner::start_window(uint32_t window, uint64_t step, const WindowReques
     cosim::put_head(out, cosim::CheckpointHead{kCheckpointCommit, step, window});
     cosim::put_proto(out, before);
   });
+  committed_ = window;
   remove_checkpoints_except(window);
 }
 

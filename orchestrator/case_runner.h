@@ -120,6 +120,7 @@ class CaseRunner {
   std::map<std::string, wire::ServiceStatus> last_status_;
   ResultsFiles files_;
   uint32_t checkpoint_every_ = 1;
+  std::optional<uint32_t> committed_;  // the window of the last checkpoint committed (or resumed from)
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   // The windows and results: what a checkpoint commits and a resume replays, so it holds
   // nothing that differs between the run and its resumption (wall time, devices)...

@@ -364,11 +364,13 @@ class Run {
       if (several()) write_cases_summary_json(out_ + "/summary.json", all);
     } catch (const FileWriteError& e) {
       std::fprintf(stderr, "pdsim: %s\n", e.what());
-      ++failed;
       if (code == 0) code = 2;
     }
     try {
       write_run_report(all, out_, several());
+    } catch (const FileWriteError& e) {  // a full disk: the cases' results are whole, the report is not
+      std::fprintf(stderr, "pdsim: report not written: %s\n", e.what());
+      if (code == 0) code = 2;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "pdsim: report not written: %s\n", e.what());
     }
@@ -376,6 +378,11 @@ class Run {
     if (failed > 0) {
       status_.publish(wire::ServiceStatus::FAILED, 0, std::to_string(failed) + " of " + std::to_string(cases_.size()) + " case(s) failed");
       std::fprintf(stderr, "pdsim: %d of %zu case(s) failed; results in %s\n", failed, cases_.size(), out_.c_str());
+      return code;
+    }
+    if (code != 0) {  // every case ended, a file of the run's could not be written
+      status_.publish(wire::ServiceStatus::FAILED, 0, "a results file could not be written");
+      std::fprintf(stderr, "pdsim: the cases ended but a results file could not be written; results in %s\n", out_.c_str());
       return code;
     }
     status_.publish(wire::ServiceStatus::DONE, 0, "");

@@ -4,11 +4,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "files/atomic_file.h"
 
 namespace pdsim::orchestrator {
 namespace {
@@ -28,16 +29,17 @@ std::string status(const ScenarioSummary& c) {
   return c.stopped_because().empty() ? "not run" : "FAILED";
 }
 
-std::ofstream open(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write `" + path + "`; check the run directory");
+// A report file's text; each file is written whole when done (files/atomic_file.h), and a write
+// that fails (a full disk) throws FileWriteError instead of leaving an empty file.
+std::ostringstream text() {
+  std::ostringstream out;
   out.precision(10);
   return out;
 }
 
 // One block per case (gnuplot `index`): f, |H|, phase (deg), rms, amplitude.
 void write_points(const CasesSummary& run, const std::string& path) {
-  std::ofstream out = open(path);
+  std::ostringstream out = text();
   for (const ScenarioSummary& c : run.cases()) {
     out << "# " << c.case_label() << "\n";
     for (const OperatingPoint& p : c.point())
@@ -45,11 +47,12 @@ void write_points(const CasesSummary& run, const std::string& path) {
           << p.response_rms() << ' ' << p.excitation_amplitude() << ' ' << p.damping_ratio_energy() << "\n";
     out << "\n\n";
   }
+  write_file_atomically(path, out.str());
 }
 
 // One block per case: window, rms / target, amplitude.
 void write_control(const CasesSummary& run, const std::string& path) {
-  std::ofstream out = open(path);
+  std::ostringstream out = text();
   for (const ScenarioSummary& c : run.cases()) {
     out << "# " << c.case_label() << "\n";
     for (const ControlStep& s : c.control())
@@ -57,11 +60,12 @@ void write_control(const CasesSummary& run, const std::string& path) {
           << s.amplitude() << "\n";
     out << "\n\n";
   }
+  write_file_atomically(path, out.str());
 }
 
 // Per case at its peak point: level (or case index), per-cycle losses by mechanism, zetas.
 void write_levels(const CasesSummary& run, const std::string& path) {
-  std::ofstream out = open(path);
+  std::ostringstream out = text();
   out << "# x label normal tangential sliding rolling zeta_energy zeta_half_power zeta_fit\n";
   for (const ScenarioSummary& c : run.cases()) {
     const Identification& id = c.identification();
@@ -74,6 +78,7 @@ void write_levels(const CasesSummary& run, const std::string& path) {
         << d.sliding_friction() << ' ' << d.rolling() << ' ' << id.energy_damping_ratio() << ' '
         << id.half_power_damping_ratio() << ' ' << id.fit_damping_ratio() << "\n";
   }
+  write_file_atomically(path, out.str());
 }
 
 // The study value a case belongs to ("tangential MINDLIN"; "" without a study): damping.png
@@ -90,7 +95,7 @@ std::vector<std::string> write_damping_series(const CasesSummary& run, const std
   std::vector<std::string> series;
   for (const ScenarioSummary& c : run.cases())
     if (std::find(series.begin(), series.end(), series_of(run, c)) == series.end()) series.push_back(series_of(run, c));
-  std::ofstream out = open(path);
+  std::ostringstream out = text();
   for (const std::string& name : series) {
     out << "# " << (name.empty() ? "every case" : name) << "\n";
     for (const ScenarioSummary& c : run.cases()) {
@@ -102,6 +107,7 @@ std::vector<std::string> write_damping_series(const CasesSummary& run, const std
     }
     out << "\n\n";
   }
+  write_file_atomically(path, out.str());
   return series;
 }
 
@@ -168,7 +174,7 @@ std::string plot_script(const CasesSummary& run, const std::string& dir, bool se
 std::string make_plots(const CasesSummary& run, const std::string& dir, bool several) {
   const std::string script = dir + "/plots/report.gp";
   const std::vector<std::string> series = write_damping_series(run, dir + "/plots/damping.dat");
-  open(script) << plot_script(run, dir, several, series);
+  write_file_atomically(script, plot_script(run, dir, several, series));
   const std::string log = dir + "/plots/gnuplot.log";
   const std::string cmd = "gnuplot '" + script + "' > '" + log + "' 2>&1";
   if (std::system(cmd.c_str()) != 0)
@@ -247,7 +253,7 @@ void write_run_report(const CasesSummary& run, const std::string& dir, bool seve
   write_control(run, dir + "/plots/control.dat");
   write_levels(run, dir + "/plots/levels.dat");
   const std::string plots = make_plots(run, dir, several);
-  std::ofstream md = open(dir + "/report.md");
+  std::ostringstream md = text();
   md << "# " << run.scenario() << " — pdsim report\n\n" << run.cases_size() << " case(s)";
   if (!run.study_parameter().empty()) md << ", study of " << run.study_parameter();
   md << ", " << num(run.wall_time(), "%.1f") << " s wall";
@@ -264,7 +270,7 @@ void write_run_report(const CasesSummary& run, const std::string& dir, bool seve
   else
     md << "Plots not made: " << plots << "\n";
   for (const ScenarioSummary& c : run.cases()) case_section(c, md);
-  if (!md) throw std::runtime_error("cannot write `" + dir + "/report.md`");
+  write_file_atomically(dir + "/report.md", md.str());
 }
 
 }  // namespace pdsim::orchestrator

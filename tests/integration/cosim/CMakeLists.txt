@@ -35,5 +35,8 @@ pdsim_cosim_test(cosim_resume resume.sh 240)  # three runs of 3 cases; ~50 s on 
 pdsim_cosim_test(cosim_interrupted_checkpoint interrupted_checkpoint.sh 180)
 # One run per results directory: the lock, --force, only pdsim's files replaced.
 pdsim_cosim_test(cosim_results_dir results_dir.sh 120)
+# A disk that fills during pdsim-dem run and pdsim run (a small tmpfs; root, else skipped).
+pdsim_cosim_test(cosim_full_disk full_disk.sh 180 $<TARGET_FILE:pdsim-dem>)
+set_tests_properties(cosim_full_disk PROPERTIES SKIP_RETURN_CODE 77)
 # Device placement: four cases over --devices 0,1 on CPU particle solvers, and bad device lists.
 pdsim_cosim_test(cosim_device_placement device_placement.sh 90)
