@@ -6,6 +6,7 @@ add_library(pdsim_cosim STATIC
   cosim/convert.cc
   cosim/service_args.cc
   cosim/service_base.cc
+  cosim/service_checkpoints.cc
   cosim/telemetry.cc
   cosim/window_ledger.cc)
 target_include_directories(pdsim_cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

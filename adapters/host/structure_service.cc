@@ -18,6 +18,7 @@
 #include "coupling/window_stats.h"
 #include "cosim/await.h"
 #include "cosim/checkpoint_io.h"
+#include "cosim/service_checkpoints.h"
 #include "cosim/convert.h"
 #include "cosim/telemetry.h"
 #include "cosim/topics.h"
@@ -65,19 +66,13 @@ class StructureService {
       // The state at a window's first step s (written below): the model, Kinematics(s) and the
       // wrench W(s) it advances with next. The DEM restores the same step and sends W(s) again.
       const std::string path = checkpoint_path(base_.args().restore, base_.args().service);
-      CheckpointFile file(path);
-      CheckpointHead head;
-      file.read([&](std::istream& in) {
-        head = get_head(in, base_.args().service);
-        structure.restore(in);
-        kin = get_kinematics_sample(in, static_cast<size_t>(bodies));
-        wrench = get_wrench_sample(in, static_cast<size_t>(bodies));
-        progress.dissipated_energy = get_finite(in, "the dissipated energy");
-        progress.response_rms = get_finite(in, "the response RMS");
-        if (kin.step != head.step || structure.next_step() != head.step)
-          refuse("its structure is at step " + std::to_string(structure.next_step()) + " and its kinematics of step " +
-                 std::to_string(kin.step) + ", its head says step " + std::to_string(head.step));
-      });
+      const StructureCheckpoint restored =
+          read_structure_checkpoint(path, base_.args().service, &structure, static_cast<size_t>(bodies));
+      const CheckpointHead& head = restored.head;
+      kin = restored.kinematics;
+      wrench = restored.wrench;
+      progress.dissipated_energy = restored.dissipated_energy;
+      progress.response_rms = restored.response_rms;
       first_window = head.window;
       last_step_ = kin.step;
       base_.status(wire::ServiceStatus::STARTING, kin.step, "restored window " + std::to_string(first_window) + " from " + path);
@@ -85,8 +80,8 @@ class StructureService {
           from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, kin.step, kStartupTimeout), bodies);
       if (again.mean.size() != wrench.mean.size() ||
           std::memcmp(again.mean.data(), wrench.mean.data(), wrench.mean.size() * sizeof(BodyWrench)) != 0)
-        throw std::runtime_error("the particle solver's checkpoint of step " + std::to_string(kin.step) +
-                                 " does not match this one (" + path + "): checkpoints of different runs?");
+        throw BadFileError(path, "the particle solver's checkpoint of step " + std::to_string(kin.step) +
+                                     " does not match this one: checkpoints of different runs?");
     } else {
       const WrenchSample preload =
           from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, 0, kStartupTimeout), bodies);
@@ -179,14 +174,10 @@ class StructureService {
  private:
   void write_checkpoint(const std::string& prefix, const StructureSide& structure, const KinematicsSample& kin,
                         const WrenchSample& wrench, uint32_t window, const TelemetryValues& progress) {
-    write_checkpoint_file(checkpoint_path(prefix, base_.args().service), [&](std::ostream& out) {
-      put_head(out, CheckpointHead{base_.args().service, kin.step, window});
-      structure.checkpoint(out);
-      put_sample(out, kin);
-      put_sample(out, wrench);
-      put(out, progress.dissipated_energy);
-      put(out, progress.response_rms);
-    });
+    write_structure_checkpoint(checkpoint_path(prefix, base_.args().service),
+                               StructureCheckpoint{{base_.args().service, kin.step, window}, kin, wrench,
+                                                   progress.dissipated_energy, progress.response_rms},
+                               structure);
   }
 
   // Wrench(step) answering Kinematics iteration `iteration`.

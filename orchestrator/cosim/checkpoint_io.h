@@ -204,6 +204,7 @@ inline WrenchSample get_wrench_sample(std::istream& in, size_t bodies) {
       !all_finite(w.end))
     refuse("the wrench of step " + std::to_string(w.step) + " is not " + std::to_string(bodies) + " bodies of finite numbers");
   check_finite_fields(w.losses, "the wrench's energy ledger");
+  if (w.dem_steps > (uint64_t{1} << 32)) refuse("the wrench counts " + std::to_string(w.dem_steps) + " particle-solver steps");
   return w;
 }
 

@@ -18,6 +18,7 @@
 #include "coupling/scenario_io.h"
 #include "cosim/await.h"
 #include "cosim/checkpoint_io.h"
+#include "cosim/service_checkpoints.h"
 #include "cosim/convert.h"
 #include "cosim/telemetry.h"
 #include "cosim/topics.h"
@@ -95,19 +96,12 @@ class DemService {
     double energy = 0;  // the particles' energy at the current step (Wrench initial_total)
     WrenchSample first;  // Wrench(s) of the starting step s: the settled preload, or restored
     if (!base_.args().restore.empty()) {
-      // Checked whole before the solver takes it (cosim/checkpoint_io.h, dem/core/checkpoint.h).
+      // Checked whole before the solver takes it (cosim/service_checkpoints.h).
       const std::string path = checkpoint_path(base_.args().restore, base_.args().service);
-      CheckpointFile file(path);
-      CheckpointHead head;
-      file.read([&](std::istream& in) {
-        head = get_head(in, base_.args().service);
-        first = get_wrench_sample(in, static_cast<size_t>(bodies));
-        energy = get_finite(in, "the particles' energy");
-        dem.restore(in);
-        if (dem.next_step() != head.step || first.step != head.step)
-          refuse("its particles are of step " + std::to_string(dem.next_step()) + " and its wrench of step " +
-                 std::to_string(first.step) + ", its head says step " + std::to_string(head.step));
-      });
+      const DemCheckpoint restored = read_dem_checkpoint(path, base_.args().service, &dem, static_cast<size_t>(bodies));
+      const CheckpointHead& head = restored.head;
+      first = restored.wrench;
+      energy = restored.energy;
       base_.status(wire::ServiceStatus::RUNNING, head.step, "restored from " + path);
     } else {
       base_.status(wire::ServiceStatus::RUNNING, 0, "settling the packing");
@@ -163,12 +157,8 @@ class DemService {
         if (command->action() == wire::WindowCommand::STOP) return done(k);
         window_start = k + (command->exchanges() > 0 ? command->exchanges() : plan.exchanges_per_window);
         if (!command->checkpoint().empty())
-          write_checkpoint_file(checkpoint_path(command->checkpoint(), base_.args().service), [&](std::ostream& out) {
-            put_head(out, CheckpointHead{base_.args().service, k, command->header().window()});
-            put_sample(out, last_wrench_);
-            put(out, energy);
-            dem.checkpoint(out);
-          });
+          write_dem_checkpoint(checkpoint_path(command->checkpoint(), base_.args().service),
+                               DemCheckpoint{{base_.args().service, k, command->header().window()}, last_wrench_, energy}, dem);
       }
       orchestrator_gone();
       KinematicsSample next;
