@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine (as root) and for every later run:
-#   bash deploy/setup.sh run [SCENARIO] [OUT] install what is missing, build (Release), run a scenario
+#   bash deploy/setup.sh run [SCENARIO] [OUT] [FLAGS...] install what is missing, build (Release),
+#                                             run a scenario (FLAGS to pdsim / pdsim-dem, e.g. --force)
 #   bash deploy/setup.sh test [--sanitize]   install what is missing, build, run the test suite
 # Both are idempotent: installed packages and an up-to-date build are not redone.
 set -euo pipefail
@@ -40,12 +41,13 @@ case "$cmd" in
     configure_and_build "$build"
     scenario=${1:-$root/scenarios/saeki-horizontal-short.pbtxt}
     out=${2:-$root/runs/$(basename "$scenario" .pbtxt)}
+    flags=("${@:3}")  # e.g. --force: replace the results of an earlier run in OUT
     # A co-simulation scenario (structure + coupling) runs over DDS; a bare scene standalone.
     if grep -qE '^[[:space:]]*(structure|coupling)[[:space:]]*[{:]' "$scenario"; then
-      "$build/bin/pdsim" run "$scenario" --out "$out"
+      "$build/bin/pdsim" run "$scenario" --out "$out" "${flags[@]}"
       echo "setup: results in $out (summary.json, windows.csv, report.md and its plots; cases/NNN per case)"
     else
-      "$build/services/dem/pdsim-dem" run "$scenario" --out "$out"
+      "$build/services/dem/pdsim-dem" run "$scenario" --out "$out" "${flags[@]}"
       echo "setup: results in $out (summary.json, wrench.csv, energy.csv, particles.csv, vtk/)"
     fi
     ;;
@@ -62,7 +64,7 @@ case "$cmd" in
     fi
     ;;
   *)
-    echo "usage: bash deploy/setup.sh run [SCENE.pbtxt] [OUT_DIR] | test [--sanitize]" >&2
+    echo "usage: bash deploy/setup.sh run [SCENE.pbtxt] [OUT_DIR] [--force] | test [--sanitize]" >&2
     exit 2
     ;;
 esac

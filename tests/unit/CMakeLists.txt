@@ -5,6 +5,8 @@ pdsim_test(test_scene_io unit test_scene_io.cc)
 pdsim_test(test_scene_errors unit test_scene_errors.cc)
 pdsim_test(test_contact_laws unit test_contact_laws.cc)
 pdsim_test(test_checkpoint unit test_checkpoint.cc)
+# Checked, atomic writes, appended records, the results directory's lock and clean-up.
+pdsim_test(test_files unit test_files.cc)
 # Corrupted checkpoints: refused with what is wrong, or harmless (a fixed seed, ~1000 files).
 pdsim_test(test_checkpoint_fuzz unit test_checkpoint_fuzz.cc)
 pdsim_test(test_determinism unit test_determinism.cc)
