@@ -7,6 +7,8 @@ target_compile_options(pdsim_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-Wall,-Wextra $<$<BOOL:${PDSIM_WERROR}>:-Werror=all-warnings>>)
 
 if(PDSIM_SANITIZE)
-  add_compile_options($<$<COMPILE_LANGUAGE:CXX,C>:-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all>)
+  # One quoted argument, the options separated by ';': a space would split the generator
+  # expression into pieces the compiler gets verbatim.
+  add_compile_options("$<$<COMPILE_LANGUAGE:CXX,C>:-fsanitize=address,undefined;-fno-omit-frame-pointer;-fno-sanitize-recover=all>")
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -133,6 +133,14 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
   const double t_start = solver->time();
   Progress progress{!opt.quiet && isatty(STDERR_FILENO) != 0};
   const auto t0 = Clock::now();
+  // The summary of a run that stopped early: what it did up to the stop, and why.
+  const auto stopped = [&](const std::string& why) {
+    const double span = std::max(solver->time() - t_start, 1e-300);
+    fill_summary(&summary, *solver, solver->ledger(motion), seconds_since(t0),
+                 {total.force * (1 / span), total.moment * (1 / span)});
+    summary.set_completed(false);
+    summary.set_stopped_because(why);
+  };
   try {
     while (solver->time() < scene.duration() - 0.5 * solver->dt()) {
       if (vtk_every > 0 && solver->time() >= next_vtk - 0.5 * solver->dt()) {
@@ -162,11 +170,7 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
     GuardEvent* ev = summary.add_guard_events();
     *ev = e.event();
     ev->set_dump(dump);
-    const double span = std::max(solver->time() - t_start, 1e-300);
-    fill_summary(&summary, *solver, solver->ledger(motion), seconds_since(t0),
-                 {total.force * (1 / span), total.moment * (1 / span)});
-    summary.set_completed(false);
-    summary.set_stopped_because(e.what());
+    stopped(e.what());
     try {
       write_state_dump(dump, solver->snapshot());
       write_summary(dir + "summary.json", summary);
@@ -180,11 +184,7 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
     // The first write that fails stops the run: what was written before it stays whole.
     if (progress.enabled) std::fputc('\n', stderr);
     spdlog::error("{}; the run stopped at t = {:.6g} s", e.what(), solver->time());
-    const double span = std::max(solver->time() - t_start, 1e-300);
-    fill_summary(&summary, *solver, solver->ledger(motion), seconds_since(t0),
-                 {total.force * (1 / span), total.moment * (1 / span)});
-    summary.set_completed(false);
-    summary.set_stopped_because(e.what());
+    stopped(e.what());
     try {
       write_summary(dir + "summary.json", summary);
     } catch (const FileWriteError& again) {

@@ -32,12 +32,14 @@ rm -f "$WORK/part/checkpoints/w00003.dem-0.ckpt.part$dem"
 [ $rc -eq 1 ] || { cat "$WORK/part.log"; fail "the interrupted run exited $rc, not 1"; }
 grep -q "interrupted by signal 2" "$WORK/part.log" || { cat "$WORK/part.log"; fail "the run does not say it was interrupted"; }
 
+# recorded DIR: "N M", the windows in DIR/windows.csv and in DIR/summary.json.
+recorded() {
+  echo "$(($(wc -l < "$1/windows.csv") - 1)) $(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['window']))" "$1/summary.json")"
+}
 # Both files hold windows 0, 1 and 2, the last one finished while window 3's checkpoint was awaited.
-rows=$(($(wc -l < "$WORK/part/windows.csv") - 1))
-in_summary=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['window']))" "$WORK/part/summary.json")
-echo "after the interrupt: windows.csv $rows windows, summary.json $in_summary"
-[ "$rows" -eq "$in_summary" ] || fail "windows.csv has $rows windows, summary.json $in_summary"
-[ "$rows" -eq 3 ] || fail "$rows windows recorded, expected 3 (the interrupt came in window 3's checkpoint)"
+both=$(recorded "$WORK/part")
+echo "after the interrupt: windows.csv and summary.json hold $both windows"
+[ "$both" = "3 3" ] || fail "windows.csv and summary.json hold $both windows, not 3 and 3 (the interrupt came in window 3's checkpoint)"
 head -4 "$WORK/full/windows.csv" | cmp - "$WORK/part/windows.csv" || fail "the recorded windows differ from the undisturbed run's"
 
 # A flipped bit in the particle solver's checkpoint: refused before anything starts.
@@ -67,9 +69,8 @@ grep -Eq "dem-0 failed at coupling step [0-9]+: $WORK/forged/$ckpt: particle [0-
   "$WORK/forged.log" || fail "the message does not name the file and the cavity index"
 ! grep -q "signal" "$WORK/forged.log" || fail "a service died by a signal"
 # The failed resume keeps the windows of its checkpoint (0 and 1) in both files.
-rows=$(($(wc -l < "$WORK/forged/windows.csv") - 1))
-in_summary=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['window']))" "$WORK/forged/summary.json")
-[ "$rows" -eq 2 ] && [ "$in_summary" -eq 2 ] || fail "after the failed resume: windows.csv $rows windows, summary.json $in_summary, not 2 and 2"
+both=$(recorded "$WORK/forged")
+[ "$both" = "2 2" ] || fail "after the failed resume windows.csv and summary.json hold $both windows, not 2 and 2"
 
 # The good checkpoint: the run resumes at window 2 and ends as the undisturbed one did.
 "$PDSIM" run --resume "$WORK/part" > "$WORK/resume.log" 2>&1 || { cat "$WORK/resume.log"; fail "the resumed run failed"; }
