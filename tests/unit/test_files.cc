@@ -70,6 +70,11 @@ TEST(Checksum, Crc32cCheckValueAndContinuation) {
   const uint32_t whole = crc32c(long_text.data(), long_text.size());
   EXPECT_EQ(crc32c(long_text.data() + 333, 667, crc32c(long_text.data(), 333)), whole);
   EXPECT_EQ(crc32c(nullptr, 0), 0u);
+  EXPECT_EQ(crc32c_portable(text.data(), text.size()), 0xE3069283u);
+  std::string bytes(4099, '\0');
+  for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i * 131 + 7);
+  for (size_t n : {0u, 1u, 7u, 8u, 9u, 4096u, 4099u})  // the instruction and the table agree
+    EXPECT_EQ(crc32c(bytes.data(), n), crc32c_portable(bytes.data(), n)) << n << " bytes";
 }
 
 TEST_F(Files, AtomicWriteReplacesWholeOrNotAtAll) {

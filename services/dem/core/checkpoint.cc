@@ -44,8 +44,10 @@ void read_message_block(std::istream& in, google::protobuf::Message* m, uint64_t
   if (!in || !m->ParseFromString(bytes)) throw bad(std::string("block `") + what + "` is corrupt");
 }
 
-void write_checkpoint(std::ostream& out, const CheckpointHeader& header, const std::function<void(std::ostream&)>& state) {
+void write_checkpoint(std::ostream& out, const CheckpointHeader& header, const std::function<void(std::ostream&)>& state,
+                      size_t size_hint) {
   std::string body;
+  body.reserve(size_hint + 4096);  // header, clock and ledger blocks
   StringSink sink(&body);
   std::ostream o(&sink);
   write_message_block(o, header);

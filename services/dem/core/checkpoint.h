@@ -20,8 +20,10 @@ namespace pdsim {
 
 constexpr uint32_t kCheckpointFormat = 2;
 
-// Writes the frame around `header` and the blocks `state` writes.
-void write_checkpoint(std::ostream& out, const CheckpointHeader& header, const std::function<void(std::ostream&)>& state);
+// Writes the frame around `header` and the blocks `state` writes (some `size_hint` bytes: the
+// body is built in memory, its checksum goes in front of it).
+void write_checkpoint(std::ostream& out, const CheckpointHeader& header, const std::function<void(std::ostream&)>& state,
+                      size_t size_hint = 0);
 
 // A checkpoint read back: the frame checked and the header parsed; state() reads the blocks.
 class CheckpointReader {

@@ -138,6 +138,15 @@ void write_particle_blocks(std::ostream& out, const ParticleArrays<T>& p, const 
 }
 
 template <class T>
+size_t particle_block_bytes(const ParticleArrays<T>& p, const std::vector<V3d>* reference) {
+  size_t bytes = 20 * sizeof(uint64_t) + 1 + (reference ? reference->size() * sizeof(V3d) : 0);
+  for (const auto* v : {&p.x, &p.v, &p.w, &p.a, &p.wdot, &p.spring}) bytes += v->size() * sizeof(V3<T>);
+  for (const auto* v : {&p.radius, &p.mass, &p.inv_mass, &p.inv_inertia, &p.spring_energy}) bytes += v->size() * sizeof(T);
+  for (const auto* v : {&p.material, &p.cavity, &p.id, &p.partner, &p.contacts}) bytes += v->size() * sizeof(int);
+  return bytes + p.probe.size();
+}
+
+template <class T>
 bool read_particle_blocks(std::istream& in, size_t n, bool history, ParticleArrays<T>* p, std::vector<V3d>* reference) {
   for (auto* v : {&p->x, &p->v, &p->w, &p->a, &p->wdot}) v->assign(n, V3<T>{});
   for (auto* v : {&p->radius, &p->mass, &p->inv_mass, &p->inv_inertia}) v->assign(n, T(0));
@@ -228,6 +237,7 @@ void check_reference(const std::vector<V3d>& reference, const ParticleArrays<T>&
 
 #define PDSIM_CHECKPOINT_STATE(T)                                                                            \
   template void write_particle_blocks(std::ostream&, const ParticleArrays<T>&, const std::vector<V3d>*);    \
+  template size_t particle_block_bytes(const ParticleArrays<T>&, const std::vector<V3d>*);                  \
   template bool read_particle_blocks(std::istream&, size_t, bool, ParticleArrays<T>*, std::vector<V3d>*);   \
   template void check_particles(const ParticleArrays<T>&, const ParticleArrays<T>&, const SceneSetup&, bool); \
   template void check_reference(const std::vector<V3d>&, const ParticleArrays<T>&, const SceneSetup&);

@@ -30,6 +30,9 @@ CheckpointClock read_clock_blocks(std::istream& in, size_t bodies);
 
 template <class T>
 void write_particle_blocks(std::ostream& out, const ParticleArrays<T>& p, const std::vector<V3d>* reference);
+// The bytes write_particle_blocks writes (the size hint of write_checkpoint).
+template <class T>
+size_t particle_block_bytes(const ParticleArrays<T>& p, const std::vector<V3d>* reference);
 // Reads into `p` as sized for `n` particles (with history: its slots); `reference` gets the
 // neighbour list's build positions when the file has them (returns whether it did).
 template <class T>

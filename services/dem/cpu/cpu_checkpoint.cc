@@ -25,10 +25,14 @@ void CpuSolver<T>::checkpoint(std::ostream& out) const {
   clock.step = step_;
   clock.ledger = accumulated_;
   for (const BodyWrench& w : wrench_) clock.wrench.insert(clock.wrench.end(), {w.force.x, w.force.y, w.force.z, w.moment.x, w.moment.y, w.moment.z});
-  write_checkpoint(out, h, [&](std::ostream& o) {
-    write_clock_blocks(o, clock);
-    write_particle_blocks(o, p_, neighbors_.built() ? &neighbors_.reference() : nullptr);
-  });
+  const std::vector<V3d>* reference = neighbors_.built() ? &neighbors_.reference() : nullptr;
+  write_checkpoint(
+      out, h,
+      [&](std::ostream& o) {
+        write_clock_blocks(o, clock);
+        write_particle_blocks(o, p_, reference);
+      },
+      particle_block_bytes(p_, reference));
 }
 
 template <class T>

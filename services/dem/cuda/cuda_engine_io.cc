@@ -114,10 +114,14 @@ void CudaEngine<T>::checkpoint(size_t k, std::ostream& out) const {
   clock.ledger = accumulated(k);
   clock.ledger.clear_elastic();
   body_end_.download(stream_, &clock.wrench, static_cast<size_t>(slots_[k].first_body) * 6, static_cast<size_t>(setup.body_count) * 6);
-  write_checkpoint(out, h, [&](std::ostream& o) {
-    write_clock_blocks(o, clock);
-    write_particle_blocks(o, p, primed_ ? &reference : nullptr);
-  });
+  const std::vector<V3d>* listed = primed_ ? &reference : nullptr;
+  write_checkpoint(
+      out, h,
+      [&](std::ostream& o) {
+        write_clock_blocks(o, clock);
+        write_particle_blocks(o, p, listed);
+      },
+      particle_block_bytes(p, listed));
 }
 
 // Checks everything before it uploads anything (core/checkpoint_state.h): a refused file leaves
