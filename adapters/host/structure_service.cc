@@ -18,6 +18,7 @@
 #include "coupling/window_stats.h"
 #include "cosim/await.h"
 #include "cosim/checkpoint_io.h"
+#include "cosim/service_checkpoints.h"
 #include "cosim/convert.h"
 #include "cosim/telemetry.h"
 #include "cosim/topics.h"
@@ -65,16 +66,13 @@ class StructureService {
       // The state at a window's first step s (written below): the model, Kinematics(s) and the
       // wrench W(s) it advances with next. The DEM restores the same step and sends W(s) again.
       const std::string path = checkpoint_path(base_.args().restore, base_.args().service);
-      std::ifstream in(path, std::ios::binary);
-      if (!in) throw std::runtime_error("cannot read the checkpoint `" + path + "`");
-      const CheckpointHead head = get_head(in, base_.args().service, path);
-      structure.restore(in);
-      kin = get_kinematics_sample(in);
-      wrench = get_wrench_sample(in);
-      get(in, &progress.dissipated_energy);
-      get(in, &progress.response_rms);
-      if (!in || kin.step != head.step || structure.next_step() != head.step)
-        throw std::runtime_error("`" + path + "` is truncated or inconsistent");
+      const StructureCheckpoint restored =
+          read_structure_checkpoint(path, base_.args().service, &structure, static_cast<size_t>(bodies));
+      const CheckpointHead& head = restored.head;
+      kin = restored.kinematics;
+      wrench = restored.wrench;
+      progress.dissipated_energy = restored.dissipated_energy;
+      progress.response_rms = restored.response_rms;
       first_window = head.window;
       last_step_ = kin.step;
       base_.status(wire::ServiceStatus::STARTING, kin.step, "restored window " + std::to_string(first_window) + " from " + path);
@@ -82,8 +80,8 @@ class StructureService {
           from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, kin.step, kStartupTimeout), bodies);
       if (again.mean.size() != wrench.mean.size() ||
           std::memcmp(again.mean.data(), wrench.mean.data(), wrench.mean.size() * sizeof(BodyWrench)) != 0)
-        throw std::runtime_error("the particle solver's checkpoint of step " + std::to_string(kin.step) +
-                                 " does not match this one (" + path + "): checkpoints of different runs?");
+        throw BadFileError(path, "the particle solver's checkpoint of step " + std::to_string(kin.step) +
+                                     " does not match this one: checkpoints of different runs?");
     } else {
       const WrenchSample preload =
           from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, 0, kStartupTimeout), bodies);
@@ -176,14 +174,10 @@ class StructureService {
  private:
   void write_checkpoint(const std::string& prefix, const StructureSide& structure, const KinematicsSample& kin,
                         const WrenchSample& wrench, uint32_t window, const TelemetryValues& progress) {
-    write_checkpoint_file(checkpoint_path(prefix, base_.args().service), [&](std::ostream& out) {
-      put_head(out, CheckpointHead{base_.args().service, kin.step, window});
-      structure.checkpoint(out);
-      put_sample(out, kin);
-      put_sample(out, wrench);
-      put(out, progress.dissipated_energy);
-      put(out, progress.response_rms);
-    });
+    write_structure_checkpoint(checkpoint_path(prefix, base_.args().service),
+                               StructureCheckpoint{{base_.args().service, kin.step, window}, kin, wrench,
+                                                   progress.dissipated_energy, progress.response_rms},
+                               structure);
   }
 
   // Wrench(step) answering Kinematics iteration `iteration`.
@@ -216,9 +210,11 @@ int serve_structure(const ServiceArgs& args) {
   try {
     return service.run();
   } catch (const std::exception& e) {
-    spdlog::error("{}: {}", args.service, e.what());
-    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), e.what());
-    return 1;
+    const std::string what = e.what();
+    const uint32_t code = failure_code(e);
+    spdlog::error("{}: {}", args.service, what);
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), what, code);
+    return static_cast<int>(code);
   }
 }
 

@@ -18,6 +18,7 @@
 #include "coupling/scenario_io.h"
 #include "cosim/await.h"
 #include "cosim/checkpoint_io.h"
+#include "cosim/service_checkpoints.h"
 #include "cosim/convert.h"
 #include "cosim/telemetry.h"
 #include "cosim/topics.h"
@@ -95,15 +96,12 @@ class DemService {
     double energy = 0;  // the particles' energy at the current step (Wrench initial_total)
     WrenchSample first;  // Wrench(s) of the starting step s: the settled preload, or restored
     if (!base_.args().restore.empty()) {
+      // Checked whole before the solver takes it (cosim/service_checkpoints.h).
       const std::string path = checkpoint_path(base_.args().restore, base_.args().service);
-      std::ifstream in(path, std::ios::binary);
-      if (!in) throw std::runtime_error("cannot read the checkpoint `" + path + "`");
-      const CheckpointHead head = get_head(in, base_.args().service, path);
-      first = get_wrench_sample(in);
-      get(in, &energy);
-      dem.restore(in);
-      if (!in || dem.next_step() != head.step || first.step != head.step)
-        throw std::runtime_error("`" + path + "` is truncated or inconsistent");
+      const DemCheckpoint restored = read_dem_checkpoint(path, base_.args().service, &dem, static_cast<size_t>(bodies));
+      const CheckpointHead& head = restored.head;
+      first = restored.wrench;
+      energy = restored.energy;
       base_.status(wire::ServiceStatus::RUNNING, head.step, "restored from " + path);
     } else {
       base_.status(wire::ServiceStatus::RUNNING, 0, "settling the packing");
@@ -159,12 +157,8 @@ class DemService {
         if (command->action() == wire::WindowCommand::STOP) return done(k);
         window_start = k + (command->exchanges() > 0 ? command->exchanges() : plan.exchanges_per_window);
         if (!command->checkpoint().empty())
-          write_checkpoint_file(checkpoint_path(command->checkpoint(), base_.args().service), [&](std::ostream& out) {
-            put_head(out, CheckpointHead{base_.args().service, k, command->header().window()});
-            put_sample(out, last_wrench_);
-            put(out, energy);
-            dem.checkpoint(out);
-          });
+          write_dem_checkpoint(checkpoint_path(command->checkpoint(), base_.args().service),
+                               DemCheckpoint{{base_.args().service, k, command->header().window()}, last_wrench_, energy}, dem);
       }
       orchestrator_gone();
       KinematicsSample next;
@@ -288,14 +282,15 @@ int serve_dem(const ServiceArgs& args) {
     return service.run();
   } catch (const GuardError& e) {
     const std::string what = service.doing() + e.what();
-    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), "guard: " + what);
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), "guard: " + what, 3);
     spdlog::error("{}: guard: {}", args.service, what);
     return 3;
   } catch (const std::exception& e) {
     const std::string what = service.doing() + e.what();
+    const uint32_t code = failure_code(e);
     spdlog::error("{}: {}", args.service, what);
-    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), what);
-    return 1;
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), what, code);
+    return static_cast<int>(code);
   }
 }
 
