@@ -15,7 +15,7 @@ target_link_libraries(pdsim_cosim PUBLIC pdsim_coupling pdsim_transport PRIVATE 
 # The run's report.md and its plots (gnuplot), from the run's summary.
 add_library(pdsim_report STATIC report/run_report.cc)
 target_include_directories(pdsim_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pdsim_report PUBLIC pdsim_messages PRIVATE pdsim_process pdsim_warnings)
+target_link_libraries(pdsim_report PUBLIC pdsim_messages PRIVATE pdsim_files pdsim_process pdsim_warnings)
 
 add_executable(pdsim main.cc run_command.cc case_runner.cc children.cc device_choice.cc results_files.cc
   monitor/monitor_command.cc monitor/run_tap.cc)
