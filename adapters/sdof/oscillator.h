@@ -1,6 +1,7 @@
 // The damped linear oscillator m q'' + c q' + k q = p + s sin(Omega t + phi) in closed form:
-// the free response over a span (the exact transition of (q, v)) and the steady state of a
-// constant plus a sine load. SdofStructure's EXACT integrator and the tests both use it.
+// the free response over a span (the exact transition of (q, v)) and the response to a
+// constant plus a sine load, exact at and near resonance too (an undamped oscillator forced at
+// omega_n grows like t cos(omega_n t)). SdofStructure's EXACT integrator and the tests use it.
 #pragma once
 
 namespace pdsim {
@@ -26,16 +27,12 @@ class DampedOscillator {
 
   // (q, v) after `span` of free vibration from `start`.
   OscillatorState free(const OscillatorState& start, double span) const;
-  // The steady-state (particular) response to `load` at time t.
-  OscillatorState steady(const HarmonicLoad& load, double t) const;
+  // (q, v) at start_time + span from rest at start_time under the sine part of `load`.
+  OscillatorState forced(const HarmonicLoad& load, double start_time, double span) const;
   // Exact response at start_time + span from `start` at start_time under `load`.
   OscillatorState propagate(const OscillatorState& start, const HarmonicLoad& load,
                             double start_time, double span) const;
   double acceleration(const OscillatorState& s, const HarmonicLoad& load, double t) const;
-
-  // Steady-state amplitude per unit sine load and its phase lag, at circular frequency w.
-  double receptance(double w) const;
-  double phase_lag(double w) const;
 
   double mass() const { return m_; }
   double stiffness() const { return k_; }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "adapters/prescribed/prescribed_structure.h"
+#include "adapters/sdof/oscillator.h"
 #include "adapters/sdk/registry.h"
 #include "adapters/sdof/sdof_structure.h"
 #include "scenario_builders.h"
@@ -80,6 +81,53 @@ TEST(Sdof, ExactBaseExcitationTransmissibility) {
     peak = std::max(peak, std::fabs(s.measured()[0]));
   }
   EXPECT_NEAR(peak, expect, 1e-4 * expect);
+}
+
+// Undamped and forced at its natural frequency (F cos(w t), from rest) the mass rings up as
+// x = F / (2 m w) t sin(w t), the secular solution; from F sin(w t) it is
+// F / (2 m w^2) (sin(w t) - w t cos(w t)). EXACT must follow it: round-off only, so 1e-9 of the
+// envelope F t / (2 m w) after 2000 steps (each step's error is ~1e-16 of it).
+TEST(Sdof, ExactUndampedAtResonanceFollowsTheSecularSolution) {
+  const double F = 2, w = kTwoPi * kFn, h = 2.5e-4;
+  for (const double phase : {kTwoPi / 4, 0.0}) {
+    const std::string force = strf("force { amplitude: %g frequency: %g phase: %.17g }", F, kFn, phase);
+    SdofStructure s = make_sdof(force, 0, "output: DISPLACEMENT");
+    for (int i = 1; i <= 2000; ++i) {
+      s.advance(h, kNoWrench);
+      if (i % 250 != 0) continue;
+      const double t = i * h, envelope = F * t / (2 * kMass * w);
+      const double expect =
+          phase != 0 ? envelope * std::sin(w * t)
+                     : F / (2 * kMass * w * w) * (std::sin(w * t) - w * t * std::cos(w * t));
+      ASSERT_TRUE(std::isfinite(s.state().q)) << "t = " << t << ", phase " << phase;
+      EXPECT_NEAR(s.state().q, expect, 1e-9 * envelope) << "t = " << t << ", phase " << phase;
+    }
+  }
+}
+
+// Forced within 1e-9 (and 1e-12) of resonance, undamped: x = F / (m (w^2 - W^2)) (sin W t - (W/w)
+// sin w t), written without cancellation as 2 cos((W+w)t/2) sin((W-w)t/2) - ((W-w)/w) sin w t
+// over -(W-w)(W+w) (W - w is exact in floating point). A steady state F/(k - m W^2) some 10^9
+// times the response, cancelled by a free vibration as large, would leave ~1e-7 of it in error;
+// the response stays within 1e-9 of the envelope F t / (2 m w) over 10^4 steps.
+TEST(Oscillator, NearResonanceKeepsItsPrecision) {
+  const double m = kMass, k = kMass * std::pow(kTwoPi * kFn, 2), F = 2, h = 5e-5;
+  const double w = std::sqrt(k / m);  // as DampedOscillator computes omega_n
+  const DampedOscillator osc(m, k, 0);
+  for (const double detuning : {1e-9, 1e-12}) {
+    const double W = w * (1 + detuning), d = W - w;
+    const HarmonicLoad load{0, F, W, 0};
+    OscillatorState x;
+    double worst = 0;
+    for (int i = 0; i < 10000; ++i) {
+      x = osc.propagate(x, load, i * h, h);
+      const double t = (i + 1) * h;
+      const double beat = 2 * std::cos(0.5 * (W + w) * t) * std::sin(0.5 * d * t);
+      const double expect = F / (m * -(d * (W + w))) * (beat - d / w * std::sin(w * t));
+      worst = std::max(worst, std::fabs(x.q - expect) / (F * t / (2 * m * w)));
+    }
+    EXPECT_LT(worst, 1e-9) << "detuning " << detuning;
+  }
 }
 
 // Average acceleration is second order: halving h quarters the error against EXACT (which is
