@@ -21,10 +21,15 @@ int body_index(const Scene& scene, const std::string& name) {
   return -1;
 }
 
+constexpr Range kMbdynStep = Range::closed(1e-9, 1);       // s
+constexpr Range kTightTolerance = Range::closed(0, 1);     // relative
+constexpr Range kPointStiffness = Range::closed(0, 1e15);  // N/m
+
 void check_direction(const std::string& field, bool has, const Vec3& d, ProblemList* p) {
-  const double n = norm(to_v3(d));
-  if (!has || !(std::isfinite(n) && n > 0))
-    p->add(field, has ? vector_text(d) : "(unset)", "give a finite non-zero direction (world frame), e.g. direction { x: 1 }");
+  if (!has)
+    p->add(field, "(unset)", "give a finite non-zero direction (world frame), e.g. direction { x: 1 }");
+  else
+    p->direction(field, d, "direction { x: 1 } (world frame)");
 }
 
 void check_bodies(const Scenario& s, ProblemList* p) {
@@ -40,6 +45,8 @@ void check_bodies(const Scenario& s, ProblemList* p) {
       p->add(f + ".body", "\"" + m.damper(i).body() + "\"", "no scene body has this name; name a body of the scene");
       continue;
     }
+    p->components(f + ".offset", m.damper(i).offset(), kMaxOffset,
+                  "give the body's reference point relative to the node in m, node frame");
     if (++used[static_cast<size_t>(b)] > 1)
       p->add(f + ".body", "\"" + m.damper(i).body() + "\"", "this scene body is already carried by another damper entry; list each body once");
     const Motion& motion = s.scene().body(b).motion();
@@ -58,12 +65,15 @@ void check_excitation_and_measurement(const MbdynModel& m, ProblemList* p) {
   if (e.node_size() == 0)
     p->add(kField + ".excitation.node", "(none)", "name the MBDyn node(s) the sine force acts on, e.g. excitation { node: 2 ... }");
   check_direction(kField + ".excitation.direction", e.has_direction(), e.direction(), p);
-  p->non_negative(kField + ".excitation.amplitude", e.amplitude(), "give the force amplitude in N, e.g. amplitude: 3");
-  p->positive(kField + ".excitation.frequency", e.frequency(), "give the excitation frequency in Hz, e.g. frequency: 20");
-  p->finite(kField + ".excitation.phase", e.phase(), "give the phase in rad");
+  p->within(kField + ".excitation.amplitude", e.amplitude(), kForceAmplitude, "give the force amplitude in N, e.g. amplitude: 3");
+  p->within(kField + ".excitation.frequency", e.frequency(), kFrequencyRange,
+            "give the excitation frequency in Hz, e.g. frequency: 20");
+  p->within(kField + ".excitation.phase", e.phase(), kPhaseRange, "give the phase in rad");
   check_direction(kField + ".measurement.direction", m.measurement().has_direction(), m.measurement().direction(), p);
-  p->non_negative(kField + ".measurement.stiffness", m.measurement().stiffness(),
-                  "give the stiffness at the measurement point in N/m (a cantilever's tip: 3 E I / L^3), or leave it out");
+  p->components(kField + ".measurement.offset", m.measurement().offset(), kMaxOffset,
+                "give the measurement point relative to the node in m, node frame");
+  p->within(kField + ".measurement.stiffness", m.measurement().stiffness(), kPointStiffness,
+            "give the stiffness at the measurement point in N/m (a cantilever's tip: 3 E I / L^3), or leave it out");
   if (m.measurement().node() == 0)
     p->add(kField + ".measurement.node", "0", "name the MBDyn node whose acceleration is measured, e.g. measurement { node: 2 direction { z: 1 } }");
 }
@@ -71,7 +81,8 @@ void check_excitation_and_measurement(const MbdynModel& m, ProblemList* p) {
 // The exchange interval is n DEM steps and must be MBDyn's step.
 void check_time_step(const Scenario& s, ProblemList* p) {
   const MbdynModel& m = s.structure().mbdyn();
-  if (!p->positive(kField + ".time_step", m.time_step(), "give MBDyn's time step in s (the input's `time step`), e.g. time_step: 1e-4"))
+  if (!p->within(kField + ".time_step", m.time_step(), kMbdynStep,
+                 "give MBDyn's time step in s (the input's `time step`), e.g. time_step: 1e-4"))
     return;
   const uint32_t n = s.coupling().dem_steps_per_exchange();
   if (s.scene().time_step().choice_case() != TimeStep::kAbsolute || n == 0) {
@@ -211,8 +222,10 @@ std::vector<SceneProblem> validate_mbdyn(const Scenario& s) {
   const MbdynModel& m = s.structure().mbdyn();
   if (!MbdynModel::CouplingMode_IsValid(m.coupling()))
     p.add(kField + ".coupling", std::to_string(m.coupling()), "unknown coupling; use LOOSE or TIGHT");
-  p.non_negative(kField + ".connect_timeout", m.connect_timeout(), "give seconds to wait for MBDyn's socket, e.g. connect_timeout: 60");
-  p.non_negative(kField + ".tight_tolerance", m.tight_tolerance(), "give a relative tolerance, e.g. tight_tolerance: 1e-9");
+  p.within(kField + ".connect_timeout", m.connect_timeout(), kWaitTime,
+           "give seconds to wait for MBDyn's socket, e.g. connect_timeout: 60");
+  p.within(kField + ".tight_tolerance", m.tight_tolerance(), kTightTolerance,
+           "give a relative tolerance, e.g. tight_tolerance: 1e-9");
   check_bodies(s, &p);
   check_excitation_and_measurement(m, &p);
   check_time_step(s, &p);

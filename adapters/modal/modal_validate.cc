@@ -11,6 +11,12 @@ namespace pdsim {
 namespace {
 
 constexpr uint32_t kMaxCantileverModes = 50;
+constexpr Range kBeamLength = Range::closed(1e-3, 1e3);          // m
+constexpr Range kBendingStiffness = Range::closed(1e-9, 1e15);  // N m^2
+constexpr Range kMassPerLength = Range::closed(1e-6, 1e6);      // kg/m
+constexpr Range kModalMass = Range::closed(0, 1e6);             // kg (0: 1)
+// A mode shape's value: m (or rad) per unit modal coordinate, m/sqrt(kg) mass-normalised.
+constexpr double kMaxShape = 1e6;
 const std::string kRoot = "structure.modal";
 
 std::string indexed(const std::string& field, int i) {
@@ -27,10 +33,6 @@ std::string scene_body_names(const Scene& scene) {
   std::string names;
   for (const Body& body : scene.body()) names += (names.empty() ? "`" : ", `") + body.name() + "`";
   return names.empty() ? "none" : names;
-}
-
-bool finite_vector(const Vec3& v) {
-  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
 }
 
 // Every scene body is carried by the structure, once, and has no scene motion of its own.
@@ -75,7 +77,9 @@ void check_bodies(const Scenario& s, ProblemList* p) {
 }
 
 void check_position(const std::string& field, double x, double length, ProblemList* p) {
-  if (!p->finite(field, x, "give a distance from the clamp in m")) return;
+  if (!p->within(field, x, Range::closed(-kBeamLength.hi, kBeamLength.hi),
+                 "give a distance from the clamp in m"))
+    return;
   if (length > 0 && (x < 0 || x > length))
     p->add(field, number_text(x),
            "a position on the beam must be in [0, length] = [0, " + number_text(length) +
@@ -89,9 +93,7 @@ bool check_direction(const std::string& field, bool given, const Vec3& v,
     p->add(field, "(unset)", "the direction is missing; give e.g. " + example);
     return false;
   }
-  if (finite_vector(v) && norm(to_v3(v)) > 0) return true;
-  p->add(field, vector_text(v), "must be a finite non-zero direction, e.g. " + example);
-  return false;
+  return p->direction(field, v, example);
 }
 
 void check_geometry(const CantileverBeam& c, ProblemList* p) {
@@ -110,25 +112,25 @@ void check_geometry(const CantileverBeam& c, ProblemList* p) {
 void check_cantilever(const Scenario& s, ProblemList* p) {
   const CantileverBeam& c = s.structure().modal().cantilever();
   const std::string root = kRoot + ".cantilever";
-  const bool length =
-      p->positive(root + ".length", c.length(), "give the beam's length in m, e.g. length: 0.5");
-  p->positive(root + ".bending_stiffness", c.bending_stiffness(),
-              "give the flexural rigidity EI in N m^2, e.g. bending_stiffness: 10");
-  p->positive(root + ".mass_per_length", c.mass_per_length(),
-              "give the beam's mass per length in kg/m, e.g. mass_per_length: 0.47");
+  const bool length = p->within(root + ".length", c.length(), kBeamLength,
+                                "give the beam's length in m, e.g. length: 0.5");
+  p->within(root + ".bending_stiffness", c.bending_stiffness(), kBendingStiffness,
+            "give the flexural rigidity EI in N m^2, e.g. bending_stiffness: 10");
+  p->within(root + ".mass_per_length", c.mass_per_length(), kMassPerLength,
+            "give the beam's mass per length in kg/m, e.g. mass_per_length: 0.47");
   if (c.modes() > kMaxCantileverModes)
     p->add(root + ".modes", std::to_string(c.modes()),
            "at most " + std::to_string(kMaxCantileverModes) + " modes; give modes: 3 (0: 3)");
-  p->in_range(root + ".damping_ratio", c.damping_ratio(), 0, 1,
-              "give every mode's damping ratio zeta, e.g. damping_ratio: 0.01");
+  p->within(root + ".damping_ratio", c.damping_ratio(), kDampingRatio,
+            "give every mode's damping ratio zeta, e.g. damping_ratio: 0.01");
   const int modes = c.modes() > 0 ? static_cast<int>(c.modes()) : kDefaultCantileverModes;
   if (c.mode_damping_ratio_size() > 0 && c.mode_damping_ratio_size() != modes)
     p->add(root + ".mode_damping_ratio", std::to_string(c.mode_damping_ratio_size()) + " values",
            "give one damping ratio per mode (" + std::to_string(modes) +
                ") or none (then damping_ratio is used)");
   for (int i = 0; i < c.mode_damping_ratio_size(); ++i)
-    p->in_range(indexed(root + ".mode_damping_ratio", i), c.mode_damping_ratio(i), 0, 1,
-                "give the mode's damping ratio zeta, e.g. 0.01");
+    p->within(indexed(root + ".mode_damping_ratio", i), c.mode_damping_ratio(i), kDampingRatio,
+              "give the mode's damping ratio zeta, e.g. 0.01");
   check_geometry(c, p);
   const double l = length ? c.length() : 0;
   const int bodies = s.structure().modal().body_size();
@@ -143,13 +145,12 @@ void check_cantilever(const Scenario& s, ProblemList* p) {
 }
 
 void check_mode(const Mode& m, const std::string& root, int bodies, ProblemList* p) {
-  p->positive(root + ".frequency", m.frequency(),
-              "give the mode's natural frequency in Hz, e.g. frequency: 12");
-  p->in_range(root + ".damping_ratio", m.damping_ratio(), 0, 1,
-              "give the mode's damping ratio zeta, e.g. damping_ratio: 0.01");
-  p->non_negative(
-      root + ".modal_mass", m.modal_mass(),
-      "give the modal mass in kg the shapes are scaled to (0: 1, mass-normalised shapes)");
+  p->within(root + ".frequency", m.frequency(), kFrequencyRange,
+            "give the mode's natural frequency in Hz, e.g. frequency: 12");
+  p->within(root + ".damping_ratio", m.damping_ratio(), kDampingRatio,
+            "give the mode's damping ratio zeta, e.g. damping_ratio: 0.01");
+  p->within(root + ".modal_mass", m.modal_mass(), kModalMass,
+            "give the modal mass in kg the shapes are scaled to (0: 1, mass-normalised shapes)");
   if (m.attachment_size() != bodies)
     p->add(root + ".attachment", std::to_string(m.attachment_size()) + " values",
            "give the shape at each body of structure.modal.body (" + std::to_string(bodies) +
@@ -157,15 +158,15 @@ void check_mode(const Mode& m, const std::string& root, int bodies, ProblemList*
   for (int i = 0; i < m.attachment_size(); ++i) {
     const ModeShapePoint& a = m.attachment(i);
     const std::string field = indexed(root + ".attachment", i);
-    if (!finite_vector(a.translation()))
-      p->add(field + ".translation", vector_text(a.translation()),
-             "must be finite; give the shape in m per unit modal coordinate");
-    if (!finite_vector(a.rotation()))
-      p->add(field + ".rotation", vector_text(a.rotation()),
-             "must be finite; give the shape in rad per unit modal coordinate");
+    p->components(field + ".translation", a.translation(), kMaxShape,
+                  "give the shape in m per unit modal coordinate");
+    p->components(field + ".rotation", a.rotation(), kMaxShape,
+                  "give the shape in rad per unit modal coordinate");
   }
-  p->finite(root + ".drive", m.drive(), "give the shape at the drive point along the force");
-  p->finite(root + ".measurement", m.measurement(), "give the shape at the measurement point");
+  const Range shape = Range::closed(-kMaxShape, kMaxShape);
+  p->within(root + ".drive", m.drive(), shape, "give the shape at the drive point along the force");
+  p->within(root + ".measurement", m.measurement(), shape,
+            "give the shape at the measurement point");
 }
 
 void check_shapes(const Scenario& s, ProblemList* p) {
@@ -191,11 +192,11 @@ void check_force(const ModalModel& m, ProblemList* p) {
            "the drive is missing; give force { amplitude: 1 frequency: 10 }");
     return;
   }
-  p->non_negative(kRoot + ".force.amplitude", m.force().amplitude(),
-                  "give the force amplitude in N, e.g. amplitude: 1");
-  p->positive(kRoot + ".force.frequency", m.force().frequency(),
-              "give the excitation frequency in Hz, e.g. frequency: 10");
-  p->finite(kRoot + ".force.phase", m.force().phase(), "give the phase in rad");
+  p->within(kRoot + ".force.amplitude", m.force().amplitude(), kForceAmplitude,
+            "give the force amplitude in N, e.g. amplitude: 1");
+  p->within(kRoot + ".force.frequency", m.force().frequency(), kFrequencyRange,
+            "give the excitation frequency in Hz, e.g. frequency: 10");
+  p->within(kRoot + ".force.phase", m.force().phase(), kPhaseRange, "give the phase in rad");
 }
 
 }  // namespace

@@ -15,29 +15,6 @@ std::string leaf(const std::string& field) {
 
 }  // namespace
 
-std::string number_text(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char text[32];
-  for (int digits = 6; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, v);
-    if (std::strtod(text, nullptr) == v) break;
-  }
-  std::string s = text;
-  const std::size_t e = s.find('e');
-  if (e == std::string::npos) return s;
-  // A compact exponent (1e-6, not 1e-06), as a user writes it.
-  std::string exponent = s.substr(e + 1);
-  const bool negative = exponent[0] == '-';
-  exponent.erase(0, exponent.find_first_not_of("+-0"));
-  return s.substr(0, e + 1) + (negative ? "-" : "") + (exponent.empty() ? "0" : exponent);
-}
-
-std::string vector_text(const Vec3& v) {
-  return "{ x: " + number_text(v.x()) + " y: " + number_text(v.y()) + " z: " + number_text(v.z()) +
-         " }";
-}
-
 void ProblemList::add(const std::string& field, const std::string& value,
                       const std::string& message) {
   problems_.push_back({field, value, message});
@@ -49,26 +26,43 @@ bool ProblemList::finite(const std::string& field, double v, const std::string& 
   return false;
 }
 
-bool ProblemList::positive(const std::string& field, double v, const std::string& fix) {
-  if (!finite(field, v, fix)) return false;
-  if (v > 0) return true;
-  add(field, number_text(v), leaf(field) + " must be > 0; " + fix);
+bool ProblemList::within(const std::string& field, double v, const Range& range,
+                         const std::string& fix) {
+  if (std::isfinite(v) && range.holds(v)) return true;
+  const std::string rule = std::isfinite(v) ? " must be " : " must be a finite number ";
+  add(field, number_text(v), leaf(field) + rule + range.text() + "; " + fix);
   return false;
 }
 
+bool ProblemList::positive(const std::string& field, double v, const std::string& fix) {
+  return within(field, v, {0, false, Range::kInf, false}, fix);
+}
+
 bool ProblemList::non_negative(const std::string& field, double v, const std::string& fix) {
-  if (!finite(field, v, fix)) return false;
-  if (v >= 0) return true;
-  add(field, number_text(v), leaf(field) + " must be >= 0; " + fix);
-  return false;
+  return within(field, v, {0, true, Range::kInf, false}, fix);
 }
 
 bool ProblemList::in_range(const std::string& field, double v, double lo, double hi,
                            const std::string& fix) {
-  if (!finite(field, v, fix)) return false;
-  if (v >= lo && v < hi) return true;
-  add(field, number_text(v),
-      leaf(field) + " must be in [" + number_text(lo) + ", " + number_text(hi) + "); " + fix);
+  return within(field, v, Range::closed_open(lo, hi), fix);
+}
+
+bool ProblemList::direction(const std::string& field, const Vec3& v, const std::string& example) {
+  const std::string problem = direction_problem(v);
+  if (problem.empty()) return true;
+  add(field, vector_text(v), leaf(field) + problem + "; give e.g. " + example);
+  return false;
+}
+
+bool ProblemList::components(const std::string& field, const Vec3& v, double bound,
+                             const std::string& fix) {
+  const bool finite = std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+  if (finite && std::fabs(v.x()) <= bound && std::fabs(v.y()) <= bound && std::fabs(v.z()) <= bound)
+    return true;
+  const std::string rule = finite ? " must have components in [-" + number_text(bound) + ", " +
+                                        number_text(bound) + "]; "
+                                  : " must have finite components; ";
+  add(field, vector_text(v), leaf(field) + rule + fix);
   return false;
 }
 

@@ -7,23 +7,35 @@
 #include <vector>
 
 #include "dem/scene/scene_validate.h"
+#include "dem/scene/value_range.h"
 #include "scene.pb.h"
 
 namespace pdsim {
 
-// A double as a user would type it (shortest text that reads back as the same value).
-std::string number_text(double v);
-std::string vector_text(const Vec3& v);
+// Ranges of the built-in structural models' fields, beside the scene's (scene_validate.h): what
+// a structure carrying a particle damper needs, a few decades either way.
+inline constexpr Range kStructureMass = Range::closed(1e-6, 1e6);     // kg
+inline constexpr Range kStructureStiffness = Range::closed(1e-6, 1e15);  // N/m
+inline constexpr Range kDampingRatio = Range::closed_open(0, 1);
+inline constexpr Range kForceAmplitude = Range::closed(0, 1e9);      // N
+inline constexpr Range kWaitTime = Range::closed(0, 86400);          // s: up to a day
+inline constexpr double kMaxOffset = 100;                            // m per component
 
 class ProblemList {
  public:
   void add(const std::string& field, const std::string& value, const std::string& message);
-  // Finite and > 0 / >= 0; `fix` says what to write, e.g. "give the mass in kg, e.g. mass: 2".
+  // Finite and in `range`; `fix` says what to write, e.g. "give the mass in kg, e.g. mass: 2".
+  bool within(const std::string& field, double v, const Range& range, const std::string& fix);
+  // Finite and > 0 / >= 0 / in [lo, hi).
   bool positive(const std::string& field, double v, const std::string& fix);
   bool non_negative(const std::string& field, double v, const std::string& fix);
-  // Finite and in [lo, hi).
   bool in_range(const std::string& field, double v, double lo, double hi, const std::string& fix);
   bool finite(const std::string& field, double v, const std::string& fix);
+  // A direction: finite components and a length in [1e-6, 1e6] (direction_range()), so that
+  // normalising it neither overflows nor underflows. `example` e.g. "axis { z: 1 }".
+  bool direction(const std::string& field, const Vec3& v, const std::string& example);
+  // Finite components, each within +-bound.
+  bool components(const std::string& field, const Vec3& v, double bound, const std::string& fix);
   // Appends another list's problems with `prefix` put before their field paths.
   void append(const std::vector<SceneProblem>& problems, const std::string& prefix);
 

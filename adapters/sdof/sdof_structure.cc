@@ -18,6 +18,8 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925;
 constexpr char kMagic[] = "pdsim-sdof-checkpoint-1";
+constexpr Range kBaseDisplacement = Range::closed(0, 10);  // m
+constexpr Range kBaseAcceleration = Range::closed(0, 1e6);  // m/s^2
 
 double stiffness_of(const SdofModel& m) {
   if (m.spring_case() == SdofModel::kStiffness) return m.stiffness();
@@ -68,45 +70,48 @@ void check_body(const Scenario& s, ProblemList* p) {
 }
 
 void check_spring(const SdofModel& m, ProblemList* p) {
-  p->positive("structure.sdof.mass", m.mass(), "give the primary mass in kg, e.g. mass: 2");
+  p->within("structure.sdof.mass", m.mass(), kStructureMass,
+            "give the primary mass in kg, e.g. mass: 2");
   switch (m.spring_case()) {
     case SdofModel::kStiffness:
-      p->positive("structure.sdof.stiffness", m.stiffness(), "give k in N/m, e.g. stiffness: 3e4");
+      p->within("structure.sdof.stiffness", m.stiffness(), kStructureStiffness,
+                "give k in N/m, e.g. stiffness: 3e4");
       break;
     case SdofModel::kNaturalFrequency:
-      p->positive("structure.sdof.natural_frequency", m.natural_frequency(),
-                  "give f_n in Hz, e.g. natural_frequency: 20");
+      p->within("structure.sdof.natural_frequency", m.natural_frequency(), kFrequencyRange,
+                "give f_n in Hz, e.g. natural_frequency: 20");
       break;
     case SdofModel::SPRING_NOT_SET:
       p->add("structure.sdof.stiffness", "(unset)",
              "the spring is missing; give stiffness: 3e4 (N/m) or natural_frequency: 20 (Hz)");
   }
-  p->in_range("structure.sdof.damping_ratio", m.damping_ratio(), 0, 1,
+  p->within("structure.sdof.damping_ratio", m.damping_ratio(), kDampingRatio,
               "give the structure's own damping ratio zeta, e.g. damping_ratio: 0.01");
 }
 
 void check_excitation(const SdofModel& m, ProblemList* p) {
   if (m.has_force()) {
-    p->non_negative("structure.sdof.force.amplitude", m.force().amplitude(),
-                    "give the force amplitude in N, e.g. amplitude: 1");
-    p->positive("structure.sdof.force.frequency", m.force().frequency(),
-                "give the excitation frequency in Hz, e.g. frequency: 20");
-    p->finite("structure.sdof.force.phase", m.force().phase(), "give the phase in rad");
+    p->within("structure.sdof.force.amplitude", m.force().amplitude(), kForceAmplitude,
+              "give the force amplitude in N, e.g. amplitude: 1");
+    p->within("structure.sdof.force.frequency", m.force().frequency(), kFrequencyRange,
+              "give the excitation frequency in Hz, e.g. frequency: 20");
+    p->within("structure.sdof.force.phase", m.force().phase(), kPhaseRange,
+              "give the phase in rad");
   } else if (m.has_base()) {
     const BaseExcitation& b = m.base();
     if (b.amplitude_case() == BaseExcitation::kDisplacement)
-      p->non_negative("structure.sdof.base.displacement", b.displacement(),
-                      "give the base displacement amplitude in m, e.g. displacement: 1e-4");
+      p->within("structure.sdof.base.displacement", b.displacement(), kBaseDisplacement,
+                "give the base displacement amplitude in m, e.g. displacement: 1e-4");
     else if (b.amplitude_case() == BaseExcitation::kAcceleration)
-      p->non_negative("structure.sdof.base.acceleration", b.acceleration(),
-                      "give the base acceleration amplitude in m/s^2, e.g. acceleration: 5");
+      p->within("structure.sdof.base.acceleration", b.acceleration(), kBaseAcceleration,
+                "give the base acceleration amplitude in m/s^2, e.g. acceleration: 5");
     else
       p->add("structure.sdof.base.acceleration", "(unset)",
              "the base motion needs an amplitude; give acceleration: 5 (m/s^2) or "
              "displacement: 1e-4 (m)");
-    p->positive("structure.sdof.base.frequency", b.frequency(),
-                "give the excitation frequency in Hz, e.g. frequency: 20");
-    p->finite("structure.sdof.base.phase", b.phase(), "give the phase in rad");
+    p->within("structure.sdof.base.frequency", b.frequency(), kFrequencyRange,
+              "give the excitation frequency in Hz, e.g. frequency: 20");
+    p->within("structure.sdof.base.phase", b.phase(), kPhaseRange, "give the phase in rad");
   } else {
     p->add("structure.sdof.force", "(unset)",
            "the excitation is missing; give force { amplitude: 1 frequency: 20 } or base { "
@@ -131,11 +136,7 @@ void check_axis(const Scenario& s, ProblemList* p) {
   const SdofModel& m = s.structure().sdof();
   if (!m.has_axis()) return;
   const V3d a = to_v3(m.axis());
-  if (!(std::isfinite(norm(a)) && norm(a) > 0)) {
-    p->add("structure.sdof.axis", vector_text(m.axis()),
-           "axis must be a finite non-zero direction, e.g. axis { z: 1 }");
-    return;
-  }
+  if (!p->direction("structure.sdof.axis", m.axis(), "axis { z: 1 }")) return;
   const V3d g = gravity_of(s);
   if (norm(g) == 0) return;
   const double c = dot(unit(a), unit(g));

@@ -4,6 +4,10 @@
 #include <cmath>
 
 #include "adapters/sdk/registry.h"
+#include "dem/core/format.h"
+#include "dem/core/settling.h"
+#include "dem/core/time_step.h"
+#include "dem/scene/value_range.h"
 
 namespace pdsim {
 namespace {
@@ -53,15 +57,30 @@ CouplingPlan plan_coupling(const Scenario& s, const StructuralModel& model, doub
   }
   plan.interval = plan.dem_steps_per_exchange * dem_dt;
   const double window = window_length(s, model);
-  plan.exchanges_per_window = static_cast<uint64_t>(std::max(1.0, std::round(window / plan.interval)));
-  const double span = static_cast<double>(plan.exchanges_per_window) * plan.interval;
-  if (s.control().length_case() == Control::kWindows)
-    plan.windows = s.control().windows();
-  else {
-    const double duration = s.control().length_case() == Control::kDuration ? s.control().duration()
-                                                                           : s.scene().duration();
-    plan.windows = static_cast<uint32_t>(std::max(1.0, std::ceil(duration / span - 1e-9)));
+  const double exchanges = std::max(1.0, std::round(window / plan.interval));
+  const double settling = std::round(settling_time_limit(s.scene()) / dem_dt);
+  // One window alone may be absurd (periods_per_window: 4e9), before the count of windows is.
+  const std::string per_window = s.control().window_duration() > 0 && model.excitation().frequency <= 0
+                                     ? "control.window_duration" : "control.periods_per_window";
+  check_step_count(settling + exchanges * plan.dem_steps_per_exchange, dem_dt, s.scene(), per_window,
+                   per_window == "control.window_duration" ? number_text(s.control().window_duration())
+                                                           : std::to_string(s.control().periods_per_window()),
+                   strf("one window of %.3g exchanges of %u DEM steps", exchanges, plan.dem_steps_per_exchange));
+  plan.exchanges_per_window = static_cast<uint64_t>(exchanges);
+  const double span = exchanges * plan.interval;
+  std::string field = "control.windows", value = std::to_string(s.control().windows());
+  double windows = s.control().windows();
+  if (s.control().length_case() != Control::kWindows) {
+    const bool control = s.control().length_case() == Control::kDuration;
+    const double duration = control ? s.control().duration() : s.scene().duration();
+    field = control ? "control.duration" : "scene.duration";
+    value = number_text(duration);
+    windows = std::max(1.0, std::ceil(duration / span - 1e-9));
   }
+  check_step_count(settling + windows * exchanges * plan.dem_steps_per_exchange, dem_dt, s.scene(), field, value,
+                   strf("%.3g s of settling and %.3g windows of %.3g exchanges of %u DEM steps", settling * dem_dt,
+                        windows, exchanges, plan.dem_steps_per_exchange));
+  plan.windows = static_cast<uint32_t>(windows);
   return plan;
 }
 

@@ -61,25 +61,31 @@ void normalise_directions(Scenario* s) {
     normalise(s->mutable_structure()->mutable_sdof()->mutable_axis());
 }
 
+constexpr Range kLevel = Range::open_closed(0, 1e6);            // g or the output unit
+constexpr Range kExcitationAmplitude = Range::closed(0, 1e9);  // N, m or m/s^2
+constexpr Range kWindowDuration = Range::closed(0, 1e4);       // s (0: by the excitation)
+
 void check_coupling(const Coupling& c, ProblemList* p) {
   if (!Coupling::Scheme_IsValid(c.scheme()))
     p->add("coupling.scheme", std::to_string(c.scheme()), "unknown scheme; use SERIAL or PARALLEL");
-  p->non_negative("coupling.step_timeout", c.step_timeout(),
+  p->within("coupling.step_timeout", c.step_timeout(), kWaitTime,
                   "give the seconds a side waits for its peer, e.g. step_timeout: 30 (0: default)");
 }
 
 void check_amplitude_control(const AmplitudeControl& a, ProblemList* p) {
   const std::string at = "control.amplitude_control.";
   for (int i = 0; i < a.level().values_size(); ++i)
-    p->positive(at + "level.values[" + std::to_string(i) + "]", a.level().values(i),
+    p->within(at + "level.values[" + std::to_string(i) + "]", a.level().values(i), kLevel,
                 "give the target RMS, e.g. values: [0.5, 1, 2] (in g unless unit: OUTPUT_UNIT)");
   if (!ResponseLevel::Unit_IsValid(a.level().unit()))
     p->add(at + "level.unit", std::to_string(a.level().unit()), "unknown unit; use G or OUTPUT_UNIT");
   if (a.tolerance() != 0) p->in_range(at + "tolerance", a.tolerance(), 1e-9, 1, "give a relative tolerance, e.g. tolerance: 0.01");
   if (a.steady_tolerance() != 0)
     p->in_range(at + "steady_tolerance", a.steady_tolerance(), 1e-12, 1, "give a relative change, e.g. steady_tolerance: 0.01");
-  p->non_negative(at + "min_amplitude", a.min_amplitude(), "give the smallest excitation amplitude, e.g. min_amplitude: 0");
-  p->non_negative(at + "max_amplitude", a.max_amplitude(), "give the largest excitation amplitude, e.g. max_amplitude: 100");
+  p->within(at + "min_amplitude", a.min_amplitude(), kExcitationAmplitude,
+            "give the smallest excitation amplitude, e.g. min_amplitude: 0");
+  p->within(at + "max_amplitude", a.max_amplitude(), kExcitationAmplitude,
+            "give the largest excitation amplitude, e.g. max_amplitude: 100");
   if (a.max_amplitude() > 0 && a.max_amplitude() < a.min_amplitude())
     p->add(at + "max_amplitude", number_text(a.max_amplitude()),
            "max_amplitude is below min_amplitude " + number_text(a.min_amplitude()) + "; swap or widen them");
@@ -89,17 +95,19 @@ void check_sweep(const FrequencySweep& s, ProblemList* p) {
   const std::string at = "control.sweep.";
   if (s.has_range()) {
     const auto& r = s.range();
-    if (p->positive(at + "range.start", r.start(), "give the first frequency in Hz, e.g. start: 15") &&
+    if (p->within(at + "range.start", r.start(), kFrequencyRange, "give the first frequency in Hz, e.g. start: 15") &&
         !(r.stop() > r.start()))
       p->add(at + "range.stop", number_text(r.stop()),
              "stop must be > start (" + number_text(r.start()) + " Hz); the direction is `direction: DOWN`");
+    else
+      p->within(at + "range.stop", r.stop(), kFrequencyRange, "give the last frequency in Hz, e.g. stop: 25");
     if (r.count() < 2) p->add(at + "range.count", std::to_string(r.count()), "a range needs count >= 2, e.g. count: 9");
     if (!FrequencySweep::Spacing_IsValid(r.spacing()))
       p->add(at + "range.spacing", std::to_string(r.spacing()), "unknown spacing; use LINEAR or LOGARITHMIC");
   }
   if (s.has_list() && s.list().hz_size() == 0) p->add(at + "list.hz", "[]", "give the frequencies, e.g. hz: [18, 20, 22]");
   for (int i = 0; i < s.list().hz_size(); ++i)
-    p->positive(at + "list.hz[" + std::to_string(i) + "]", s.list().hz(i), "give a frequency in Hz, e.g. 20");
+    p->within(at + "list.hz[" + std::to_string(i) + "]", s.list().hz(i), kFrequencyRange, "give a frequency in Hz, e.g. 20");
   if (!FrequencySweep::Direction_IsValid(s.direction()))
     p->add(at + "direction", std::to_string(s.direction()), "unknown direction; use UP or DOWN");
 }
@@ -125,14 +133,11 @@ void check_study(const ParameterStudy& s, ProblemList* p) {
     const std::string f = at + "values[" + std::to_string(i) + "]";
     const double v = s.values(i);
     switch (s.parameter()) {
-      case ParameterStudy::PARTICLE_RADIUS: p->positive(f, v, "give a radius in m, e.g. 0.0015"); break;
-      case ParameterStudy::FRICTION: p->non_negative(f, v, "give a friction coefficient >= 0, e.g. 0.3"); break;
-      case ParameterStudy::RESTITUTION:
-        if (!(v > 0 && v <= 1)) p->add(f, number_text(v), "restitution must be in (0, 1], e.g. 0.6");
-        break;
-      case ParameterStudy::FILL_FRACTION:
-        if (!(v > 0 && v <= 0.6)) p->add(f, number_text(v), "a fill fraction must be in (0, 0.6], e.g. 0.3");
-        break;
+      // The ranges of the scene fields these values replace.
+      case ParameterStudy::PARTICLE_RADIUS: p->within(f, v, kRadiusRange, "give a radius in m, e.g. 0.0015"); break;
+      case ParameterStudy::FRICTION: p->within(f, v, kFrictionRange, "give a friction coefficient, e.g. 0.3"); break;
+      case ParameterStudy::RESTITUTION: p->within(f, v, kRestitutionRange, "give a restitution, e.g. 0.6"); break;
+      case ParameterStudy::FILL_FRACTION: p->within(f, v, kFillFractionRange, "give a fill fraction, e.g. 0.3"); break;
       default: break;
     }
   }
@@ -140,12 +145,12 @@ void check_study(const ParameterStudy& s, ProblemList* p) {
 
 void check_control(const Scenario& s, ProblemList* p) {
   const Control& c = s.control();
-  p->non_negative("control.window_duration", c.window_duration(),
+  p->within("control.window_duration", c.window_duration(), kWindowDuration,
                   "give the window length in s, e.g. window_duration: 0.05");
   if (c.length_case() == Control::kWindows && c.windows() == 0)
     p->add("control.windows", "0", "windows must be > 0; give the number of windows, e.g. windows: 10");
   if (c.length_case() == Control::kDuration)
-    p->positive("control.duration", c.duration(), "give the coupled simulated time in s, e.g. duration: 1");
+    p->within("control.duration", c.duration(), kDurationRange, "give the coupled simulated time in s, e.g. duration: 1");
   check_amplitude_control(c.amplitude_control(), p);
   check_sweep(c.sweep(), p);
   check_study(c.study(), p);
@@ -189,7 +194,7 @@ void check_services(const Services& s, ProblemList* p) {
   for (const auto& [path, launch] : roles) {
     if (!ServiceLaunch::Mode_IsValid(launch->mode()))
       p->add(std::string(path) + ".mode", std::to_string(launch->mode()), "unknown mode; use LOCAL or EXTERNAL");
-    p->non_negative(std::string(path) + ".wait_timeout", launch->wait_timeout(),
+    p->within(std::string(path) + ".wait_timeout", launch->wait_timeout(), kWaitTime,
                     "give the seconds to wait for the service, e.g. wait_timeout: 60 (0: default)");
   }
 }

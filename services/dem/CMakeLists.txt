@@ -4,6 +4,7 @@
 add_library(pdsim_scene STATIC
   scene/scene_io.cc
   scene/scene_validate.cc
+  scene/value_range.cc
   scene/cavity_geometry.cc)
 target_include_directories(pdsim_scene PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(pdsim_scene PUBLIC pdsim_messages PRIVATE pdsim_warnings)

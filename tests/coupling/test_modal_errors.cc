@@ -97,25 +97,23 @@ TEST_F(ModalErrors, NoModes) {
 TEST_F(ModalErrors, NegativeLength) {
   beam().set_length(-0.6);
   EXPECT_EQ(only_problem(),
-            "field `structure.modal.cantilever.length` = -0.6: length must be > 0; give the beam's "
-            "length in m, "
-            "e.g. length: 0.5");
+            "field `structure.modal.cantilever.length` = -0.6: length must be in [0.001, 1000]; "
+            "give the beam's length in m, e.g. length: 0.5");
 }
 
 TEST_F(ModalErrors, ZeroBendingStiffness) {
   beam().set_bending_stiffness(0);
   EXPECT_EQ(only_problem(),
-            "field `structure.modal.cantilever.bending_stiffness` = 0: bending_stiffness must be > "
-            "0; give the "
-            "flexural rigidity EI in N m^2, e.g. bending_stiffness: 10");
+            "field `structure.modal.cantilever.bending_stiffness` = 0: bending_stiffness must be "
+            "in [1e-9, 1e15]; give the flexural rigidity EI in N m^2, e.g. bending_stiffness: 10");
 }
 
 TEST_F(ModalErrors, NanMassPerLength) {
   beam().set_mass_per_length(std::nan(""));
   EXPECT_EQ(only_problem(),
             "field `structure.modal.cantilever.mass_per_length` = nan: mass_per_length must be a "
-            "finite number; "
-            "give the beam's mass per length in kg/m, e.g. mass_per_length: 0.47");
+            "finite number in [1e-6, 1e6]; give the beam's mass per length in kg/m, e.g. "
+            "mass_per_length: 0.47");
 }
 
 TEST_F(ModalErrors, TooManyModes) {
@@ -153,9 +151,8 @@ TEST_F(ModalErrors, MissingAxis) {
 TEST_F(ModalErrors, ZeroDeflection) {
   beam().mutable_deflection()->set_y(0);
   EXPECT_EQ(only_problem(),
-            "field `structure.modal.cantilever.deflection` = { x: 0 y: 0 z: 0 }: must be a finite "
-            "non-zero "
-            "direction, e.g. deflection { y: 1 } (perpendicular to the axis)");
+            "field `structure.modal.cantilever.deflection` = { x: 0 y: 0 z: 0 }: deflection must "
+            "be non-zero; give e.g. deflection { y: 1 } (perpendicular to the axis)");
 }
 
 TEST_F(ModalErrors, DeflectionAlongTheAxis) {
@@ -195,8 +192,7 @@ TEST_F(ModalErrors, NegativeDriveAndInfiniteMeasurement) {
             "[0, 0.6] (m from the clamp); give e.g. 0.6 for the tip");
   EXPECT_EQ(format_problem(problems[1]),
             "field `structure.modal.cantilever.measurement` = inf: measurement must be a finite "
-            "number; give a "
-            "distance from the clamp in m");
+            "number in [-1000, 1000]; give a distance from the clamp in m");
 }
 
 TEST_F(ModalErrors, MissingForce) {
@@ -209,9 +205,8 @@ TEST_F(ModalErrors, MissingForce) {
 TEST_F(ModalErrors, ZeroForceFrequency) {
   modal().mutable_force()->set_frequency(0);
   EXPECT_EQ(only_problem(),
-            "field `structure.modal.force.frequency` = 0: frequency must be > 0; give the "
-            "excitation frequency in "
-            "Hz, e.g. frequency: 10");
+            "field `structure.modal.force.frequency` = 0: frequency must be in [0.001, 100000]; "
+            "give the excitation frequency in Hz, e.g. frequency: 10");
 }
 
 TEST_F(ModalErrors, UnknownOutput) {
@@ -231,17 +226,16 @@ TEST_F(ModalErrors, EmptyModeList) {
 TEST_F(ModalErrors, ListedModeWithoutFrequency) {
   listed_mode().set_frequency(0);
   EXPECT_EQ(only_problem(),
-            "field `structure.modal.modes.mode[0].frequency` = 0: frequency must be > 0; give the "
-            "mode's natural "
-            "frequency in Hz, e.g. frequency: 12");
+            "field `structure.modal.modes.mode[0].frequency` = 0: frequency must be in [0.001, "
+            "100000]; give the mode's natural frequency in Hz, e.g. frequency: 12");
 }
 
 TEST_F(ModalErrors, ListedModeWithNegativeModalMass) {
   listed_mode().set_modal_mass(-1);
   EXPECT_EQ(only_problem(),
-            "field `structure.modal.modes.mode[0].modal_mass` = -1: modal_mass must be >= 0; give "
-            "the modal mass "
-            "in kg the shapes are scaled to (0: 1, mass-normalised shapes)");
+            "field `structure.modal.modes.mode[0].modal_mass` = -1: modal_mass must be in [0, "
+            "1e6]; give the modal mass in kg the shapes are scaled to (0: 1, mass-normalised "
+            "shapes)");
 }
 
 TEST_F(ModalErrors, ListedModeWithAShapeForEveryBody) {
@@ -256,8 +250,7 @@ TEST_F(ModalErrors, ListedModeWithANanRotation) {
   listed_mode().mutable_attachment(0)->mutable_rotation()->set_z(std::nan(""));
   EXPECT_EQ(only_problem(),
             "field `structure.modal.modes.mode[0].attachment[0].rotation` = { x: 0 y: 0 z: nan }: "
-            "must be finite; "
-            "give the shape in rad per unit modal coordinate");
+            "rotation must have finite components; give the shape in rad per unit modal coordinate");
 }
 
 // The shipped beam scenario loads and builds: three modes of the steel strip, the tip's box.

@@ -39,7 +39,8 @@ TEST_F(ScenarioErrors, MissingStructure) {
 TEST_F(ScenarioErrors, NegativeMass) {
   sdof().set_mass(-2);
   EXPECT_EQ(only_problem(),
-            "field `structure.sdof.mass` = -2: mass must be > 0; give the primary mass in kg, e.g. mass: 2");
+            "field `structure.sdof.mass` = -2: mass must be in [1e-6, 1e6]; give the primary mass "
+            "in kg, e.g. mass: 2");
 }
 
 TEST_F(ScenarioErrors, UnknownBody) {
@@ -120,8 +121,8 @@ TEST_F(ScenarioErrors, PrescribedWithoutAPeriodNeedsAWindowDuration) {
 TEST_F(ScenarioErrors, NegativeTimeout) {
   scenario.mutable_coupling()->set_step_timeout(-1);
   EXPECT_EQ(only_problem(),
-            "field `coupling.step_timeout` = -1: step_timeout must be >= 0; give the seconds a side waits "
-            "for its peer, e.g. step_timeout: 30 (0: default)");
+            "field `coupling.step_timeout` = -1: step_timeout must be in [0, 86400]; give the "
+            "seconds a side waits for its peer, e.g. step_timeout: 30 (0: default)");
 }
 
 TEST(ScenarioParse, SyntaxErrorsNameLineAndColumn) {

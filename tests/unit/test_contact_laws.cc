@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "dem/core/restitution.h"
 #include "dem/physics/contact.h"
@@ -394,6 +396,24 @@ TEST(Restitution, CalibratedDampingDeliversTheRequestedRestitution) {
   // Under the no-tension rule the closed forms under-damp: the calibrated damping is larger.
   EXPECT_GT(hertz_damping_for_restitution(0.5), edem_closed_form_g(0.5));
   EXPECT_GT(lsd_damping_for_restitution(0.5), lsd_closed_form_zeta(0.5));
+}
+
+// The lowest restitution a scene may ask for (0.001) calibrates; one far below it, that no
+// damping the calibration can integrate delivers, is refused at once instead of doubling the
+// damping for ever.
+TEST(Restitution, CalibrationEndsBelowTheLowestRestitution) {
+  EXPECT_NEAR(hertz_restitution(hertz_damping_for_restitution(0.001)), 0.001, 1e-5);
+  EXPECT_NEAR(lsd_restitution(lsd_damping_for_restitution(0.001)), 0.001, 1e-5);
+  for (const auto calibrate : {&hertz_damping_for_restitution, &lsd_damping_for_restitution}) {
+    try {
+      calibrate(1e-20);
+      ADD_FAILURE() << "restitution 1e-20 was calibrated";
+    } catch (const std::domain_error& e) {
+      EXPECT_NE(std::string(e.what()).find("delivers restitution 1e-20; give a restitution >= 0.001"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 }  // namespace

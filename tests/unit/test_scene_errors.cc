@@ -70,8 +70,8 @@ TEST_F(SceneErrors, EmptySceneNamesEachMissingSection) {
   EXPECT_EQ(problems[1].field, "body");
   EXPECT_EQ(problems[2].field, "particles");
   EXPECT_EQ(format_problem(problems[3]),
-            "field `duration` = 0: duration must be > 0; give the simulated time in s, e.g. "
-            "duration: 1");
+            "field `duration` = 0: duration must be in (0, 10000]; give the simulated time in s, "
+            "e.g. duration: 1");
 }
 
 // ---- Particle sets ---------------------------------------------------------------------------
@@ -79,15 +79,15 @@ TEST_F(SceneErrors, EmptySceneNamesEachMissingSection) {
 TEST_F(SceneErrors, NegativeRadius) {
   grains().set_radius(-0.001);
   EXPECT_EQ(only_problem(),
-            "field `particles[0].radius` = -0.001: radius must be > 0; give the grain radius in "
-            "metres, e.g. radius: 0.0015");
+            "field `particles[0].radius` = -0.001: radius must be in [1e-6, 1]; give the grain "
+            "radius in metres, e.g. radius: 0.0015");
 }
 
 TEST_F(SceneErrors, NotANumberRadius) {
   grains().set_radius(std::nan(""));
   EXPECT_EQ(only_problem(),
-            "field `particles[0].radius` = nan: radius must be a finite number > 0; give the grain "
-            "radius in metres, e.g. radius: 0.0015");
+            "field `particles[0].radius` = nan: radius must be a finite number in [1e-6, 1]; give "
+            "the grain radius in metres, e.g. radius: 0.0015");
 }
 
 TEST_F(SceneErrors, RadiusAndRadiusRangeTogether) {
@@ -241,8 +241,8 @@ TEST_F(SceneErrors, OverlapsAcrossSetsInOneCavity) {
 TEST_F(SceneErrors, HertzNeedsYoungsModulus) {
   scene.mutable_material(0)->clear_youngs_modulus();
   EXPECT_EQ(only_problem(),
-            "field `material[0].youngs_modulus` = 0: youngs_modulus must be > 0; Hertz contact "
-            "(contact.normal: HERTZ, the default) needs Young's modulus in Pa, e.g. "
+            "field `material[0].youngs_modulus` = 0: youngs_modulus must be in [1000, 1e13]; "
+            "Hertz contact (contact.normal: HERTZ, the default) needs Young's modulus in Pa, e.g. "
             "youngs_modulus: 2.1e11, or set contact.normal: LSD");
 }
 
@@ -263,8 +263,8 @@ TEST_F(SceneErrors, UnusedMaterialNeedsNoElasticConstants) {
 TEST_F(SceneErrors, LsdNeedsStiffness) {
   scene.mutable_contact()->set_normal(LSD);
   EXPECT_EQ(only_problem(),
-            "field `contact.lsd_stiffness` = 0: contact.lsd_stiffness must be > 0; LSD contact "
-            "needs the normal stiffness k_n in N/m, e.g. lsd_stiffness: 1e5");
+            "field `contact.lsd_stiffness` = 0: contact.lsd_stiffness must be in [0.001, 1e12]; "
+            "LSD contact needs the normal stiffness k_n in N/m, e.g. lsd_stiffness: 1e5");
 }
 
 TEST_F(SceneErrors, DuplicateMaterialName) {
@@ -286,8 +286,8 @@ TEST_F(SceneErrors, ValuesAreWrittenAsTyped) {
 TEST_F(SceneErrors, YoungScaleAboveOne) {
   scene.mutable_contact()->set_young_scale(2);
   EXPECT_EQ(only_problem(),
-            "field `contact.young_scale` = 2: young_scale must be in (0, 1] (0 or unset means 1); "
-            "give the softening factor, e.g. young_scale: 0.01");
+            "field `contact.young_scale` = 2: young_scale must be in [1e-6, 1] (0 or unset means "
+            "1); give the softening factor, e.g. young_scale: 0.01");
 }
 
 // ---- Interaction pairs -----------------------------------------------------------------------
@@ -352,8 +352,8 @@ TEST_F(SceneErrors, RestitutionOfZero) {
   scene.mutable_interaction(0)->clear_restitution();
   EXPECT_EQ(
       only_problem(),
-      "field `interaction[0].restitution` = 0: restitution must be in (0, 1]; give the normal "
-      "coefficient of restitution, e.g. restitution: 0.8");
+      "field `interaction[0].restitution` = 0: restitution must be in [0.001, 1]; give the normal "
+      "coefficient of restitution, e.g. restitution: 0.8 (0.001: a plastic impact)");
 }
 
 TEST_F(SceneErrors, RollingFrictionWithoutARollingModel) {
@@ -383,8 +383,8 @@ TEST_F(SceneErrors, AtRestIsAMotion) {
 TEST_F(SceneErrors, SineWithoutFrequency) {
   scene.mutable_body(0)->mutable_motion()->mutable_translation(0)->clear_frequency();
   EXPECT_EQ(only_problem(),
-            "field `body[0].motion.translation[0].frequency` = 0: frequency must be > 0; give the "
-            "frequency in Hz, e.g. frequency: 30");
+            "field `body[0].motion.translation[0].frequency` = 0: frequency must be in [0.001, "
+            "100000]; give the frequency in Hz, e.g. frequency: 30");
 }
 
 TEST_F(SceneErrors, SineWithZeroAxis) {
@@ -404,8 +404,8 @@ TEST_F(SceneErrors, CavityWithoutShape) {
 TEST_F(SceneErrors, CylinderRadiusMustBePositive) {
   hole().mutable_cylinder()->set_radius(-0.01);
   EXPECT_EQ(only_problem(),
-            "field `body[0].cavity[0].cylinder.radius` = -0.01: cylinder.radius must be > 0; give "
-            "the inner radius in m, e.g. radius: 0.01");
+            "field `body[0].cavity[0].cylinder.radius` = -0.01: cylinder.radius must be in [1e-5, "
+            "10]; give the inner radius in m, e.g. radius: 0.01");
 }
 
 TEST_F(SceneErrors, CavityNamesAreUniqueAcrossBodies) {
@@ -430,8 +430,8 @@ TEST_F(SceneErrors, UnknownWallMaterial) {
 TEST_F(SceneErrors, FractionOfContactAboveOne) {
   scene.mutable_time_step()->set_fraction_of_contact(1.5);
   EXPECT_EQ(only_problem(),
-            "field `time_step.fraction_of_contact` = 1.5: time_step.fraction_of_contact must be in "
-            "(0, 1]; give the step as a fraction of the shortest contact duration, e.g. "
+            "field `time_step.fraction_of_contact` = 1.5: time_step.fraction_of_contact must be "
+            "in [0.0001, 1]; give the step as a fraction of the shortest contact duration, e.g. "
             "fraction_of_contact: 0.02");
 }
 
@@ -446,8 +446,8 @@ TEST_F(SceneErrors, OverlapGuardBelowOne) {
 TEST_F(SceneErrors, NegativeOutputInterval) {
   scene.mutable_outputs()->set_vtk_interval(-0.01);
   EXPECT_EQ(only_problem(),
-            "field `outputs.vtk_interval` = -0.01: outputs.vtk_interval must be >= 0; give the "
-            "interval in s (0: no snapshots)");
+            "field `outputs.vtk_interval` = -0.01: outputs.vtk_interval must be in [0, 10000]; "
+            "give the interval in s (0: no snapshots)");
 }
 
 TEST_F(SceneErrors, InfiniteGravity) {

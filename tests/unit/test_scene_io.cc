@@ -109,10 +109,10 @@ TEST(SceneLoad, ListsEveryProblemOnItsOwnLine) {
   const std::string path = write_scene("two_problems.pbtxt", text);
   EXPECT_EQ(error_of([&] { load_scene_file(path); }),
             path +
-                ": field `duration` = 0: duration must be > 0; give the simulated time in s, "
-                "e.g. duration: 1\n" +
+                ": field `duration` = 0: duration must be in (0, 10000]; give the simulated time "
+                "in s, e.g. duration: 1\n" +
                 path +
-                ": field `particles[0].radius` = -0.001: radius must be > 0; give the "
+                ": field `particles[0].radius` = -0.001: radius must be in [1e-6, 1]; give the "
                 "grain radius in metres, e.g. radius: 0.0015");
 }
 

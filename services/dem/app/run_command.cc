@@ -11,10 +11,13 @@
 
 #include "dem/app/output_writers.h"
 #include "dem/app/vtk_writer.h"
+#include "dem/core/format.h"
 #include "dem/core/motion.h"
 #include "dem/core/settling.h"
 #include "dem/core/solver.h"
+#include "dem/core/time_step.h"
 #include "dem/scene/scene_io.h"
+#include "dem/scene/value_range.h"
 
 namespace pdsim {
 namespace {
@@ -73,13 +76,35 @@ void fill_summary(RunSummary* sum, const ParticleSolver& solver, const EnergyLed
   for (const std::string& note : solver.setup().table.calibration_notes()) sum->add_calibration(note);
 }
 
+// Snapshots beyond this many are a vtk_interval far below the step, not a movie.
+constexpr double kMaxSnapshots = 1e5;
+
+// Before anything is written: a run of no step, of an absurd number of steps, or that would
+// write a snapshot file every few steps, is refused with its numbers.
+void check_run_length(const Scene& scene, const ParticleSolver& solver, bool restarted) {
+  const double dt = solver.dt(), motion = scene.duration() - solver.time();
+  const double settling = restarted ? 0 : settling_time_limit(scene);
+  const double steps = std::round(settling / dt) + std::round(motion / dt);
+  const std::string made_of =
+      restarted ? strf("from the checkpoint's t = %g s to the duration", solver.time())
+      : settling > 0 ? strf("%g s of settling and %g s of motion", settling, motion)
+                     : strf("%g s of motion", motion);
+  check_step_count(steps, dt, scene, "duration", number_text(scene.duration()), made_of);
+  const double every = scene.outputs().vtk_interval();
+  if (every > 0 && motion / std::max(every, dt) > kMaxSnapshots)
+    throw SceneError(strf("field `outputs.vtk_interval` = %s: the run would write %.3g VTK "
+                          "snapshots, more than %g; give a longer interval (at least %.3g s), or 0 "
+                          "for none",
+                          number_text(every).c_str(), motion / std::max(every, dt), kMaxSnapshots,
+                          motion / kMaxSnapshots));
+}
+
 int run_loaded(const RunOptions& opt, const Scene& scene) {
   SolverOptions options;
   options.backend = parse_backend(opt.backend);
   std::unique_ptr<ParticleSolver> solver = ParticleSolver::create(scene, options);
   spdlog::info("backend {}", backend_description(solver->backend_name(), options.backend));
   const PrescribedMotion motion(scene);
-  fs::create_directories(opt.out_dir);
   const std::string dir = opt.out_dir + "/";
   spdlog::info("scene `{}`: {} particles, backend {} ({}), dt = {:.4g} s ({})", scene.name(),
                solver->particle_count(), solver->backend_name(), solver->precision_name(),
@@ -89,7 +114,10 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
     if (!in) throw SceneError("--restart " + opt.restart + ": cannot read the checkpoint file");
     solver->restore(in);
     spdlog::info("restarted from {} at t = {:.6g} s", opt.restart, solver->time());
-  } else {
+  }
+  check_run_length(scene, *solver, !opt.restart.empty());
+  fs::create_directories(opt.out_dir);
+  if (opt.restart.empty()) {
     const double settled = settle_packing(*solver, scene);
     if (settled > 0) spdlog::info("settled for {:.4g} s before the motion starts", settled);
   }

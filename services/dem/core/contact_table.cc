@@ -6,6 +6,7 @@
 #include <map>
 
 #include "dem/core/restitution.h"
+#include "dem/scene/scene_io.h"
 
 namespace pdsim {
 
@@ -27,9 +28,15 @@ ContactTable::ContactTable(const Scene& scene)
   names_.push_back(kRigidWall);
   materials_.emplace_back();
   laws_.assign(static_cast<size_t>(size() * size()), PairLaw<double>{});
-  for (const InteractionPair& p : scene.interaction()) {
+  for (int i = 0; i < scene.interaction_size(); ++i) {
+    const InteractionPair& p = scene.interaction(i);
     const int a = index(p.material_a()), b = index(p.material_b());
-    if (a >= 0 && b >= 0) fill_pair(p, a, b);
+    if (a < 0 || b < 0) continue;
+    try {
+      fill_pair(p, a, b);
+    } catch (const std::domain_error& e) {
+      throw SceneError(strf("field `interaction[%d].restitution` = %g: %s", i, p.restitution(), e.what()));
+    }
   }
 }
 

@@ -1,7 +1,10 @@
 // Random packing on a jittered cubic lattice: non-overlapping by construction, reproducible from
 // the seed, up to a solid fraction of about 0.45. Under gravity the lowest sites are filled first
 // so that settling is short.
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <random>
 #include <string>
@@ -9,11 +12,18 @@
 #include "dem/core/particle_init.h"
 #include "dem/scene/cavity_geometry.h"
 #include "dem/scene/scene_io.h"
+#include "dem/scene/value_range.h"
 
 namespace pdsim {
 namespace {
 
 constexpr double kSpacing = 2.1;  // lattice spacing in largest radii: leaves room to jitter
+// Every site of the box is made and sorted before the lowest are taken: 2e7 sites are 0.8 GB
+// and a few seconds. A box ~270 spacings wide holds that many, far more than a damper's grains.
+constexpr double kMaxLatticeSites = 2e7;
+// An upper estimate of the CPU backend's state per particle (kinematics, mass, 16 slots of
+// contact history, neighbour list and grid share): about 0.8 KB counted, 1 KB with the rest.
+constexpr double kBytesPerParticle = 1024;
 
 struct Site {
   V3d p;
@@ -23,12 +33,28 @@ struct Site {
 
 double set_max_radius(const ParticleSet& s) { return s.radius() > 0 ? s.radius() : s.radius_max(); }
 
-std::vector<Site> lattice_sites(const ParticleSet& set, const CavitySet& cavities, int cavity,
-                                const V3d& down, std::mt19937_64& rng) {
+// Lattice points along one axis of [lo, hi] with a radius' clearance to both ends.
+double sites_along(double lo, double hi, double r, double s) {
+  const double span = hi - lo - 2 * r;
+  return span < 0 ? 0 : std::floor(span / s) + 1;
+}
+
+std::vector<Site> lattice_sites(const ParticleSet& set, const std::string& field,
+                                const CavitySet& cavities, int cavity, const V3d& down,
+                                std::mt19937_64& rng) {
   const double r = set_max_radius(set), s = kSpacing * r;
   V3d lo = cavities.cavities[cavity].lo, hi = cavities.cavities[cavity].hi;
   if (set.packing().has_region_min()) lo = to_v3(set.packing().region_min());
   if (set.packing().has_region_max()) hi = to_v3(set.packing().region_max());
+  const double planned =
+      sites_along(lo.x, hi.x, r, s) * sites_along(lo.y, hi.y, r, s) * sites_along(lo.z, hi.z, r, s);
+  if (planned > kMaxLatticeSites)
+    throw SceneError("field `" + field + ".packing`: the packing lattice (spacing 2.1 radii = " +
+                     number_text(s) + " m) over the " + (set.packing().has_region_min() ? "region" : "cavity") +
+                     " `" + set.cavity() + "` would have " + number_text(std::round(planned)) +
+                     " sites, more than the packer's limit of " + number_text(kMaxLatticeSites) +
+                     "; give packing { region_min { ... } region_max { ... } } around where the particles "
+                     "go, use larger particles, or place them explicitly");
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<Site> sites;
   for (double z = lo.z + r; z <= hi.z - r + 1e-12; z += s)
@@ -46,10 +72,37 @@ std::vector<Site> lattice_sites(const ParticleSet& set, const CavitySet& cavitie
   return sites;
 }
 
-uint32_t requested_count(const ParticleSet& set, double cavity_volume_estimate) {
+// The particles a set asks for (a fill fraction's, from the mean radius), before placing any.
+double planned_count(const ParticleSet& set, double cavity_volume_estimate) {
+  if (set.explicit__size() > 0) return set.explicit__size();
   if (set.amount_case() == ParticleSet::kCount) return set.count();
   const double r = set.radius() > 0 ? set.radius() : 0.5 * (set.radius_min() + set.radius_max());
-  return static_cast<uint32_t>(set.fill_fraction() * cavity_volume_estimate / (4.0 / 3.0 * M_PI * r * r * r));
+  return std::floor(set.fill_fraction() * cavity_volume_estimate / (4.0 / 3.0 * M_PI * r * r * r));
+}
+
+double physical_memory_bytes() {
+  return static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+}
+
+// Refuses before allocating a scene whose particles would not fit this machine's memory.
+void check_particle_memory(const Scene& scene, const CavitySet& cavities) {
+  double total = 0, largest = 0;
+  int largest_set = 0;
+  for (int s = 0; s < scene.particles_size(); ++s) {
+    const ParticleSet& set = scene.particles(s);
+    const int cavity = cavities.index(set.cavity());
+    const double n = planned_count(set, cavity_volume(cavities.cavities[cavity].shape));
+    total += n;
+    if (n > largest) largest = n, largest_set = s;
+  }
+  const double need = total * kBytesPerParticle, have = physical_memory_bytes();
+  if (need <= have && total <= 4294967295.0) return;
+  char text[256];
+  std::snprintf(text, sizeof text, "%.3g GB (about 1 KB a particle), more than this machine's %.3g GB",
+                need / 1e9, have / 1e9);
+  throw SceneError("field `particles[" + std::to_string(largest_set) + "]`: the scene's " +
+                   number_text(total) + " particles (" + number_text(largest) + " in this set) need " + text +
+                   "; use fewer particles (a smaller count or fill_fraction, or larger particles)");
 }
 
 void place_random(const Scene& scene, int set_index, const CavitySet& cavities, int cavity,
@@ -63,8 +116,9 @@ void place_random(const Scene& scene, int set_index, const CavitySet& cavities, 
   std::mt19937_64 rng(set.packing().seed());
   const V3d g = to_v3(scene.gravity());
   const V3d down = norm(g) > 0 ? unit(g) : V3d{};
-  const std::vector<Site> sites = lattice_sites(set, cavities, cavity, down, rng);
-  const uint32_t count = requested_count(set, cavity_volume(cavities.cavities[cavity].shape));
+  const std::vector<Site> sites = lattice_sites(set, field, cavities, cavity, down, rng);
+  const auto count =
+      static_cast<uint32_t>(planned_count(set, cavity_volume(cavities.cavities[cavity].shape)));
   if (sites.size() < count)
     throw SceneError("field `" + field + ".count`: only " + std::to_string(sites.size()) + " of " +
                      std::to_string(count) + " particles fit in cavity `" + set.cavity() +
@@ -106,6 +160,7 @@ void place_explicit(const ParticleSet& set, int set_index, int cavity, int mater
 
 std::vector<ParticleInit> place_particles(const Scene& scene, const CavitySet& cavities,
                                           const ContactTable& table) {
+  check_particle_memory(scene, cavities);
   std::vector<ParticleInit> out;
   for (int s = 0; s < scene.particles_size(); ++s) {
     const ParticleSet& set = scene.particles(s);

@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "dem/scene/value_range.h"
 
 namespace pdsim {
 namespace {
@@ -24,10 +28,20 @@ double rebound_speed(const std::function<double(double, double)>& force, double 
   return -v;
 }
 
+// The bracket doubles from `hi` until it holds e; e = 0.001, the lowest the validator lets
+// through, needs 4 doublings (zeta 15.7, g 35). Beyond ~2^20 the integration's step no longer
+// resolves the contact and e stops falling, so the doubling would never end.
+constexpr int kMaxDoublings = 20;
+
 double bisect_damping(double e, const std::function<double(double)>& restitution, double hi) {
   if (e >= 1.0) return 0.0;
   double lo = 0.0;
-  while (restitution(hi) > e) hi *= 2;
+  for (int doublings = 0; restitution(hi) > e; ++doublings, hi *= 2) {
+    if (doublings == kMaxDoublings)
+      throw std::domain_error("no damping up to " + number_text(hi) +
+                              " (dimensionless) delivers restitution " + number_text(e) +
+                              "; give a restitution >= 0.001");
+  }
   for (int i = 0; i < 50; ++i) {
     const double mid = 0.5 * (lo + hi);
     (restitution(mid) > e ? lo : hi) = mid;

@@ -11,7 +11,8 @@ double lsd_restitution(double zeta);
 // Restitution delivered by F = d^3/2 + g d^1/4 d' (dimensionless Hertz, no tension).
 double hertz_restitution(double g);
 
-// Inverses by bisection: the damping parameter that delivers restitution e in (0, 1].
+// Inverses by bisection: the damping parameter that delivers restitution e in (0, 1]. Throw
+// std::domain_error when no damping does (e far below 0.001).
 double lsd_damping_for_restitution(double e);
 double hertz_damping_for_restitution(double e);
 

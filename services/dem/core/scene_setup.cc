@@ -34,10 +34,12 @@ SceneSetup::SceneSetup(const Scene& s)
   if (s.guards().max_speed() > 0) guards.max_speed = s.guards().max_speed();
   needs_rotation = any_pair(table, &PairLaw<double>::mu) || any_pair(table, &PairLaw<double>::mu_roll);
   needs_history = needs_rotation && table.config().tangential == TangentialLaw::kMindlin;
-  // A restart may run longer or write other outputs: the hash covers only the physics.
+  // A restart may run longer (under another step limit) or write other outputs: the hash covers
+  // only the physics.
   Scene physics = s;
   physics.clear_duration();
   physics.clear_outputs();
+  if (physics.has_time_step()) physics.mutable_time_step()->clear_max_steps();
   scene_hash = std::hash<std::string>{}(physics.SerializeAsString());
 }
 

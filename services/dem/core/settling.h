@@ -15,4 +15,8 @@ namespace pdsim {
 double settle_packing(ParticleSolver& solver, const Scene& scene,
                       std::vector<BodyWrench>* end_wrench = nullptr);
 
+// The longest the settling may take: the longest settle_time asked for, 2 s when a set settles
+// without one (it may stop sooner), 0 when none settles. Counts the steps of a run before it.
+double settling_time_limit(const Scene& scene);
+
 }  // namespace pdsim

@@ -120,4 +120,19 @@ TimeStepChoice choose_time_step(const Scene& scene, const ContactTable& table,
   return c;
 }
 
+void check_step_count(double steps, double dt, const Scene& scene, const std::string& field,
+                      const std::string& value, const std::string& made_of) {
+  const uint64_t given = scene.time_step().max_steps();
+  const double limit = given > 0 ? static_cast<double>(given) : kDefaultMaxSteps;
+  const std::string head = "field `" + field + "` = " + value + ": the run would take ";
+  if (steps < 1)
+    throw SceneError(head + strf("no step of dt = %.4g s (%s); make it at least one step long",
+                                 dt, made_of.c_str()));
+  if (steps <= limit) return;
+  throw SceneError(head + strf("%.3g steps of dt = %.4g s (%s), more than the limit of %.3g steps; "
+                               "shorten the run, or raise time_step.max_steps (0: 1e9) if it is "
+                               "meant to be that long",
+                               steps, dt, made_of.c_str(), limit));
+}
+
 }  // namespace pdsim

@@ -25,6 +25,17 @@ struct TimeStepChoice {
 constexpr double kDefaultFractionOfContact = 1.0 / 64;
 constexpr double kDefaultMinStepsPerContact = 10;
 
+// A run of more steps is refused before it starts unless time_step.max_steps raises the limit:
+// 10^9 steps are hours of a core even for a single grain, and a typing slip (duration: 1e308)
+// would otherwise run for ever.
+constexpr double kDefaultMaxSteps = 1e9;
+
+// Refuses (SceneError) a run of `steps` steps of `dt`: none at all, or more than the scene's
+// limit. `field` = `value` is what set the length ("duration" = "1e-07"); `made_of` says how the
+// count was made ("0.1 s of settling and 0.5 s of motion").
+void check_step_count(double steps, double dt, const Scene& scene, const std::string& field,
+                      const std::string& value, const std::string& made_of);
+
 // Throws SceneError if the step is unsafe and the scene does not allow it.
 TimeStepChoice choose_time_step(const Scene& scene, const ContactTable& table,
                                 const CavitySet& cavities, const std::vector<ParticleInit>& particles,

@@ -16,36 +16,16 @@ namespace pdsim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Random insertion without overlap jams well below close packing (~0.64); half the volume is
 // what a packing generator can still reach in reasonable time.
 constexpr double kMaxRandomFraction = 0.45;  // the packer's lattice (spacing 2.1 radii) holds at most ~0.45
-constexpr double kMaxFillFraction = 0.6;
 constexpr const char* kRigidWall = "wall";
 // Overlaps grow with the square of the particle count; a long list would bury the first ones.
 constexpr int kMaxOverlapsReported = 10;
 
 // ---- Values written back as the user wrote them ------------------------------------------
 
-// %g as a user would type it, with enough digits to read back as the same double and a
-// compact exponent (1e-6, 2.1e11).
-std::string number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char text[32];
-  // At least %g's 6 digits, so that 7800 stays 7800 rather than 7.8e+03.
-  for (int digits = 6; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, v);
-    if (std::strtod(text, nullptr) == v) break;
-  }
-  std::string s = text;
-  const std::size_t e = s.find('e');
-  if (e == std::string::npos) return s;
-  std::string exponent = s.substr(e + 1);
-  const bool negative = exponent[0] == '-';
-  exponent.erase(0, exponent.find_first_not_of("+-0"));
-  return s.substr(0, e + 1) + (negative ? "-" : "") + (exponent.empty() ? "0" : exponent);
-}
+std::string number(double v) { return number_text(v); }
 
 // Two significant digits, for fractions and volumes computed from the scene.
 std::string rounded(double v) {
@@ -55,10 +35,6 @@ std::string rounded(double v) {
 }
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
-
-std::string vector_text(const Vec3& v) {
-  return "{ x: " + number(v.x()) + " y: " + number(v.y()) + " z: " + number(v.z()) + " }";
-}
 
 std::string name_list(const std::vector<std::string>& names) {
   std::string list;
@@ -100,25 +76,33 @@ double sphere_volume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
 
 // ---- Allowed ranges ------------------------------------------------------------------------
 
-struct Range {
-  double lo;
-  bool lo_closed;
-  double hi;
-  bool hi_closed;
-
-  bool holds(double v) const {
-    return (lo_closed ? v >= lo : v > lo) && (hi_closed ? v <= hi : v < hi);
-  }
-  std::string text() const {
-    if (hi == kInf) return (lo_closed ? ">= " : "> ") + number(lo);
-    return std::string("in ") + (lo_closed ? "[" : "(") + number(lo) + ", " + number(hi) +
-           (hi_closed ? "]" : ")");
-  }
-};
-
-constexpr Range kPositive{0, false, kInf, false};
-constexpr Range kNonNegative{0, true, kInf, false};
-constexpr Range kUnitOpenClosed{0, false, 1, true};  // (0, 1]
+// What a real particle damper needs, a few decades around typical values: beyond these a
+// number is a typing slip or an overflow, and some would hang the set-up (a packing lattice of
+// 10^12 sites, a calibration that cannot reach its restitution) or run zero or 10^300 steps.
+constexpr double kMaxGravity = 1e6;                              // m/s^2 per component (10^5 g)
+constexpr Range kDensity = Range::closed(1, 1e5);                // kg/m^3: aerogel .. past osmium
+constexpr Range kYoungsModulus = Range::closed(1e3, 1e13);       // Pa: soft gels .. past diamond
+constexpr Range kPoissonRatio = Range::closed_open(0, 0.5);
+constexpr Range kRollingFriction = Range::closed(0, 1);
+constexpr Range kLsdStiffness = Range::closed(1e-3, 1e12);       // N/m
+constexpr Range kYoungScale = Range::closed(1e-6, 1);            // or 0: 1
+constexpr Range kStiffnessRatio = Range::closed(0, 10);          // k_t / k_n
+constexpr Range kViscosity = Range::closed(0, 1e6);              // N s/m
+constexpr Range kTranslationAmplitude = Range::closed(0, 10);    // m
+constexpr Range kRotationAmplitude = Range::closed(0, 2 * kPi);  // rad
+constexpr Range kSpinRate = Range::closed(-1e5, 1e5);            // rad/s
+constexpr double kMaxPosition = 100;                             // m per component, body frame
+constexpr Range kCavitySize = Range::closed(1e-5, 10);           // m: radius, length, half size
+constexpr double kMaxParticleSpeed = 1e4;                        // m/s per component
+constexpr double kMaxParticleSpin = 1e7;                         // rad/s per component
+constexpr Range kSettleTime = Range::closed(0, 100);             // s
+constexpr Range kAbsoluteStep = Range::closed(1e-12, 1);         // s
+constexpr Range kStepFraction = Range::closed(1e-4, 1);          // of the shortest contact
+constexpr Range kCharacteristicSpeed = Range::closed(0, 1e4);    // m/s
+constexpr Range kMinStepsPerContact = Range::closed(0, 1e6);
+constexpr Range kOverlapFraction = Range::closed_open(0, 1);
+constexpr Range kMaxSpeed = Range::closed(0, 1e6);               // m/s
+constexpr Range kOutputInterval = Range::closed(0, 1e4);         // s
 
 // ---- The validator -------------------------------------------------------------------------
 
@@ -188,9 +172,21 @@ class SceneValidator {
   }
 
   bool check_direction(const std::string& field, const Vec3& v, const std::string& fix) {
+    const std::string problem = direction_problem(v);
+    if (problem.empty()) return true;
+    add(field, vector_text(v), leaf(field) + problem + "; " + fix);
+    return false;
+  }
+
+  // Finite components, each within +-bound (a position in the body frame, a velocity).
+  bool check_components(const std::string& field, const Vec3& v, double bound,
+                        const std::string& fix) {
     if (!check_finite(field, v, fix)) return false;
-    if (!is_zero(v)) return true;
-    add(field, vector_text(v), leaf(field) + " must be non-zero; " + fix);
+    if (std::fabs(v.x()) <= bound && std::fabs(v.y()) <= bound && std::fabs(v.z()) <= bound)
+      return true;
+    add(field, vector_text(v),
+        leaf(field) + " must have components in [-" + number(bound) + ", " + number(bound) +
+            "]; " + fix);
     return false;
   }
 
@@ -229,10 +225,10 @@ class SceneValidator {
           "a scene needs at least one particle set; add particles { cavity: \"hole\" material: "
           "\"steel\" radius: 0.0015 count: 100 }");
     }
-    check("duration", scene_.duration(), kPositive,
+    check("duration", scene_.duration(), kDurationRange,
           "give the simulated time in s, e.g. duration: 1");
-    check_finite("gravity", scene_.gravity(),
-                 "give the gravity in m/s^2, e.g. gravity { z: -9.81 }");
+    check_components("gravity", scene_.gravity(), kMaxGravity,
+                     "give the gravity in m/s^2, e.g. gravity { z: -9.81 }");
     if (!Precision_IsValid(scene_.precision())) {
       add("precision", std::to_string(scene_.precision()),
           "unknown precision; use DOUBLE or FLOAT");
@@ -271,18 +267,23 @@ class SceneValidator {
         material_names_.insert(m.name());
         material_order_.push_back(m.name());
       }
-      check(path + ".density", m.density(), kPositive,
+      check(path + ".density", m.density(), kDensity,
             "give the density in kg/m^3, e.g. density: 7800");
-      if (hertz() && used.count(m.name()) > 0) check_hertz_constants(path, m);
+      check_elastic_constants(path, m, hertz() && used.count(m.name()) > 0);
     }
   }
 
-  void check_hertz_constants(const std::string& path, const Material& m) {
-    const std::string why = "Hertz contact (contact.normal: HERTZ, the default) needs ";
-    check(path + ".youngs_modulus", m.youngs_modulus(), kPositive,
-          why + "Young's modulus in Pa, e.g. youngs_modulus: 2.1e11, or set contact.normal: LSD");
-    check(path + ".poisson_ratio", m.poisson_ratio(), Range{0, true, 0.5, false},
-          why + "Poisson's ratio, e.g. poisson_ratio: 0.3");
+  // Required where Hertz contact uses the material; elsewhere a value given must still be one.
+  void check_elastic_constants(const std::string& path, const Material& m, bool needed) {
+    const std::string why =
+        needed ? "Hertz contact (contact.normal: HERTZ, the default) needs " : "give ";
+    if (needed || m.youngs_modulus() != 0)
+      check(path + ".youngs_modulus", m.youngs_modulus(), kYoungsModulus,
+            why + "Young's modulus in Pa, e.g. youngs_modulus: 2.1e11" +
+                (needed ? ", or set contact.normal: LSD" : ""));
+    if (needed || m.poisson_ratio() != 0)
+      check(path + ".poisson_ratio", m.poisson_ratio(), kPoissonRatio,
+            why + "Poisson's ratio, e.g. poisson_ratio: 0.3");
   }
 
   bool known_material(const std::string& name) const { return material_names_.count(name) > 0; }
@@ -307,18 +308,18 @@ class SceneValidator {
       add("contact.rolling", std::to_string(c.rolling()),
           "unknown rolling model; use ROLLING_NONE or CONSTANT_TORQUE");
     }
-    if (c.normal() == LSD) {
-      check("contact.lsd_stiffness", c.lsd_stiffness(), kPositive,
+    if (c.normal() == LSD || c.lsd_stiffness() != 0) {
+      check("contact.lsd_stiffness", c.lsd_stiffness(), kLsdStiffness,
             "LSD contact needs the normal stiffness k_n in N/m, e.g. lsd_stiffness: 1e5");
     }
-    if (!std::isfinite(c.young_scale()) || c.young_scale() < 0 || c.young_scale() > 1) {
+    if (c.young_scale() != 0 && !(std::isfinite(c.young_scale()) && kYoungScale.holds(c.young_scale()))) {
       add("contact.young_scale", number(c.young_scale()),
-          "young_scale must be in (0, 1] (0 or unset means 1); give the softening factor, e.g. "
-          "young_scale: 0.01");
+          "young_scale must be " + kYoungScale.text() +
+              " (0 or unset means 1); give the softening factor, e.g. young_scale: 0.01");
     }
-    check("contact.tangential_stiffness_ratio", c.tangential_stiffness_ratio(), kNonNegative,
+    check("contact.tangential_stiffness_ratio", c.tangential_stiffness_ratio(), kStiffnessRatio,
           "give k_t/k_n, e.g. tangential_stiffness_ratio: 0.2857, or 0 for the default 2/7");
-    check("contact.coulomb_viscosity", c.coulomb_viscosity(), kNonNegative,
+    check("contact.coulomb_viscosity", c.coulomb_viscosity(), kViscosity,
           "give gamma_t in N s/m, or 0 for the default (relaxation in t_c/10)");
   }
 
@@ -339,11 +340,12 @@ class SceneValidator {
       const std::string path = indexed("interaction", i);
       const bool a = check_pair_material(path + ".material_a", p.material_a());
       const bool b = check_pair_material(path + ".material_b", p.material_b());
-      check(path + ".restitution", p.restitution(), kUnitOpenClosed,
-            "give the normal coefficient of restitution, e.g. restitution: 0.8");
-      check(path + ".friction", p.friction(), kNonNegative,
+      check(path + ".restitution", p.restitution(), kRestitutionRange,
+            "give the normal coefficient of restitution, e.g. restitution: 0.8 (0.001: a "
+            "plastic impact)");
+      check(path + ".friction", p.friction(), kFrictionRange,
             "give the Coulomb friction coefficient, e.g. friction: 0.3 (0: frictionless)");
-      if (check(path + ".rolling_friction", p.rolling_friction(), kNonNegative,
+      if (check(path + ".rolling_friction", p.rolling_friction(), kRollingFriction,
                 "give the rolling resistance coefficient, e.g. rolling_friction: 0.01 (0: none)") &&
           p.rolling_friction() > 0 && !rolling) {
         add(path + ".rolling_friction", number(p.rolling_friction()),
@@ -409,27 +411,29 @@ class SceneValidator {
   void check_translation(const std::string& path, const SineTranslation& t) {
     check_direction(path + ".axis", t.axis(),
                     "give the direction of the motion, e.g. axis { z: 1 }");
-    check_sine(path, t.amplitude(), t.frequency(), t.phase(), "m, e.g. amplitude: 0.001");
+    check_sine(path, t.amplitude(), t.frequency(), t.phase(), kTranslationAmplitude,
+               "m, e.g. amplitude: 0.001");
   }
 
   void check_spin(const std::string& path, const ConstantRotation& s) {
     check_direction(path + ".axis", s.axis(),
                     "give the spin axis through the body origin, e.g. axis { z: 1 }");
-    check_finite(path + ".rate", s.rate(), "give the spin rate in rad/s, e.g. rate: 100");
+    check(path + ".rate", s.rate(), kSpinRate, "give the spin rate in rad/s, e.g. rate: 100");
   }
 
   void check_rotation(const std::string& path, const SineRotation& r) {
     check_direction(path + ".axis", r.axis(),
                     "give the rotation axis through the body origin, e.g. axis { z: 1 }");
-    check_sine(path, r.amplitude(), r.frequency(), r.phase(), "rad, e.g. amplitude: 0.01");
+    check_sine(path, r.amplitude(), r.frequency(), r.phase(), kRotationAmplitude,
+               "rad, e.g. amplitude: 0.01");
   }
 
   void check_sine(const std::string& path, double amplitude, double frequency, double phase,
-                  const std::string& amplitude_unit) {
-    check(path + ".amplitude", amplitude, kNonNegative, "give the amplitude in " + amplitude_unit);
-    check(path + ".frequency", frequency, kPositive,
+                  const Range& amplitudes, const std::string& amplitude_unit) {
+    check(path + ".amplitude", amplitude, amplitudes, "give the amplitude in " + amplitude_unit);
+    check(path + ".frequency", frequency, kFrequencyRange,
           "give the frequency in Hz, e.g. frequency: 30");
-    check_finite(path + ".phase", phase, "give the phase in rad, e.g. phase: 0");
+    check(path + ".phase", phase, kPhaseRange, "give the phase in rad, e.g. phase: 0");
   }
 
   // scene.proto: at most one spin and one sine rotation, about the same axis.
@@ -491,31 +495,37 @@ class SceneValidator {
   }
 
   void check_plane(const std::string& path, const PlaneWall& w) {
-    check_finite(path + ".point", w.point(), "give a point on the plane in m, e.g. point { z: 0 }");
+    check_components(path + ".point", w.point(), kMaxPosition,
+                     "give a point on the plane in m, e.g. point { z: 0 }");
     check_direction(path + ".normal", w.normal(),
                     "give the direction towards the particles, e.g. normal { z: 1 }");
   }
 
   void check_cylinder(const std::string& path, const CylinderWall& w) {
-    check_finite(path + ".center", w.center(), "give the centre in m, e.g. center { z: 0 }");
+    check_components(path + ".center", w.center(), kMaxPosition,
+                     "give the centre in m, e.g. center { z: 0 }");
     check_direction(path + ".axis", w.axis(), "give the direction of the axis, e.g. axis { z: 1 }");
-    check(path + ".radius", w.radius(), kPositive, "give the inner radius in m, e.g. radius: 0.01");
-    check(path + ".length", w.length(), kPositive,
+    check(path + ".radius", w.radius(), kCavitySize,
+          "give the inner radius in m, e.g. radius: 0.01");
+    check(path + ".length", w.length(), kCavitySize,
           "give the inner length between the end caps in m, e.g. length: 0.02");
   }
 
   void check_box(const std::string& path, const BoxWall& w) {
-    check_finite(path + ".center", w.center(), "give the centre in m, e.g. center { z: 0 }");
+    check_components(path + ".center", w.center(), kMaxPosition,
+                     "give the centre in m, e.g. center { z: 0 }");
     const std::string fix =
         "give the inner half sizes in m, e.g. half_extents { x: 0.01 y: 0.01 z: 0.01 }";
-    check(path + ".half_extents.x", w.half_extents().x(), kPositive, fix);
-    check(path + ".half_extents.y", w.half_extents().y(), kPositive, fix);
-    check(path + ".half_extents.z", w.half_extents().z(), kPositive, fix);
+    check(path + ".half_extents.x", w.half_extents().x(), kCavitySize, fix);
+    check(path + ".half_extents.y", w.half_extents().y(), kCavitySize, fix);
+    check(path + ".half_extents.z", w.half_extents().z(), kCavitySize, fix);
   }
 
   void check_sphere(const std::string& path, const SphereWall& w) {
-    check_finite(path + ".center", w.center(), "give the centre in m, e.g. center { z: 0 }");
-    check(path + ".radius", w.radius(), kPositive, "give the inner radius in m, e.g. radius: 0.01");
+    check_components(path + ".center", w.center(), kMaxPosition,
+                     "give the centre in m, e.g. center { z: 0 }");
+    check(path + ".radius", w.radius(), kCavitySize,
+          "give the inner radius in m, e.g. radius: 0.01");
   }
 
   // -- Particle sets
@@ -576,7 +586,7 @@ class SceneValidator {
       return false;
     }
     if (uniform)
-      return check(path + ".radius", set.radius(), kPositive,
+      return check(path + ".radius", set.radius(), kRadiusRange,
                    "give the grain radius in metres, e.g. radius: 0.0015");
     if (range) return check_radius_range(path, set);
     if (every_explicit_has_radius(set)) return true;
@@ -587,9 +597,9 @@ class SceneValidator {
   }
 
   bool check_radius_range(const std::string& path, const ParticleSet& set) {
-    const bool lo = check(path + ".radius_min", set.radius_min(), kPositive,
+    const bool lo = check(path + ".radius_min", set.radius_min(), kRadiusRange,
                           "give the smallest radius in metres, e.g. radius_min: 0.001");
-    const bool hi = check(path + ".radius_max", set.radius_max(), kPositive,
+    const bool hi = check(path + ".radius_max", set.radius_max(), kRadiusRange,
                           "give the largest radius in metres, e.g. radius_max: 0.002");
     if (!lo || !hi) return false;
     if (set.radius_min() <= set.radius_max()) return true;
@@ -612,8 +622,7 @@ class SceneValidator {
       case ParticleSet::kFillFraction:
         if (placed)
           return amount_conflict(path + ".fill_fraction", number(set.fill_fraction()), set);
-        return check(path + ".fill_fraction", set.fill_fraction(),
-                     Range{0, false, kMaxFillFraction, true},
+        return check(path + ".fill_fraction", set.fill_fraction(), kFillFractionRange,
                      "give the solid volume / cavity volume, e.g. fill_fraction: 0.3");
       case ParticleSet::AMOUNT_NOT_SET:
         break;
@@ -655,12 +664,12 @@ class SceneValidator {
     for (int j = 0; j < set.explicit__size(); ++j) {
       const ExplicitParticle& p = set.explicit_(j);
       const std::string path = indexed(indexed("particles", i) + ".explicit", j);
-      const bool position =
-          check_finite(path + ".position", p.position(), "give the position in m, body frame");
-      check_finite(path + ".velocity", p.velocity(),
-                   "give the velocity in m/s, relative to the body");
-      check_finite(path + ".angular_velocity", p.angular_velocity(),
-                   "give the angular velocity in rad/s");
+      const bool position = check_components(path + ".position", p.position(), kMaxPosition,
+                                             "give the position in m, body frame");
+      check_components(path + ".velocity", p.velocity(), kMaxParticleSpeed,
+                       "give the velocity in m/s, relative to the body");
+      check_components(path + ".angular_velocity", p.angular_velocity(), kMaxParticleSpin,
+                       "give the angular velocity in rad/s");
       const double radius = explicit_radius(path, set, p);
       if (!position || !(radius > 0) || cavity == nullptr || !cavity->valid) continue;
       if (!cavity_contains(*cavity->cavity, p.position(), radius))
@@ -673,7 +682,7 @@ class SceneValidator {
   double explicit_radius(const std::string& path, const ParticleSet& set,
                          const ExplicitParticle& p) {
     if (p.radius() != 0) {
-      return check(path + ".radius", p.radius(), kPositive,
+      return check(path + ".radius", p.radius(), kRadiusRange,
                    "give the particle's radius in m, or leave it 0 for the set's radius")
                  ? p.radius()
                  : 0;
@@ -774,7 +783,7 @@ class SceneValidator {
 
   // True when the packing region (if any) is usable, so the fit can be checked.
   bool check_packing(const std::string& path, const RandomPacking& packing) {
-    check(path + ".settle_time", packing.settle_time(), kNonNegative,
+    check(path + ".settle_time", packing.settle_time(), kSettleTime,
           "give the settling time in s, or 0 for the default");
     const bool whole_cavity = !packing.has_region_min() && !packing.has_region_max();
     return whole_cavity || check_region(path, packing);
@@ -782,8 +791,10 @@ class SceneValidator {
 
   bool check_region(const std::string& path, const RandomPacking& packing) {
     const std::string fix = "give the opposite corners of the box to fill, in m, body frame";
-    if (!check_finite(path + ".region_min", packing.region_min(), fix)) return false;
-    if (!check_finite(path + ".region_max", packing.region_max(), fix)) return false;
+    if (!check_components(path + ".region_min", packing.region_min(), kMaxPosition, fix))
+      return false;
+    if (!check_components(path + ".region_max", packing.region_max(), kMaxPosition, fix))
+      return false;
     const Vec3& lo = packing.region_min();
     const Vec3& hi = packing.region_max();
     if (lo.x() < hi.x() && lo.y() < hi.y() && lo.z() < hi.z()) return true;
@@ -929,33 +940,33 @@ class SceneValidator {
   void check_time_step() {
     const TimeStep& ts = scene_.time_step();
     if (ts.choice_case() == TimeStep::kAbsolute) {
-      check("time_step.absolute", ts.absolute(), kPositive,
+      check("time_step.absolute", ts.absolute(), kAbsoluteStep,
             "give the step in s, e.g. absolute: 1e-6, or use fraction_of_contact: 0.02");
     } else if (ts.choice_case() == TimeStep::kFractionOfContact) {
-      check("time_step.fraction_of_contact", ts.fraction_of_contact(), kUnitOpenClosed,
+      check("time_step.fraction_of_contact", ts.fraction_of_contact(), kStepFraction,
             "give the step as a fraction of the shortest contact duration, e.g. "
             "fraction_of_contact: 0.02");
     }
-    check("time_step.characteristic_speed", ts.characteristic_speed(), kNonNegative,
+    check("time_step.characteristic_speed", ts.characteristic_speed(), kCharacteristicSpeed,
           "give the impact speed in m/s, or 0 to derive it from the motion");
-    check("time_step.min_steps_per_contact", ts.min_steps_per_contact(), kNonNegative,
+    check("time_step.min_steps_per_contact", ts.min_steps_per_contact(), kMinStepsPerContact,
           "give the guard's limit, e.g. min_steps_per_contact: 10 (0: the default)");
   }
 
   void check_guards_and_outputs() {
     check("guards.max_overlap_fraction", scene_.guards().max_overlap_fraction(),
-          Range{0, true, 1, false},
+          kOverlapFraction,
           "give the largest overlap as a fraction of the smaller radius, e.g. "
           "max_overlap_fraction: 0.1 "
           "(0: the default)");
-    check("guards.max_speed", scene_.guards().max_speed(), kNonNegative,
+    check("guards.max_speed", scene_.guards().max_speed(), kMaxSpeed,
           "give the speed limit in m/s, e.g. max_speed: 100 (0: the default)");
     const Outputs& out = scene_.outputs();
-    check("outputs.interval", out.interval(), kNonNegative,
+    check("outputs.interval", out.interval(), kOutputInterval,
           "give the interval in s (0: duration/1000)");
-    check("outputs.vtk_interval", out.vtk_interval(), kNonNegative,
+    check("outputs.vtk_interval", out.vtk_interval(), kOutputInterval,
           "give the interval in s (0: no snapshots)");
-    check("outputs.checkpoint_interval", out.checkpoint_interval(), kNonNegative,
+    check("outputs.checkpoint_interval", out.checkpoint_interval(), kOutputInterval,
           "give the interval in s (0: only at the end)");
   }
 
@@ -977,6 +988,19 @@ class SceneValidator {
 }  // namespace
 
 std::vector<SceneProblem> validate_scene(const Scene& scene) { return SceneValidator(scene).run(); }
+
+std::string vector_text(const Vec3& v) {
+  return "{ x: " + number(v.x()) + " y: " + number(v.y()) + " z: " + number(v.z()) + " }";
+}
+
+std::string direction_problem(const Vec3& v) {
+  if (!finite(v)) return " must have finite components";
+  if (is_zero(v)) return " must be non-zero";
+  // hypot: the length of {z: 1e308} is 1e308, not the inf that normalising would divide by.
+  const double length = std::hypot(v.x(), v.y(), v.z());
+  if (kDirectionLength.holds(length)) return "";
+  return " must have a length " + kDirectionLength.text() + " (it has " + rounded(length) + ")";
+}
 
 std::string format_problem(const SceneProblem& problem) {
   return "field `" + problem.field + "` = " + problem.value + ": " + problem.message;

@@ -6,9 +6,22 @@
 #include <string>
 #include <vector>
 
+#include "dem/scene/value_range.h"
 #include "scene.pb.h"
 
 namespace pdsim {
+
+// Ranges a scenario's parameter study shares with the scene fields its values replace.
+inline constexpr Range kRestitutionRange = Range::closed(1e-3, 1);  // below: a dead plastic impact
+inline constexpr Range kFrictionRange = Range::closed(0, 10);
+inline constexpr Range kRadiusRange = Range::closed(1e-6, 1);        // m
+inline constexpr Range kFillFractionRange = Range::open_closed(0, 0.6);
+// And with the structural models' excitations.
+inline constexpr Range kFrequencyRange = Range::closed(1e-3, 1e5);  // Hz
+inline constexpr Range kPhaseRange = Range::closed(-6.283185307179586, 6.283185307179586);  // rad
+inline constexpr Range kDurationRange = Range::open_closed(0, 1e4);  // s
+// The length of a direction (axis, normal): normalising it neither overflows nor underflows.
+inline constexpr Range kDirectionLength = Range::closed(1e-6, 1e6);
 
 struct SceneProblem {
   std::string
@@ -20,6 +33,12 @@ struct SceneProblem {
 
 // All problems of the scene, in the order of the file's sections; empty when it can run.
 std::vector<SceneProblem> validate_scene(const Scene& scene);
+
+// "{ x: 0 y: 0 z: 1 }", components as number_text writes them.
+std::string vector_text(const Vec3& v);
+// What is wrong with a direction, worded to follow its field's name (" must be non-zero"), or
+// "" when it is finite with a length in kDirectionLength.
+std::string direction_problem(const Vec3& v);
 
 // "field `particles[0].radius` = -0.001: radius must be > 0; give the grain radius in metres,
 // e.g. radius: 0.0015"
