@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "adapters/sdk/registry.h"
-#include "dem/core/format.h"
 #include "dem/core/settling.h"
 #include "dem/core/time_step.h"
 #include "dem/scene/value_range.h"
@@ -65,7 +64,8 @@ CouplingPlan plan_coupling(const Scenario& s, const StructuralModel& model, doub
   check_step_count(settling + exchanges * plan.dem_steps_per_exchange, dem_dt, s.scene(), per_window,
                    per_window == "control.window_duration" ? number_text(s.control().window_duration())
                                                            : std::to_string(s.control().periods_per_window()),
-                   strf("one window of %.3g exchanges of %u DEM steps", exchanges, plan.dem_steps_per_exchange));
+                   "one window of " + rounded_text(exchanges, 3) + " exchanges of " +
+                       std::to_string(plan.dem_steps_per_exchange) + " DEM steps");
   plan.exchanges_per_window = static_cast<uint64_t>(exchanges);
   const double span = exchanges * plan.interval;
   std::string field = "control.windows", value = std::to_string(s.control().windows());
@@ -78,8 +78,9 @@ CouplingPlan plan_coupling(const Scenario& s, const StructuralModel& model, doub
     windows = std::max(1.0, std::ceil(duration / span - 1e-9));
   }
   check_step_count(settling + windows * exchanges * plan.dem_steps_per_exchange, dem_dt, s.scene(), field, value,
-                   strf("%.3g s of settling and %.3g windows of %.3g exchanges of %u DEM steps", settling * dem_dt,
-                        windows, exchanges, plan.dem_steps_per_exchange));
+                   rounded_text(settling * dem_dt, 3) + " s of settling and " + rounded_text(windows, 3) +
+                       " windows of " + rounded_text(exchanges, 3) + " exchanges of " +
+                       std::to_string(plan.dem_steps_per_exchange) + " DEM steps");
   plan.windows = static_cast<uint32_t>(windows);
   return plan;
 }

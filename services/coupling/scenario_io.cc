@@ -199,16 +199,6 @@ void check_services(const Services& s, ProblemList* p) {
   }
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw SceneError("cannot read scenario file `" + path + "`: " + std::strerror(errno) +
-                     "; check the path (relative paths start at the working directory)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Input files a scenario names are relative to the scenario file's directory, so that it runs
 // the same from any working directory (its model files sit beside it). Output paths stay
 // relative to the working directory, where results are wanted.
@@ -258,7 +248,7 @@ Scenario prepared_scenario(Scenario s, const std::string& origin) {
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  Scenario s = parse_scenario_text(read_file(path), path);
+  Scenario s = parse_scenario_text(read_input_file(path, "scenario"), path);
   anchor_input_paths(&s, path);
   return prepared_scenario(std::move(s), path);
 }

@@ -10,6 +10,8 @@ pdsim_coupling_test(test_structural_models unit test_structural_models.cc)
 pdsim_coupling_test(test_coupling_parts unit test_coupling_parts.cc)
 # Scenario files: every validation message as the user reads it.
 pdsim_coupling_test(test_scenario_errors unit test_scenario_errors.cc)
+# Hostile values in a scenario: every numeric field's range, a coupled plan's length.
+pdsim_coupling_test(test_scenario_limits unit test_scenario_limits.cc)
 # The coupled run against closed forms and converged runs.
 pdsim_coupling_test(test_coupled_physics validation test_coupled_physics.cc)
 # The modal model: cantilever modes against Euler-Bernoulli, one mode against sdof, steady

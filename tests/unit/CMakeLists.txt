@@ -3,6 +3,8 @@
 # Scene files: parsing, validation messages, cavity geometry.
 pdsim_test(test_scene_io unit test_scene_io.cc)
 pdsim_test(test_scene_errors unit test_scene_errors.cc)
+# Hostile values: every numeric field's range, the set-up's bounded loops and memory.
+pdsim_test(test_scene_limits unit test_scene_limits.cc)
 pdsim_test(test_contact_laws unit test_contact_laws.cc)
 pdsim_test(test_checkpoint unit test_checkpoint.cc)
 pdsim_test(test_determinism unit test_determinism.cc)

@@ -200,4 +200,80 @@ TEST(Cli, RestartContinuesBitForBit) {
       << refused.output;
 }
 
+// ---- Runs refused before they start, and a guard while settling ------------------------------
+
+// A directory read as a scene was an empty file, validated as one.
+TEST(CliInputs, DirectoryAsSceneIsRefused) {
+  const Result r = run("run " + fs::temp_directory_path().string() + " --out " +
+                       (fs::temp_directory_path() / "pdsim-cli-dir").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("cannot read scene file `" + fs::temp_directory_path().string() +
+                          "`: it is a directory; give a scene file"),
+            std::string::npos)
+      << r.output;
+}
+
+// 1e-7 s is less than one step: the run ended "done: 0 steps" with exit 0.
+TEST(CliInputs, ZeroStepRunIsRefused) {
+  std::string text = box_scene(0.01);
+  text.replace(text.find("duration: 0.010000"), 18, "duration: 1e-7");
+  const std::string path = write_scene("cli-zero.pbtxt", text);
+  const std::string out = fs::temp_directory_path() / "pdsim-cli-zero";
+  fs::remove_all(out);
+  const Result r = run("run " + path + " --out " + out);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("field `duration` = 1e-7: the run would take no step of dt = "), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("(1e-7 s of motion); make it at least one step long"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "nothing is written for a refused run";
+}
+
+// More steps than time_step.max_steps: refused with the count; raised, the run goes.
+TEST(CliInputs, StepLimitIsNamedAndCanBeRaised) {
+  const std::string capped = write_scene("cli-capped.pbtxt", box_scene(0.01, "time_step { max_steps: 100 }"));
+  const std::string out = fs::temp_directory_path() / "pdsim-cli-capped";
+  fs::remove_all(out);
+  const Result r = run("run " + capped + " --out " + out);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("field `duration` = 0.01: the run would take "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(0.01 s of motion), more than the limit of 100 steps; shorten the run, or raise "
+                          "time_step.max_steps (0: 1e9) if it is meant to be that long"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  const std::string raised = write_scene("cli-raised.pbtxt", box_scene(0.01, "time_step { max_steps: 100000 }"));
+  EXPECT_EQ(run("run " + raised + " --out " + out + " --quiet").code, 0);
+}
+
+// A guard while the packing settles stops the run as one during the motion does: exit 3, the
+// state dumped, the summary saying so (it exited 2 with neither).
+TEST(CliInputs, GuardWhileSettlingExitsThreeAndDumpsTheState) {
+  const std::string path = write_scene("cli-settle-guard.pbtxt", R"(
+name: "cli-settle-guard"
+material { name: "steel" density: 7850 youngs_modulus: 2.1e11 poisson_ratio: 0.3 }
+interaction { material_a: "steel" material_b: "wall" restitution: 0.9 friction: 0 }
+interaction { material_a: "steel" material_b: "steel" restitution: 0.9 friction: 0 }
+body { name: "b" motion { translation { axis { z: 1 } amplitude: 0.001 frequency: 20 } }
+       cavity { name: "c" box { half_extents { x: 0.01 y: 0.01 z: 0.01 } } } }
+particles { name: "p" cavity: "c" material: "steel" radius: 0.001
+            explicit { position { x: 0 } velocity { x: 300 } } explicit { position { x: 0.005 } }
+            packing { settle: true settle_time: 0.001 } }
+time_step { characteristic_speed: 1 }
+duration: 0.001
+)");
+  const std::string out = fs::temp_directory_path() / "pdsim-cli-settle-guard";
+  fs::remove_all(out);
+  const Result r = run("run " + path + " --out " + out + " --quiet");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("while settling the packing, before the motion: guard `speed` stopped the run at step 1"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::exists(out + "/guard-dump.csv"));
+  const std::string summary = read(out + "/summary.json");
+  EXPECT_NE(summary.find("\"completed\": false"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"message\": \"while settling the packing, before the motion: guard `speed`"),
+            std::string::npos)
+      << summary;
+}
+
 }  // namespace

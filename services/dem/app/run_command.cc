@@ -11,7 +11,6 @@
 
 #include "dem/app/output_writers.h"
 #include "dem/app/vtk_writer.h"
-#include "dem/core/format.h"
 #include "dem/core/motion.h"
 #include "dem/core/settling.h"
 #include "dem/core/solver.h"
@@ -86,17 +85,16 @@ void check_run_length(const Scene& scene, const ParticleSolver& solver, bool res
   const double settling = restarted ? 0 : settling_time_limit(scene);
   const double steps = std::round(settling / dt) + std::round(motion / dt);
   const std::string made_of =
-      restarted ? strf("from the checkpoint's t = %g s to the duration", solver.time())
-      : settling > 0 ? strf("%g s of settling and %g s of motion", settling, motion)
-                     : strf("%g s of motion", motion);
+      restarted ? "from the checkpoint's t = " + number_text(solver.time()) + " s to the duration"
+      : settling > 0 ? number_text(settling) + " s of settling and " + number_text(motion) + " s of motion"
+                     : number_text(motion) + " s of motion";
   check_step_count(steps, dt, scene, "duration", number_text(scene.duration()), made_of);
   const double every = scene.outputs().vtk_interval();
   if (every > 0 && motion / std::max(every, dt) > kMaxSnapshots)
-    throw SceneError(strf("field `outputs.vtk_interval` = %s: the run would write %.3g VTK "
-                          "snapshots, more than %g; give a longer interval (at least %.3g s), or 0 "
-                          "for none",
-                          number_text(every).c_str(), motion / std::max(every, dt), kMaxSnapshots,
-                          motion / kMaxSnapshots));
+    throw SceneError("field `outputs.vtk_interval` = " + number_text(every) + ": the run would write " +
+                     rounded_text(motion / std::max(every, dt), 3) + " VTK snapshots, more than " +
+                     number_text(kMaxSnapshots) + "; give a longer interval (at least " +
+                     rounded_text(motion / kMaxSnapshots, 3) + " s), or 0 for none");
 }
 
 int run_loaded(const RunOptions& opt, const Scene& scene) {
@@ -117,26 +115,30 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
   }
   check_run_length(scene, *solver, !opt.restart.empty());
   fs::create_directories(opt.out_dir);
-  if (opt.restart.empty()) {
-    const double settled = settle_packing(*solver, scene);
-    if (settled > 0) spdlog::info("settled for {:.4g} s before the motion starts", settled);
-  }
-  write_cavities_vtk(dir + "cavity.vtk", solver->setup());
-  CsvWriter wrench(dir + "wrench.csv", wrench_header(scene.body_size()));
-  CsvWriter energy(dir + "energy.csv", energy_header());
-  CsvWriter probes(dir + "particles.csv", probe_header());
   RunSummary summary;
   summary.set_scene(opt.scene_path);
-  const double interval = output_interval(scene, solver->dt());
-  const double vtk_every = scene.outputs().vtk_interval();
-  const double ckp_every = scene.outputs().checkpoint_interval();
-  double next_vtk = solver->time(), next_ckp = solver->time() + ckp_every;
-  int vtk_index = 0;
   BodyWrench total;
-  const double t_start = solver->time();
+  const double t_start = solver->time();  // settling ends with the clock back there
   Progress progress{!opt.quiet && isatty(STDERR_FILENO) != 0};
-  const auto t0 = Clock::now();
+  auto t0 = Clock::now();
+  bool settling = false;  // a guard then stops the run as one during the motion does
   try {
+    if (opt.restart.empty()) {
+      settling = true;
+      const double settled = settle_packing(*solver, scene);
+      settling = false;
+      if (settled > 0) spdlog::info("settled for {:.4g} s before the motion starts", settled);
+      t0 = Clock::now();
+    }
+    write_cavities_vtk(dir + "cavity.vtk", solver->setup());
+    CsvWriter wrench(dir + "wrench.csv", wrench_header(scene.body_size()));
+    CsvWriter energy(dir + "energy.csv", energy_header());
+    CsvWriter probes(dir + "particles.csv", probe_header());
+    const double interval = output_interval(scene, solver->dt());
+    const double vtk_every = scene.outputs().vtk_interval();
+    const double ckp_every = scene.outputs().checkpoint_interval();
+    double next_vtk = solver->time(), next_ckp = solver->time() + ckp_every;
+    int vtk_index = 0;
     while (solver->time() < scene.duration() - 0.5 * solver->dt()) {
       if (vtk_every > 0 && solver->time() >= next_vtk - 0.5 * solver->dt()) {
         char name[64];
@@ -166,12 +168,14 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
     GuardEvent* ev = summary.add_guard_events();
     *ev = e.event();
     ev->set_dump(dump);
+    const std::string why = (settling ? "while settling the packing, before the motion: " : "") + ev->message();
+    ev->set_message(why);
     const double span = std::max(solver->time() - t_start, 1e-300);
     fill_summary(&summary, *solver, solver->ledger(motion), seconds_since(t0),
                  {total.force * (1 / span), total.moment * (1 / span)});
     summary.set_completed(false);
     write_summary(dir + "summary.json", summary);
-    spdlog::error("{}; state dumped to {}", e.what(), dump);
+    spdlog::error("{}; state dumped to {}", why, dump);
     return 3;
   }
   if (progress.enabled) std::fputc('\n', stderr);

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
 #include <random>
 #include <string>
@@ -51,7 +50,7 @@ std::vector<Site> lattice_sites(const ParticleSet& set, const std::string& field
   if (planned > kMaxLatticeSites)
     throw SceneError("field `" + field + ".packing`: the packing lattice (spacing 2.1 radii = " +
                      number_text(s) + " m) over the " + (set.packing().has_region_min() ? "region" : "cavity") +
-                     " `" + set.cavity() + "` would have " + number_text(std::round(planned)) +
+                     " `" + set.cavity() + "` would have " + rounded_text(planned) +
                      " sites, more than the packer's limit of " + number_text(kMaxLatticeSites) +
                      "; give packing { region_min { ... } region_max { ... } } around where the particles "
                      "go, use larger particles, or place them explicitly");
@@ -97,12 +96,11 @@ void check_particle_memory(const Scene& scene, const CavitySet& cavities) {
   }
   const double need = total * kBytesPerParticle, have = physical_memory_bytes();
   if (need <= have && total <= 4294967295.0) return;
-  char text[256];
-  std::snprintf(text, sizeof text, "%.3g GB (about 1 KB a particle), more than this machine's %.3g GB",
-                need / 1e9, have / 1e9);
   throw SceneError("field `particles[" + std::to_string(largest_set) + "]`: the scene's " +
-                   number_text(total) + " particles (" + number_text(largest) + " in this set) need " + text +
-                   "; use fewer particles (a smaller count or fill_fraction, or larger particles)");
+                   rounded_text(total) + " particles (" + rounded_text(largest) + " in this set) need " +
+                   rounded_text(need / 1e9) + " GB (about 1 KB a particle), more than this machine's " +
+                   rounded_text(have / 1e9) +
+                   " GB; use fewer particles (a smaller count or fill_fraction, or larger particles)");
 }
 
 void place_random(const Scene& scene, int set_index, const CavitySet& cavities, int cavity,

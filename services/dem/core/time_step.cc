@@ -8,6 +8,7 @@
 
 #include "dem/core/format.h"
 #include "dem/scene/scene_io.h"
+#include "dem/scene/value_range.h"
 
 namespace pdsim {
 
@@ -125,14 +126,13 @@ void check_step_count(double steps, double dt, const Scene& scene, const std::st
   const uint64_t given = scene.time_step().max_steps();
   const double limit = given > 0 ? static_cast<double>(given) : kDefaultMaxSteps;
   const std::string head = "field `" + field + "` = " + value + ": the run would take ";
-  if (steps < 1)
-    throw SceneError(head + strf("no step of dt = %.4g s (%s); make it at least one step long",
-                                 dt, made_of.c_str()));
+  const std::string step = " of dt = " + rounded_text(dt, 4) + " s (" + made_of + ")";
+  if (steps < 1) throw SceneError(head + "no step" + step + "; make it at least one step long");
   if (steps <= limit) return;
-  throw SceneError(head + strf("%.3g steps of dt = %.4g s (%s), more than the limit of %.3g steps; "
-                               "shorten the run, or raise time_step.max_steps (0: 1e9) if it is "
-                               "meant to be that long",
-                               steps, dt, made_of.c_str(), limit));
+  throw SceneError(head + rounded_text(steps, 3) + " steps" + step + ", more than the limit of " +
+                   rounded_text(limit, 3) +
+                   " steps; shorten the run, or raise time_step.max_steps (0: 1e9) if it is meant "
+                   "to be that long");
 }
 
 }  // namespace pdsim

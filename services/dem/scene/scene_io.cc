@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -87,18 +88,6 @@ class LocatedErrors : public google::protobuf::io::ErrorCollector {
   std::string text_;
 };
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw SceneError("cannot read scene file `" + path + "`: " + std::strerror(errno) +
-                     "; check the path (relative paths start at the working directory)");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError("cannot read scene file `" + path + "`: read error");
-  return text.str();
-}
-
 void normalise(Vec3* v) {
   const double n = std::sqrt(v->x() * v->x() + v->y() * v->y() + v->z() * v->z());
   if (!(n > 0)) return;  // validation has already refused zero directions
@@ -132,6 +121,22 @@ std::string problem_lines(const std::string& path, const std::vector<SceneProble
 
 }  // namespace
 
+std::string read_input_file(const std::string& path, const std::string& kind) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw SceneError("cannot read " + kind + " file `" + path + "`: it is a directory; give a " + kind +
+                     " file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw SceneError("cannot read " + kind + " file `" + path + "`: " + std::strerror(errno) +
+                     "; check the path (relative paths start at the working directory)");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw SceneError("cannot read " + kind + " file `" + path + "`: read error");
+  return text.str();
+}
+
 Scene parse_scene_text(const std::string& text, const std::string& origin) {
   LocatedErrors errors(text, origin);
   google::protobuf::TextFormat::Parser parser;
@@ -144,7 +149,7 @@ Scene parse_scene_text(const std::string& text, const std::string& origin) {
 }
 
 Scene load_scene_file(const std::string& path) {
-  Scene scene = parse_scene_text(read_file(path), path);
+  Scene scene = parse_scene_text(read_input_file(path, "scene"), path);
   const std::vector<SceneProblem> problems = validate_scene(scene);
   if (!problems.empty()) throw SceneError(problem_lines(path, problems));
   normalise_directions(&scene);

@@ -15,6 +15,10 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The whole file at `path` (`kind`: "scene", "scenario"). Throws SceneError naming the path and
+// the fix when it cannot be read or is a directory (which an ifstream reads as empty).
+std::string read_input_file(const std::string& path, const std::string& kind);
+
 // Parses text-format `text`. A syntax error or an unknown field throws SceneError
 // "ORIGIN:LINE:COL: <protobuf's message>" (1-based line and column), one line per error.
 // Does not validate.

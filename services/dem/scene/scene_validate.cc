@@ -28,11 +28,7 @@ constexpr int kMaxOverlapsReported = 10;
 std::string number(double v) { return number_text(v); }
 
 // Two significant digits, for fractions and volumes computed from the scene.
-std::string rounded(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2g", v);
-  return number(std::strtod(text, nullptr));
-}
+std::string rounded(double v) { return rounded_text(v); }
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
@@ -560,10 +556,11 @@ class SceneValidator {
       const bool amount = check_amount(path, set);
       if (material && cavity != nullptr) placed_sets_.push_back({i, cavity});
       check_probes(path, set);
+      // Explicit sets settle too (packing.settle), so their packing is checked as well.
+      const bool packing = check_packing(path + ".packing", set.packing());
       if (set.explicit__size() > 0) {
         check_explicit(i, set, radius ? cavity : nullptr);
-      } else if (check_packing(path + ".packing", set.packing()) && amount && radius &&
-                 cavity != nullptr && cavity->valid) {
+      } else if (packing && amount && radius && cavity != nullptr && cavity->valid) {
         check_random_fit(i, set, *cavity);
       }
     }
@@ -583,6 +580,7 @@ class SceneValidator {
     if (uniform && range) {
       add(path + ".radius", number(set.radius()),
           "give either radius or radius_min/radius_max, not both; remove one of them");
+      check_radius_range(path, set);  // their values, as given, too
       return false;
     }
     if (uniform)

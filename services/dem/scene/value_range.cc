@@ -30,4 +30,10 @@ std::string number_text(double v) {
   return s.substr(0, e + 1) + (negative ? "-" : "") + (exponent.empty() ? "0" : exponent);
 }
 
+std::string rounded_text(double v, int digits) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*g", digits, v);
+  return number_text(std::strtod(text, nullptr));
+}
+
 }  // namespace pdsim

@@ -30,5 +30,8 @@ struct Range {
 // %g as a user would type it, with enough digits to read back as the same double and a compact
 // exponent (1e-6, 2.1e11); "nan", "inf", "-inf".
 std::string number_text(double v);
+// Two (or `digits`) significant digits, as number_text writes them (8.6e14, 0.45), for numbers
+// a message computes rather than repeats.
+std::string rounded_text(double v, int digits = 2);
 
 }  // namespace pdsim
