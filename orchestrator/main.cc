@@ -34,6 +34,7 @@ int monitor_main(int argc, char** argv) {
       return usage_error("unknown monitor argument `" + a + "`");
     if (i + 1 >= argc) return usage_error(a + " needs a value");
     const std::string v = argv[++i];
+    if (v.empty()) return usage_error(a + " \"\": an empty value would be ignored; give a value, or drop " + a + " for its default");
     if (a == "--run") opt.run_id = v;
     else if (a == "--csv") opt.csv_path = v;
     else if (a == "--dds-config") opt.dds_config = v;
@@ -65,6 +66,9 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--out" || a == "--dds-config" || a == "--backend" || a == "--resume" || a == "--devices") {
       if (i + 1 >= argc) return usage_error(a + " needs a value");
+      // An empty value would silently mean the default (--out "" wrote to runs/<name>).
+      if (argv[i + 1][0] == '\0' && a != "--devices")
+        return usage_error(a + " \"\": an empty value would be ignored; give a value, or drop " + a + " for its default");
       (a == "--out"          ? opt.out_dir
        : a == "--dds-config" ? opt.dds_config
        : a == "--backend"    ? opt.backend

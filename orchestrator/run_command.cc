@@ -16,6 +16,7 @@
 #include <mutex>
 #include <sstream>
 #include <random>
+#include <set>
 #include <thread>
 
 #include <google/protobuf/struct.pb.h>
@@ -28,6 +29,7 @@
 #include "control/case_list.h"
 #include "control/case_results.h"
 #include "control/device_placement.h"
+#include "coupling/case_preflight.h"
 #include "coupling/coupled_run.h"
 #include "coupling/scenario_io.h"
 #include "coupling/window_files.h"
@@ -392,6 +394,23 @@ class Run {
 
 namespace {
 
+// Every case as its services will load and check it when they start (load_case_scenario,
+// case_preflight.h): a case they would refuse is refused here, before anything starts.
+void check_cases_can_start(const Scenario& scenario, const std::string& path) {
+  const size_t cases = case_specs(scenario).size();
+  std::set<std::string> checked;  // cases that differ only in their level are set up once
+  for (uint32_t k = 0; k < cases; ++k) {
+    Scenario cs = load_case_scenario(path, k);
+    cs.mutable_control()->clear_amplitude_control();
+    if (!checked.insert(cs.SerializeAsString()).second) continue;
+    try {
+      check_case_can_start(load_case_scenario(path, k));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path + (cases > 1 ? " (case " + std::to_string(k) + ")" : "") + ": " + e.what());
+    }
+  }
+}
+
 int start(const RunOptions& options, bool resume) {
   // Validation first: a bad scenario starts nothing.
   Scenario scenario;
@@ -400,6 +419,7 @@ int start(const RunOptions& options, bool resume) {
     scenario = load_scenario_file(options.scenario_path);
     (void)parse_backend(options.backend);
     placement = choose_devices(options.devices, scenario, options.scenario_path, options.backend);
+    check_cases_can_start(scenario, options.scenario_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

@@ -59,16 +59,19 @@ std::string find_mbdyn() {
   return "";
 }
 
+void require_mbdyn() {
+  if (!find_mbdyn().empty()) return;
+  const char* env = std::getenv("MBDYN");
+  throw std::runtime_error(env != nullptr && *env != '\0'
+                               ? "MBDYN=" + std::string(env) + " is not an executable; point it at the mbdyn binary"
+                               : "MBDyn not found: put `mbdyn` on PATH or set MBDYN=/path/to/mbdyn "
+                                 "(installing it from its sources: docs/mbdyn.md)");
+}
+
 MbdynProcess::MbdynProcess(const std::string& input, const std::string& prefix, const std::string& work_dir)
     : log_(prefix + ".log"), stdout_(prefix + ".stdout") {
+  require_mbdyn();
   exe_ = find_mbdyn();
-  if (exe_.empty()) {
-    const char* env = std::getenv("MBDYN");
-    throw std::runtime_error(env != nullptr && *env != '\0'
-                                 ? "MBDYN=" + std::string(env) + " is not an executable; point it at the mbdyn binary"
-                                 : "MBDyn not found: put `mbdyn` on PATH or set MBDYN=/path/to/mbdyn "
-                                   "(installing it from its sources: docs/mbdyn.md)");
-  }
   fs::create_directories(fs::path(prefix).parent_path());
   // Clean environment: only what a dynamically linked MBDyn may need.
   std::vector<std::string> env = {"PATH=/usr/local/bin:/usr/bin:/bin", "LC_ALL=C"};

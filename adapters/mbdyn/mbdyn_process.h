@@ -11,6 +11,8 @@ namespace pdsim::mbdyn {
 
 // $MBDYN if set (must be executable), else `mbdyn` on PATH; "" when neither.
 std::string find_mbdyn();
+// Throws std::runtime_error saying how to provide MBDyn when find_mbdyn() finds none.
+void require_mbdyn();
 
 class MbdynProcess {
  public:

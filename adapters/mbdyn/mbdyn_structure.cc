@@ -152,10 +152,15 @@ MbdynStructure::MbdynStructure(const Scenario& s) {
   socket_ = m.socket_path();
 }
 
+void MbdynStructure::check_startable() const {
+  if (!connect_only_) mbdyn::require_mbdyn();
+}
+
 // MBDyn starts at the first call that needs it (preload or advance): the orchestrator and the
 // validator build models too, only to ask for their bodies, outputs and excitation.
 void MbdynStructure::start() {
   if (started_) return;
+  check_startable();
   if (process_ || channel_) fail("MBDyn failed to start earlier in this run");
   MbdynModel m;
   m.set_input_file(input_);

@@ -32,6 +32,8 @@ class MbdynStructure : public StructuralModel {
   static std::vector<SceneProblem> validate(const Scenario& scenario);
 
   std::vector<StructuralBody> bodies() const override;
+  // MBDyn's executable, unless it is started by hand (connect_only).
+  void check_startable() const override;
   std::vector<MeasuredOutput> outputs() const override { return {{"acceleration", "m/s^2"}}; }
   void preload(const std::vector<BodyWrench>& wrenches) override;
   // LOOSE: one exchange. TIGHT: advance_iterated with the wrenches held over the step.

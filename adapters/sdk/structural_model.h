@@ -57,6 +57,11 @@ class StructuralModel {
   virtual std::vector<StructuralBody> bodies() const = 0;
   virtual std::vector<MeasuredOutput> outputs() const = 0;
 
+  // What the model needs of this host before it can start (MBDyn: its executable): throws
+  // std::runtime_error naming what is missing and how to provide it. `pdsim run` calls it before
+  // it launches the services; a model calls it itself when it starts. Default: nothing.
+  virtual void check_startable() const {}
+
   // Start in static equilibrium under these wrenches (one per body, e.g. the settled damper's
   // weight). Called at most once, before the first advance. Default: no change.
   virtual void preload(const std::vector<BodyWrench>& wrenches) { (void)wrenches; }

@@ -11,6 +11,7 @@ add_library(pdsim_coupling STATIC
   window_ledger.cc
   coupled_run.cc
   scenario_io.cc
+  case_preflight.cc
   run_coupled.cc)
 target_include_directories(pdsim_coupling PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(pdsim_coupling PUBLIC pdsim_control pdsim_adapter_sdk pdsim_builtin_models pdsim_dem
