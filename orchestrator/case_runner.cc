@@ -277,13 +277,14 @@ void CaseRunner::start_window(uint32_t window, uint64_t step, const WindowReques
   // commit (the summary so far) is what makes the checkpoint count for --resume.
   const std::string files[] = {cosim::checkpoint_path(prefix, cosim::kDemService),
                                cosim::checkpoint_path(prefix, structure_service_)};
-  const auto until = std::chrono::steady_clock::now() + cosim::kStartupTimeout;
+  transport::WaitBudget budget(cosim::kStartupTimeout);
   for (;;) {
     watch();  // throws when a service died or failed
     bool all = true;
     for (const std::string& f : files) all = all && fs::exists(f);
     if (all) break;
-    if (std::chrono::steady_clock::now() > until) throw RunFailed("the services never wrote the checkpoint " + prefix, 1);
+    budget.count(5ms);
+    if (budget.spent()) throw RunFailed("the services never wrote the checkpoint " + prefix, 1);
     std::this_thread::sleep_for(5ms);
   }
   ScenarioSummary before = summary_;
@@ -314,12 +315,13 @@ std::string checkpoint_prefix(const std::string& case_dir, uint32_t window) {
 }
 
 void CaseRunner::await_ready(const std::string& service) {
-  const auto until = std::chrono::steady_clock::now() + cosim::kStartupTimeout;
-  while (std::chrono::steady_clock::now() < until) {
+  transport::WaitBudget budget(cosim::kStartupTimeout);
+  while (!budget.spent()) {
     watch();
     const auto it = last_status_.find(service);
     if (it != last_status_.end() && it->second.state() == wire::ServiceStatus::READY) return;
     statuses_.wait_until(std::chrono::steady_clock::now() + 50ms);
+    budget.count(50ms);
   }
   throw RunFailed(service + " never reported READY", 1);
 }

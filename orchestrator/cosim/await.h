@@ -12,7 +12,6 @@
 
 namespace pdsim::cosim {
 
-inline constexpr std::chrono::milliseconds kWaitSlice{100};
 // Waits that are not one coupling step (solver set-up, settling, discovery): the step timeout
 // (coupling.step_timeout, possibly well under a second) would be far too short for them.
 inline constexpr std::chrono::seconds kStartupTimeout{600};
@@ -20,32 +19,34 @@ inline constexpr std::chrono::seconds kStartupTimeout{600};
 // The first message of `peer` (case `case_id`) that `match` accepts; messages of steps below
 // `lowest_step` are dropped. nullopt when `stop()` became true first. Throws TimeoutError /
 // PeerLostError naming peer and `awaited` ("Kinematics step 12").
+// The timeout counts the time this process ran (transport::WaitBudget): a stop of the waiter
+// itself (SIGSTOP of the run's process group) is not its peer's silence.
 template <class Msg>
 std::optional<Msg> await_message(transport::Reader<Msg>& reader, const std::string& run_id,
                                  const std::string& peer, uint32_t case_id, uint64_t lowest_step,
                                  const std::string& awaited, const std::function<bool(const Msg&)>& match,
                                  std::chrono::nanoseconds timeout, const std::function<bool()>& stop = {}) {
-  const auto start = std::chrono::steady_clock::now();
   const auto from_peer = [&](const Msg& m) { return m.header().case_id() == case_id && m.header().sender() == peer; };
   const auto wanted = [&](const Msg& m) { return from_peer(m) && match(m); };
   reader.discard_if([&](const Msg& m) { return from_peer(m) && m.header().step() < lowest_step; });
   transport::WaitContext context = transport::wait_context(peer, awaited, case_id);
   context.topic = reader.topic_name();
   context.run_id = run_id;
+  transport::WaitBudget budget(timeout);
   for (;;) {
-    const auto waited = std::chrono::steady_clock::now() - start;
-    const auto left = timeout - waited;
-    if (left <= std::chrono::nanoseconds::zero()) {
-      if (std::optional<Msg> m = reader.wait_for(wanted, std::chrono::nanoseconds::zero())) return m;
-      throw transport::TimeoutError(transport::timeout_message(context, waited, reader.alive_writers()));
-    }
-    if (std::optional<Msg> m = reader.wait_for(wanted, std::min<std::chrono::nanoseconds>(left, kWaitSlice)))
-      return m;
+    const std::chrono::nanoseconds asked = budget.slice();
+    if (std::optional<Msg> m = reader.wait_for(wanted, asked)) return m;
+    budget.count(asked);
     if (reader.peer_gone()) {
       const auto lost = reader.lost_writers();
       throw transport::PeerLostError(transport::peer_lost_message(context, lost.empty() ? peer : lost.back()));
     }
     if (stop && stop()) return std::nullopt;
+    if (budget.spent()) {
+      if (std::optional<Msg> m = reader.wait_for(wanted, std::chrono::nanoseconds::zero())) return m;
+      throw transport::TimeoutError(
+          transport::timeout_message(context, budget.counted(), reader.alive_writers(), budget.stalled()));
+    }
   }
 }
 

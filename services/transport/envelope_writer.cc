@@ -8,6 +8,7 @@
 #include "envelope.h"
 #include "transport/errors.h"
 #include "transport/qos_table.h"
+#include "transport/wait_budget.h"
 
 namespace pdsim::transport {
 namespace {
@@ -90,9 +91,10 @@ int EnvelopeWriter::matched_readers_of_case(uint32_t case_id) const {
 
 bool EnvelopeWriter::wait_for_readers(int count, std::chrono::nanoseconds timeout,
                                       std::optional<uint32_t> of_case) const {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  WaitBudget budget(timeout);
   while ((of_case ? matched_readers_of_case(*of_case) : matched_readers()) < count) {
-    if (std::chrono::steady_clock::now() >= deadline) return false;
+    budget.count(kMatchPollInterval);
+    if (budget.spent()) return false;
     std::this_thread::sleep_for(kMatchPollInterval);
   }
   return true;

@@ -15,11 +15,17 @@ std::string where(const WaitContext& c) {
 }  // namespace
 
 std::string timeout_message(const WaitContext& context, std::chrono::nanoseconds waited,
-                            int alive_writers) {
-  char seconds[32];
+                            int alive_writers, std::chrono::nanoseconds stalled) {
+  char seconds[96];
   std::snprintf(seconds, sizeof seconds, "%.3f", std::chrono::duration<double>(waited).count());
-  return "timed out after " + std::string(seconds) + " s " + where(context) + "; " +
-         std::to_string(alive_writers) + (alive_writers == 1 ? " writer" : " writers") + " alive)";
+  std::string text = "timed out after " + std::string(seconds) + " s " + where(context) + "; " +
+                     std::to_string(alive_writers) + (alive_writers == 1 ? " writer" : " writers") + " alive";
+  if (stalled > std::chrono::nanoseconds::zero()) {
+    std::snprintf(seconds, sizeof seconds, "; not counting %.3f s this process was stopped",
+                  std::chrono::duration<double>(stalled).count());
+    text += seconds;
+  }
+  return text + ")";
 }
 
 std::string peer_lost_message(const WaitContext& context, const std::string& lost_writer) {

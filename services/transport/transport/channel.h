@@ -20,6 +20,7 @@
 #include "transport/errors.h"
 #include "transport/participant.h"
 #include "transport/topics.h"
+#include "transport/wait_budget.h"
 
 namespace pdsim::transport {
 
@@ -80,32 +81,25 @@ class Reader {
     return out;
   }
 
-  // The first message that matches, waiting up to `timeout`; the ones that do not match are
-  // kept for later calls (a pipelined step k+1 may arrive before step k is asked for).
+  // The first message that matches, waiting up to `timeout` of this process's running time
+  // (WaitBudget); the ones that do not match are kept for later calls (a pipelined step k+1
+  // may arrive before step k is asked for).
   std::optional<Msg> wait_for(const Predicate& match, std::chrono::nanoseconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    const auto spin_until = std::min(deadline, std::chrono::steady_clock::now() + spin_);
-    for (;;) {
-      pull();
-      if (std::optional<Msg> found = extract(match)) return found;
-      if (std::chrono::steady_clock::now() < spin_until) continue;
-      if (core_->peer_gone() || std::chrono::steady_clock::now() >= deadline) return std::nullopt;
-      core_->wait_until(deadline);
-    }
+    WaitBudget budget(timeout);
+    return wait_within(match, budget);
   }
 
   // As wait_for, but throws TimeoutError (or PeerLostError when every writer lost liveliness)
   // with a message naming the peer, the step awaited, the topic, run and case.
   Msg expect(const Predicate& match, std::chrono::nanoseconds timeout, WaitContext context) {
-    const auto start = std::chrono::steady_clock::now();
-    if (std::optional<Msg> found = wait_for(match, timeout)) return std::move(*found);
+    WaitBudget budget(timeout);
+    if (std::optional<Msg> found = wait_within(match, budget)) return std::move(*found);
     fill(context);
     if (core_->peer_gone()) {
       const std::vector<std::string> lost = core_->lost_writers();
       throw PeerLostError(peer_lost_message(context, lost.empty() ? "?" : lost.back()));
     }
-    throw TimeoutError(
-        timeout_message(context, std::chrono::steady_clock::now() - start, alive_writers()));
+    throw TimeoutError(timeout_message(context, budget.counted(), alive_writers(), budget.stalled()));
   }
 
   // Exactly step `step` of case `case_id` from `peer`; older steps from that peer are dropped.
@@ -142,6 +136,20 @@ class Reader {
  private:
   static bool is_from(const Msg& m, const std::string& peer, uint32_t case_id) {
     return m.header().case_id() == case_id && (peer.empty() || m.header().sender() == peer);
+  }
+
+  std::optional<Msg> wait_within(const Predicate& match, WaitBudget& budget) {
+    const auto spin_until = std::chrono::steady_clock::now() + std::min<std::chrono::nanoseconds>(spin_, budget.left());
+    std::chrono::nanoseconds asked{0};  // the slice last waited
+    for (;;) {
+      pull();
+      if (std::optional<Msg> found = extract(match)) return found;
+      if (std::chrono::steady_clock::now() < spin_until) continue;
+      budget.count(asked);
+      if (core_->peer_gone() || budget.spent()) return std::nullopt;
+      asked = budget.slice();
+      core_->wait_until(std::chrono::steady_clock::now() + asked);
+    }
   }
 
   void pull() {

@@ -43,8 +43,10 @@ inline WaitContext wait_context(std::string peer, std::string awaited, uint32_t 
 
 // "timed out after 2.000 s waiting for Kinematics step 42 from adapter-sdof on topic
 // pdsim_kinematics (run r1, case 3; 1 writer alive)".
+// `stalled`: time this process was not running during the wait (not counted in `waited`).
 std::string timeout_message(const WaitContext& context, std::chrono::nanoseconds waited,
-                            int alive_writers);
+                            int alive_writers,
+                            std::chrono::nanoseconds stalled = std::chrono::nanoseconds::zero());
 std::string peer_lost_message(const WaitContext& context, const std::string& lost_writer);
 
 // Throws TransportError("<what>: <Cyclone's error text>") for a negative return code.
