@@ -50,7 +50,11 @@ class StructureService {
     transport::Writer<WindowResult> result_writer(p);
     transport::Writer<wire::WindowReport> report_writer(p);
 
-    const CouplingSetup setup = *await_step(setups, p.run_id(), kDemService, case_id, 0, kStartupTimeout);
+    // Until its first exchange a service waits for the others' set-up (minutes at most): it
+    // still stops at once when its orchestrator is gone.
+    const std::function<bool()> orchestrator_gone = base_.orchestrator_watch();
+    const CouplingSetup setup =
+        *await_step(setups, p.run_id(), kDemService, case_id, 0, kStartupTimeout, orchestrator_gone);
     std::unique_ptr<StructuralModel> model = create_structural_model(scenario);
     const CouplingPlan plan = plan_coupling(scenario, *model, setup.dem_time_step());
     const int bodies = scenario.scene().body_size();
@@ -79,14 +83,15 @@ class StructureService {
       last_step_ = kin.step;
       base_.status(wire::ServiceStatus::STARTING, kin.step, "restored window " + std::to_string(first_window) + " from " + path);
       const WrenchSample again =
-          from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, kin.step, kStartupTimeout), bodies);
+          from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, kin.step, kStartupTimeout, orchestrator_gone),
+                    bodies);
       if (again.mean.size() != wrench.mean.size() ||
           std::memcmp(again.mean.data(), wrench.mean.data(), wrench.mean.size() * sizeof(BodyWrench)) != 0)
         throw std::runtime_error("the particle solver's checkpoint of step " + std::to_string(kin.step) +
                                  " does not match this one (" + path + "): checkpoints of different runs?");
     } else {
       const WrenchSample preload =
-          from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, 0, kStartupTimeout), bodies);
+          from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, 0, kStartupTimeout, orchestrator_gone), bodies);
       kin = structure.start(preload.mean);
       wrench = preload;
     }
@@ -97,18 +102,12 @@ class StructureService {
     TelemetryPublisher telemetry(p, case_id, plan.windows * plan.exchanges_per_window, 1);
 
     double particle_energy_now = 0;  // from the Wrench of the window's first step
-    // A service whose orchestrator vanished (kill -9: its writers lose liveliness) stops at the
-    // next exchange instead of running on as an orphan.
-    const auto orchestrator_gone = [this] {
-      if (base_.commands().peer_gone())
-        throw transport::PeerLostError("the orchestrator is gone (its WindowCommand writer lost liveliness)");
-      return false;
-    };
     // As the DEM repeats its first Wrench: the first Kinematics may have gone out before this
     // case's particle solver matched the writer (another case's reader counts too). Repeat it
     // every second while waiting for the first command; the DEM drops the repeats.
     auto sent = std::chrono::steady_clock::now();
     const auto repeat_first = [&] {
+      orchestrator_gone();
       if (std::chrono::steady_clock::now() - sent >= std::chrono::seconds(1)) {
         publish(kinematics_writer, kin, first_window > 0 ? first_window - 1 : 0);
         sent = std::chrono::steady_clock::now();
@@ -118,7 +117,7 @@ class StructureService {
     for (uint32_t window = first_window;; ++window) {
       const std::optional<wire::WindowCommand> command =
           await_step(base_.commands(), p.run_id(), kOrchestratorService, case_id, kin.step, kStartupTimeout,
-                     window == first_window ? std::function<bool()>(repeat_first) : std::function<bool()>());
+                     window == first_window ? std::function<bool()>(repeat_first) : orchestrator_gone);
       if (command->action() == wire::WindowCommand::STOP) break;
       // Before the window's excitation is set: the state a resumed run starts the window from.
       if (!command->checkpoint().empty())

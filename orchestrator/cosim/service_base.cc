@@ -1,5 +1,7 @@
 #include "cosim/service_base.h"
 
+#include "cosim/await.h"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -14,14 +16,21 @@ transport::ReaderOptions for_case(uint32_t case_id) {
   o.case_id = case_id;
   return o;
 }
+// The orchestrator that started this service: its pid, when it is this process's parent (0
+// for a service started by hand, which the lease alone judges).
+pid_t parent_orchestrator() {
+  const char* pid = std::getenv(kOrchestratorPidVariable);
+  if (!pid) return 0;
+  const pid_t orchestrator = static_cast<pid_t>(std::atol(pid));
+  return orchestrator == getppid() ? orchestrator : 0;
+}
+
 // Started by `pdsim run`: a peer counts as running while the orchestrator does, since the
 // orchestrator sees a real death through waitpid and ends the case (its parent changes the
 // moment it dies, even before anyone reaps it).
 void trust_orchestrator_for_peers() {
-  const char* pid = std::getenv(kOrchestratorPidVariable);
-  if (!pid) return;
-  const pid_t orchestrator = static_cast<pid_t>(std::atol(pid));
-  if (orchestrator != getppid()) return;  // not our parent: the lease alone decides
+  const pid_t orchestrator = parent_orchestrator();
+  if (orchestrator == 0) return;
   transport::set_peer_running_check([orchestrator](const std::string&) { return getppid() == orchestrator; });
 }
 
@@ -39,7 +48,8 @@ ServiceBase::ServiceBase(const ServiceArgs& args, wire::Role role)
       participant_(configured_run_id(args), args.service),
       status_(participant_),
       assignments_(participant_, for_case(args.case_id)),
-      commands_(participant_, for_case(args.case_id)) {}
+      commands_(participant_, for_case(args.case_id)),
+      orchestrator_pid_(parent_orchestrator()) {}
 
 void ServiceBase::status(wire::ServiceStatus::State state, uint64_t step, const std::string& message) {
   wire::ServiceStatus s;
@@ -53,10 +63,24 @@ void ServiceBase::status(wire::ServiceStatus::State state, uint64_t step, const 
 wire::CaseAssignment ServiceBase::await_assignment() {
   const auto timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(args_.assignment_timeout));
-  return assignments_.expect([&](const wire::CaseAssignment& a) { return a.service() == args_.service; },
-                             timeout,
-                             transport::wait_context(kOrchestratorService,
-                                                     "CaseAssignment for " + args_.service, args_.case_id));
+  return *await_message<wire::CaseAssignment>(
+      assignments_, args_.run_id, kOrchestratorService, args_.case_id, 0, "CaseAssignment for " + args_.service,
+      [&](const wire::CaseAssignment& a) { return a.service() == args_.service; }, timeout, orchestrator_watch());
+}
+
+void ServiceBase::throw_if_orchestrator_gone() {
+  if (orchestrator_pid_ != 0 && getppid() != orchestrator_pid_)
+    throw transport::PeerLostError("the orchestrator (pid " + std::to_string(orchestrator_pid_) +
+                                   ") is gone: this service was re-parented");
+  if (commands_.peer_gone())
+    throw transport::PeerLostError("the orchestrator is gone (its WindowCommand writer lost liveliness)");
+}
+
+std::function<bool()> ServiceBase::orchestrator_watch() {
+  return [this] {
+    throw_if_orchestrator_gone();
+    return false;
+  };
 }
 
 bool ServiceBase::stop_requested() {

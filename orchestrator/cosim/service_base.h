@@ -3,6 +3,9 @@
 // CaseAssignment, and the STOP command watch.
 #pragma once
 
+#include <sys/types.h>
+
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -20,6 +23,13 @@ class ServiceBase {
   wire::CaseAssignment await_assignment();
   // True once the orchestrator sent STOP for this case.
   bool stop_requested();
+  // Throws transport::PeerLostError once the orchestrator is gone: the process that started
+  // this service ended (it was re-parented: at once) or, for one started by hand, its
+  // WindowCommand writer lost liveliness. Every wait and the settling check it, so no service
+  // runs on as an orphan.
+  void throw_if_orchestrator_gone();
+  // The same as a wait's stop callback: it throws rather than asking the wait to stop.
+  std::function<bool()> orchestrator_watch();
 
   transport::Participant& participant() { return participant_; }
   const ServiceArgs& args() const { return args_; }
@@ -33,6 +43,7 @@ class ServiceBase {
   transport::Reader<wire::CaseAssignment> assignments_;
   transport::Reader<wire::WindowCommand> commands_;
   bool stop_ = false;
+  pid_t orchestrator_pid_ = 0;  // the parent that started this service (0: started by hand)
 };
 
 }  // namespace pdsim::cosim

@@ -14,12 +14,12 @@ namespace pdsim {
 DemSide::DemSide(ParticleSolver& solver, double interval)
     : solver_(solver), interval_(interval), current_(IntervalKinematics::frozen({})) {}
 
-std::vector<BodyWrench> DemSide::settle(const Scene& scene) {
+std::vector<BodyWrench> DemSide::settle(const Scene& scene, const std::function<void()>& between_chunks) {
   // The settling's last step gives the settled bed's wrench, leaving the particles exactly as
   // `pdsim-dem run` leaves them. Without settling, one step at rest measures it (the solver
   // reports wrenches only from advance); reset_clock in start() then discards clock and ledger.
   std::vector<BodyWrench> settled;
-  if (settle_packing(solver_, scene, &settled) > 0) return settled;
+  if (settle_packing(solver_, scene, &settled, between_chunks) > 0) return settled;
   return solver_.advance(solver_.dt(), AtRest()).end;
 }
 

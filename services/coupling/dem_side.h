@@ -3,6 +3,7 @@
 // calls exactly these functions; the in-process CoupledRun does too.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <sstream>
@@ -22,7 +23,8 @@ class DemSide {
 
   // Settles the packing at rest (scene's packing.settle) and returns the wrench per scene body
   // at the settling's last step: the load the structure starts in equilibrium with.
-  std::vector<BodyWrench> settle(const Scene& scene);
+  // `between_chunks` (settle_packing's): called every 0.01 s of settling; may throw to stop.
+  std::vector<BodyWrench> settle(const Scene& scene, const std::function<void()>& between_chunks = {});
   // Structure `prescribed`: the body motion is imposed, so the particle solver may follow the
   // scene's own PrescribedMotion exactly instead of the Hermite interpolation between exchanges
   // (its acceleration is off by ~(omega dt_c)^2 / 8, which the bed amplifies chaotically); the

@@ -31,7 +31,8 @@ double settling_time_limit(const Scene& scene) {
   return !wanted ? 0 : settle_time > 0 ? settle_time : kLongestAutomaticSettling;
 }
 
-double settle_packing(ParticleSolver& solver, const Scene& scene, std::vector<BodyWrench>* end_wrench) {
+double settle_packing(ParticleSolver& solver, const Scene& scene, std::vector<BodyWrench>* end_wrench,
+                      const std::function<void()>& between_chunks) {
   bool wanted = false;
   const double settle_time = longest_settle_time(scene, &wanted);
   if (!wanted) return 0;
@@ -44,6 +45,7 @@ double settle_packing(ParticleSolver& solver, const Scene& scene, std::vector<Bo
     IntervalResult r = solver.advance(span, rest);
     if (end_wrench != nullptr) *end_wrench = std::move(r.end);
     t += span;
+    if (between_chunks) between_chunks();
     const EnergyLedger l = solver.ledger(rest);
     // Without a given time: still means kinetic energy below 1e-6 of the potential in play.
     if (settle_time <= 0 && l.kinetic_translation() < 1e-6 * std::fabs(l.potential_gravity()) + 1e-15) break;

@@ -1,6 +1,7 @@
 // Settling of a fresh packing under gravity before the excitation starts.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "dem/core/solver.h"
@@ -12,8 +13,11 @@ namespace pdsim {
 // clock and the ledger under the scene's motion. Returns the settling time (0: none).
 // `end_wrench` (when settling ran): the wrench per body at the settling's last step, so that a
 // caller needing the settled load does not have to advance the settled bed once more.
+// `between_chunks` is called after every 0.01 s of settling (a service checks that its
+// orchestrator still runs); it may throw to stop the settling.
 double settle_packing(ParticleSolver& solver, const Scene& scene,
-                      std::vector<BodyWrench>* end_wrench = nullptr);
+                      std::vector<BodyWrench>* end_wrench = nullptr,
+                      const std::function<void()>& between_chunks = {});
 
 // The longest the settling may take: the longest settle_time asked for, 2 s when a set settles
 // without one (it may stop sooner), 0 when none settles. Counts the steps of a run before it.

@@ -85,13 +85,9 @@ class DemService {
     DemSide dem(*solver, plan.interval);
     if (scenario.structure().has_prescribed()) dem.follow_scene_motion(scenario.scene());  // as CoupledRun
     const uint32_t case_id = base_.args().case_id;
-    // A service whose orchestrator vanished (kill -9: its writers lose liveliness) stops at the
-    // next exchange instead of running on as an orphan.
-    const auto orchestrator_gone = [this] {
-      if (base_.commands().peer_gone())
-        throw transport::PeerLostError("the orchestrator is gone (its WindowCommand writer lost liveliness)");
-      return false;
-    };
+    // A service whose orchestrator vanished (kill -9) stops at the next exchange, or the next
+    // chunk of its settling, instead of running on as an orphan.
+    const std::function<bool()> orchestrator_gone = base_.orchestrator_watch();
     double energy = 0;  // the particles' energy at the current step (Wrench initial_total)
     WrenchSample first;  // Wrench(s) of the starting step s: the settled preload, or restored
     if (!base_.args().restore.empty()) {
@@ -108,7 +104,7 @@ class DemService {
     } else {
       base_.status(wire::ServiceStatus::RUNNING, 0, "settling the packing");
       settling_ = true;
-      first.mean = dem.settle(scenario.scene());
+      first.mean = dem.settle(scenario.scene(), [this] { base_.throw_if_orchestrator_gone(); });
       settling_ = false;
       first.end = first.mean;
     }
@@ -154,7 +150,8 @@ class DemService {
       if (k == window_start) {
         std::optional<wire::WindowCommand> command =
             early_command_ ? std::move(early_command_)
-                           : await_step(base_.commands(), p.run_id(), kOrchestratorService, case_id, k, kStartupTimeout);
+                           : await_step(base_.commands(), p.run_id(), kOrchestratorService, case_id, k, kStartupTimeout,
+                                        orchestrator_gone);
         early_command_.reset();
         if (command->action() == wire::WindowCommand::STOP) return done(k);
         window_start = k + (command->exchanges() > 0 ? command->exchanges() : plan.exchanges_per_window);

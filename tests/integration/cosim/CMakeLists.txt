@@ -26,6 +26,7 @@ pdsim_cosim_test(cosim_refused_before_launch refused_before_launch.sh 60)
 pdsim_cosim_test(cosim_monitor_attach monitor_attach.sh 120)
 
 pdsim_cosim_test(cosim_kill_adapter kill_dem.sh 90 adapter-sdof)  # same script, the other victim
+pdsim_cosim_test(cosim_kill_orchestrator_settling kill_orchestrator_settling.sh 90)
 pdsim_cosim_test(cosim_guard_stop guard_stop.sh 60)
 # The prescribed structure over DDS against the standalone particle solver (pdsim-dem).
 pdsim_cosim_test(cosim_prescribed_equals_standalone prescribed_equals_standalone.sh 60 $<TARGET_FILE:pdsim-dem>)
