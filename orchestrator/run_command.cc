@@ -15,7 +15,6 @@
 #include <fstream>
 #include <mutex>
 #include <sstream>
-#include <random>
 #include <set>
 #include <thread>
 
@@ -38,6 +37,7 @@
 #include "cosim/topics.h"
 #include "dem/scene/scene_io.h"
 #include "report/run_report.h"
+#include "run_id.h"
 
 namespace pdsim::orchestrator {
 namespace {
@@ -45,15 +45,6 @@ namespace {
 namespace fs = std::filesystem;
 
 void on_signal(int signal) { note_interrupt(signal); }
-
-std::string make_run_id(const std::string& scenario_name) {
-  std::string id;
-  for (char c : scenario_name) id += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
-  std::random_device random;
-  char suffix[32];
-  std::snprintf(suffix, sizeof suffix, "-%d-%08x", static_cast<int>(getpid()), random());
-  return id + suffix;
-}
 
 // The scenario file's bytes (FNV-1a 64): --resume refuses a scenario edited since the run began.
 std::string file_checksum(const std::string& path) {

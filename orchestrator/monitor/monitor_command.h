@@ -13,7 +13,9 @@ struct MonitorOptions {
   std::string dds_config;
 };
 
-// 0: the run(s) ended DONE; 1: one ended FAILED; 124: the timeout came first; 2: bad setup.
+// 0: the run(s) ended DONE; 1: one ended FAILED, is gone (every process of it lost liveliness
+// without reporting an end) or, with --run, was not found (nothing heard in 5 s and its
+// orchestrator does not run here); 124: the timeout came first; 2: bad setup.
 int run_monitor(const MonitorOptions& options);
 
 }  // namespace pdsim::monitor

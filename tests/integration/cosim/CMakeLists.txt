@@ -24,6 +24,7 @@ pdsim_cosim_test(cosim_bad_scenario bad_scenario.sh 30)
 # What the services would refuse at start-up, refused before launch; --out "", a directory.
 pdsim_cosim_test(cosim_refused_before_launch refused_before_launch.sh 60)
 pdsim_cosim_test(cosim_monitor_attach monitor_attach.sh 120)
+pdsim_cosim_test(cosim_monitor_gone monitor_gone.sh 120)
 
 pdsim_cosim_test(cosim_kill_adapter kill_dem.sh 90 adapter-sdof)  # same script, the other victim
 pdsim_cosim_test(cosim_kill_orchestrator_settling kill_orchestrator_settling.sh 90)
