@@ -13,7 +13,9 @@ namespace pdsim::orchestrator {
 
 std::string make_run_id(const std::string& scenario_name) {
   std::string id;
-  for (char c : scenario_name) id += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  for (char c : scenario_name)
+    id +=
+        (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
   std::random_device random;
   char suffix[32];
   std::snprintf(suffix, sizeof suffix, "-%d-%08x", static_cast<int>(getpid()), random());

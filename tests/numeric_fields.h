@@ -5,10 +5,15 @@
 
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/message.h>
+#include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
+
+#include "dem/scene/scene_validate.h"
 
 namespace pdsim::test {
 
@@ -19,9 +24,10 @@ struct NumericField {
 
 // The double fields of `m` (a root) and of its sub-messages: every singular one (an unset
 // sub-message is entered too, so its defaults are covered) and every element of a repeated one.
-inline void collect_numeric_fields(const google::protobuf::Message& m, const std::string& prefix,
-                                   const std::function<google::protobuf::Message*(google::protobuf::Message*)>& reach,
-                                   int depth, std::vector<NumericField>* out) {
+inline void collect_numeric_fields(
+    const google::protobuf::Message& m, const std::string& prefix,
+    const std::function<google::protobuf::Message*(google::protobuf::Message*)>& reach, int depth,
+    std::vector<NumericField>* out) {
   using google::protobuf::FieldDescriptor;
   const google::protobuf::Descriptor* d = m.GetDescriptor();
   const google::protobuf::Reflection* r = m.GetReflection();
@@ -37,7 +43,8 @@ inline void collect_numeric_fields(const google::protobuf::Message& m, const std
         continue;
       }
       for (int k = 0; k < r->FieldSize(m, f); ++k)
-        out->push_back({path + "[" + std::to_string(k) + "]", [reach, f, k](google::protobuf::Message* root, double v) {
+        out->push_back({path + "[" + std::to_string(k) + "]",
+                        [reach, f, k](google::protobuf::Message* root, double v) {
                           google::protobuf::Message* at = reach(root);
                           at->GetReflection()->SetRepeatedDouble(at, f, k, v);
                         }});
@@ -57,23 +64,52 @@ inline void collect_numeric_fields(const google::protobuf::Message& m, const std
         google::protobuf::Message* at = reach(root);
         return at->GetReflection()->MutableRepeatedMessage(at, f, k);
       };
-      collect_numeric_fields(r->GetRepeatedMessage(m, f, k), path + "[" + std::to_string(k) + "].", sub,
-                             depth + 1, out);
+      collect_numeric_fields(r->GetRepeatedMessage(m, f, k), path + "[" + std::to_string(k) + "].",
+                             sub, depth + 1, out);
     }
   }
 }
 
 inline std::vector<NumericField> numeric_fields(const google::protobuf::Message& root) {
   std::vector<NumericField> out;
-  collect_numeric_fields(root, "", [](google::protobuf::Message* m) { return m; }, 0, &out);
+  collect_numeric_fields(
+      root, "", [](google::protobuf::Message* m) { return m; }, 0, &out);
   return out;
 }
 
 // The problem names the field: the path itself, or the vector (or sub-message) it is part of.
 inline bool names_field(const std::string& problem_field, const std::string& path) {
-  return problem_field == path ||
-         (path.size() > problem_field.size() && path.compare(0, problem_field.size(), problem_field) == 0 &&
-          path[problem_field.size()] == '.');
+  return problem_field == path || (path.size() > problem_field.size() &&
+                                   path.compare(0, problem_field.size(), problem_field) == 0 &&
+                                   path[problem_field.size()] == '.');
+}
+
+// Sets each numeric field of `base` (but those `skip` names) in turn to nan, +-inf and +-1e300
+// and expects a problem of `validate` that names it. Returns how many settings were checked.
+template <class Message>
+int expect_hostile_values_refused(
+    const Message& base, const std::function<std::vector<SceneProblem>(const Message&)>& validate,
+    const std::function<bool(const std::string& path)>& skip = {}) {
+  const double hostile[] = {std::nan(""), std::numeric_limits<double>::infinity(),
+                            -std::numeric_limits<double>::infinity(), 1e300, -1e300};
+  int checked = 0;
+  for (const NumericField& f : numeric_fields(base)) {
+    if (skip && skip(f.path)) continue;
+    for (const double v : hostile) {
+      Message m = base;
+      f.set(&m, v);
+      const std::vector<SceneProblem> problems = validate(m);
+      bool named = false;
+      std::string lines;
+      for (const SceneProblem& p : problems) {
+        named |= names_field(p.field, f.path);
+        lines += format_problem(p) + "\n";
+      }
+      EXPECT_TRUE(named) << f.path << " = " << v << " is not refused by name:\n" << lines;
+      ++checked;
+    }
+  }
+  return checked;
 }
 
 }  // namespace pdsim::test

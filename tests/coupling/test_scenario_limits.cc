@@ -46,16 +46,21 @@ std::vector<Scenario> base_scenarios() {
         "force { amplitude: 1 frequency: 20 phase: 0.1 } }",
         "sdof { body: \"mass\" mass: 2 stiffness: 3e4 damping_ratio: 0.01 base { acceleration: 5 "
         "frequency: 20 phase: 0.1 } output: ACCELERATION }",
-        "modal { body: \"mass\" cantilever { length: 0.5 bending_stiffness: 12 mass_per_length: 0.5 "
+        "modal { body: \"mass\" cantilever { length: 0.5 bending_stiffness: 12 mass_per_length: "
+        "0.5 "
         "damping_ratio: 0.01 mode_damping_ratio: [0.01, 0.02, 0.03] attachment: [0.5] drive: 0.5 "
-        "measurement: 0.5 axis { x: 1 } deflection { z: 1 } } force { amplitude: 1 frequency: 10 } }",
+        "measurement: 0.5 axis { x: 1 } deflection { z: 1 } } force { amplitude: 1 frequency: 10 } "
+        "}",
         "modal { body: \"mass\" modes { mode { frequency: 12 damping_ratio: 0.01 modal_mass: 1 "
         "attachment { translation { z: 1 } rotation { y: 0.1 } } drive: 1 measurement: 1 } } "
         "force { amplitude: 1 frequency: 10 } }"})
-    out.push_back(parse_scenario_text(test::seated_ball_scenario(0.005, structure, kControl), "test"));
+    out.push_back(
+        parse_scenario_text(test::seated_ball_scenario(0.005, structure, kControl), "test"));
   // MBDyn: the shipped SDOF model's input, read from the source tree.
-  Scenario mbdyn = parse_scenario_text(text_of(PDSIM_SOURCE_DIR "/scenarios/mbdyn/sdof-damper.pbtxt"), "mbdyn");
-  mbdyn.mutable_structure()->mutable_mbdyn()->set_input_file(PDSIM_SOURCE_DIR "/scenarios/mbdyn/sdof.mbd");
+  Scenario mbdyn =
+      parse_scenario_text(text_of(PDSIM_SOURCE_DIR "/scenarios/mbdyn/sdof-damper.pbtxt"), "mbdyn");
+  mbdyn.mutable_structure()->mutable_mbdyn()->set_input_file(PDSIM_SOURCE_DIR
+                                                             "/scenarios/mbdyn/sdof.mbd");
   mbdyn.mutable_structure()->mutable_mbdyn()->mutable_damper(0)->mutable_offset()->set_z(0.001);
   mbdyn.mutable_structure()->mutable_mbdyn()->mutable_measurement()->mutable_offset()->set_z(0.001);
   mbdyn.mutable_structure()->mutable_mbdyn()->mutable_measurement()->set_stiffness(1e3);
@@ -70,25 +75,11 @@ TEST(ScenarioLimits, TheBaseScenariosValidate) {
 
 // The scene's own fields are swept by test_scene_limits; here everything outside it.
 TEST(ScenarioLimits, EveryNumericFieldRefusesNonFiniteAndHugeValues) {
-  const double hostile[] = {std::nan(""), std::numeric_limits<double>::infinity(),
-                            -std::numeric_limits<double>::infinity(), 1e300, -1e300};
   int checked = 0;
-  for (const Scenario& base : base_scenarios()) {
-    for (const test::NumericField& f : test::numeric_fields(base)) {
-      if (f.path.rfind("scene.", 0) == 0) continue;
-      // Result records in the schema, not inputs (ScenarioSummary is not part of a Scenario).
-      for (const double v : hostile) {
-        Scenario s = base;
-        f.set(&s, v);
-        const std::vector<SceneProblem> problems = validate_scenario(s);
-        bool named = false;
-        for (const SceneProblem& p : problems) named |= test::names_field(p.field, f.path);
-        EXPECT_TRUE(named) << base.name() << ": " << f.path << " = " << v << " is not refused by name:\n"
-                           << problem_lines("s", problems);
-        ++checked;
-      }
-    }
-  }
+  for (const Scenario& base : base_scenarios())
+    checked += test::expect_hostile_values_refused<Scenario>(
+        base, validate_scenario,
+        [](const std::string& path) { return path.rfind("scene.", 0) == 0; });
   EXPECT_GT(checked, 300);
 }
 
@@ -106,7 +97,8 @@ std::string plan_error(const Scenario& s, double dt) {
 
 Scenario sdof_scenario(const std::string& control) {
   return test::scenario_from_text(test::seated_ball_scenario(
-      0.005, "sdof { body: \"mass\" mass: 2 natural_frequency: 20 force { amplitude: 1 frequency: 20 } }",
+      0.005,
+      "sdof { body: \"mass\" mass: 2 natural_frequency: 20 force { amplitude: 1 frequency: 20 } }",
       "coupling { dem_steps_per_exchange: 10 }\n" + control));
 }
 

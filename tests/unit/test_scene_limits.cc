@@ -72,22 +72,9 @@ TEST(SceneLimits, TheBaseScenesValidate) {
 // Every double of both scenes (a Vec3's components too, and the other shapes of the cavity
 // oneof, entered in turn): nan, +-inf and +-1e300 each give a problem that names the field.
 TEST(SceneLimits, EveryNumericFieldRefusesNonFiniteAndHugeValues) {
-  const double hostile[] = {std::nan(""), std::numeric_limits<double>::infinity(),
-                            -std::numeric_limits<double>::infinity(), 1e300, -1e300};
   int checked = 0;
-  for (const Scene& base : {minimal(), every_kind()}) {
-    for (const test::NumericField& f : test::numeric_fields(base)) {
-      for (const double v : hostile) {
-        Scene s = base;
-        f.set(&s, v);
-        const std::vector<SceneProblem> problems = validate_scene(s);
-        bool named = false;
-        for (const SceneProblem& p : problems) named |= test::names_field(p.field, f.path);
-        EXPECT_TRUE(named) << f.path << " = " << v << " is not refused by name:\n" << all_lines(problems);
-        ++checked;
-      }
-    }
-  }
+  for (const Scene& base : {minimal(), every_kind()})
+    checked += test::expect_hostile_values_refused<Scene>(base, validate_scene);
   EXPECT_GT(checked, 500);  // the sweep reached the fields (about 120 per scene)
 }
 
@@ -221,11 +208,14 @@ TEST(SceneSetupLimits, ParticlesBeyondTheMemoryAreRefusedBeforeAllocating) {
   s.mutable_particles(0)->set_count(4000000000u);
   ASSERT_TRUE(validate_scene(s).empty()) << all_lines(validate_scene(s));
   const std::string error = setup_error(s);
-  EXPECT_EQ(error.rfind("field `particles[0]`: the scene's 4e9 particles (4e9 in this set) need 4100 GB "
-                        "(about 1 KB a particle), more than this machine's ", 0),
-            0u)
+  EXPECT_EQ(
+      error.rfind("field `particles[0]`: the scene's 4e9 particles (4e9 in this set) need 4100 GB "
+                  "(about 1 KB a particle), more than this machine's ",
+                  0),
+      0u)
       << error;
-  EXPECT_NE(error.find(" GB; use fewer particles (a smaller count or fill_fraction, or larger particles)"),
+  EXPECT_NE(error.find(
+                " GB; use fewer particles (a smaller count or fill_fraction, or larger particles)"),
             std::string::npos)
       << error;
 }
