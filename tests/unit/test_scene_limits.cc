@@ -152,6 +152,14 @@ TEST_F(HostileScene, FractionOfContactOf1e308th) {
             "fraction_of_contact: 0.02");
 }
 
+// A mass of 1e308 made the contact duration, and so the step, infinite: zero steps, "done".
+TEST_F(HostileScene, DensityOf1e308) {
+  scene.mutable_material(0)->set_density(1e308);
+  EXPECT_EQ(only_problem(),
+            "field `material[0].density` = 1e308: density must be in [1, 100000]; give the density "
+            "in kg/m^3, e.g. density: 7800");
+}
+
 // Values with a lower bound above zero refuse the tiny ones too.
 TEST_F(HostileScene, TinyValuesAreRefused) {
   scene.mutable_material(0)->set_density(1e-300);
