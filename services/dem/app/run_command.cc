@@ -14,7 +14,9 @@
 #include "dem/core/motion.h"
 #include "dem/core/settling.h"
 #include "dem/core/solver.h"
+#include "dem/core/time_step.h"
 #include "dem/scene/scene_io.h"
+#include "dem/scene/value_range.h"
 #include "files/atomic_file.h"
 #include "files/run_directory.h"
 
@@ -75,6 +77,28 @@ void fill_summary(RunSummary* sum, const ParticleSolver& solver, const EnergyLed
   for (const std::string& note : solver.setup().table.calibration_notes()) sum->add_calibration(note);
 }
 
+// Snapshots beyond this many are a vtk_interval far below the step, not a movie.
+constexpr double kMaxSnapshots = 1e5;
+
+// Before anything is written: a run of no step, of an absurd number of steps, or that would
+// write a snapshot file every few steps, is refused with its numbers.
+void check_run_length(const Scene& scene, const ParticleSolver& solver, bool restarted) {
+  const double dt = solver.dt(), motion = scene.duration() - solver.time();
+  const double settling = restarted ? 0 : settling_time_limit(scene);
+  const double steps = std::round(settling / dt) + std::round(motion / dt);
+  const std::string made_of =
+      restarted ? "from the checkpoint's t = " + number_text(solver.time()) + " s to the duration"
+      : settling > 0 ? number_text(settling) + " s of settling and " + number_text(motion) + " s of motion"
+                     : number_text(motion) + " s of motion";
+  check_step_count(steps, dt, scene, "duration", number_text(scene.duration()), made_of);
+  const double every = scene.outputs().vtk_interval();
+  if (every > 0 && motion / std::max(every, dt) > kMaxSnapshots)
+    throw SceneError("field `outputs.vtk_interval` = " + number_text(every) + ": the run would write " +
+                     rounded_text(motion / std::max(every, dt), 3) + " VTK snapshots, more than " +
+                     number_text(kMaxSnapshots) + "; give a longer interval (at least " +
+                     rounded_text(motion / kMaxSnapshots, 3) + " s), or 0 for none");
+}
+
 // What `pdsim-dem run` writes into --out: a directory holding any of these holds another run.
 const std::vector<std::string> kResults = {"summary.json", "checkpoint.bin", "wrench.csv", "energy.csv",
                                            "particles.csv", "cavity.vtk", "vtk", "guard-dump.csv",
@@ -99,9 +123,6 @@ void write_checkpoint_file(const std::string& path, const ParticleSolver& solver
 }
 
 int run_loaded(const RunOptions& opt, const Scene& scene) {
-  // One run at a time in --out, and none over another run's results unless --force.
-  const RunDirectoryLock lock(opt.out_dir);
-  refuse_previous_results(opt.out_dir, kResults, opt.force, "give another --out, or --force to replace them");
   SolverOptions options;
   options.backend = parse_backend(opt.backend);
   std::unique_ptr<ParticleSolver> solver = ParticleSolver::create(scene, options);
@@ -114,25 +135,18 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
   if (!opt.restart.empty()) {
     restart_from(*solver, opt.restart);
     spdlog::info("restarted from {} at t = {:.6g} s", opt.restart, solver->time());
-  } else {
-    const double settled = settle_packing(*solver, scene);
-    if (settled > 0) spdlog::info("settled for {:.4g} s before the motion starts", settled);
   }
-  write_cavities_vtk(dir + "cavity.vtk", solver->setup());
-  CsvWriter wrench(dir + "wrench.csv", wrench_header(scene.body_size()));
-  CsvWriter energy(dir + "energy.csv", energy_header());
-  CsvWriter probes(dir + "particles.csv", probe_header());
+  check_run_length(scene, *solver, !opt.restart.empty());
+  // One run at a time in --out, and none over another run's results unless --force.
+  const RunDirectoryLock lock(opt.out_dir);
+  refuse_previous_results(opt.out_dir, kResults, opt.force, "give another --out, or --force to replace them");
   RunSummary summary;
   summary.set_scene(opt.scene_path);
-  const double interval = output_interval(scene, solver->dt());
-  const double vtk_every = scene.outputs().vtk_interval();
-  const double ckp_every = scene.outputs().checkpoint_interval();
-  double next_vtk = solver->time(), next_ckp = solver->time() + ckp_every;
-  int vtk_index = 0;
   BodyWrench total;
-  const double t_start = solver->time();
+  const double t_start = solver->time();  // settling ends with the clock back there
   Progress progress{!opt.quiet && isatty(STDERR_FILENO) != 0};
-  const auto t0 = Clock::now();
+  auto t0 = Clock::now();
+  bool settling = false;  // a guard then stops the run as one during the motion does
   // The summary of a run that stopped early: what it did up to the stop, and why.
   const auto stopped = [&](const std::string& why) {
     const double span = std::max(solver->time() - t_start, 1e-300);
@@ -142,6 +156,22 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
     summary.set_stopped_because(why);
   };
   try {
+    if (opt.restart.empty()) {
+      settling = true;
+      const double settled = settle_packing(*solver, scene);
+      settling = false;
+      if (settled > 0) spdlog::info("settled for {:.4g} s before the motion starts", settled);
+      t0 = Clock::now();
+    }
+    write_cavities_vtk(dir + "cavity.vtk", solver->setup());
+    CsvWriter wrench(dir + "wrench.csv", wrench_header(scene.body_size()));
+    CsvWriter energy(dir + "energy.csv", energy_header());
+    CsvWriter probes(dir + "particles.csv", probe_header());
+    const double interval = output_interval(scene, solver->dt());
+    const double vtk_every = scene.outputs().vtk_interval();
+    const double ckp_every = scene.outputs().checkpoint_interval();
+    double next_vtk = solver->time(), next_ckp = solver->time() + ckp_every;
+    int vtk_index = 0;
     while (solver->time() < scene.duration() - 0.5 * solver->dt()) {
       if (vtk_every > 0 && solver->time() >= next_vtk - 0.5 * solver->dt()) {
         char name[64];
@@ -165,12 +195,14 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
     }
   } catch (const GuardError& e) {
     if (progress.enabled) std::fputc('\n', stderr);
-    spdlog::error("{}", e.what());
     const std::string dump = dir + "guard-dump.csv";
     GuardEvent* ev = summary.add_guard_events();
     *ev = e.event();
     ev->set_dump(dump);
-    stopped(e.what());
+    const std::string why = (settling ? "while settling the packing, before the motion: " : "") + ev->message();
+    ev->set_message(why);
+    spdlog::error("{}", why);
+    stopped(why);
     try {
       write_state_dump(dump, solver->snapshot());
       write_summary(dir + "summary.json", summary);

@@ -8,6 +8,7 @@
 
 #include "dem/core/format.h"
 #include "dem/scene/scene_io.h"
+#include "dem/scene/value_range.h"
 
 namespace pdsim {
 
@@ -118,6 +119,20 @@ TimeStepChoice choose_time_step(const Scene& scene, const ContactTable& table,
                   kDefaultFractionOfContact));
   }
   return c;
+}
+
+void check_step_count(double steps, double dt, const Scene& scene, const std::string& field,
+                      const std::string& value, const std::string& made_of) {
+  const uint64_t given = scene.time_step().max_steps();
+  const double limit = given > 0 ? static_cast<double>(given) : kDefaultMaxSteps;
+  const std::string head = "field `" + field + "` = " + value + ": the run would take ";
+  const std::string step = " of dt = " + rounded_text(dt, 4) + " s (" + made_of + ")";
+  if (steps < 1) throw SceneError(head + "no step" + step + "; make it at least one step long");
+  if (steps <= limit) return;
+  throw SceneError(head + rounded_text(steps, 3) + " steps" + step + ", more than the limit of " +
+                   rounded_text(limit, 3) +
+                   " steps; shorten the run, or raise time_step.max_steps (0: 1e9) if it is meant "
+                   "to be that long");
 }
 
 }  // namespace pdsim

@@ -20,12 +20,17 @@ pdsim_cosim_test(cosim_dds_equals_in_process dds_equals_in_process.sh 120)
 pdsim_cosim_test(cosim_kill_dem kill_dem.sh 90)
 pdsim_cosim_test(cosim_sigstop_timeout sigstop_timeout.sh 90)
 pdsim_cosim_test(cosim_stalled_peer stalled_peer.sh 120)
+pdsim_cosim_test(cosim_sigstop_group sigstop_group.sh 150)
 pdsim_cosim_test(cosim_two_runs two_runs.sh 120)
 pdsim_cosim_test(cosim_parallel_equals_in_process parallel_equals_in_process.sh 120)
 pdsim_cosim_test(cosim_bad_scenario bad_scenario.sh 30)
+# What the services would refuse at start-up, refused before launch; --out "", a directory.
+pdsim_cosim_test(cosim_refused_before_launch refused_before_launch.sh 60)
 pdsim_cosim_test(cosim_monitor_attach monitor_attach.sh 120)
+pdsim_cosim_test(cosim_monitor_gone monitor_gone.sh 120)
 
 pdsim_cosim_test(cosim_kill_adapter kill_dem.sh 90 adapter-sdof)  # same script, the other victim
+pdsim_cosim_test(cosim_kill_orchestrator_settling kill_orchestrator_settling.sh 90)
 pdsim_cosim_test(cosim_guard_stop guard_stop.sh 60)
 # The prescribed structure over DDS against the standalone particle solver (pdsim-dem).
 pdsim_cosim_test(cosim_prescribed_equals_standalone prescribed_equals_standalone.sh 60 $<TARGET_FILE:pdsim-dem>)
