@@ -88,10 +88,12 @@ TEST(DemResultsDir, CorruptRestartCheckpointIsRefusedNamingTheFile) {
   ASSERT_EQ(run({"run", scene, "--out", dir, "--quiet"}).code, 0);
   const std::string good = read(dir + "/checkpoint.bin");
   ASSERT_GT(good.size(), 1000u);
+  // The restarts go on past the checkpoint's time (one at the duration would take no step).
+  const std::string longer = write_scene("restart-longer", 0.03);
   const auto restart_with = [&](const std::string& bytes, const std::string& name) {
     const std::string file = fresh_dir(name + ".bin");
     std::ofstream(file, std::ios::binary) << bytes;
-    return run({"run", scene, "--out", fresh_dir(name), "--quiet", "--restart", file});
+    return run({"run", longer, "--out", fresh_dir(name), "--quiet", "--restart", file});
   };
   std::string flipped = good;
   flipped[good.size() / 2] ^= 0x10;  // one bit in the particle state
@@ -107,7 +109,7 @@ TEST(DemResultsDir, CorruptRestartCheckpointIsRefusedNamingTheFile) {
   EXPECT_NE(r.output.find("bytes follow the end of the checkpoint"), std::string::npos) << r.output;
   r = restart_with(good, "good");
   EXPECT_EQ(r.code, 0) << r.output;
-  r = run({"run", scene, "--out", fresh_dir("missing"), "--quiet", "--restart", dir});
+  r = run({"run", longer, "--out", fresh_dir("missing"), "--quiet", "--restart", dir});
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--restart " + dir + ": not a checkpoint file"), std::string::npos) << r.output;
 }
