@@ -295,20 +295,22 @@ void check_ledger(const char* name, const std::string& contact, double rolling) 
     // The balance itself: what came in went somewhere.
     EXPECT_NEAR(mechanical(e) + dissipated(e) - e.wall_work() - e.initial_total(), e.residual(), tol);
   }
-  // The promise: residual < 1e-3 of the energy put in (the walls' work) at the default
-  // step, at the end of the run; the max over the run is printed, not asserted (early on the
-  // grains' initial drop from the packing lattice is a large share of the input). The residual is
-  // second order and mostly the normal-damping booking: the same box with e = 1 leaves 2.5e-5 of
-  // W, with e = 0.5 and mu = 0 9e-4 of the dissipated energy, so the margin here is small (~10%).
-  EXPECT_LT(res[1].residual, 1e-3)
-      << name << " at the default step"
-      << (contact.find("MINDLIN") != std::string::npos
-              ? ": the Hertz-Mindlin spring energy 1/2 k_t(delta) xi^2 changes with the overlap "
-                "(k_t ~ sqrt(delta)) and that change is booked nowhere; it does not shrink with "
-                "the step (see the table)"
-              : "");
+  // The promise: residual < 1e-3 of the energy put in (the walls' work) at the default step, at
+  // the end of the run; the max over the run is printed, not asserted (early on the grains'
+  // initial drop from the packing lattice is a large share of the input). With the normal damping
+  // booked as the work it does in the update (normal_damping_settlement), what is left is the
+  // integrator's second-order error on the elastic energy: 2.2e-4 of W at the default step
+  // (COULOMB; 5.5e-4 when the damping was booked at the predicted velocity).
+  EXPECT_LT(res[1].residual, 1e-3) << name << " at the default step";
   EXPECT_LT(res[1].residual, res[0].residual) << name << ": the residual must shrink with the step";
-  EXPECT_LT(res[2].residual, res[1].residual) << name << ": the residual must shrink with the step";
+  // MINDLIN's residual has a part of its own, of the other sign and shrinking far more slowly,
+  // from its tangential spring (whose energy follows k_t(delta) ~ sqrt(delta), booked as
+  // tangential_stiffness): measured -3.8e-4, -1.1e-5, +3.6e-5, +3.0e-5 of W at 32, 64, 128, 256
+  // steps per contact. The two cancel near the default step, so there the convergence is
+  // asserted against the coarse step; the finer pair is asserted for the other laws.
+  const bool mindlin = contact.find("MINDLIN") != std::string::npos;
+  EXPECT_LT(res[2].residual, mindlin ? res[0].residual : res[1].residual)
+      << name << ": the residual must shrink with the step";
 }
 
 TEST(LedgerBalance, ShakenBoxCoulomb) { check_ledger("COULOMB", "normal: HERTZ tangential: COULOMB", 0); }

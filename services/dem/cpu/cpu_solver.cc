@@ -61,8 +61,7 @@ CpuSolver<T>::CpuSolver(std::shared_ptr<const SceneSetup> setup, uint64_t resort
   p_.wdot.assign(n, V3<T>{});
   p_.v_pred.assign(n, V3<T>{});
   p_.w_pred.assign(n, V3<T>{});
-  force_.assign(n, V3<T>{});
-  torque_.assign(n, V3<T>{});
+  own_.assign(n, GrainSums{});
   if (s.needs_history) {
     p_.partner.assign(n * kMaxContacts, 0);
     p_.spring.assign(n * kMaxContacts, V3<T>{});
@@ -120,7 +119,7 @@ V3<T>* CpuSolver<T>::history_slot(size_t i, int partner, BlockHit* hit) {
 }
 
 template <class T>
-void CpuSolver<T>::wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, BlockHit* hit) {
+void CpuSolver<T>::wall_contacts(size_t i, T dt, GrainSums* sums, double* acc, BlockHit* hit) {
   const int c = p_.cavity[i];
   const V3<T> xi = p_.x[i];
   const T ri = p_.radius[i];
@@ -144,10 +143,11 @@ void CpuSolver<T>::wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* ac
     const ContactResult<T> r = evaluate_contact(config_, law, g, m, slot, dt);
     fw += r.force;
     tw += r.torque;
+    sums->damping += r.damping_force;
     book_contact(r, slot, 1.0, acc);
   }
-  *f += fw;
-  *tq += tw;
+  sums->force += fw;
+  sums->torque += tw;
   // The walls get the opposite force and the opposite angular impulse about the body origin.
   double* body = acc + kBodyBase + 6 * cavity_body_[c];
   const V3<T> moment = cross(xi, fw) + tw;
@@ -156,7 +156,7 @@ void CpuSolver<T>::wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* ac
 }
 
 template <class T>
-void CpuSolver<T>::particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, BlockHit* hit) {
+void CpuSolver<T>::particle_contacts(size_t i, T dt, GrainSums* sums, double* acc, BlockHit* hit) {
   const V3<T> xi = p_.x[i];
   const T ri = p_.radius[i];
   const T overlap_limit = T(setup_->guards.max_overlap_fraction);
@@ -183,10 +183,12 @@ void CpuSolver<T>::particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double
     const PairLaw<T>& law = laws_[p_.material[i] * n_materials_ + p_.material[j]];
     V3<T>* slot = history_slot(i, p_.id[j], hit);
     const ContactResult<T> r = evaluate_contact(config_, law, g, m, slot, dt);
-    *f += r.force;
-    *tq += r.torque;
+    sums->force += r.force;
+    sums->torque += r.torque;
+    sums->damping += r.damping_force;
     pair_force_[k] = r.force;
     pair_torque_[k] = r.torque_j;
+    pair_damping_[k] = r.damping_force;
     pair_touching_[k] = 1;
     book_contact(r, slot, 1.0, acc);
   }
@@ -221,28 +223,33 @@ void CpuSolver<T>::book_released_springs(size_t i, double* acc) {
 template <class T>
 void CpuSolver<T>::particle_forces(size_t i, T dt, double* acc, BlockHit* hit) {
   if (!new_contacts_.empty()) new_contacts_[i] = 0;
-  V3<T> f{}, tq{};
-  wall_contacts(i, dt, &f, &tq, acc, hit);
-  particle_contacts(i, dt, &f, &tq, acc, hit);
+  GrainSums sums{};
+  wall_contacts(i, dt, &sums, acc, hit);
+  particle_contacts(i, dt, &sums, acc, hit);
   if (!new_contacts_.empty()) book_released_springs(i, acc);
-  force_[i] = f;
-  torque_[i] = tq;
+  own_[i] = sums;
 }
 
-// Second pass: the reactions of the pairs i does not own, then i's accelerations.
+// Second pass: the reactions of the pairs i does not own, then i's accelerations. Returns the
+// rest of i's normal damping loss (normal_damping_settlement), now that its acceleration is known.
 template <class T>
-void CpuSolver<T>::gather_reactions(size_t i) {
-  V3<T> f = force_[i], tq = torque_[i];
+T CpuSolver<T>::gather_reactions(size_t i, T dt) {
+  V3<T> f = own_[i].force, tq = own_[i].torque, damping = own_[i].damping;
   for (const int* k = neighbors_.reverse_begin(i); k != neighbors_.reverse_end(i); ++k) {
     const size_t pair = static_cast<size_t>(*k);
     if (!pair_touching_[pair]) continue;  // one byte read, not a zero reaction of 24 or 48
     f -= pair_force_[pair];
     tq += pair_torque_[pair];
+    damping -= pair_damping_[pair];
   }
   const FrameAcceleration<T>& fr = frame_[cavity_body_[p_.cavity[i]]];
-  p_.a[i] = f * p_.inv_mass[i] + frame_acceleration(fr, p_.x[i], p_.v_pred[i]);
+  const V3<T> a = f * p_.inv_mass[i] + frame_acceleration(fr, p_.x[i], p_.v_pred[i]);
+  // p_.v is v(t + dt/2) until the closing half-kick.
+  const T settlement = normal_damping_settlement(damping, a, p_.v[i], p_.v_pred[i], dt);
+  p_.a[i] = a;
   if (setup_->needs_rotation)
     p_.wdot[i] = tq * p_.inv_inertia[i] + frame_spin_acceleration(fr, p_.w_pred[i]);
+  return settlement;
 }
 
 template <class T>
@@ -257,7 +264,9 @@ typename CpuSolver<T>::StepTotals CpuSolver<T>::compute_forces(T dt) {
       particle_forces(i, dt, &block_acc_[b * stride], &block_hit_[b]);
   }
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (size_t i = 0; i < n; ++i) gather_reactions(i);
+  for (size_t b = 0; b < blocks; ++b)
+    for (size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i)
+      block_acc_[b * stride] += static_cast<double>(gather_reactions(i, dt));
   for (size_t b = 0; b < blocks; ++b) {
     const BlockHit& h = block_hit_[b];
     if (h.kind != 0) trip(static_cast<GuardKind>(h.kind), static_cast<size_t>(h.particle), h.value, h.partner);
@@ -395,6 +404,7 @@ void CpuSolver<T>::build_neighbors(const std::vector<V3<T>>& x) {
   neighbors_.build(x, p_.radius, p_.cavity, p_.id, &grid_);
   pair_force_.resize(neighbors_.pair_count());
   pair_torque_.resize(neighbors_.pair_count());
+  pair_damping_.resize(neighbors_.pair_count());
   pair_touching_.resize(neighbors_.pair_count());
   find_near_walls(x);
 }

@@ -45,6 +45,10 @@ class CpuSolver : public ParticleSolver {
     double elastic = 0;
     std::vector<BodyWrench> wall;   // body frame: what the particles push on the walls
   };
+  struct GrainSums {  // what a grain's own contacts push on it
+    V3<T> force, torque;
+    V3<T> damping;    // the normal damping part of `force` (ContactResult::damping_force)
+  };
   struct BlockHit {  // the first guard hit of a reduction block
     int particle = -1;
     int kind = 0;  // a GuardKind
@@ -57,9 +61,9 @@ class CpuSolver : public ParticleSolver {
   void update_frames(const KinematicsSource& kinematics, double t);
   StepTotals compute_forces(T dt);
   void particle_forces(size_t i, T dt, double* acc, BlockHit* hit);
-  void gather_reactions(size_t i);
-  void wall_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, BlockHit* hit);
-  void particle_contacts(size_t i, T dt, V3<T>* f, V3<T>* tq, double* acc, BlockHit* hit);
+  T gather_reactions(size_t i, T dt);
+  void wall_contacts(size_t i, T dt, GrainSums* sums, double* acc, BlockHit* hit);
+  void particle_contacts(size_t i, T dt, GrainSums* sums, double* acc, BlockHit* hit);
   V3<T>* history_slot(size_t i, int partner, BlockHit* hit);
   void book_contact(const ContactResult<T>& r, const V3<T>* slot, double share, double* acc);
   void book_released_springs(size_t i, double* acc);
@@ -81,8 +85,9 @@ class CpuSolver : public ParticleSolver {
   std::vector<int> new_partner_, new_contacts_;
   std::vector<V3<T>> new_spring_;
   std::vector<T> new_spring_energy_;
-  std::vector<V3<T>> force_, torque_;             // per particle, between the two passes
+  std::vector<GrainSums> own_;                    // per particle, between the two passes
   std::vector<V3<T>> pair_force_, pair_torque_;   // per owned pair: on the owner, on the partner
+  std::vector<V3<T>> pair_damping_;               // per owned pair: damping_force on the owner
   std::vector<uint8_t> pair_touching_;            // per owned pair: its reaction was written this step
   // Per particle, bit s: surface s of its cavity was within r + skin at the neighbour list's
   // build. The list is rebuilt before any particle moves skin/2, and a surface's distance changes

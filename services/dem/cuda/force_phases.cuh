@@ -157,6 +157,7 @@ struct ParticleWork {
   // are double): float fields take half the registers of double ones.
   T acc[kOwnFields] = {};
   V3<T> f{}, tq{};
+  V3<T> damping{};  // the normal damping part of f (ContactResult::damping_force), for finish
   // The first guard this lane hit, in the CPU's order (walls, then list entries); the group's
   // earliest is recorded, so the report does not depend on how the list was split.
   int order = 0, guard_order = INT_MAX, guard_partner = 0;
@@ -210,6 +211,7 @@ struct ParticleWork {
   __device__ __forceinline__ void settle_group() {
     f = group_sum(f, lanes);
     tq = group_sum(tq, lanes);
+    damping = group_sum(damping, lanes);
     int first = guard_order;
     for (int off = lanes / 2; off > 0; off /= 2) first = min(first, __shfl_xor_sync(0xffffffffu, first, off, lanes));
     guarded = first != INT_MAX;
@@ -269,6 +271,7 @@ struct ParticleWork {
       const ContactResult<T> r = evaluate_contact(Laws::config(s.config), law, g, m, slot, dt);
       fw += r.force;
       tw += r.torque;
+      damping += r.damping_force;
       book(r, slot, T(1));
     }
     f += fw;
@@ -329,6 +332,7 @@ struct ParticleWork {
       const ContactResult<T> r = evaluate_contact(Laws::config(s.config), law, g, m, slot, dt);
       f += r.force;
       tq += r.torque;
+      damping += r.damping_force;  // whole: the partner settles its own side
       book(r, slot, T(0.5));
     }
   }
@@ -359,6 +363,7 @@ struct ParticleWork {
     const FrameAcceleration<T>& fr = frame(k);
     const V3<T> a = f * own_inv_mass() + frame_acceleration(fr, own_x(), own_v_pred());
     const V3<T> wd = s.rotation ? tq * own_inv_inertia() + frame_spin_acceleration(fr, own_w_pred()) : V3<T>{};
+    acc[0] += normal_damping_settlement(damping, a, own_v(), own_v_pred(), dt);  // v: v(t + dt/2)
     if (!drift_next || guarded) {
       s.a[i] = a;
       if (s.rotation) s.wdot[i] = wd;

@@ -38,6 +38,9 @@ struct ContactResult {
   T spring = 0;   // J, stored in the tangential spring
   T loss_normal = 0, loss_tangential = 0, loss_sliding = 0, loss_rolling = 0;  // J this step
   T loss_stiffness = 0;  // J, signed: Hertz-Mindlin spring energy change from k_t(delta)
+  // N, on i: the normal force beyond the elastic one (the damping, and the no-tension clamp's
+  // cut); normal_damping_settlement completes its loss once the step's accelerations are known.
+  V3<T> damping_force;
 };
 
 template <class T>
@@ -55,6 +58,7 @@ PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairL
   out.elastic = nr.energy;
   // Damping power is (F - F_elastic) * delta_dot; a clamped force loses the elastic part too.
   out.loss_normal = (nr.elastic - nr.force) * v_n * dt;
+  out.damping_force = g.n * (nr.force - nr.elastic);
 
   if (cfg.tangential == TangentialLaw::kNone || law.mu <= T(0)) return out;
   const V3<T> v_t = v_contact - g.n * v_n;
@@ -96,6 +100,23 @@ PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairL
   out.torque_j -= rr.torque;
   out.loss_rolling = rr.loss;
   return out;
+}
+
+// The rest of a step's normal damping loss, per grain. Velocity Verlet hands a grain the step's
+// force f as kinetic energy f . v_end dt exactly (the half-kicks on either side of the force
+// evaluation average to v_end, the velocity after the closing one), but a contact evaluates its
+// damping, and books its loss, at the predicted velocity v_pred = v_half + a_old dt/2, before
+// the step's acceleration a is known; v_end = v_half + a dt/2. Booked at v_pred alone, a
+// strongly damped contact (low restitution: its force changes most from step to step)
+// over-counted its loss by 1-4% at 64 steps per contact. `damping` is the sum of the grain's
+// contacts' damping_force (a pair's counted on both grains, with opposite signs), so the
+// settlements of a scene complete every contact's loss to the work its damping force did in the
+// update: the normal damping then balances the kinetic energy to round-off at any step.
+template <class T>
+PDSIM_HD T normal_damping_settlement(const V3<T>& damping, const V3<T>& a, const V3<T>& v_half,
+                                     const V3<T>& v_pred, T dt) {
+  const V3<T> v_end_minus_pred = a * (T(0.5) * dt) - (v_pred - v_half);
+  return -dot(damping, v_end_minus_pred) * dt;
 }
 
 }  // namespace pdsim
