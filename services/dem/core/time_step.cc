@@ -7,6 +7,7 @@
 #include <map>
 
 #include "dem/core/format.h"
+#include "dem/physics/normal_contact.h"
 #include "dem/scene/scene_io.h"
 
 namespace pdsim {
@@ -25,6 +26,31 @@ double contact_duration(const ContactTable& table, int a, int b, double r_eff, d
     return M_PI / (w0 * std::max(1.0, 2 * law.damping));
   }
   return 2.8683 * std::pow(m_eff * m_eff / (r_eff * law.e_star * law.e_star * v), 0.2);
+}
+
+double damping_time(const ContactTable& table, int a, int b, double r_eff, double m_eff, double v,
+                    std::string* which) {
+  const PairLaw<double>& law = table.law(a, b);
+  const ContactConfig& cfg = table.config();
+  // Hertz damping grows as delta^1/4: taken at the deepest overlap of an elastic impact at v,
+  // delta = (15 m* v^2 / (16 E* sqrt(R*)))^2/5 (a damped impact goes less deep).
+  const double delta =
+      cfg.normal == NormalLaw::kHertz
+          ? std::pow(15 * m_eff * v * v / (16 * law.e_star * std::sqrt(r_eff)), 0.4)
+          : 0.0;
+  const double c_n = normal_damping_coefficient(cfg.normal, law, delta, m_eff, r_eff);
+  double t = c_n > 0 ? m_eff / c_n : std::numeric_limits<double>::infinity();
+  *which = "normal";
+  if (cfg.tangential == TangentialLaw::kMindlin && law.mu > 0) {
+    double kt = 0, ct = 0;
+    tangential_coefficients(cfg.normal, law, delta, m_eff, r_eff, &kt, &ct);
+    // Sliding at the contact point moves and spins both grains: 1/m_t = 7/2 (1/m_i + 1/m_j).
+    if (ct > 0 && 2.0 / 7.0 * m_eff / ct < t) {
+      t = 2.0 / 7.0 * m_eff / ct;
+      *which = "tangential";
+    }
+  }
+  return t;
 }
 
 namespace {
@@ -73,11 +99,18 @@ TimeStepChoice choose_time_step(const Scene& scene, const ContactTable& table,
     if (it == smallest.end() || p.radius < it->second.radius) smallest[key] = {p.radius, m};
   }
   c.contact_duration = std::numeric_limits<double>::infinity();
+  double damped = std::numeric_limits<double>::infinity();
   auto consider = [&](int a, int b, double r_eff, double m_eff) {
     const double tc = contact_duration(table, a, b, r_eff, m_eff, c.characteristic_speed);
     if (tc < c.contact_duration) {
       c.contact_duration = tc;
       c.shortest_pair = table.name(a) + "-" + table.name(b);
+    }
+    std::string which;
+    const double td = damping_time(table, a, b, r_eff, m_eff, c.characteristic_speed, &which);
+    if (td < damped) {
+      damped = td;
+      c.damped_pair = which + " damping of " + table.name(a) + "-" + table.name(b);
     }
   };
   for (const auto& [ka, ga] : smallest) {
@@ -103,7 +136,14 @@ TimeStepChoice choose_time_step(const Scene& scene, const ContactTable& table,
     c.reason = strf("%s %g of the shortest contact duration %.4g s (%s at %.3g m/s)",
                   ts.choice_case() == TimeStep::kFractionOfContact ? "given fraction" : "default fraction",
                   f, c.contact_duration, c.shortest_pair.c_str(), c.characteristic_speed);
+    if (c.dt > kDampingStepFraction * damped) {
+      c.dt = kDampingStepFraction * damped;
+      c.reason += strf(", shortened to %g of the damping time m/c = %.4g s (%s): a strongly "
+                       "damped contact needs it to stay stable",
+                       kDampingStepFraction, damped, c.damped_pair.c_str());
+    }
   }
+  if (std::isfinite(damped)) c.damping_time = damped;
   c.steps_per_contact = c.contact_duration / c.dt;
   const double min_steps = ts.min_steps_per_contact() > 0 ? ts.min_steps_per_contact()
                                                           : kDefaultMinStepsPerContact;
@@ -116,6 +156,16 @@ TimeStepChoice choose_time_step(const Scene& scene, const ContactTable& table,
                   c.dt, c.steps_per_contact, c.contact_duration, c.shortest_pair.c_str(),
                   c.characteristic_speed, min_steps, c.contact_duration / min_steps,
                   kDefaultFractionOfContact));
+  }
+  if (c.damping_time > 0 && c.dt > c.damping_time && !ts.allow_unsafe()) {
+    throw SceneError(strf(
+                  "field `time_step`: dt = %g s is longer than the damping time m/c = %.4g s (%s, "
+                  "at %.3g m/s): damping evaluated at the predicted velocity is unstable past "
+                  "c dt/m = 1 (here %.3g). Use a step of at most %.4g s (without "
+                  "time_step.absolute pdsim takes %g m/c), raise the restitution, or set "
+                  "time_step.allow_unsafe: true to run it anyway",
+                  c.dt, c.damping_time, c.damped_pair.c_str(), c.characteristic_speed,
+                  c.dt / c.damping_time, c.damping_time, kDampingStepFraction));
   }
   return c;
 }

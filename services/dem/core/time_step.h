@@ -17,6 +17,11 @@ struct TimeStepChoice {
   double steps_per_contact = 0;
   double characteristic_speed = 0;  // m/s
   std::string shortest_pair;        // which contact gives contact_duration
+  // s, the shortest damping time m/c over the pairs that can meet (normal, and MINDLIN's
+  // tangential damping with m_t = 2/7 m*), at the overlap of an elastic impact at the
+  // characteristic speed; 0 when nothing is damped.
+  double damping_time = 0;
+  std::string damped_pair;          // which damping of which contact gives it
   std::string reason;
 };
 
@@ -24,6 +29,11 @@ struct TimeStepChoice {
 // ledger residual of a shaken, damped, frictional box < 1e-3 of the energy put in (1.2e-3 at 50).
 constexpr double kDefaultFractionOfContact = 1.0 / 64;
 constexpr double kDefaultMinStepsPerContact = 10;
+// Damping evaluated at the predicted velocity is stable only while c dt/m < 1 (the update's
+// amplification factors reach -1 there; measured on a shaken box, Hertz: the sliding and
+// tangential losses ran away past c_t dt/m_t = 1.0-1.2 of the estimate below, the normal ones
+// past c dt/m* = 0.8-1.3). A chosen step is kept to half of that, a given one refused past it.
+constexpr double kDampingStepFraction = 0.5;
 
 // Throws SceneError if the step is unsafe and the scene does not allow it.
 TimeStepChoice choose_time_step(const Scene& scene, const ContactTable& table,
@@ -33,5 +43,11 @@ TimeStepChoice choose_time_step(const Scene& scene, const ContactTable& table,
 // Contact duration of one pair (LSD: pi/omega_d; Hertz: elastic, at impact speed v).
 double contact_duration(const ContactTable& table, int a, int b, double r_eff, double m_eff,
                         double v);
+
+// Damping time m/c of one pair: the shorter of the normal (m*) and, with MINDLIN, the tangential
+// (m_t = 2/7 m*, solid spheres) one; Hertz at the overlap of an elastic impact at speed v.
+// *which names the shorter ("normal" or "tangential"); infinity when nothing is damped.
+double damping_time(const ContactTable& table, int a, int b, double r_eff, double m_eff, double v,
+                    std::string* which);
 
 }  // namespace pdsim

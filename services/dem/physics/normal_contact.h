@@ -16,13 +16,24 @@ struct NormalResult {
   T stiffness = 0;    // N/m, k_n (LSD) or k of F = k delta^3/2 (Hertz), for the tangential law
 };
 
+// Damping coefficients c of F_d = c delta' (N s/m): LSD 2 zeta sqrt(k_n m*), Hertz
+// g sqrt(m* k) delta^1/4 (k of F = k delta^3/2).
+template <class T>
+PDSIM_HD T lsd_damping_coefficient(const PairLaw<T>& law, T m_eff) {
+  return T(2) * law.damping * std::sqrt(law.kn * m_eff);
+}
+template <class T>
+PDSIM_HD T hertz_damping_coefficient(const PairLaw<T>& law, T k, T sqrt_delta, T m_eff) {
+  return law.damping * std::sqrt(m_eff * k * sqrt_delta);
+}
+
 // delta: overlap (m, > 0); delta_dot: approach rate (m/s, > 0 while approaching).
 template <class T>
 PDSIM_HD NormalResult<T> lsd_normal(const PairLaw<T>& law, T delta, T delta_dot, T m_eff) {
   NormalResult<T> r;
   r.stiffness = law.kn;
   r.elastic = law.kn * delta;
-  const T c = T(2) * law.damping * std::sqrt(law.kn * m_eff);
+  const T c = lsd_damping_coefficient(law, m_eff);
   r.force = r.elastic + c * delta_dot;
   if (r.force < T(0)) r.force = T(0);
   r.energy = T(0.5) * law.kn * delta * delta;
@@ -37,7 +48,7 @@ PDSIM_HD NormalResult<T> hertz_normal(const PairLaw<T>& law, T delta, T delta_do
   const T sqrt_delta = std::sqrt(delta);
   r.stiffness = k;
   r.elastic = k * delta * sqrt_delta;
-  const T c = law.damping * std::sqrt(m_eff * k * sqrt_delta);  // g sqrt(m* k) delta^1/4
+  const T c = hertz_damping_coefficient(law, k, sqrt_delta, m_eff);
   r.force = r.elastic + c * delta_dot;
   if (r.force < T(0)) r.force = T(0);
   r.energy = T(0.4) * r.elastic * delta;
@@ -54,8 +65,7 @@ template <class T>
 PDSIM_HD T onset_mean_damping(NormalLaw law_kind, const PairLaw<T>& law, T age, T delta_dot,
                               T m_eff, T r_eff, T dt) {
   const T span = age + T(0.5) * dt, v = delta_dot;
-  if (law_kind == NormalLaw::kLsd)
-    return T(2) * law.damping * std::sqrt(law.kn * m_eff) * v * span / dt;
+  if (law_kind == NormalLaw::kLsd) return lsd_damping_coefficient(law, m_eff) * v * span / dt;
   const T k = T(4) / T(3) * law.e_star * std::sqrt(r_eff);
   const T reach = v * span;  // overlap half a step ahead
   return law.damping * std::sqrt(m_eff * k) * std::sqrt(std::sqrt(reach)) * reach / T(1.25) / dt;
@@ -77,6 +87,15 @@ PDSIM_HD NormalResult<T> normal_force(NormalLaw law_kind, const PairLaw<T>& law,
 // Tangential spring stiffness and damping coefficient matching the normal law:
 // LSD k_t = ratio k_n, c_t = 2 zeta sqrt(k_t m*); Hertz-Mindlin k_t = 8 G* sqrt(R* delta),
 // c_t = g sqrt(2/3) sqrt(k_t m*) (the EDEM form with the calibrated g).
+// The normal damping coefficient at overlap delta (m, > 0).
+template <class T>
+PDSIM_HD T normal_damping_coefficient(NormalLaw law_kind, const PairLaw<T>& law, T delta, T m_eff,
+                                      T r_eff) {
+  if (law_kind == NormalLaw::kLsd) return lsd_damping_coefficient(law, m_eff);
+  return hertz_damping_coefficient(law, T(4) / T(3) * law.e_star * std::sqrt(r_eff),
+                                   std::sqrt(delta), m_eff);
+}
+
 template <class T>
 PDSIM_HD void tangential_coefficients(NormalLaw law_kind, const PairLaw<T>& law, T delta,
                                       T m_eff, T r_eff, T* kt, T* ct) {
