@@ -175,6 +175,7 @@ void CaseRunner::run() {
   command(wire::WindowCommand::STOP, step, window, WindowRequest{});
   for (const std::string& s : children_.stop(10s)) say(s + " did not stop by itself; signalled");
   for (int i = 0; i < summary_.point_size(); ++i) say(point_line(summary_.point(i), static_cast<size_t>(i)));
+  if (!summary_.ledger_warning().empty()) say("warning: " + summary_.ledger_warning());
   // The case has ended (as it would again): its checkpoints are of no more use.
   std::error_code ec;
   fs::remove_all(fs::path(context_.dir) / "checkpoints", ec);

@@ -96,7 +96,7 @@ class StructureService {
     base_.status(wire::ServiceStatus::READY, kin.step, "");
     TelemetryPublisher telemetry(p, case_id, plan.windows * plan.exchanges_per_window, 1);
 
-    double particle_energy_now = 0;  // from the Wrench of the window's first step
+    EnergyLedger particles_now;  // their energies at the last Wrench (its state fields)
     // A service whose orchestrator vanished (kill -9: its writers lose liveliness) stops at the
     // next exchange instead of running on as an orphan.
     const auto orchestrator_gone = [this] {
@@ -151,7 +151,7 @@ class StructureService {
           wrench = from_wire(*await_iteration(wrenches, next.step, 0, orchestrator_gone), bodies);
         }
         if (i == 0) ledger.set_particle_energy_start(wrench.losses.initial_total());
-        particle_energy_now = particle_energy(wrench.losses);
+        particles_now = wrench.losses;
         ledger.add_exchange(next.time, structure.model(), wrench.losses);
         last_step_ = next.step;
         kin = std::move(next);
@@ -159,7 +159,7 @@ class StructureService {
       }
       WindowResult result;
       *result.mutable_header() = p.header(case_id, kin.step, window, kin.time);
-      *result.mutable_record() = ledger.finish(window, structure.model(), kin.time, particle_energy_now);
+      *result.mutable_record() = ledger.finish(window, structure.model(), kin.time, particles_now);
       result_writer.write(result);
       report_writer.write(window_report(result));
       progress.response_rms = result.record().response_rms();

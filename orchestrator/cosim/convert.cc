@@ -93,8 +93,4 @@ WrenchSample from_wire(const wire::Wrench& m, int scene_bodies) {
   return s;
 }
 
-double particle_energy(const EnergyLedger& l) {
-  return l.kinetic_translation() + l.kinetic_rotation() + l.potential_gravity() + l.elastic();
-}
-
 }  // namespace pdsim::cosim

@@ -19,7 +19,4 @@ KinematicsSample from_wire(const wire::Kinematics& message, int scene_bodies);
 void to_wire(const WrenchSample& sample, wire::Wrench* out);
 WrenchSample from_wire(const wire::Wrench& message, int scene_bodies);
 
-// kinetic + potential + elastic, in the order CoupledRun sums them.
-double particle_energy(const EnergyLedger& ledger);
-
 }  // namespace pdsim::cosim

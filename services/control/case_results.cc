@@ -19,6 +19,20 @@ void record_case_results(const CaseDriver& driver, const CaseSpec& spec, const s
   s->set_output_unit(output_unit);
   if (!driver.points().empty()) s->set_target_rms(driver.points().front().target_rms());
   if (!driver.failure().empty()) s->set_stopped_because("amplitude control: " + driver.failure());
+  s->set_ledger_warning(ledger_warnings(*s));
+}
+
+std::string ledger_warnings(const ScenarioSummary& summary) {
+  int count = 0;
+  const WindowRecord* first = nullptr;
+  for (const WindowRecord& w : summary.window())
+    if (!w.ledger_warning().empty()) {
+      if (!first) first = &w;
+      ++count;
+    }
+  if (!first) return "";
+  return std::to_string(count) + " of " + std::to_string(summary.window_size()) +
+         " windows missed their particle energy balance; the first, " + first->ledger_warning();
 }
 
 std::string point_line(const OperatingPoint& p, size_t index) {

@@ -13,6 +13,10 @@ namespace pdsim {
 void record_case_results(const CaseDriver& driver, const CaseSpec& spec, const std::string& excitation_unit,
                          const std::string& output_unit, ScenarioSummary* summary);
 
+// The windows whose particle ledger did not close (WindowRecord.ledger_warning): how many, and the
+// first one's warning; empty when every window closed.
+std::string ledger_warnings(const ScenarioSummary& summary);
+
 // One line for the console: "point 3: 20 Hz, amplitude 2.1 N, rms 9.81 (target 9.81), zeta 0.0102".
 std::string point_line(const OperatingPoint& p, size_t index);
 

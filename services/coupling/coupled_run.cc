@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "adapters/sdk/registry.h"
+#include "dem/core/ledger_check.h"
 
 namespace pdsim {
 namespace {
@@ -80,10 +81,7 @@ CoupledRun::CoupledRun(const Scenario& scenario, const SolverOptions& options)
   wrench_.end = settled;
 }
 
-double CoupledRun::particle_energy() const {
-  const EnergyLedger l = dem_->ledger();
-  return l.kinetic_translation() + l.kinetic_rotation() + l.potential_gravity() + l.elastic();
-}
+double CoupledRun::particle_energy() const { return mechanical_energy(dem_->ledger()); }
 
 void CoupledRun::exchange() {
   const uint64_t k = kin_.step;
@@ -124,7 +122,7 @@ WindowSummary CoupledRun::run_window(uint64_t exchanges) {
   ledger_ = std::make_unique<WindowLedger>(structure(), kin_.time);
   ledger_->set_particle_energy_start(particle_energy());
   for (uint64_t i = 0; i < exchanges; ++i) exchange();
-  const WindowSummary w = ledger_->finish(window_++, structure(), kin_.time, particle_energy());
+  const WindowSummary w = ledger_->finish(window_++, structure(), kin_.time, dem_->ledger());
   ledger_.reset();
   return w;
 }

@@ -1,5 +1,7 @@
 #include "coupling/damper_losses.h"
 
+#include "dem/core/ledger_check.h"
+
 namespace pdsim {
 
 void add_losses(EnergyLedger* sum, const EnergyLedger& l) {
@@ -18,8 +20,7 @@ DamperDissipation dissipation(const EnergyLedger& l) {
   d.set_sliding_friction(l.sliding_friction());
   d.set_rolling(l.rolling());
   d.set_tangential_stiffness(l.tangential_stiffness());
-  d.set_total(l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling() +
-              l.tangential_stiffness());
+  d.set_total(total_dissipation(l));
   return d;
 }
 

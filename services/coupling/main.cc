@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
                     w.index(), w.t_start(), w.t_end(), w.frequency(), w.excitation_amplitude(), w.response_rms(),
                     w.energy_in(), w.damper().total(), w.balance_residual());
       for (int i = 0; i < sum.point_size(); ++i) std::printf("%s\n", pdsim::point_line(sum.point(i), static_cast<size_t>(i)).c_str());
+      if (!sum.ledger_warning().empty()) std::printf("warning: %s\n", sum.ledger_warning().c_str());
       if (!sum.completed()) std::printf("case failed: %s\n", sum.stopped_because().c_str()), ++failed;
       std::printf("%llu exchanges of %u DEM steps (%.4g s), %llu particles, %.3g s wall; results in %s\n",
                   static_cast<unsigned long long>(sum.exchanges()), sum.dem_steps_per_exchange(),

@@ -12,7 +12,7 @@ void write_window_header(std::ostream& out) {
   out << "window,t_start,t_end,frequency,excitation_amplitude,response_rms,response_amplitude,"
          "response_phase,response_mean,energy_in,structural_damping,damper_dissipation,"
          "normal_damping,tangential_damping,sliding_friction,rolling,damper_work,wall_work,"
-         "structure_energy_change,particle_energy_change,balance_residual\n";
+         "structure_energy_change,particle_energy_change,balance_residual,particle_residual\n";
   out.flush();
 }
 
@@ -24,7 +24,8 @@ void write_window_row(std::ostream& out, const WindowRecord& w) {
       << w.structural_damping() << ',' << d.total() << ',' << d.normal_damping() << ','
       << d.tangential_damping() << ',' << d.sliding_friction() << ',' << d.rolling() << ','
       << w.damper_work() << ',' << w.wall_work() << ',' << w.structure_energy_change() << ','
-      << w.particle_energy_change() << ',' << w.balance_residual() << '\n';
+      << w.particle_energy_change() << ',' << w.balance_residual() << ',' << w.particle_residual()
+      << '\n';
   out.flush();
 }
 

@@ -4,6 +4,9 @@
 #include "coupling/window_stats.h"
 
 #include <algorithm>
+#include <string>
+
+#include "dem/core/ledger_check.h"
 
 namespace pdsim {
 
@@ -18,7 +21,7 @@ void WindowLedger::add_exchange(double time, const StructuralModel& structure, c
 }
 
 WindowRecord WindowLedger::finish(uint32_t index, const StructuralModel& structure, double t_end,
-                                  double particle_energy_end) const {
+                                  const EnergyLedger& particles) const {
   const StructureEnergy s1 = structure.energy();
   const HarmonicFit fit = fit_harmonic(times_, values_, excitation_.frequency);
   WindowRecord w;
@@ -38,12 +41,17 @@ WindowRecord WindowLedger::finish(uint32_t index, const StructuralModel& structu
   w.set_damper_work(s1.damper_work - start_.damper_work);
   w.set_wall_work(losses_.wall_work());
   w.set_structure_energy_change(s1.stored - start_.stored);
-  w.set_particle_energy_change(particle_energy_end - particle_start_);
+  w.set_particle_energy_change(mechanical_energy(particles) - particle_start_);
   w.set_peak_strain_energy(peak_strain_);
   w.set_excitation_phase(excitation_.phase);
   w.set_periods(excitation_.frequency * (t_end - t_start_));
   w.set_balance_residual(w.energy_in() - w.structural_damping() - w.damper().total() -
                          w.structure_energy_change() - w.particle_energy_change());
+  // The particle solver's own balance over the window (its ledger's residual, window by window).
+  w.set_particle_residual(w.particle_energy_change() + w.damper().total() - w.wall_work());
+  w.set_ledger_warning(ledger_residual_warning("window " + std::to_string(index) + "'s particle ledger",
+                                               w.particle_residual(), w.damper().total(),
+                                               energy_in_play(particles, w.particle_energy_change())));
   return w;
 }
 

@@ -20,8 +20,10 @@ class WindowLedger {
   // One exchange: t_k+1, the structure at t_k+1 (its first measured output and strain energy),
   // the Wrench(k+1) ledger.
   void add_exchange(double time, const StructuralModel& structure, const EnergyLedger& interval);
+  // `particles`: the particles' energies at t_end (the state fields of the last exchange's
+  // ledger: kinetic, also relative to the bodies, potential and elastic).
   WindowRecord finish(uint32_t index, const StructuralModel& structure, double t_end,
-                      double particle_energy_end) const;
+                      const EnergyLedger& particles) const;
 
  private:
   StructureEnergy start_;

@@ -21,6 +21,7 @@ add_library(pdsim_dem STATIC
   core/solver.cc
   core/checkpoint.cc
   core/guard_report.cc
+  core/ledger_check.cc
   cpu/cell_grid.cc
   cpu/cpu_solver.cc
   cpu/cpu_checkpoint.cc)

@@ -1,5 +1,6 @@
 // The coupling's parts: the kinematics the particle solver sees within an interval, the
-// harmonic fit of a window, the automatic exchange interval, the handshake's step checks.
+// harmonic fit of a window, the automatic exchange interval, the handshake's step checks, the
+// particle ledger of a window and its warning.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +12,9 @@
 #include "coupling/coupled_run.h"
 #include "coupling/interval_kinematics.h"
 #include "coupling/run_coupled.h"
+#include "coupling/window_ledger.h"
 #include "coupling/window_stats.h"
+#include "control/case_results.h"
 #include "dem/core/motion.h"
 #include "scenario_builders.h"
 
@@ -192,6 +195,48 @@ TEST(RepeatStep, SameKinematicsSameWrenchBitForBitAndNoTraceAfterwards) {
   EXPECT_THROW(b.repeat(11, shaken(11, interval), shaken(12, interval)), std::logic_error);  // nothing kept
 }
 
+// A window's particle ledger: particle_residual = particle_energy_change + dissipation - wall
+// work, and a warning once it passes 1e-3 of the dissipation (kLedgerResidualLimit); the case's
+// summary counts the windows that warned and quotes the first.
+TEST(WindowLedger, ParticleResidualAndItsWarning) {
+  const Scenario s = test::scenario_from_text(test::seated_ball_scenario(
+      0.005, "sdof { body: \"mass\" mass: 2 natural_frequency: 20 damping_ratio: 0.01 force { amplitude: 0.1 frequency: 20 } }"));
+  const std::unique_ptr<StructuralModel> model = create_structural_model(s);
+  const auto window = [&](uint32_t index, double kinetic_end) {
+    WindowLedger ledger(*model, 0.0);
+    ledger.set_particle_energy_start(1.0);  // J, kinetic + potential + elastic
+    EnergyLedger interval;
+    interval.set_wall_work(0.01);
+    interval.set_normal_damping(0.006);
+    interval.set_sliding_friction(0.003);
+    ledger.add_exchange(1e-3, *model, interval);
+    EnergyLedger end;  // 0.5 J of it moves with the body: only 1e-4 J is the grain's own motion
+    end.set_kinetic_translation(kinetic_end);
+    end.set_kinetic_relative(1e-4);
+    end.set_potential_gravity(0.5);
+    return ledger.finish(index, *model, 1e-3, end);
+  };
+  // Gained 0.001 J, lost 0.009 J, got 0.01 J from the walls: closes.
+  const WindowRecord closed = window(0, 0.501);
+  EXPECT_NEAR(closed.particle_residual(), 0, 1e-15);
+  EXPECT_EQ(closed.ledger_warning(), "");
+  // 2e-5 J unaccounted for: 2.2e-3 of the 0.009 J dissipated (the body's share of the kinetic
+  // energy does not count).
+  const WindowRecord missed = window(1, 0.50102);
+  EXPECT_NEAR(missed.particle_residual(), 2e-5, 1e-15);
+  EXPECT_EQ(missed.ledger_warning(),
+            "window 1's particle ledger: the energy balance misses by 2e-05 J, 0.222% of the 0.009 J "
+            "dissipated (more than 0.1%): its losses and energies are uncertain to that order; halve "
+            "the time step (time_step.fraction_of_contact) and compare; in float, try precision: DOUBLE");
+  ScenarioSummary summary;
+  *summary.add_window() = closed;
+  EXPECT_EQ(ledger_warnings(summary), "");
+  *summary.add_window() = missed;
+  *summary.add_window() = closed;
+  EXPECT_EQ(ledger_warnings(summary),
+            "1 of 3 windows missed their particle energy balance; the first, " + missed.ledger_warning());
+}
+
 // run_coupled writes one windows.csv row per window and a completed summary.json.
 TEST(RunCoupled, WritesWindowsAndSummary) {
   const Scenario s = test::scenario_from_text(test::seated_ball_scenario(
@@ -208,6 +253,10 @@ TEST(RunCoupled, WritesWindowsAndSummary) {
   std::ifstream json(dir + "/summary.json");
   const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"completed\": true"), std::string::npos) << text.substr(0, 400);
+  // The particle solver's ledger closes window by window: no warning in the records or the case.
+  for (const WindowRecord& w : sum.window()) EXPECT_EQ(w.ledger_warning(), "") << "window " << w.index();
+  EXPECT_EQ(sum.ledger_warning(), "");
+  EXPECT_NE(text.find("\"ledgerWarning\": \"\""), std::string::npos) << text.substr(0, 400);
   std::ifstream series(dir + "/exchanges.csv");
   int rows = -1;
   for (std::string line; std::getline(series, line);) ++rows;

@@ -8,6 +8,8 @@ pdsim_test(test_checkpoint unit test_checkpoint.cc)
 pdsim_test(test_determinism unit test_determinism.cc)
 pdsim_test(test_batch unit test_batch.cc)
 pdsim_test(test_solver_options unit test_solver_options.cc)
+# The energy ledger's check: the residual's share and the warning past its limit.
+pdsim_test(test_ledger_check unit test_ledger_check.cc)
 # The command line: messages and exit codes, outputs, restart.
 pdsim_test(test_cli unit test_cli.cc)
 add_dependencies(test_cli pdsim-dem)

@@ -177,6 +177,33 @@ TEST(Cli, RunWritesItsFiles) {
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
   EXPECT_EQ(read(out + "/wrench.csv").substr(0, 20), "t,fx,fy,fz,mx,my,mz\n");
   EXPECT_NE(read(out + "/summary.json").find("\"completed\": true"), std::string::npos);
+  // Its energy ledger closes (50 steps per contact): no warning, in the log or the summary.
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  EXPECT_NE(read(out + "/summary.json").find("\"ledger_warning\": \"\""), std::string::npos);
+}
+
+// The same bead at 10 steps per contact, the coarsest step the guard allows: the elastic bounce
+// then misses its energy by 0.5%, and the run says so at its end, in the log and the summary.
+TEST(Cli, LedgerThatDoesNotCloseIsAWarning) {
+  std::string scene = read(PDSIM_SOURCE_DIR "/scenarios/hertz-steel-bead.pbtxt");
+  const std::string given = "fraction_of_contact: 0.02";
+  ASSERT_NE(scene.find(given), std::string::npos);
+  scene.replace(scene.find(given), given.size(), "fraction_of_contact: 0.1");
+  const std::string path = write_scene("cli-coarse-bead.pbtxt", scene);
+  const std::string out = fs::temp_directory_path() / "pdsim-cli-coarse-bead";
+  fs::remove_all(out);
+  const Result r = run("run " + path + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;  // a warning, not a failure: the results are written
+  const std::string warning = "[warning] the run's energy ledger: the energy balance misses by ";
+  EXPECT_NE(r.output.find(warning), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("halve the time step (time_step.fraction_of_contact)"), std::string::npos) << r.output;
+  const std::string summary = read(out + "/summary.json");
+  EXPECT_NE(summary.find("\"ledger_warning\": \"the run's energy ledger: the energy balance misses by "),
+            std::string::npos)
+      << summary;
+  const size_t at = summary.find("\"ledger_residual_share\": ");
+  ASSERT_NE(at, std::string::npos) << summary;
+  EXPECT_GT(std::atof(summary.c_str() + at + 25), 1e-3) << summary;
 }
 
 TEST(Cli, RestartContinuesBitForBit) {

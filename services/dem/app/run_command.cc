@@ -11,6 +11,7 @@
 
 #include "dem/app/output_writers.h"
 #include "dem/app/vtk_writer.h"
+#include "dem/core/ledger_check.h"
 #include "dem/core/motion.h"
 #include "dem/core/settling.h"
 #include "dem/core/solver.h"
@@ -66,6 +67,12 @@ void fill_summary(RunSummary* sum, const ParticleSolver& solver, const EnergyLed
   r->set_characteristic_speed(ts.characteristic_speed);
   r->set_reason(ts.reason);
   *sum->mutable_ledger() = ledger;
+  const double dissipated = total_dissipation(ledger);
+  const double in_play =
+      energy_in_play(ledger, mechanical_energy(ledger) - ledger.initial_total());
+  sum->set_ledger_residual_share(ledger_residual_share(ledger.residual(), dissipated, in_play));
+  sum->set_ledger_warning(
+      ledger_residual_warning("the run's energy ledger", ledger.residual(), dissipated, in_play));
   Wrench* w = sum->mutable_mean_wrench();
   w->set_fx(mean.force.x); w->set_fy(mean.force.y); w->set_fz(mean.force.z);
   w->set_mx(mean.moment.x); w->set_my(mean.moment.y); w->set_mz(mean.moment.z);
@@ -144,6 +151,7 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
     summary.set_completed(false);
     write_summary(dir + "summary.json", summary);
     spdlog::error("{}; state dumped to {}", e.what(), dump);
+    if (!summary.ledger_warning().empty()) spdlog::warn("{}", summary.ledger_warning());
     return 3;
   }
   if (progress.enabled) std::fputc('\n', stderr);
@@ -157,6 +165,7 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
     solver->checkpoint(out);
   }
   write_summary(dir + "summary.json", summary);
+  if (!summary.ledger_warning().empty()) spdlog::warn("{}", summary.ledger_warning());
   spdlog::info("done: {} steps in {:.3g} s ({:.3g} particle-steps/s); results in {}",
                solver->steps(), wall, summary.particle_steps_per_second(), opt.out_dir);
   return 0;

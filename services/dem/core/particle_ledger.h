@@ -4,6 +4,7 @@
 #pragma once
 
 #include "dem/core/kinematics.h"
+#include "dem/core/ledger_check.h"
 #include "dem/core/scene_setup.h"
 #include "dem/core/solver.h"
 #include "dem/cpu/particle_arrays.h"
@@ -16,7 +17,7 @@ EnergyLedger particle_ledger(const ParticleArrays<T>& p, const SceneSetup& setup
                              const KinematicsSource& kinematics, double time,
                              const EnergyLedger& accumulated, double elastic) {
   EnergyLedger l = accumulated;
-  double kt = 0, kr = 0, pot = 0;
+  double kt = 0, kr = 0, pot = 0, own = 0;
   for (size_t i = 0; i < p.size(); ++i) {
     const int body = setup.cavities.cavities[static_cast<size_t>(p.cavity[i])].body;
     const BodyKinematics k = kinematics.at(body, time);
@@ -25,17 +26,20 @@ EnergyLedger particle_ledger(const ParticleArrays<T>& p, const SceneSetup& setup
     const V3d v = k.rotation.apply_transpose(k.velocity) + cross(omega, r) + V3d(p.v[i]);
     const double m = static_cast<double>(p.mass[i]);
     kt += 0.5 * m * norm2(v);
-    if (setup.needs_rotation)
+    own += 0.5 * m * norm2(V3d(p.v[i]));
+    if (setup.needs_rotation) {
       kr += 0.5 / static_cast<double>(p.inv_inertia[i]) * norm2(V3d(p.w[i]) + omega);
+      own += 0.5 / static_cast<double>(p.inv_inertia[i]) * norm2(V3d(p.w[i]));
+    }
     pot -= m * dot(setup.gravity, k.position + k.rotation.apply(r));
   }
   l.set_kinetic_translation(kt);
   l.set_kinetic_rotation(kr);
+  l.set_kinetic_relative(own);
   l.set_potential_gravity(pot);
   l.set_elastic(elastic);
-  const double dissipated = l.normal_damping() + l.tangential_damping() + l.sliding_friction() +
-                            l.rolling() + l.tangential_stiffness();
-  l.set_residual(kt + kr + pot + l.elastic() + dissipated - l.wall_work() - l.initial_total());
+  l.set_residual(kt + kr + pot + l.elastic() + total_dissipation(l) - l.wall_work() -
+                 l.initial_total());
   return l;
 }
 

@@ -21,16 +21,11 @@
 #include "cosim/convert.h"
 #include "cosim/telemetry.h"
 #include "cosim/topics.h"
+#include "dem/core/ledger_check.h"
 #include "dem/core/solver.h"
 
 namespace pdsim::cosim {
 namespace {
-
-// Everything the particles lost so far (the mechanisms DamperDissipation sums).
-double dissipated(const EnergyLedger& l) {
-  return l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling() +
-         l.tangential_stiffness();
-}
 
 std::chrono::nanoseconds seconds(double s) {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
@@ -133,7 +128,7 @@ class DemService {
     KinematicsSample kin = from_wire(*k0, bodies);
     if (base_.args().restore.empty()) {
       dem.start(kin);
-      energy = particle_energy(dem.ledger());
+      energy = mechanical_energy(dem.ledger());
     } else {
       dem.resume(kin);
     }
@@ -190,7 +185,7 @@ class DemService {
       const bool window_end = w.step == window_start;
       if (window_end || telemetry.due())
         telemetry.publish(w.step, static_cast<uint32_t>(w.step / plan.exchanges_per_window), w.time,
-                          TelemetryValues{0, 0, dissipated(dem.ledger())});
+                          TelemetryValues{0, 0, total_dissipation(dem.ledger())});
       if (w.step % 64 == 0) base_.status(wire::ServiceStatus::RUNNING, w.step, "");  // progress
       if (serial) kin = std::move(next);
     }
@@ -208,11 +203,12 @@ class DemService {
     const EnergyLedger now = dem.ledger();
     w->losses.set_kinetic_translation(now.kinetic_translation());
     w->losses.set_kinetic_rotation(now.kinetic_rotation());
+    w->losses.set_kinetic_relative(now.kinetic_relative());
     w->losses.set_potential_gravity(now.potential_gravity());
     w->losses.set_elastic(now.elastic());
     w->losses.set_initial_total(energy_k);
     publish(writer, *w);
-    return particle_energy(now);
+    return mechanical_energy(now);
   }
 
   // After Wrench(k+1): the structure's next iterate of step k+1 (the interval again from t_k,
