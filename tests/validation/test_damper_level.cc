@@ -6,9 +6,10 @@
 // with t_c omega ~ 0.01, so the finite-contact error is of that order (measured +0.6%), and
 // the damper-level 3% (the level set for these cross-checks) is the test tolerance.
 // The rotating-frame case is a static equilibrium, checked to 0.1% (the brief's level; the
-// solver delivers it to ~1e-9 in double).
+// solver delivers it to ~1e-9 in double). The nearly plastic ball at the default step (d) is
+// checked to 1e-3, the energy ledger's own limit: its contacts are 6 times shorter.
 //
-// Run time budget: about 8 s in Release on the 2-core development machine (one particle; the
+// Run time budget: about 10 s in Release on the 2-core development machine (one particle; the
 // shaking cases take 40k-80k steps per cycle). One particle is one OpenMP block, so the tests
 // run on one thread: a second thread adds only the cost of three parallel regions per step.
 #include <gtest/gtest.h>
@@ -22,10 +23,12 @@
 
 #include "test_backend.h"
 #include "dem/core/format.h"
+#include "dem/core/ledger_check.h"
 #include "dem/core/motion.h"
 #include "dem/core/solver.h"
 #include "dem/scene/scene_io.h"
 #include "dem/scene/scene_validate.h"
+#include "scene_builders.h"
 
 namespace pdsim {
 namespace {
@@ -162,10 +165,10 @@ TEST(DamperLevel, SingleBallSymmetricOrbitEnergyPerCycle) {
 //
 // Time step: e = 0.01 calls for heavy damping (Hertz g = 10.7 after calibration), a contact
 // whose damping time m/c is far below its elastic duration. The trajectory is right at any
-// stable step (the walls' work is the e = 0 value to 1e-4), but the ledger's booked normal
-// damping over-counts by O((c dt/m)^2): measured +0.30% (d/X = 1) and +0.59% (d/X = 2) at
-// T/80000 used here, +0.07%/+0.11% at T/160000. (With LSD, zeta = 4.8, it is much worse:
-// +24% at T/40000, +4.3% at T/80000, +1.0% at T/160000, k = 2e6 N/m.)
+// stable step (the walls' work is the e = 0 value to 1e-4), and the booked normal damping is
+// the work the damping did in the update, so it meets the closed form as closely (+0.00% at
+// T/80000 used here; booked at the predicted velocity alone it over-counted by +0.30% and +0.59%,
+// and with LSD, zeta = 4.8, by +24% at T/40000). (d) below does the same at the default step.
 double slug_theta1(double d_over_x) {
   double lo = 0, hi = M_PI;  // theta - sin(theta) rises monotonically from 0 to pi on [0, pi]
   for (int i = 0; i < 200; ++i) {
@@ -200,6 +203,73 @@ void check_plastic_slug(double d_over_x, double reference) {
 
 TEST(DamperLevel, PlasticSlugTravelOneAmplitude) { check_plastic_slug(1.0, 1.8382); }
 TEST(DamperLevel, PlasticSlugTravelTwoAmplitudes) { check_plastic_slug(2.0, 3.3576); }
+
+// (d) The ledger of a nearly plastic ball at the default step: real steel (t_c w = 1.6e-3), e =
+// 0.02 and 0.01, d/X = 2, the solver's own step (64 steps per contact; at e = 0.01 it keeps half
+// the normal damping time m*/c, 70). Three references, cycle by cycle:
+//  * the e = 0 slug's closed form (W = m X^2 w^2 (1 - cos theta1)^2, above) for the walls' work;
+//  * the energy the ball lost, wall work minus the change of its kinetic energy, for the booked
+//    normal damping (the only loss: no friction, no gravity);
+//  * the run's balance: |residual| under kLedgerResidualLimit of the dissipation (no warning).
+// Tolerance 1e-3 on each, the ledger's own limit: the walls' work meets the closed form to 5e-5
+// here (the contact lasts 1.6e-3 rad of a cycle, and the ball keeps e^2 = 4e-4 of its impact
+// energy, which it loses in chatter before it sticks), and the booked damping meets the energy
+// lost to the elastic energy's second-order error, 1.5-1.8e-4. With the damping's loss booked at
+// the predicted velocity alone it was 1.0-1.9% high at e = 0.02 and 1.9-3.7% at e = 0.01, and
+// the residual 1.2% and 2.3% of the dissipation.
+void check_plastic_ball_at_default_step(double e) {
+  const double X = 0.01, f = 10, w = 2 * M_PI * f, r = kBallRadius, d = 2 * X;
+  const double theta1 = slug_theta1(d / X);
+  const double m = sphere_mass(r), W = m * X * X * w * w * std::pow(1 - std::cos(theta1), 2);
+  const std::string text = strf(R"pb(
+name: "plastic-ball"
+material { name: "steel" density: %.17g youngs_modulus: 2.1e11 poisson_ratio: 0.3 }
+interaction { material_a: "steel" material_b: "wall" restitution: %.17g friction: 0 }
+contact { normal: HERTZ tangential: COULOMB }
+body {
+  name: "container"
+  motion { translation { axis { x: 1 } amplitude: %.17g frequency: %.17g } }
+  cavity { name: "slot" box { half_extents { x: %.17g y: %.17g z: %.17g } } }
+}
+particles { name: "ball" cavity: "slot" material: "steel" radius: %.17g explicit { position { x: %.17g } } }
+duration: 1
+)pb",
+                                kDensity, e, X, f, 0.5 * d + r, 3 * r, 3 * r, r, -0.5 * d);
+  omp_set_num_threads(1);
+  const Scene scene = checked_scene(text, "plastic-ball");
+  auto solver = test::make_solver(scene);
+  const PrescribedMotion motion(scene);
+  // A cycle is not a whole number of default steps: the nearest whole number (the orbit drifts by
+  // under a step a cycle, far less than the contact).
+  const uint64_t cycle = static_cast<uint64_t>(std::llround(1 / (f * solver->dt())));
+  std::printf("(d) e = %.2f at the default step: %.1f steps per contact (%s)\n", e,
+              solver->time_step().steps_per_contact, solver->time_step().reason.c_str());
+  test::advance_steps(*solver, cycle, motion);  // leaves the wall at rest, lands: the orbit
+  for (int c = 0; c < 2; ++c) {
+    const double before = test::mechanical(solver->ledger(motion));
+    const IntervalResult res = test::advance_steps(*solver, cycle, motion);
+    const double lost = res.losses.wall_work() - (test::mechanical(solver->ledger(motion)) - before);
+    const double booked = res.losses.normal_damping();
+    std::printf("    cycle %d: wall work / W - 1 = %+.2e, normal_damping / (wall work - dE) - 1 = "
+                "%+.2e, normal_damping / W - 1 = %+.2e\n",
+                c, res.losses.wall_work() / W - 1, booked / lost - 1, booked / W - 1);
+    EXPECT_NEAR(res.losses.wall_work() / W, 1.0, kLedgerResidualLimit) << "cycle " << c;
+    EXPECT_NEAR(booked / lost, 1.0, kLedgerResidualLimit) << "cycle " << c << ": booked normal damping";
+    EXPECT_NEAR(booked / W, 1.0, kLedgerResidualLimit) << "cycle " << c << ": booked normal damping";
+  }
+  const EnergyLedger l = solver->ledger(motion);
+  const double dissipated = total_dissipation(l);
+  std::printf("    residual / dissipated = %+.2e\n", l.residual() / dissipated);
+  EXPECT_LT(std::fabs(l.residual()), kLedgerResidualLimit * dissipated);
+  EXPECT_EQ(ledger_residual_warning("the run's energy ledger", l.residual(), dissipated, energy_in_play(l, test::mechanical(l) - l.initial_total())), "");
+}
+
+TEST(DamperLevel, NearlyPlasticBallLedgerAtTheDefaultStepTwoPercent) {
+  check_plastic_ball_at_default_step(0.02);
+}
+TEST(DamperLevel, NearlyPlasticBallLedgerAtTheDefaultStepOnePercent) {
+  check_plastic_ball_at_default_step(0.01);
+}
 
 // ---- (c) rotating frame ------------------------------------------------------------------------
 

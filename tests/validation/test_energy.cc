@@ -17,12 +17,15 @@
 #include <cstdio>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "test_backend.h"
+#include "dem/core/ledger_check.h"
 #include "dem/core/motion.h"
 #include "dem/core/solver.h"
 #include "dem/core/time_step.h"
+#include "dem/physics/normal_contact.h"
 #include "dem/scene/scene_validate.h"
 #include "scene_builders.h"
 
@@ -221,24 +224,27 @@ struct LedgerRun {
   EnergyLedger end;
   EnergyLedger summed;      // the losses of every interval added up
   double steps_per_contact = 0;
+  double dt = 0;
   bool negative_loss = false;
 };
 
-LedgerRun shaken_box(const std::string& contact, double rolling, double fraction) {
+// `time_step`: the body of the scene's time_step block.
+LedgerRun shaken_box(const std::string& contact, double rolling, const std::string& time_step,
+                     double restitution = 0.5) {
   const std::string text =
-      test::steel_material() + test::steel_pairs(0.5, 0.3, rolling) +
+      test::steel_material() + test::steel_pairs(restitution, 0.3, rolling) +
       test::box_body(0.01, 0.01, 0.015, test::sine_z(0.0015, 30)) +
       "particles { name: \"grains\" cavity: \"box\" material: \"steel\" radius: 0.002 count: 40 "
       "packing { seed: 7 } }\n" +
       "contact { " + contact + " young_scale: 0.001 }\n" +
-      strf("time_step { fraction_of_contact: %.17g }\n", fraction) +
-      "gravity { z: -9.81 }\nduration: 0.1\n";
+      "time_step { " + time_step + " }\n" + "gravity { z: -9.81 }\nduration: 0.1\n";
   const Scene scene = test::scene_from_text(text);
   EXPECT_EQ(problems_text(scene), "");
   auto solver = test::make_solver(scene);
   const PrescribedMotion motion(scene);
   LedgerRun out;
   out.steps_per_contact = solver->time_step().steps_per_contact;
+  out.dt = solver->dt();
   // Three periods of 1/30 s, read every 1/300 s (each a whole number of steps).
   const uint64_t per_sample = static_cast<uint64_t>(std::llround(1.0 / 300 / solver->dt()));
   std::vector<double> residuals;
@@ -267,7 +273,7 @@ void check_ledger(const char* name, const std::string& contact, double rolling) 
   std::printf("  fraction  steps/contact  wall work W (J)  residual/W   max_t |res|/W  normal/W tang./W  slide/W  roll/W\n");
   LedgerRun res[3];
   for (int k = 0; k < 3; ++k) {
-    res[k] = shaken_box(contact, rolling, kFractions[k]);
+    res[k] = shaken_box(contact, rolling, strf("fraction_of_contact: %.17g", kFractions[k]));
     const EnergyLedger& e = res[k].end;
     const double w = res[k].wall_work;
     std::printf("  %8.3f  %13.1f  %15.4e  %10.3e  %13.3e  %7.4f  %7.4f  %7.4f  %7.4f\n", kFractions[k],
@@ -318,6 +324,114 @@ TEST(LedgerBalance, ShakenBoxMindlin) { check_ledger("MINDLIN", "normal: HERTZ t
 // Rolling resistance once, with COULOMB so that its booking is seen apart from MINDLIN's gap.
 TEST(LedgerBalance, ShakenBoxCoulombRolling) {
   check_ledger("COULOMB + CONSTANT_TORQUE", "normal: HERTZ tangential: COULOMB rolling: CONSTANT_TORQUE", 0.05);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The normal damping booked is the work the damping force did in the velocity-Verlet update, at
+// any step: a ball shot at the floor of a box (no gravity, Hertz), the exact discrete work
+// summed from outside the solver, step by step, as sum_k (F_k - F_el(delta_k)) v_k dt: F_k the
+// normal force the floor reports, F_el the law's elastic part at the overlap, v_k the velocity
+// after the step's closing half-kick (velocity Verlet hands a step's force over as F . v_k dt of
+// kinetic energy). At the default step, at 16 steps per contact, and (e = 0.02) at 16 steps per
+// contact past the damping rule, which the scene allows: booked at the predicted velocity alone,
+// the loss missed that work by up to 1%.
+
+struct BookedDamping {
+  double booked = 0, exact = 0;  // J
+  double lost = 0;               // J, the ball's kinetic energy before minus after
+  double steps_per_contact = 0;
+};
+
+// `time_step`: the body of the scene's time_step block, besides the characteristic speed.
+BookedDamping damped_impact(double restitution, const std::string& time_step) {
+  const double r = 0.002, floor_z = -0.01, speed = 0.5;
+  const std::string text =
+      test::steel_material() + test::steel_pairs(restitution, 0.0) +
+      test::box_body(0.01, 0.01, 0.01, "at_rest: true") +
+      "particles { name: \"ball\" cavity: \"box\" material: \"steel\" radius: 0.002 " +
+      test::explicit_particle({0, 0, floor_z + r + 2e-5}, {0, 0, -speed}) + " }\n" +
+      "contact { normal: HERTZ }\n" +
+      strf("time_step { %s characteristic_speed: %.17g }\n", time_step.c_str(), speed) +
+      "duration: 1\n";
+  const Scene scene = test::scene_from_text(text);
+  EXPECT_EQ(problems_text(scene), "");
+  auto solver = test::make_solver(scene);
+  const AtRest rest;
+  const SceneSetup& setup = solver->setup();
+  const PairLaw<double>& law =
+      setup.table.law(setup.particles[0].material, setup.cavities.cavities[0].wall_material);
+  const double m = test::particle_mass(7800, r), dt = solver->dt();
+  BookedDamping out;
+  out.steps_per_contact = solver->time_step().steps_per_contact;
+  const double kinetic0 = 0.5 * m * speed * speed;
+  bool touched = false;
+  for (int k = 0; k < 100000; ++k) {
+    const IntervalResult step = solver->advance(dt, rest);
+    const ParticleSnapshot s = solver->snapshot();
+    const double delta = r - (s.position[0].z - floor_z);
+    if (delta > 0) {
+      touched = true;
+      const double force = -step.end[0].force.z;  // on the ball, along the floor's normal +z
+      const double elastic = normal_force(NormalLaw::kHertz, law, delta, 0.0, m, r).elastic;
+      out.exact -= (force - elastic) * s.velocity[0].z * dt;
+    } else if (touched) {
+      out.lost = kinetic0 - 0.5 * m * norm2(s.velocity[0]);
+      break;
+    }
+  }
+  out.booked = solver->ledger(rest).normal_damping();
+  return out;
+}
+
+TEST(LedgerBalance, NormalDampingIsTheWorkItDidAtAnyStep) {
+  std::printf("ball shot at a flat at 0.5 m/s, Hertz: booked normal damping against the discrete work\n");
+  std::printf("  e      steps/contact  booked (J)    booked/work - 1  booked/(KE lost) - 1\n");
+  // Hertz steel at 0.5 m/s on a rigid wall: t_c = 1.97e-5 s (time_step.cc's formula).
+  const double tc = 2.8683 * std::pow(std::pow(test::particle_mass(7800, 0.002), 2) /
+                                          (0.002 * std::pow(2.1e11 / 0.91, 2) * 0.5),
+                                      0.2);
+  const std::vector<std::pair<double, std::string>> cases = {
+      {0.02, ""},
+      {0.02, "fraction_of_contact: 0.0625"},
+      {0.02, strf("absolute: %.17g allow_unsafe: true", tc / 16)},
+      {0.5, ""},
+      {0.5, "fraction_of_contact: 0.0625"}};
+  for (const auto& [e, time_step] : cases) {
+    const BookedDamping b = damped_impact(e, time_step);
+    std::printf("  %.2f  %13.1f  %.6e  %+.3e       %+.3e\n", e, b.steps_per_contact, b.booked,
+                b.booked / b.exact - 1, b.booked / b.lost - 1);
+    ASSERT_GT(b.exact, 0) << "the ball never touched the floor";
+    // Round-off: a few hundred steps of sums in double.
+    EXPECT_NEAR(b.booked / b.exact, 1.0, 1e-10) << "e = " << e << ", time_step { " << time_step << " }";
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Strongly damped Hertz-Mindlin contacts, e = 0.02 (g = 7.4): the tangential damping time
+// m_t/c_t (m_t = 2/7 m*) is a third of the normal one, and damping evaluated at the predicted
+// velocity is stable only while c dt/m < 1. The default step keeps half the shortest damping
+// time (time_step.h: here 154 steps per contact instead of 64). The shaken box above at e = 0.02,
+// at that step and at half of it: the losses by mechanism must agree and the ledger close. At
+// 64 steps per contact (c_t dt/m_t = 1.2) the tangential damping ran away: sliding friction 45%
+// above the finer run's, tangential damping 4 times, residual 1.6e-2 of the dissipation.
+// Tolerances: 40 grains after three periods at two steps follow different paths; over steps of
+// 80 to 256 per contact the losses spread by 0.1% (normal), 0.5% (sliding) and 3% (tangential
+// damping, a 0.3% share of the input): 0.5%, 2% and 10%.
+TEST(LedgerBalance, StronglyDampedMindlinAtTheDefaultStep) {
+  const std::string contact = "normal: HERTZ tangential: MINDLIN";
+  const LedgerRun coarse = shaken_box(contact, 0, "", 0.02);
+  const LedgerRun fine = shaken_box(contact, 0, strf("absolute: %.17g", coarse.dt / 2), 0.02);
+  std::printf("MINDLIN, e = 0.02, mu = 0.3, shaken box: the default step and half of it\n");
+  std::printf("  steps/contact  residual/dissipated  normal/W  tang./W  slide/W\n");
+  for (const LedgerRun* r : {&coarse, &fine})
+    std::printf("  %13.1f  %19.3e  %8.5f  %7.5f  %7.5f\n", r->steps_per_contact,
+                r->end.residual() / dissipated(r->end), r->end.normal_damping() / r->wall_work,
+                r->end.tangential_damping() / r->wall_work, r->end.sliding_friction() / r->wall_work);
+  EXPECT_GT(coarse.steps_per_contact, 1.5 / kDefaultFractionOfContact) << "the damping rule did not act";
+  EXPECT_LT(std::fabs(coarse.end.residual()), kLedgerResidualLimit * dissipated(coarse.end));
+  EXPECT_NEAR(coarse.end.normal_damping() / fine.end.normal_damping(), 1.0, 5e-3);
+  EXPECT_NEAR(coarse.end.sliding_friction() / fine.end.sliding_friction(), 1.0, 2e-2);
+  EXPECT_NEAR(coarse.end.tangential_damping() / fine.end.tangential_damping(), 1.0, 0.1);
 }
 
 }  // namespace
