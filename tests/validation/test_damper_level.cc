@@ -231,7 +231,10 @@ body {
   motion { translation { axis { x: 1 } amplitude: %.17g frequency: %.17g } }
   cavity { name: "slot" box { half_extents { x: %.17g y: %.17g z: %.17g } } }
 }
-particles { name: "ball" cavity: "slot" material: "steel" radius: %.17g explicit { position { x: %.17g } } }
+particles {
+  name: "ball" cavity: "slot" material: "steel" radius: %.17g
+  explicit { position { x: %.17g } }
+}
 duration: 1
 )pb",
                                 kDensity, e, X, f, 0.5 * d + r, 3 * r, 3 * r, r, -0.5 * d);
@@ -261,7 +264,8 @@ duration: 1
   const double dissipated = total_dissipation(l);
   std::printf("    residual / dissipated = %+.2e\n", l.residual() / dissipated);
   EXPECT_LT(std::fabs(l.residual()), kLedgerResidualLimit * dissipated);
-  EXPECT_EQ(ledger_residual_warning("the run's energy ledger", l.residual(), dissipated, energy_in_play(l, test::mechanical(l) - l.initial_total())), "");
+  const double in_play = energy_in_play(l, test::mechanical(l) - l.initial_total());
+  EXPECT_EQ(ledger_residual_warning("the run's energy ledger", l.residual(), dissipated, in_play), "");
 }
 
 TEST(DamperLevel, NearlyPlasticBallLedgerAtTheDefaultStepTwoPercent) {

@@ -384,7 +384,7 @@ BookedDamping damped_impact(double restitution, const std::string& time_step) {
 }
 
 TEST(LedgerBalance, NormalDampingIsTheWorkItDidAtAnyStep) {
-  std::printf("ball shot at a flat at 0.5 m/s, Hertz: booked normal damping against the discrete work\n");
+  std::printf("ball shot at a flat at 0.5 m/s, Hertz: booked normal damping, discrete work\n");
   std::printf("  e      steps/contact  booked (J)    booked/work - 1  booked/(KE lost) - 1\n");
   // Hertz steel at 0.5 m/s on a rigid wall: t_c = 1.97e-5 s (time_step.cc's formula).
   const double tc = 2.8683 * std::pow(std::pow(test::particle_mass(7800, 0.002), 2) /

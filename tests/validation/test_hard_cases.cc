@@ -5,6 +5,8 @@
 //  * stiff steel (E = 210 GPa) at the largest step the guard allows (10 steps per contact);
 //  * shaking at 50 g with the default step rule;
 //  * an unsafe step is refused with a message naming the field, the steps per contact and the fix;
+//  * a strongly damped contact gets half its damping time at most, and a given step past it is
+//    refused (unless allowed) with the damping time and the fix;
 //  * initial overlaps and particles outside their cavity are reported by the scene validation;
 //  * the escape, overlap and nan guards stop a run naming the guard, the particle and the step.
 //
@@ -289,6 +291,76 @@ TEST(HardCases, UnsafeStepIsRefusedWithTheFix) {
   // It runs (grains dropping onto the floor of the shaken cylinder, 0.01 s).
   const PrescribedMotion motion(unsafe);
   EXPECT_NO_THROW(advance_steps(*solver, static_cast<uint64_t>(std::llround(0.01 / solver->dt())), motion));
+}
+
+// One steel grain in a box at rest, Hertz with `tangential`, restitution e, friction 0.3, the
+// characteristic speed given (1 m/s): its only contact is the wall's.
+std::string damped_grain_scene(double e, const std::string& tangential,
+                               const std::string& time_step) {
+  return test::steel_material() + test::steel_pairs(e, 0.3) +
+         test::box_body(0.01, 0.01, 0.01, "at_rest: true") +
+         "particles { name: \"grain\" cavity: \"box\" material: \"steel\" radius: 0.002 "
+         "explicit { position { z: 0 } } }\n" +
+         "contact { normal: HERTZ tangential: " + tangential + " }\n" +
+         "time_step { characteristic_speed: 1 " + time_step + " }\nduration: 0.001\n";
+}
+
+std::unique_ptr<ParticleSolver> damped_grain(double e, const std::string& tangential,
+                                             const std::string& time_step = "") {
+  return test::make_solver(test::scene_from_text(damped_grain_scene(e, tangential, time_step)));
+}
+
+// The damping time the step rule uses, from the pair's coefficients: Hertz-Mindlin's tangential
+// damping c_t = g sqrt(2/3) sqrt(k_t m*), k_t = 8 G* sqrt(R* delta), against the tangential mass
+// m_t = 2/7 m*, at the deepest overlap of an elastic impact at v, (15 m* v^2 / (16 E* sqrt(R*)))^2/5.
+double tangential_damping_time(const PairLaw<double>& law, double m, double r, double v) {
+  const double delta = std::pow(15 * m * v * v / (16 * law.e_star * std::sqrt(r)), 0.4);
+  const double kt = 8 * law.g_star * std::sqrt(r * delta);
+  return 2.0 / 7.0 * m / (law.damping * std::sqrt(2.0 / 3.0) * std::sqrt(kt * m));
+}
+
+TEST(HardCases, StronglyDampedStepIsShortenedOrRefused) {
+  // e = 0.02: g = 7.4, and Mindlin's tangential damping time is 1/154 of the contact duration.
+  auto solver = damped_grain(0.02, "MINDLIN");
+  const SceneSetup& setup = solver->setup();
+  const PairLaw<double>& law =
+      setup.table.law(setup.particles[0].material, setup.cavities.cavities[0].wall_material);
+  const double m = test::particle_mass(7800, 0.002), tau = tangential_damping_time(law, m, 0.002, 1.0);
+  const TimeStepChoice& ts = solver->time_step();
+  std::printf("e = 0.02, MINDLIN: %s\n", ts.reason.c_str());
+  EXPECT_NEAR(ts.damping_time / tau, 1, 1e-12);
+  EXPECT_NEAR(ts.dt / (kDampingStepFraction * tau), 1, 1e-12);
+  EXPECT_GT(ts.steps_per_contact, 150);
+  EXPECT_TRUE(contains(ts.reason, strf("shortened to 0.5 of the damping time m/c = %.4g s "
+                                       "(tangential damping of steel-wall): a strongly damped "
+                                       "contact needs it to stay stable",
+                                       tau)))
+      << ts.reason;
+  // COULOMB has no tangential spring: the normal damping time, here long enough for 1/64.
+  auto coulomb = damped_grain(0.02, "COULOMB");
+  EXPECT_NEAR(coulomb->time_step().steps_per_contact, 1 / kDefaultFractionOfContact, 1e-9);
+  EXPECT_GT(coulomb->time_step().damping_time, 2 * coulomb->time_step().dt);
+  // A given step under the damping time runs; past it, it is refused with the limit and the fix.
+  EXPECT_NO_THROW(damped_grain(0.02, "MINDLIN", strf("absolute: %.17g", 0.8 * tau)));
+  const std::string too_long = strf("absolute: %.17g", 1.2 * tau);
+  try {
+    damped_grain(0.02, "MINDLIN", too_long);
+    FAIL() << "a step of 1.2 damping times was accepted";
+  } catch (const SceneError& e) {
+    const std::string msg = e.what();
+    std::printf("refused: %s\n", msg.c_str());
+    EXPECT_TRUE(contains(msg, strf("field `time_step`: dt = %g s is longer than the damping time "
+                                   "m/c = %.4g s (tangential damping of steel-wall, at 1 m/s): "
+                                   "damping evaluated at the predicted velocity is unstable past "
+                                   "c dt/m = 1 (here 1.2)",
+                                   1.2 * tau, tau)))
+        << msg;
+    EXPECT_TRUE(contains(msg, strf("Use a step of at most %.4g s", tau))) << msg;
+    EXPECT_TRUE(contains(msg, "time_step.allow_unsafe: true")) << msg;
+  }
+  std::unique_ptr<ParticleSolver> allowed;
+  ASSERT_NO_THROW(allowed = damped_grain(0.02, "MINDLIN", too_long + " allow_unsafe: true"));
+  EXPECT_EQ(allowed->dt(), 1.2 * tau);
 }
 
 // ---------------------------------------------------------------------------------------------
