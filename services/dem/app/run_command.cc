@@ -66,6 +66,7 @@ void fill_summary(RunSummary* sum, const ParticleSolver& solver, const EnergyLed
   r->set_steps_per_contact(ts.steps_per_contact);
   r->set_characteristic_speed(ts.characteristic_speed);
   r->set_reason(ts.reason);
+  r->set_damping_time(ts.damping_time);
   *sum->mutable_ledger() = ledger;
   const double dissipated = total_dissipation(ledger);
   const double in_play =
