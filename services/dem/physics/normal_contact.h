@@ -84,9 +84,6 @@ PDSIM_HD NormalResult<T> normal_force(NormalLaw law_kind, const PairLaw<T>& law,
   return r;
 }
 
-// Tangential spring stiffness and damping coefficient matching the normal law:
-// LSD k_t = ratio k_n, c_t = 2 zeta sqrt(k_t m*); Hertz-Mindlin k_t = 8 G* sqrt(R* delta),
-// c_t = g sqrt(2/3) sqrt(k_t m*) (the EDEM form with the calibrated g).
 // The normal damping coefficient at overlap delta (m, > 0).
 template <class T>
 PDSIM_HD T normal_damping_coefficient(NormalLaw law_kind, const PairLaw<T>& law, T delta, T m_eff,
@@ -96,6 +93,9 @@ PDSIM_HD T normal_damping_coefficient(NormalLaw law_kind, const PairLaw<T>& law,
                                    std::sqrt(delta), m_eff);
 }
 
+// Tangential spring stiffness and damping coefficient matching the normal law:
+// LSD k_t = ratio k_n, c_t = 2 zeta sqrt(k_t m*); Hertz-Mindlin k_t = 8 G* sqrt(R* delta),
+// c_t = g sqrt(2/3) sqrt(k_t m*) (the EDEM form with the calibrated g).
 template <class T>
 PDSIM_HD void tangential_coefficients(NormalLaw law_kind, const PairLaw<T>& law, T delta,
                                       T m_eff, T r_eff, T* kt, T* ct) {
