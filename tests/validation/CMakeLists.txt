@@ -4,8 +4,9 @@ pdsim_test(test_hertz_seed validation test_hertz_seed.cc)
 pdsim_test(test_chung_ooi validation test_chung_ooi.cc)
 pdsim_test(test_energy validation test_energy.cc)
 pdsim_test(test_hard_cases validation test_hard_cases.cc)
+pdsim_test(test_float_parity validation test_float_parity.cc)
 
 # Every physics test runs on every backend present.
-foreach(t test_damper_level test_hertz_seed test_chung_ooi test_energy test_hard_cases)
+foreach(t test_damper_level test_hertz_seed test_chung_ooi test_energy test_hard_cases test_float_parity)
   pdsim_gpu_copy(${t})
 endforeach()

@@ -28,6 +28,7 @@ void CpuSolver<T>::checkpoint(std::ostream& out) const {
   for (const auto* v : {&p_.material, &p_.cavity, &p_.id, &p_.partner, &p_.contacts}) write_vector(out, *v);
   write_vector(out, p_.probe);
   write_vector(out, p_.spring_energy);
+  if (kCarriesLowPart<T>) write_vector(out, p_.x_low);
   const uint8_t listed = neighbors_.built() ? 1 : 0;
   write_block(out, &listed, 1);
   if (listed) write_vector(out, neighbors_.reference());
@@ -54,6 +55,7 @@ void CpuSolver<T>::restore(std::istream& in) {
   for (auto* v : {&p_.material, &p_.cavity, &p_.id, &p_.partner, &p_.contacts}) read_vector(in, v, "particle ids");
   read_vector(in, &p_.probe, "probes");
   read_vector(in, &p_.spring_energy, "spring energies");
+  if (kCarriesLowPart<T>) read_vector(in, &p_.x_low, "position low parts");
   // Rebuild the neighbour list exactly as it was built: from the positions of its last build.
   uint8_t listed = 0;
   read_block(in, &listed, 1, "neighbour list flag");

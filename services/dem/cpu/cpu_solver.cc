@@ -7,6 +7,7 @@
 
 #include "dem/core/format.h"
 #include "dem/core/particle_ledger.h"
+#include "dem/physics/compensated.h"
 
 namespace pdsim {
 namespace {
@@ -46,6 +47,7 @@ CpuSolver<T>::CpuSolver(std::shared_ptr<const SceneSetup> setup, uint64_t resort
     const ParticleInit& q = s.particles[i];
     const double m = s.table.material(q.material).density() * 4.0 / 3.0 * M_PI * std::pow(q.radius, 3);
     p_.x.push_back(V3<T>(q.position));
+    if (kCarriesLowPart<T>) p_.x_low.push_back(V3<T>(q.position - V3d(p_.x.back())));
     p_.v.push_back(V3<T>(q.velocity));
     p_.w.push_back(s.needs_rotation ? V3<T>(q.spin) : V3<T>{});
     p_.radius.push_back(static_cast<T>(q.radius));
@@ -168,6 +170,9 @@ void CpuSolver<T>::particle_contacts(size_t i, T dt, GrainSums* sums, double* ac
     pair_touching_[k] = 0;
     if (dist2 >= reach * reach || dist2 <= T(0)) continue;
     const T dist = std::sqrt(dist2);
+    // dist2 < reach^2 does not make reach - dist positive: in float the root often rounds to
+    // reach itself, and a contact of zero overlap divided by it (the Hertz stiffness term).
+    if (dist >= reach) continue;
     ContactGeometry<T> g;
     g.n = d * (T(1) / dist);
     g.delta = reach - dist;
@@ -317,7 +322,8 @@ void CpuSolver<T>::kick_drift_predict(T dt) {
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (size_t i = 0; i < n; ++i) {
     p_.v[i] += p_.a[i] * half;
-    p_.x[i] += p_.v[i] * dt;
+    if constexpr (kCarriesLowPart<T>) compensated_drift(&p_.x[i], &p_.x_low[i], p_.v[i] * dt);
+    else p_.x[i] += p_.v[i] * dt;
     p_.v_pred[i] = p_.v[i] + p_.a[i] * half;
     if (spin) {
       p_.w[i] += p_.wdot[i] * half;

@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <vector>
 
+#include "dem/physics/compensated.h"
 #include "dem/physics/vec3.h"
 
 namespace pdsim {
@@ -15,6 +16,9 @@ constexpr int kMaxContacts = 16;  // per particle, walls included (Mindlin histo
 template <class T>
 struct ParticleArrays {
   std::vector<V3<T>> x, v, w;        // position, velocity, spin relative to the body
+  // Float only (kCarriesLowPart, compensated.h): what x's rounding left out; x + x_low is the
+  // position to twice float's precision, and the drift adds to both.
+  std::vector<V3<T>> x_low;
   std::vector<V3<T>> a, wdot;        // accelerations at the current step
   // Velocities predicted for the end of the step (v_n + dt a_n): velocity-dependent forces and
   // their losses use them, which keeps the damping and its energy booking second order.
@@ -45,7 +49,7 @@ void permute_vector(std::vector<V>* values, const std::vector<int>& order, int s
 
 template <class T>
 void ParticleArrays<T>::permute(const std::vector<int>& order) {
-  for (auto* vec : {&x, &v, &w, &a, &wdot, &v_pred, &w_pred}) permute_vector(vec, order, 1);
+  for (auto* vec : {&x, &x_low, &v, &w, &a, &wdot, &v_pred, &w_pred}) permute_vector(vec, order, 1);
   for (auto* vec : {&radius, &mass, &inv_mass, &inv_inertia}) permute_vector(vec, order, 1);
   for (auto* vec : {&material, &cavity, &id, &contacts}) permute_vector(vec, order, 1);
   permute_vector(&probe, order, 1);

@@ -287,6 +287,7 @@ void CudaEngine<T>::build_layout() {
       const double r = real ? q.radius : 1.0;
       const double m = real ? s.table.material(q.material).density() * 4.0 / 3.0 * M_PI * r * r * r : 1.0;
       p.x.push_back(V3<T>(q.position));
+      if (kCarriesLowPart<T>) p.x_low.push_back(V3<T>(q.position - V3d(p.x.back())));
       p.v.push_back(V3<T>(q.velocity));
       p.w.push_back(s.needs_rotation ? V3<T>(q.spin) : V3<T>{});
       p.radius.push_back(static_cast<T>(r));
@@ -329,6 +330,7 @@ void CudaEngine<T>::take_state_buffers(Take take) {
   take(nbr_, n * state_.nbr_cap);
   take(nbr_count_, n);
   take(x_ref_, n);
+  if (kCarriesLowPart<T>) take(x_low_, n);
   take(guard_, n);
   frames_capacity_ = kPieceSteps;
   take(frames_, static_cast<size_t>(frames_capacity_) * state_.bodies);
@@ -398,6 +400,7 @@ void CudaEngine<T>::upload_initial() {
   d_block_scene_.upload(stream_, block_scene_);
   const ParticleArrays<T>& p = initial_;
   balls_.upload(stream_, to_balls(p.x, p.radius)); v_.upload(stream_, p.v); w_.upload(stream_, p.w);
+  if (kCarriesLowPart<T>) x_low_.upload(stream_, p.x_low);
   mass_.upload(stream_, p.mass); inv_mass_.upload(stream_, p.inv_mass);
   inv_inertia_.upload(stream_, p.inv_inertia);
   material_.upload(stream_, p.material); cavity_.upload(stream_, p.cavity); id_.upload(stream_, p.id);
@@ -421,6 +424,7 @@ void CudaEngine<T>::upload_initial() {
     s.motion[1] = Motion<T>{next_balls_.get(), next_v_.get(), state_.rotation ? next_w_.get() : w_.get(),
                             next_v_pred_.get(), state_.rotation ? next_w_pred_.get() : w_pred_.get()};
   s.a = a_.get(); s.wdot = wdot_.get();
+  s.x_low = kCarriesLowPart<T> ? x_low_.get() : nullptr;
   s.mass = mass_.get(); s.inv_mass = inv_mass_.get();
   s.inv_inertia = inv_inertia_.get();
   s.material = material_.get(); s.cavity = cavity_.get(); s.id = id_.get();

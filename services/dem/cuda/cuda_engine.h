@@ -117,6 +117,7 @@ class CudaEngine {
   DeviceBuffer<CavityGrid> d_grids_;
   DeviceBuffer<int> cell_count_, cell_slots_, nbr_, nbr_count_;
   DeviceBuffer<V3d> x_ref_;
+  DeviceBuffer<V3<T>> x_low_;  // float: the positions' low parts (compensated.h); double: empty
   DeviceBuffer<StepFrame<T>> frames_;
   DeviceBuffer<double> block_sums_, body_end_, body_impulse_;
   DeviceBuffer<int> d_block_scene_;

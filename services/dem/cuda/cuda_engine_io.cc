@@ -31,6 +31,7 @@ void CudaEngine<T>::download(size_t k, ParticleArrays<T>* p, std::vector<V3d>* r
   std::vector<Ball<T>> balls;
   balls_.download(stream_, &balls, first, count);
   from_balls(balls, &p->x, &p->radius);
+  if (kCarriesLowPart<T>) x_low_.download(stream_, &p->x_low, first, count);
   v_.download(stream_, &p->v, first, count); w_.download(stream_, &p->w, first, count);
   a_.download(stream_, &p->a, first, count); wdot_.download(stream_, &p->wdot, first, count);
   mass_.download(stream_, &p->mass, first, count);
@@ -60,6 +61,7 @@ void CudaEngine<T>::upload(size_t k, const ParticleArrays<T>& p) {
   for (int& m : material) m += s.first_material;
   for (int& c : cavity) c += s.first_cavity;
   balls_.upload(stream_, to_balls(p.x, p.radius), first); v_.upload(stream_, p.v, first); w_.upload(stream_, p.w, first);
+  if (kCarriesLowPart<T>) x_low_.upload(stream_, p.x_low, first);
   a_.upload(stream_, p.a, first); wdot_.upload(stream_, p.wdot, first);
   mass_.upload(stream_, p.mass, first);
   inv_mass_.upload(stream_, p.inv_mass, first); inv_inertia_.upload(stream_, p.inv_inertia, first);
@@ -121,6 +123,7 @@ void CudaEngine<T>::checkpoint(size_t k, std::ostream& out) const {
   for (const auto* v : {&p.material, &p.cavity, &p.id, &p.partner, &p.contacts}) write_vector(out, *v);
   write_vector(out, p.probe);
   write_vector(out, p.spring_energy);
+  if (kCarriesLowPart<T>) write_vector(out, p.x_low);
   const uint8_t listed = primed_ ? 1 : 0;
   write_block(out, &listed, 1);
   if (listed) write_vector(out, reference);
@@ -160,6 +163,10 @@ void CudaEngine<T>::restore(size_t k, std::istream& in) {
   for (auto* v : {&p.material, &p.cavity, &p.id, &p.partner, &p.contacts}) read_vector(in, v, "particle ids");
   read_vector(in, &p.probe, "probes");
   read_vector(in, &p.spring_energy, "spring energies");
+  if (kCarriesLowPart<T>) {
+    p.x_low.resize(n);
+    read_vector(in, &p.x_low, "position low parts");
+  }
   uint8_t listed = 0;
   read_block(in, &listed, 1, "neighbour list flag");
   std::vector<V3d> reference(n);

@@ -229,6 +229,7 @@ void CudaEngine<T>::enqueue_reorder(int cur) {
                           cudaMemcpyDeviceToDevice, stream_), "re-sorting");
   };
   permute(balls_.get(), 1, sizeof(Ball<T>));
+  if (kCarriesLowPart<T>) permute(x_low_.get(), 1, sizeof(V3<T>));
   for (auto* b : {&v_, &w_, &a_, &wdot_, &v_pred_, &w_pred_}) permute(b->get(), 1, sizeof(V3<T>));
   for (auto* b : {&mass_, &inv_mass_, &inv_inertia_}) permute(b->get(), 1, sizeof(T));
   for (auto* b : {&material_, &cavity_, &id_}) permute(b->get(), 1, sizeof(int));

@@ -117,6 +117,11 @@ struct DeviceState {
   // particles, storage order; cavity < 0 marks padding
   Motion<T> motion[2];
   V3<T> *a, *wdot;
+  // Float: what each position's rounding left out (compensated.h), null in double. One array,
+  // not one per motion buffer: only the grain's own drift reads and writes it, once a step. (A
+  // guard that stops a run may leave a grain's low part one drift ahead of the state kept: an
+  // error below the position's resolution, in a run that only a restore continues.)
+  V3<T>* x_low = nullptr;
   T *mass, *inv_mass, *inv_inertia;
   int *material, *cavity, *id;
   // Mindlin history, double-buffered by evaluation parity; partner: particle id or -1 - surface

@@ -303,6 +303,7 @@ struct ParticleWork {
       const T dist2 = norm2(d);
       if (dist2 >= reach * reach || dist2 <= T(0)) continue;
       const T dist = sqrt(dist2);
+      if (dist >= reach) continue;  // the root rounded to reach: no overlap (as the CPU backend)
       ContactGeometry<T> g;
       g.n = d * (T(1) / dist);
       g.delta = reach - dist;

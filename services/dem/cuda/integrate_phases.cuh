@@ -8,6 +8,7 @@
 
 #include "dem/cuda/ball.cuh"
 #include "dem/cuda/step_guards.cuh"
+#include "dem/physics/compensated.h"
 
 namespace pdsim::cuda {
 
@@ -69,7 +70,13 @@ __device__ __forceinline__ void drift_motion(const DeviceState<T>& s, int i, T d
     }
   }
   v += a * half;
-  x += v * dt;
+  if constexpr (kCarriesLowPart<T>) {
+    V3<T> low = s.x_low[i];
+    compensated_drift(&x, &low, v * dt);
+    s.x_low[i] = low;
+  } else {
+    x += v * dt;
+  }
   to.v[i] = v;
   store_ball(&to.ball[i], x, in.ball.r);
   to.v_pred[i] = v + a * half;

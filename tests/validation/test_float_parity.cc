@@ -1,0 +1,155 @@
+// Float against double where float's resolution is tight: steel beads (Hertz-Mindlin,
+// E = 210 GPa) in holes of a spinning disk 60 mm from its axis, where a float position resolves
+// 3.7e-9 m while a step moves a slow bead by less. A disk spinning at 50 rad/s with a torsional
+// vibration (1 kHz), four holes, a layer of beads just off each hole's outer wall, pressed on it
+// at 15 g and sliding to and fro.
+//
+// Tolerance: 1% of each entry (of the mean wrench's largest component, halved, for each of its
+// components; of the dissipation for the signed stiffness term). The run is short enough that
+// the trajectories have not parted: double against double at a step 1e-6 longer agrees to
+// 0.03% on every entry (measured), so the 1% is float's own error. Before the drift carried the
+// positions' low parts (compensated.h) and a contact of zero overlap was dropped, float's ledger
+// residual was NaN on such scenes and its normal damping up to twice double's.
+//
+// Budget: about 1.5 s a backend in Release on the 2-core machine.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "dem/core/format.h"
+#include "dem/core/motion.h"
+#include "dem/core/solver.h"
+#include "scene_builders.h"
+#include "test_backend.h"
+
+namespace pdsim {
+namespace {
+
+constexpr double kBead = 0.0005;  // m
+
+// Beads on a cylinder of radius `rho` about the hole's axis, just off its outer wall: a patch of
+// `arcs` x `levels` at spacing 2.2 radii, centred on the direction away from the disk's axis.
+std::string wall_layer(double cx, double cy, double rho, int arcs, int levels) {
+  std::string out;
+  const double away = std::atan2(cy, cx), step = 2.2 * kBead / rho;
+  for (int a = 0; a < arcs; ++a)
+    for (int l = 0; l < levels; ++l) {
+      const double phi = away + (a - 0.5 * (arcs - 1)) * step;
+      const V3d x{cx + rho * std::cos(phi), cy + rho * std::sin(phi),
+                  (l - 0.5 * (levels - 1)) * 2.2 * kBead};
+      out += test::explicit_particle(x, V3d{}) + " ";
+    }
+  return out;
+}
+
+std::string spinning_holes(const std::string& precision) {
+  const double centre = 0.06, hole = 0.004;
+  std::string s = "name: \"spinning holes\"\n" + test::steel_material() +
+                  test::steel_pairs(0.7, 0.3) +
+                  "contact { normal: HERTZ tangential: MINDLIN }\n"
+                  "body { name: \"disk\" motion { spin { axis { z: 1 } rate: 50 } "
+                  "rotation { axis { z: 1 } amplitude: 2e-5 frequency: 1000 } }\n";
+  std::string sets;
+  for (int k = 0; k < 4; ++k) {
+    const double cx = centre * std::cos(k * M_PI / 2), cy = centre * std::sin(k * M_PI / 2);
+    s += strf(
+        "  cavity { name: \"hole%d\" cylinder { center { x: %.17g y: %.17g } axis { z: 1 } "
+        "radius: %.17g length: 0.004 } }\n",
+        k, cx, cy, hole);
+    // 20 um off the wall: the first impacts are at about 0.08 m/s.
+    sets += strf(
+        "particles { name: \"beads%d\" cavity: \"hole%d\" material: \"steel\" radius: %.17g %s}\n",
+        k, k, kBead, wall_layer(cx, cy, hole - kBead - 2e-5, 5, 3).c_str());
+  }
+  return s + "}\n" + sets + "gravity { y: -9.81 }\nduration: 0.001\nprecision: " + precision + "\n";
+}
+
+struct Outcome {
+  EnergyLedger ledger;
+  BodyWrench mean;  // over the run
+};
+
+Outcome run(const std::string& text) {
+  const Scene scene = test::scene_from_text(text);
+  auto solver = ParticleSolver::create(scene, test::test_options());
+  const PrescribedMotion motion(scene);
+  const IntervalResult r = test::advance_steps(
+      *solver, static_cast<uint64_t>(std::round(scene.duration() / solver->dt())), motion);
+  return {solver->ledger(motion), r.mean[0]};
+}
+
+void expect_close(const char* what, double f, double d, double scale) {
+  EXPECT_TRUE(std::isfinite(f)) << what << " is " << f << " in float";
+  EXPECT_LE(std::fabs(f - d), 0.01 * scale) << what << ": float " << f << ", double " << d;
+}
+
+void print(const Outcome& f, const Outcome& d) {
+  const EnergyLedger &a = f.ledger, &b = d.ledger;
+  std::printf(
+      "ledger (float / double): wall work %.6g / %.6g J, normal damping %.6g / %.6g J, tangential "
+      "damping %.6g / %.6g J, sliding %.6g / %.6g J, stiffness term %.6g / %.6g J, residual %.3g / "
+      "%.3g J\n",
+      a.wall_work(), b.wall_work(), a.normal_damping(), b.normal_damping(), a.tangential_damping(),
+      b.tangential_damping(), a.sliding_friction(), b.sliding_friction(), a.tangential_stiffness(),
+      b.tangential_stiffness(), a.residual(), b.residual());
+  const V3d fa = f.mean.force, fb = d.mean.force, ma = f.mean.moment, mb = d.mean.moment;
+  std::printf(
+      "mean wrench (float / double): F (%.6g %.6g %.6g) / (%.6g %.6g %.6g) N, M (%.6g %.6g %.6g) / "
+      "(%.6g %.6g %.6g) N m\n",
+      fa.x, fa.y, fa.z, fb.x, fb.y, fb.z, ma.x, ma.y, ma.z, mb.x, mb.y, mb.z);
+}
+
+// The wall work, the normal damping, the kinetic energy and the mean wrench; the ledger finite.
+void compare_normal(const Outcome& f, const Outcome& d) {
+  const EnergyLedger &a = f.ledger, &b = d.ledger;
+  expect_close("wall work", a.wall_work(), b.wall_work(), std::fabs(b.wall_work()));
+  expect_close("normal damping", a.normal_damping(), b.normal_damping(), b.normal_damping());
+  expect_close("kinetic energy", test::kinetic(a), test::kinetic(b), test::kinetic(b));
+  // Signed and small beside the losses: judged against the whole dissipation.
+  expect_close("tangential stiffness term", a.tangential_stiffness(), b.tangential_stiffness(),
+               test::dissipated(b));
+  EXPECT_TRUE(std::isfinite(a.residual())) << "the float ledger's residual is " << a.residual();
+  const V3d fa = f.mean.force, fb = d.mean.force, ma = f.mean.moment, mb = d.mean.moment;
+  const double f_scale = 0.5 * std::max({std::fabs(fb.x), std::fabs(fb.y), std::fabs(fb.z)});
+  const double m_scale = 0.5 * std::max({std::fabs(mb.x), std::fabs(mb.y), std::fabs(mb.z)});
+  expect_close("mean force x", fa.x, fb.x, f_scale);
+  expect_close("mean force y", fa.y, fb.y, f_scale);
+  expect_close("mean force z", fa.z, fb.z, f_scale);
+  expect_close("mean moment x", ma.x, mb.x, m_scale);
+  expect_close("mean moment y", ma.y, mb.y, m_scale);
+  expect_close("mean moment z", ma.z, mb.z, m_scale);
+}
+
+// The tangential losses by mechanism and the ledger's own check.
+void compare_tangential(const Outcome& f, const Outcome& d) {
+  const EnergyLedger &a = f.ledger, &b = d.ledger;
+  expect_close("tangential damping", a.tangential_damping(), b.tangential_damping(),
+               b.tangential_damping());
+  expect_close("sliding friction", a.sliding_friction(), b.sliding_friction(),
+               b.sliding_friction());
+  EXPECT_LE(std::fabs(a.residual()), 1e-3 * test::dissipated(a))
+      << "float's ledger misses by " << a.residual() << " J";
+}
+
+TEST(FloatParity, SpinningHolesFarFromTheAxis) {
+  const Outcome f = run(spinning_holes("FLOAT")), d = run(spinning_holes("DOUBLE"));
+  print(f, d);
+  compare_normal(f, d);
+}
+
+// Not met yet: a bead pressed on the wall at 15 g overlaps it by about 2e-9 m, below the 3.7e-9 m
+// a float position resolves at 60 mm; the overlap (and the Mindlin stiffness and cap that follow
+// it) moves in whole steps of the resolution, and the split of the tangential loss between
+// damping and sliding is 33% and 18% off (their sum 1%). Positions relative to the cavity (3.5 mm
+// away: 2.3e-10 m) would resolve it.
+TEST(FloatParity, DISABLED_SpinningHolesTangentialSplit) {
+  const Outcome f = run(spinning_holes("FLOAT")), d = run(spinning_holes("DOUBLE"));
+  print(f, d);
+  compare_tangential(f, d);
+}
+
+}  // namespace
+}  // namespace pdsim
