@@ -76,11 +76,14 @@ ScenarioSummary CaseRunner::summary() const {
 
 void CaseRunner::write_summary() { files_.write_summary(summary()); }
 
-// Where the particle solver says it runs: the run's records of the placement.
+// Where the particle solver says it runs: the run's records of the placement; and its start-up
+// warning that float does not resolve the scene, said once and kept in the summary.
 void CaseRunner::record_setup(const cosim::CouplingSetup& setup) {
   placement_.set_dem_backend(setup.backend());
   placement_.set_dem_visible_devices(setup.visible_devices());
   placement_.set_dem_card(setup.card());
+  placement_.set_precision_warning(setup.precision_warning());
+  if (!setup.precision_warning().empty()) say("warning: " + setup.precision_warning());
 }
 
 void CaseRunner::say(const std::string& line) const {

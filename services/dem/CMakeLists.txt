@@ -22,6 +22,7 @@ add_library(pdsim_dem STATIC
   core/checkpoint.cc
   core/guard_report.cc
   core/ledger_check.cc
+  core/precision_check.cc
   cpu/cell_grid.cc
   cpu/cpu_solver.cc
   cpu/cpu_checkpoint.cc)

@@ -24,3 +24,6 @@ set_tests_properties(bench_flags PROPERTIES LABELS unit)
 # The MBDyn socket protocol against a scripted peer (no MBDyn needed).
 pdsim_test(test_mbc_codec unit test_mbc_codec.cc)
 target_link_libraries(test_mbc_codec PRIVATE pdsim_builtin_models)
+# Float's position resolution against a scene's overlaps: the start-up warning and its numbers.
+pdsim_test(test_precision_check unit test_precision_check.cc)
+target_link_libraries(test_precision_check PRIVATE pdsim_coupling)

@@ -11,7 +11,10 @@
 // positions' low parts (compensated.h) and a contact of zero overlap was dropped, float's ledger
 // residual was NaN on such scenes and its normal damping up to twice double's.
 //
-// Budget: about 1.5 s a backend in Release on the 2-core machine.
+// A stiff Hertz bed near the origin, where float resolves it, against double; and the start-up
+// check (dem/core/precision_check.h) on the scenes where float cannot split the losses.
+//
+// Budget: about 3 s a backend in Release on the 2-core machine.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,6 +24,8 @@
 
 #include "dem/core/format.h"
 #include "dem/core/motion.h"
+#include "dem/core/precision_check.h"
+#include "dem/core/scene_setup.h"
 #include "dem/core/solver.h"
 #include "scene_builders.h"
 #include "test_backend.h"
@@ -49,7 +54,7 @@ std::string spinning_holes(const std::string& precision) {
   const double centre = 0.06, hole = 0.004;
   std::string s = "name: \"spinning holes\"\n" + test::steel_material() +
                   test::steel_pairs(0.7, 0.3) +
-                  "contact { normal: HERTZ tangential: MINDLIN }\n"
+                  "contact { normal: HERTZ tangential: MINDLIN }\n" +
                   "body { name: \"disk\" motion { spin { axis { z: 1 } rate: 50 } "
                   "rotation { axis { z: 1 } amplitude: 2e-5 frequency: 1000 } }\n";
   std::string sets;
@@ -123,15 +128,35 @@ void compare_normal(const Outcome& f, const Outcome& d) {
   expect_close("mean moment z", ma.z, mb.z, m_scale);
 }
 
-// The tangential losses by mechanism and the ledger's own check.
-void compare_tangential(const Outcome& f, const Outcome& d) {
-  const EnergyLedger &a = f.ledger, &b = d.ledger;
-  expect_close("tangential damping", a.tangential_damping(), b.tangential_damping(),
-               b.tangential_damping());
-  expect_close("sliding friction", a.sliding_friction(), b.sliding_friction(),
-               b.sliding_friction());
-  EXPECT_LE(std::fabs(a.residual()), 1e-3 * test::dissipated(a))
-      << "float's ledger misses by " << a.residual() << " J";
+// Steel beads (three layers of a square patch at spacing 2.2 radii) at rest on the floor of a box
+// of half size 3.5 mm centred `height` above the body origin, in a field `g` along -z, the box
+// shaken at half the field vertically and at the field horizontally: the grains press, stick and
+// slide on the floor and on each other.
+std::string shaken_bed(const std::string& precision, double bead, double g, double height) {
+  const double half = 0.0035, lift = 0.5 * g / std::pow(2 * M_PI * 300, 2),
+               sway = g / std::pow(2 * M_PI * 700, 2);
+  std::string s = "name: \"bed\"\n" + test::steel_material() + test::steel_pairs(0.7, 0.3) +
+                  "contact { normal: HERTZ tangential: MINDLIN }\n" +
+                  strf("body { name: \"box\" motion { %s translation { axis { x: 1 } amplitude: "
+                       "%.17g frequency: 700 } } cavity { name: \"box\" box { center { z: %.17g } "
+                       "half_extents { x: %.17g y: %.17g z: %.17g } } } }\n",
+                       test::sine_z(lift, 300, M_PI / 2).c_str(), sway, height, half, half, half);
+  std::string beads;
+  const double spacing = 2.2 * bead;
+  const int n = static_cast<int>(2 * (half - bead) / spacing) + 1;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < 3; ++k)  // layers 0.5 um apart, odd ones shifted: they settle at once
+        beads += test::explicit_particle(
+                     V3d{-half + 1.05 * bead + i * spacing + 0.1 * bead * (k % 2),
+                         -half + 1.05 * bead + j * spacing,
+                         height - half + 1.001 * bead + k * 2.0005 * bead},
+                     V3d{}) +
+                 " ";
+  return s +
+         strf("particles { name: \"beads\" cavity: \"box\" material: \"steel\" radius: %.17g %s}\n",
+              bead, beads.c_str()) +
+         strf("gravity { z: %.17g }\nduration: 0.003\nprecision: ", -g) + precision + "\n";
 }
 
 TEST(FloatParity, SpinningHolesFarFromTheAxis) {
@@ -140,15 +165,44 @@ TEST(FloatParity, SpinningHolesFarFromTheAxis) {
   compare_normal(f, d);
 }
 
-// Not met yet: a bead pressed on the wall at 15 g overlaps it by about 2e-9 m, below the 3.7e-9 m
-// a float position resolves at 60 mm; the overlap (and the Mindlin stiffness and cap that follow
-// it) moves in whole steps of the resolution, and the split of the tangential loss between
-// damping and sliding is 33% and 18% off (their sum 1%). Positions relative to the cavity (3.5 mm
-// away: 2.3e-10 m) would resolve it.
-TEST(FloatParity, DISABLED_SpinningHolesTangentialSplit) {
-  const Outcome f = run(spinning_holes("FLOAT")), d = run(spinning_holes("DOUBLE"));
+double resolution_ratio(const std::string& text) {
+  return check_float_resolution(SceneSetup(test::scene_from_text(text))).ratio;
+}
+
+// The split of the tangential loss between damping and sliding on the spinning holes is beyond
+// float (33% and 18% off: a bead pressed on the wall at 17 g overlaps it by 2.2e-9 m, a third of
+// the 7.45e-9 m a float resolves at 64 mm): the run says so at start-up.
+TEST(FloatParity, SpinningHolesTangentialSplitIsFlagged) {
+  const double ratio = resolution_ratio(spinning_holes("FLOAT"));
+  EXPECT_NEAR(ratio, 3.44, 0.01);
+  EXPECT_GT(ratio, kFloatResolutionLimit);
+}
+
+// A stiff bed at rest 0.15 m from the origin (0.5 mm beads under 1 g: resting overlaps of 3.2e-10
+// m against float's 1.49e-8 m there) is beyond float altogether: the normal damping is 87% off,
+// the ledger misses by half the dissipation. The check says so, with the normal damping.
+TEST(FloatParity, StiffBedFarFromTheOriginIsFlagged) {
+  const double ratio = resolution_ratio(shaken_bed("FLOAT", 0.0005, 9.81, 0.15));
+  EXPECT_NEAR(ratio, 46.0, 0.1);
+  EXPECT_GT(ratio, kFloatResolutionFailLimit);
+}
+
+// Where float resolves a stiff bed (1 mm beads at 20 g near the origin: resting overlaps of
+// 7.6e-9 m, 0.03 of float's resolution), float matches double on every entry: wall work and
+// normal damping 0.02%, tangential damping 0.8%, sliding 0.5%, the mean wrench 1e-5 (measured).
+TEST(FloatParity, StiffHertzBedNearTheOrigin) {
+  const std::string f_text = shaken_bed("FLOAT", 0.001, 196.2, 0);
+  EXPECT_LE(resolution_ratio(f_text), kFloatResolutionLimit);
+  const Outcome f = run(f_text), d = run(shaken_bed("DOUBLE", 0.001, 196.2, 0));
   print(f, d);
-  compare_tangential(f, d);
+  compare_normal(f, d);
+  const EnergyLedger &a = f.ledger, &b = d.ledger;
+  expect_close("tangential damping", a.tangential_damping(), b.tangential_damping(),
+               b.tangential_damping());
+  expect_close("sliding friction", a.sliding_friction(), b.sliding_friction(),
+               b.sliding_friction());
+  EXPECT_LE(std::fabs(a.residual()), 1e-3 * test::dissipated(a))
+      << "float's ledger misses by " << a.residual() << " J";
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "dem/app/vtk_writer.h"
 #include "dem/core/ledger_check.h"
 #include "dem/core/motion.h"
+#include "dem/core/precision_check.h"
 #include "dem/core/settling.h"
 #include "dem/core/solver.h"
 #include "dem/scene/scene_io.h"
@@ -107,6 +108,8 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
   CsvWriter probes(dir + "particles.csv", probe_header());
   RunSummary summary;
   summary.set_scene(opt.scene_path);
+  summary.set_precision_warning(precision_warning(*solver));
+  if (!summary.precision_warning().empty()) spdlog::warn("{}", summary.precision_warning());
   const double interval = output_interval(scene, solver->dt());
   const double vtk_every = scene.outputs().vtk_interval();
   const double ckp_every = scene.outputs().checkpoint_interval();

@@ -22,6 +22,7 @@
 #include "cosim/telemetry.h"
 #include "cosim/topics.h"
 #include "dem/core/ledger_check.h"
+#include "dem/core/precision_check.h"
 #include "dem/core/solver.h"
 
 namespace pdsim::cosim {
@@ -75,6 +76,8 @@ class DemService {
     setup.set_dem_time_step(solver->dt());
     setup.set_particles(solver->particle_count());
     describe_device(solver->backend_name(), &setup);
+    setup.set_precision_warning(precision_warning(*solver));
+    if (!setup.precision_warning().empty()) spdlog::warn("{}", setup.precision_warning());
     setup_writer.write(setup);
 
     DemSide dem(*solver, plan.interval);
