@@ -50,3 +50,6 @@ target_link_libraries(test_run_secret PRIVATE pdsim_cosim OpenSSL::Crypto)
 # no damping.png without a damping ratio.
 pdsim_test(test_run_report unit test_run_report.cc)
 target_link_libraries(test_run_report PRIVATE pdsim_report pdsim_process)
+# Float's position resolution against a scene's overlaps: the start-up warning and its numbers.
+pdsim_test(test_precision_check unit test_precision_check.cc)
+target_link_libraries(test_precision_check PRIVATE pdsim_coupling)

@@ -13,6 +13,7 @@
 #include "dem/app/vtk_writer.h"
 #include "dem/core/ledger_check.h"
 #include "dem/core/motion.h"
+#include "dem/core/precision_check.h"
 #include "dem/core/settling.h"
 #include "dem/core/solver.h"
 #include "dem/core/time_step.h"
@@ -150,6 +151,8 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
   refuse_previous_results(opt.out_dir, kResults, opt.force, "give another --out, or --force to replace them");
   RunSummary summary;
   summary.set_scene(opt.scene_path);
+  summary.set_precision_warning(precision_warning(*solver));
+  if (!summary.precision_warning().empty()) spdlog::warn("{}", summary.precision_warning());
   BodyWrench total;
   const double t_start = solver->time();  // settling ends with the clock back there
   Progress progress{!opt.quiet && isatty(STDERR_FILENO) != 0};

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <string>
 
+#include "dem/physics/compensated.h"
+
 namespace pdsim {
 namespace {
 
@@ -85,11 +87,22 @@ void check_history(int id, size_t k, const ParticleArrays<T>& p, int n, int surf
   }
 }
 
+// A float position's low part is what its last drift's rounding left out: at most half a unit
+// in the last place of each coordinate (|x| 2^-24), so more is a corrupt file (allowed: 2^-22).
+void check_low_part(int id, const V3d& x, const V3d& low) {
+  const double share = std::ldexp(1.0, -22);
+  for (const auto& [c, l] : {std::pair{x.x, low.x}, std::pair{x.y, low.y}, std::pair{x.z, low.z}})
+    if (std::fabs(l) > std::fabs(c) * share + 1e-37)
+      refuse(particle(id) + "position's low part " + text(low) + " exceeds the rounding of its position " + text(x));
+}
+
 template <class T>
 void check_motion(int id, size_t k, const ParticleArrays<T>& p, const SceneSetup& setup) {
   const double r = static_cast<double>(p.radius[k]), dt = setup.time_step.dt, limit = setup.guards.max_speed;
   const double fast = kSurfaceSpeedMargin * limit;
-  check_inside(particle(id) + "position", checked_vector(id, "position", to_double(p.x[k])), p.cavity[k], r, setup);
+  const V3d x = checked_vector(id, "position", to_double(p.x[k]));
+  check_inside(particle(id) + "position", x, p.cavity[k], r, setup);
+  if (kCarriesLowPart<T>) check_low_part(id, x, checked_vector(id, "position's low part", to_double(p.x_low[k])));
   check_bound(id, "speed (m/s)", norm(checked_vector(id, "velocity", to_double(p.v[k]))), kSpeedMargin * limit,
               "twice guards.max_speed");
   check_bound(id, "surface speed |w| r (m/s)", norm(checked_vector(id, "spin", to_double(p.w[k]))) * r, fast,
@@ -132,6 +145,7 @@ void write_particle_blocks(std::ostream& out, const ParticleArrays<T>& p, const 
   for (const auto* v : {&p.material, &p.cavity, &p.id, &p.partner, &p.contacts}) write_vector(out, *v);
   write_vector(out, p.probe);
   write_vector(out, p.spring_energy);
+  if (kCarriesLowPart<T>) write_vector(out, p.x_low);
   const uint8_t listed = reference != nullptr ? 1 : 0;
   write_block(out, &listed, 1);
   if (reference) write_vector(out, *reference);
@@ -143,6 +157,7 @@ size_t particle_block_bytes(const ParticleArrays<T>& p, const std::vector<V3d>* 
   for (const auto* v : {&p.x, &p.v, &p.w, &p.a, &p.wdot, &p.spring}) bytes += v->size() * sizeof(V3<T>);
   for (const auto* v : {&p.radius, &p.mass, &p.inv_mass, &p.inv_inertia, &p.spring_energy}) bytes += v->size() * sizeof(T);
   for (const auto* v : {&p.material, &p.cavity, &p.id, &p.partner, &p.contacts}) bytes += v->size() * sizeof(int);
+  if (kCarriesLowPart<T>) bytes += sizeof(uint64_t) + p.x_low.size() * sizeof(V3<T>);
   return bytes + p.probe.size();
 }
 
@@ -162,6 +177,10 @@ bool read_particle_blocks(std::istream& in, size_t n, bool history, ParticleArra
   for (auto* v : {&p->material, &p->cavity, &p->id, &p->partner, &p->contacts}) read_vector(in, v, "particle ids");
   read_vector(in, &p->probe, "probes");
   read_vector(in, &p->spring_energy, "spring energies");
+  if (kCarriesLowPart<T>) {
+    p->x_low.assign(n, V3<T>{});
+    read_vector(in, &p->x_low, "position low parts");
+  }
   uint8_t listed = 0;
   read_block(in, &listed, 1, "neighbour list flag");
   if (listed > 1) refuse("the neighbour-list flag is " + std::to_string(listed) + ", not 0 or 1: the file is corrupt");

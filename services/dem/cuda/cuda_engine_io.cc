@@ -32,6 +32,7 @@ void CudaEngine<T>::download(size_t k, ParticleArrays<T>* p, std::vector<V3d>* r
   std::vector<Ball<T>> balls;
   balls_.download(stream_, &balls, first, count);
   from_balls(balls, &p->x, &p->radius);
+  if (kCarriesLowPart<T>) x_low_.download(stream_, &p->x_low, first, count);
   v_.download(stream_, &p->v, first, count); w_.download(stream_, &p->w, first, count);
   a_.download(stream_, &p->a, first, count); wdot_.download(stream_, &p->wdot, first, count);
   mass_.download(stream_, &p->mass, first, count);
@@ -61,6 +62,7 @@ void CudaEngine<T>::upload(size_t k, const ParticleArrays<T>& p) {
   for (int& m : material) m += s.first_material;
   for (int& c : cavity) c += s.first_cavity;
   balls_.upload(stream_, to_balls(p.x, p.radius), first); v_.upload(stream_, p.v, first); w_.upload(stream_, p.w, first);
+  if (kCarriesLowPart<T>) x_low_.upload(stream_, p.x_low, first);
   a_.upload(stream_, p.a, first); wdot_.upload(stream_, p.wdot, first);
   mass_.upload(stream_, p.mass, first);
   inv_mass_.upload(stream_, p.inv_mass, first); inv_inertia_.upload(stream_, p.inv_inertia, first);
