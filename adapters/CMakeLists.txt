@@ -22,7 +22,13 @@ add_library(pdsim_structural_models STATIC
   mbdyn/mbdyn_input.cc
   mbdyn/mbdyn_process.cc
   mbdyn/mbdyn_structure.cc
-  mbdyn/mbdyn_validate.cc)
+  mbdyn/mbdyn_validate.cc
+  gear/gear_geometry.cc
+  gear/mesh_excitation.cc
+  gear/gear_dynamics.cc
+  gear/gear_scene.cc
+  gear/gear_structure.cc
+  gear/gear_validate.cc)
 target_link_libraries(pdsim_structural_models PRIVATE spdlog::spdlog)  # mbdyn: start/stop messages
 target_link_libraries(pdsim_structural_models PUBLIC pdsim_adapter_sdk PRIVATE pdsim_warnings)
 

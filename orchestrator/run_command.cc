@@ -28,6 +28,7 @@
 #include "control/case_list.h"
 #include "control/case_results.h"
 #include "control/device_placement.h"
+#include "control/output_results.h"
 #include "coupling/coupled_run.h"
 #include "coupling/scenario_io.h"
 #include "coupling/window_files.h"
@@ -352,6 +353,7 @@ class Run {
       if (o.code != 0) ++failed, code = code == 0 ? o.code : code;
     }
     all.set_completed(!interrupted());
+    record_gear_results(scenario_, &all);  // a gear pair's figures and its reductions by particles
     if (several()) write_cases_summary_json(out_ + "/summary.json", all);
     try {
       write_run_report(all, out_, several());
@@ -359,6 +361,8 @@ class Run {
       std::fprintf(stderr, "pdsim: report not written: %s\n", e.what());
     }
     print_damping_table(all, stdout);
+    for (const ScenarioSummary& c : all.cases())
+      if (c.output_size() > 0) std::printf("%s: %s\n", c.case_label().c_str(), reduction_line(c).c_str());
     if (failed > 0) {
       status_.publish(wire::ServiceStatus::FAILED, 0, std::to_string(failed) + " of " + std::to_string(cases_.size()) + " case(s) failed");
       std::fprintf(stderr, "pdsim: %d of %zu case(s) failed; results in %s\n", failed, cases_.size(), out_.c_str());

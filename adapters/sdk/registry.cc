@@ -66,6 +66,18 @@ std::vector<SceneProblem> validate_structure(const Scenario& scenario) {
   return entry->validate(scenario);
 }
 
+bool model_generates_scene(const Scenario& scenario) {
+  const StructuralModelEntry* entry = StructuralModelRegistry::instance().find(structural_model_name(scenario));
+  return entry != nullptr && entry->scene;
+}
+
+Scenario with_model_scene(Scenario scenario) {
+  const StructuralModelEntry* entry = StructuralModelRegistry::instance().find(structural_model_name(scenario));
+  if (entry == nullptr || !entry->scene) return scenario;
+  *scenario.mutable_scene() = entry->scene(scenario);
+  return scenario;
+}
+
 std::unique_ptr<StructuralModel> create_structural_model(const Scenario& scenario) {
   const std::vector<SceneProblem> problems = validate_structure(scenario);
   if (!problems.empty()) throw SceneError(problem_lines("scenario", problems));

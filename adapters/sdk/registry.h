@@ -24,6 +24,10 @@ struct StructuralModelEntry {
   std::function<std::vector<SceneProblem>(const Scenario&)> validate;
   // Builds the model from a scenario that validated cleanly.
   std::function<std::unique_ptr<StructuralModel>(const Scenario&)> create;
+  // A model that generates scene content from its own description (gear: the bodies, holes
+  // and particle sets): the scenario's scene with it, or the scene unchanged while the model's
+  // description does not validate. Unset: the scene is the scenario's own.
+  std::function<Scene(const Scenario&)> scene;
 };
 
 class StructuralModelRegistry {
@@ -41,6 +45,12 @@ class StructuralModelRegistry {
 std::string structural_model_name(const Scenario& scenario);
 // Problems of the `structure` section: unset, unknown to the registry, or the model's own.
 std::vector<SceneProblem> validate_structure(const Scenario& scenario);
+// Whether the scenario's model generates scene content (then its scene's bodies come from it).
+bool model_generates_scene(const Scenario& scenario);
+// The scenario with the scene its model generates (when the model has one and the structure
+// validates; otherwise unchanged, so that validation reports the structure's problems).
+// Idempotent: the generated content replaces what an earlier call generated.
+Scenario with_model_scene(Scenario scenario);
 // Throws SceneError (every problem on a line) unless the structure validates.
 std::unique_ptr<StructuralModel> create_structural_model(const Scenario& scenario);
 
@@ -52,5 +62,18 @@ std::unique_ptr<StructuralModel> create_structural_model(const Scenario& scenari
       ::pdsim::StructuralModelRegistry::instance().add(                                    \
           {NAME, &CLASS::validate, [](const ::pdsim::Scenario& s) {                        \
              return std::unique_ptr<::pdsim::StructuralModel>(std::make_unique<CLASS>(s)); \
-           }});                                                                            \
+           },                                                                              \
+           {}});                                                                           \
+  }
+
+// A model whose static `Scene scene(const Scenario&)` generates its scene content.
+#define PDSIM_REGISTER_STRUCTURAL_MODEL_WITH_SCENE(NAME, CLASS)                             \
+  namespace {                                                                              \
+  [[maybe_unused]] const bool pdsim_registered_model_##CLASS =                             \
+      ::pdsim::StructuralModelRegistry::instance().add(                                    \
+          {NAME, &CLASS::validate,                                                         \
+           [](const ::pdsim::Scenario& s) {                                                \
+             return std::unique_ptr<::pdsim::StructuralModel>(std::make_unique<CLASS>(s)); \
+           },                                                                              \
+           &CLASS::scene});                                                                \
   }

@@ -45,6 +45,13 @@ struct StructureEnergy {
   double stored = 0;       // kinetic + strain energy now
 };
 
+// A named share of the structure's energy, cumulative since its start, J (e.g. a gear pair's
+// input work or mesh damping: docs/gear.md).
+struct NamedEnergy {
+  std::string name;
+  double value = 0;
+};
+
 // Iterative coupling: a trial end state of the step (per model body, as advance returns them)
 // -> the particles' interval-mean wrenches on it (per body). Each call runs the particles'
 // interval again from its start.
@@ -93,6 +100,15 @@ class StructuralModel {
   // The shortest period the structure can respond with (s), for choosing the exchange
   // interval; 0 when the model does not know (then only the excitation period is used).
   virtual double shortest_period() const { return 0; }
+  // The longest exchange interval the model's accuracy allows (s), e.g. a whole number of
+  // exchanges per mesh period; 0: the automatic rule of shortest_period() decides.
+  virtual double longest_exchange_interval() const { return 0; }
+  // Harmonics of the excitation frequency that windows report for every measured output
+  // (WindowRecord.output); 0: only the first output's RMS and first harmonic.
+  virtual unsigned output_harmonics() const { return 0; }
+  // The energy by term, cumulative (WindowRecord.structure_energy gets each window's change);
+  // empty: only energy()'s totals.
+  virtual std::vector<NamedEnergy> energy_terms() const { return {}; }
 
   // The whole state; restore continues bit-identically. Throws std::runtime_error on a
   // checkpoint of another model.

@@ -4,10 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "adapters/sdk/registry.h"
 #include "dem/core/format.h"
 
 namespace pdsim {
 namespace {
+
+constexpr uint32_t kDefaultGearTransientWindows = 2;  // scenario.proto GearModel.transient_windows
 
 size_t study_size(const ParameterStudy& s) {
   if (s.parameter() == ParameterStudy::TANGENTIAL_MODEL) return static_cast<size_t>(s.models_size());
@@ -39,6 +42,52 @@ void apply_study(const ParameterStudy& study, double value, Scene* scene) {
   }
 }
 
+// Every filled hole of both gears.
+template <class F>
+void for_each_fill(GearModel* gear, const F& f) {
+  for (SpurGear* wheel : {gear->mutable_pinion(), gear->mutable_gear()})
+    for (GearHoles& h : *wheel->mutable_holes()) f(h);
+}
+
+// A gear pair keeps its grains in its holes' fills and its speed in structure.gear (the scene's
+// sets are generated from them); false for a parameter that lives in the scene.
+bool apply_gear_study(const ParameterStudy& study, double value, GearModel* gear) {
+  switch (study.parameter()) {
+    case ParameterStudy::PARTICLE_RADIUS:
+      for_each_fill(gear, [&](GearHoles& h) { if (!h.fill().material().empty()) h.mutable_fill()->set_particle_radius(value); });
+      return true;
+    case ParameterStudy::FILL_FRACTION:
+      for_each_fill(gear, [&](GearHoles& h) { if (!h.fill().material().empty()) h.mutable_fill()->set_bulk_fraction(value); });
+      return true;
+    case ParameterStudy::OPERATING_SPEED: gear->set_speed(value); return true;
+    default: return false;
+  }
+}
+
+bool has_filled_holes(const Scenario& s) {
+  if (!s.structure().has_gear()) return false;
+  bool filled = false;
+  GearModel gear = s.structure().gear();
+  for_each_fill(&gear, [&](GearHoles& h) { filled = filled || !h.fill().material().empty(); });
+  return filled;
+}
+
+// The cases without particles a gear pair needs: one per speed when the speed is studied.
+void add_baselines(const Scenario& s, std::vector<CaseSpec>* cases) {
+  if (!has_filled_holes(s)) return;
+  const ParameterStudy& study = s.control().study();
+  const bool speeds = study.parameter() == ParameterStudy::OPERATING_SPEED && study.values_size() > 0;
+  for (int v = 0; v < (speeds ? study.values_size() : 1); ++v) {
+    CaseSpec k;
+    k.index = static_cast<uint32_t>(cases->size());
+    k.baseline = true;
+    k.studied = speeds;
+    k.value = speeds ? study.values(v) : 0;
+    k.label = speeds ? "speed " + six_digits(k.value) + ", no particles" : "no particles";
+    cases->push_back(k);
+  }
+}
+
 }  // namespace
 
 std::string study_parameter_name(ParameterStudy::Parameter p) {
@@ -48,6 +97,7 @@ std::string study_parameter_name(ParameterStudy::Parameter p) {
     case ParameterStudy::RESTITUTION: return "restitution";
     case ParameterStudy::FILL_FRACTION: return "fill";
     case ParameterStudy::TANGENTIAL_MODEL: return "tangential";
+    case ParameterStudy::OPERATING_SPEED: return "speed";
     default: return "";
   }
 }
@@ -80,6 +130,11 @@ std::vector<CaseSpec> case_specs(const Scenario& s) {
       k.label = label.empty() ? "case 0" : label;
       cases.push_back(k);
     }
+  add_baselines(s, &cases);
+  if (s.structure().has_gear()) {
+    const GearModel& g = s.structure().gear();
+    for (CaseSpec& k : cases) k.steady_from_window = g.has_transient_windows() ? g.transient_windows() : kDefaultGearTransientWindows;
+  }
   return cases;
 }
 
@@ -102,14 +157,17 @@ Scenario case_scenario(const Scenario& s, uint32_t index) {
     level->clear_values();
     if (k.level > 0) level->add_values(k.level);
   }
-  if (k.studied) apply_study(s.control().study(), k.value, out.mutable_scene());
+  const bool gear_value = k.studied && out.structure().has_gear() &&
+                          apply_gear_study(s.control().study(), k.value, out.mutable_structure()->mutable_gear());
+  if (k.studied && !gear_value) apply_study(s.control().study(), k.value, out.mutable_scene());
+  if (k.baseline) out.mutable_structure()->mutable_gear()->set_empty_holes(true);
   out.mutable_control()->clear_study();
   // A prefix of the user's own, shared by every case, would leave only the last case's MBDyn
   // files (the default prefix is under the case's results directory already).
   MbdynModel* mbdyn = out.mutable_structure()->has_mbdyn() ? out.mutable_structure()->mutable_mbdyn() : nullptr;
   if (cases.size() > 1 && mbdyn && !mbdyn->output_prefix().empty())
     mbdyn->set_output_prefix(mbdyn->output_prefix() + "-case-" + case_number(index));
-  return out;
+  return with_model_scene(std::move(out));  // a gear's holes and grains follow the case's values
 }
 
 double target_rms(const Scenario& s) {

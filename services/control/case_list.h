@@ -1,5 +1,6 @@
 // The cases of a run: one per response level (control.amplitude_control.level.values) times one
-// per study value (control.study), level-major; a scenario without either has one case. Every
+// per study value (control.study), level-major; a scenario without either has one case. A gear
+// pair with filled holes adds its cases without particles last (one, or one per study speed). Every
 // process derives a case's scenario from the scenario file and the case index alone, so the
 // services of case k need nothing but the file path and k.
 #pragma once
@@ -21,6 +22,11 @@ struct CaseSpec {
   double level = 0;      // in the level's unit; 0 without amplitude control
   bool studied = false;  // has a study value
   double value = 0;      // the study value (TANGENTIAL_MODEL: the enum number)
+  // The scenario's own reference without particles (a gear pair with filled holes gets one, per
+  // operating speed of a speed study): its holes are left empty.
+  bool baseline = false;
+  // Windows left out of the per-output results (the start's transient: structure.gear).
+  uint32_t steady_from_window = 0;
 };
 
 std::vector<CaseSpec> case_specs(const Scenario& scenario);

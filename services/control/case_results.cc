@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "control/identification.h"
+#include "control/output_results.h"
 
 namespace pdsim {
 
@@ -19,6 +20,7 @@ void record_case_results(const CaseDriver& driver, const CaseSpec& spec, const s
   s->set_output_unit(output_unit);
   if (!driver.points().empty()) s->set_target_rms(driver.points().front().target_rms());
   if (!driver.failure().empty()) s->set_stopped_because("amplitude control: " + driver.failure());
+  record_output_results(spec, s);
 }
 
 std::string point_line(const OperatingPoint& p, size_t index) {

@@ -44,6 +44,11 @@ CouplingPlan plan_coupling(const Scenario& s, const StructuralModel& model, doub
   if (s.coupling().dem_steps_per_exchange() > 0) {
     plan.dem_steps_per_exchange = s.coupling().dem_steps_per_exchange();
     plan.reason = "given (coupling.dem_steps_per_exchange)";
+  } else if (model.longest_exchange_interval() > 0) {
+    // The model knows the interval its accuracy allows (gear: exchanges per mesh period).
+    const double n = std::floor(model.longest_exchange_interval() / dem_dt * (1 + 1e-12));
+    plan.dem_steps_per_exchange = static_cast<uint32_t>(std::clamp(n, 1.0, 1e6));
+    plan.reason = "automatic: the structure's longest exchange interval";
   } else {
     const double f = highest_frequency(s, model);
     double shortest = model.shortest_period();

@@ -6,6 +6,8 @@
 
 #include "control/case_list.h"
 #include "control/case_results.h"
+#include "control/output_results.h"
+#include "coupling/window_files.h"
 #include "coupling/run_coupled.h"
 #include "coupling/scenario_io.h"
 #include "dem/scene/scene_io.h"
@@ -22,12 +24,16 @@ int main(int argc, char** argv) {
                                                                : "runs/" + s.name();
     // Several cases (levels x study values) run one after the other, each in out/cases/NNN.
     const std::vector<pdsim::CaseSpec> cases = pdsim::case_specs(s);
+    pdsim::CasesSummary all;  // several cases: out/summary.json, as `pdsim run` writes it
+    all.set_scenario(s.name());
+    all.set_study_parameter(pdsim::study_parameter_name(s.control().study().parameter()));
     int failed = 0;
     for (const pdsim::CaseSpec& spec : cases) {
       const std::string dir = cases.size() == 1 ? out : pdsim::case_directory(out, spec.index);
       // The case's own outputs (MBDyn's files) in its directory, as under `pdsim run`.
       const pdsim::Scenario c = pdsim::in_results_dir(pdsim::case_scenario(s, spec.index), dir);
       const pdsim::ScenarioSummary sum = pdsim::run_coupled(c, dir, {}, spec);
+      *all.add_cases() = sum;
       std::printf("%s\n", spec.label.c_str());
       for (const pdsim::WindowRecord& w : sum.window())
         std::printf("window %2u  t %.4f-%.4f s  f %.4g Hz  excitation %.4g  rms %.5g  in %.4g J  damper %.4g J  residual %.2g J\n",
@@ -39,6 +45,13 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(sum.exchanges()), sum.dem_steps_per_exchange(),
                   sum.exchange_interval(), static_cast<unsigned long long>(sum.particles()), sum.wall_time(),
                   dir.c_str());
+    }
+    if (cases.size() > 1) {
+      all.set_completed(true);
+      pdsim::record_gear_results(s, &all);
+      pdsim::write_cases_summary_json(out + "/summary.json", all);
+      for (const pdsim::ScenarioSummary& c : all.cases())
+        if (c.output_size() > 0) std::printf("%s: %s\n", c.case_label().c_str(), pdsim::reduction_line(c).c_str());
     }
     if (failed > 0) return 1;
     return 0;

@@ -104,11 +104,14 @@ void check_sweep(const FrequencySweep& s, ProblemList* p) {
     p->add(at + "direction", std::to_string(s.direction()), "unknown direction; use UP or DOWN");
 }
 
-void check_study(const ParameterStudy& s, ProblemList* p) {
+void check_study(const ParameterStudy& s, bool gear, ProblemList* p) {
   const std::string at = "control.study.";
+  if (s.parameter() == ParameterStudy::OPERATING_SPEED && !gear)
+    p->add(at + "parameter", "OPERATING_SPEED", "an operating speed is a gear pair's; use it with structure { gear { ... } }");
   if (!ParameterStudy::Parameter_IsValid(s.parameter()))
     p->add(at + "parameter", std::to_string(s.parameter()),
-           "unknown parameter; use PARTICLE_RADIUS, FRICTION, RESTITUTION, FILL_FRACTION or TANGENTIAL_MODEL");
+           "unknown parameter; use PARTICLE_RADIUS, FRICTION, RESTITUTION, FILL_FRACTION, TANGENTIAL_MODEL or "
+           "OPERATING_SPEED");
   const bool set = s.values_size() > 0 || s.models_size() > 0;
   if (s.parameter() == ParameterStudy::PARAMETER_UNSPECIFIED) {
     if (set) p->add(at + "parameter", "unset", "values are given but no parameter; add e.g. parameter: FRICTION");
@@ -131,8 +134,12 @@ void check_study(const ParameterStudy& s, ProblemList* p) {
         if (!(v > 0 && v <= 1)) p->add(f, number_text(v), "restitution must be in (0, 1], e.g. 0.6");
         break;
       case ParameterStudy::FILL_FRACTION:
-        if (!(v > 0 && v <= 0.6)) p->add(f, number_text(v), "a fill fraction must be in (0, 0.6], e.g. 0.3");
+        if (gear && !(v > 0 && v <= 1))  // a gear's fill is the bulk fraction of its holes
+          p->add(f, number_text(v), "a gear hole's bulk fill fraction must be in (0, 1], e.g. 0.7");
+        else if (!gear && !(v > 0 && v <= 0.6))
+          p->add(f, number_text(v), "a fill fraction must be in (0, 0.6], e.g. 0.3");
         break;
+      case ParameterStudy::OPERATING_SPEED: p->positive(f, v, "give a speed in rpm, e.g. 1500"); break;
       default: break;
     }
   }
@@ -148,7 +155,7 @@ void check_control(const Scenario& s, ProblemList* p) {
     p->positive("control.duration", c.duration(), "give the coupled simulated time in s, e.g. duration: 1");
   check_amplitude_control(c.amplitude_control(), p);
   check_sweep(c.sweep(), p);
-  check_study(c.study(), p);
+  check_study(c.study(), s.structure().has_gear(), p);
   // Negative and repeated indices here; the device count only `pdsim run` knows (it asks CUDA).
   p->append(device_problems({c.devices().begin(), c.devices().end()}, scenario_devices()), "");
 }
@@ -227,16 +234,23 @@ Scenario parse_scenario_text(const std::string& text, const std::string& origin)
   return s;
 }
 
-std::vector<SceneProblem> validate_scenario(const Scenario& s) {
+std::vector<SceneProblem> validate_scenario(const Scenario& raw) {
   ProblemList p;
+  // A model that generates scene content (gear: bodies, holes, grains) is validated with it.
+  const Scenario s = with_model_scene(raw);
   // A structure may run with an empty damper (no particle sets): its own damping, the
   // controller's reference case. Every other scene rule still holds.
   std::vector<SceneProblem> scene = validate_scene(s.scene());
   scene.erase(std::remove_if(scene.begin(), scene.end(),
                              [](const SceneProblem& q) { return q.field == "particles" && q.value == "(none)"; }),
               scene.end());
-  p.append(scene, "scene.");
   const std::vector<SceneProblem> structure = validate_structure(s);
+  // Bodies a model generates are missing while its own description does not validate: its
+  // problems say what to fix, not the scene's lack of bodies.
+  if (!structure.empty() && model_generates_scene(s))
+    scene.erase(std::remove_if(scene.begin(), scene.end(), [](const SceneProblem& q) { return q.field == "body"; }),
+                scene.end());
+  p.append(scene, "scene.");
   p.append(structure, "");
   check_coupling(s.coupling(), &p);
   check_control(s, &p);
@@ -246,6 +260,7 @@ std::vector<SceneProblem> validate_scenario(const Scenario& s) {
 }
 
 Scenario prepared_scenario(Scenario s, const std::string& origin) {
+  s = with_model_scene(std::move(s));
   const std::vector<SceneProblem> problems = validate_scenario(s);
   if (!problems.empty()) throw SceneError(problem_lines(origin, problems));
   normalise_directions(&s);

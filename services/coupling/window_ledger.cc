@@ -8,14 +8,42 @@
 namespace pdsim {
 
 WindowLedger::WindowLedger(const StructuralModel& structure, double t_start)
-    : start_(structure.energy()), excitation_(structure.excitation()), t_start_(t_start) {}
+    : start_(structure.energy()), excitation_(structure.excitation()), t_start_(t_start),
+      harmonics_(structure.output_harmonics()) {
+  if (harmonics_ == 0) return;
+  outputs_ = structure.outputs();
+  all_values_.resize(outputs_.size());
+  terms_start_ = structure.energy_terms();
+}
 
 void WindowLedger::add_exchange(double time, const StructuralModel& structure, const EnergyLedger& interval) {
   add_losses(&losses_, interval);
   times_.push_back(time);
-  values_.push_back(structure.measured().at(0));
+  const std::vector<double> measured = structure.measured();
+  values_.push_back(measured.at(0));
+  for (size_t o = 0; o < all_values_.size(); ++o) all_values_[o].push_back(measured.at(o));
   peak_strain_ = std::max(peak_strain_, structure.strain_energy());
 }
+
+namespace {
+
+OutputStatistics output_statistics(const MeasuredOutput& output, const std::vector<double>& t,
+                                   const std::vector<double>& y, double frequency, unsigned harmonics) {
+  const HarmonicsFit fit = fit_harmonics(t, y, frequency, harmonics);
+  OutputStatistics s;
+  s.set_name(output.name);
+  s.set_unit(output.unit);
+  s.set_mean(fit.mean);
+  s.set_rms(fit.rms);
+  if (!y.empty()) {
+    s.set_min(*std::min_element(y.begin(), y.end()));
+    s.set_max(*std::max_element(y.begin(), y.end()));
+  }
+  for (double a : fit.amplitude) s.add_harmonic(a);
+  return s;
+}
+
+}  // namespace
 
 WindowRecord WindowLedger::finish(uint32_t index, const StructuralModel& structure, double t_end,
                                   double particle_energy_end) const {
@@ -44,6 +72,14 @@ WindowRecord WindowLedger::finish(uint32_t index, const StructuralModel& structu
   w.set_periods(excitation_.frequency * (t_end - t_start_));
   w.set_balance_residual(w.energy_in() - w.structural_damping() - w.damper().total() -
                          w.structure_energy_change() - w.particle_energy_change());
+  for (size_t o = 0; o < outputs_.size(); ++o)
+    *w.add_output() = output_statistics(outputs_[o], times_, all_values_[o], excitation_.frequency, harmonics_);
+  const std::vector<NamedEnergy> terms = harmonics_ > 0 ? structure.energy_terms() : std::vector<NamedEnergy>{};
+  for (size_t i = 0; i < terms.size() && i < terms_start_.size(); ++i) {
+    EnergyTerm* e = w.add_structure_energy();
+    e->set_name(terms[i].name);
+    e->set_value(terms[i].value - terms_start_[i].value);
+  }
   return w;
 }
 

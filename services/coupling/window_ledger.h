@@ -31,6 +31,11 @@ class WindowLedger {
   EnergyLedger losses_;
   std::vector<double> times_, values_;
   double peak_strain_ = 0;
+  // Models that report harmonics (StructuralModel::output_harmonics): every output, every term.
+  unsigned harmonics_ = 0;
+  std::vector<MeasuredOutput> outputs_;
+  std::vector<std::vector<double>> all_values_;  // per output
+  std::vector<NamedEnergy> terms_start_;
 };
 
 }  // namespace pdsim

@@ -1,5 +1,6 @@
 #include "coupling/window_stats.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pdsim {
@@ -25,7 +26,63 @@ bool solve3(const double a[3][3], const double b[3], double x[3]) {
   return true;
 }
 
+// Gaussian elimination with partial pivoting of the n x n system a x = b (a, b overwritten).
+bool solve(std::vector<std::vector<double>>& a, std::vector<double>& b, std::vector<double>* x) {
+  const size_t n = b.size();
+  for (size_t c = 0; c < n; ++c) {
+    size_t pivot = c;
+    for (size_t r = c + 1; r < n; ++r)
+      if (std::fabs(a[r][c]) > std::fabs(a[pivot][c])) pivot = r;
+    if (!(std::fabs(a[pivot][c]) > 1e-300)) return false;
+    std::swap(a[c], a[pivot]);
+    std::swap(b[c], b[pivot]);
+    for (size_t r = c + 1; r < n; ++r) {
+      const double f = a[r][c] / a[c][c];
+      for (size_t k = c; k < n; ++k) a[r][k] -= f * a[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  x->assign(n, 0);
+  for (size_t c = n; c-- > 0;) {
+    double v = b[c];
+    for (size_t k = c + 1; k < n; ++k) v -= a[c][k] * (*x)[k];
+    (*x)[c] = v / a[c][c];
+  }
+  return true;
+}
+
 }  // namespace
+
+HarmonicsFit fit_harmonics(const std::vector<double>& t, const std::vector<double>& y, double frequency,
+                           unsigned count) {
+  HarmonicsFit fit;
+  fit.amplitude.assign(count, 0);
+  if (y.empty()) return fit;
+  const size_t n = 1 + 2 * static_cast<size_t>(count);
+  std::vector<std::vector<double>> a(n, std::vector<double>(n, 0));
+  std::vector<double> b(n, 0), basis(n), x;
+  for (size_t i = 0; i < y.size(); ++i) {
+    basis[0] = 1;
+    for (unsigned k = 1; k <= count; ++k) {
+      basis[2 * k - 1] = std::sin(kTwoPi * k * frequency * t[i]);
+      basis[2 * k] = std::cos(kTwoPi * k * frequency * t[i]);
+    }
+    for (size_t r = 0; r < n; ++r) {
+      b[r] += basis[r] * y[i];
+      for (size_t c = 0; c < n; ++c) a[r][c] += basis[r] * basis[c];
+    }
+  }
+  double mean = 0;
+  for (double v : y) mean += v;
+  fit.mean = mean / static_cast<double>(y.size());
+  if (frequency > 0 && y.size() >= n && solve(a, b, &x)) {
+    fit.mean = x[0];
+    for (unsigned k = 1; k <= count; ++k) fit.amplitude[k - 1] = std::hypot(x[2 * k - 1], x[2 * k]);
+  }
+  for (double v : y) fit.rms += (v - fit.mean) * (v - fit.mean);
+  fit.rms = std::sqrt(fit.rms / static_cast<double>(y.size()));
+  return fit;
+}
 
 HarmonicFit fit_harmonic(const std::vector<double>& t, const std::vector<double>& y, double frequency) {
   HarmonicFit fit;

@@ -17,4 +17,15 @@ struct HarmonicFit {
 
 HarmonicFit fit_harmonic(const std::vector<double>& t, const std::vector<double>& y, double frequency);
 
+// The first `count` harmonics of `frequency` fitted all at once (y ~ c + sum A_k sin(k w t + p_k)):
+// a signal with several harmonics (a gear mesh's) is not resolved by one-at-a-time fits when
+// the window is not a whole number of periods. rms is about the fitted constant.
+struct HarmonicsFit {
+  double mean = 0;
+  double rms = 0;
+  std::vector<double> amplitude;  // k = 1..count
+};
+HarmonicsFit fit_harmonics(const std::vector<double>& t, const std::vector<double>& y, double frequency,
+                           unsigned count);
+
 }  // namespace pdsim

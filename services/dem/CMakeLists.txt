@@ -4,7 +4,8 @@
 add_library(pdsim_scene STATIC
   scene/scene_io.cc
   scene/scene_validate.cc
-  scene/cavity_geometry.cc)
+  scene/cavity_geometry.cc
+  scene/poured_validate.cc)
 target_include_directories(pdsim_scene PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(pdsim_scene PUBLIC pdsim_messages PRIVATE pdsim_warnings)
 
@@ -16,6 +17,7 @@ add_library(pdsim_dem STATIC
   core/time_step.cc
   core/motion.cc
   core/packing.cc
+  core/poured_packing.cc
   core/scene_setup.cc
   core/settling.cc
   core/solver.cc

@@ -33,7 +33,7 @@ TEST_F(ScenarioErrors, MissingStructure) {
   scenario.clear_structure();
   EXPECT_EQ(only_problem(),
             "field `structure` = (unset): a scenario needs a structure; add structure { sdof { ... } } "
-            "or structure { prescribed { } } (models: mbdyn, modal, prescribed, sdof)");
+            "or structure { prescribed { } } (models: gear, mbdyn, modal, prescribed, sdof)");
 }
 
 TEST_F(ScenarioErrors, NegativeMass) {

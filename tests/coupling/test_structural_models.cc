@@ -149,7 +149,7 @@ TEST(Sdof, PreloadStartsInEquilibrium) {
 
 TEST(Registry, KnowsTheBuiltInModelsAndBuildsFromTheScenario) {
   const std::vector<std::string> names = StructuralModelRegistry::instance().names();
-  EXPECT_EQ(names, (std::vector<std::string>{"mbdyn", "modal", "prescribed", "sdof"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"gear", "mbdyn", "modal", "prescribed", "sdof"}));
   const Scenario s = test::scenario_from_text(test::seated_ball_scenario(0.005, sdof_text("force { amplitude: 1 frequency: 20 }", 0.01)));
   EXPECT_EQ(structural_model_name(s), "sdof");
   std::unique_ptr<StructuralModel> m = create_structural_model(s);

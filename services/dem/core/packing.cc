@@ -7,6 +7,7 @@
 #include <string>
 
 #include "dem/core/particle_init.h"
+#include "dem/core/poured_packing.h"
 #include "dem/scene/cavity_geometry.h"
 #include "dem/scene/scene_io.h"
 
@@ -114,6 +115,9 @@ std::vector<ParticleInit> place_particles(const Scene& scene, const CavitySet& c
     const size_t first = out.size();
     if (set.explicit__size() > 0)
       place_explicit(set, s, cavity, material, &out);
+    else if (set.packing().has_poured())
+      place_poured(scene, s, cavities, cavity, material,
+                   requested_count(set, cavity_volume(cavities.cavities[cavity].shape)), &out);
     else
       place_random(scene, s, cavities, cavity, material, &out);
     for (uint32_t probe : set.probes())

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "dem/scene/cavity_geometry.h"
+#include "dem/scene/poured_validate.h"
 
 namespace pdsim {
 namespace {
@@ -554,7 +555,11 @@ class SceneValidator {
         check_explicit(i, set, radius ? cavity : nullptr);
       } else if (check_packing(path + ".packing", set.packing()) && amount && radius &&
                  cavity != nullptr && cavity->valid) {
-        check_random_fit(i, set, *cavity);
+        if (set.packing().has_poured()) {
+          for (const SceneProblem& q : poured_packing_problems(scene_, i)) problems_.push_back(q);
+        } else {
+          check_random_fit(i, set, *cavity);
+        }
       }
     }
     check_shared_cavity_fill();

@@ -38,7 +38,26 @@ int compare(const Message& a, const Message& b, const std::string& path, double 
   for (int i = 0; i < d->field_count(); ++i) {
     const FieldDescriptor* f = d->field(i);
     const std::string name = path + f->name();
-    if (f->is_repeated()) continue;  // WindowRecord has none
+    if (f->is_repeated()) {  // a window's outputs and energy terms (gear)
+      if (ra->FieldSize(a, f) != rb->FieldSize(b, f)) {
+        std::printf("%s: %d vs %d entries\n", name.c_str(), ra->FieldSize(a, f), rb->FieldSize(b, f));
+        ++differences;
+        continue;
+      }
+      for (int k = 0; k < ra->FieldSize(a, f); ++k) {
+        const std::string item = name + "[" + std::to_string(k) + "]";
+        if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
+          differences += compare(ra->GetRepeatedMessage(a, f, k), rb->GetRepeatedMessage(b, f, k), item + ".", rel);
+        } else if (f->cpp_type() == FieldDescriptor::CPPTYPE_DOUBLE) {
+          const double x = ra->GetRepeatedDouble(a, f, k), y = rb->GetRepeatedDouble(b, f, k);
+          if (!(std::abs(x - y) <= rel * std::max({std::abs(x), std::abs(y), 1e-300}))) {
+            std::printf("%s: %.17g vs %.17g\n", item.c_str(), x, y);
+            ++differences;
+          }
+        }
+      }
+      continue;
+    }
     if (f->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
       differences += compare(ra->GetMessage(a, f), rb->GetMessage(b, f), name + ".", rel);
     } else if (f->cpp_type() == FieldDescriptor::CPPTYPE_DOUBLE) {

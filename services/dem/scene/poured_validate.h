@@ -1,0 +1,19 @@
+// The rules of a poured packing (scene.proto PouredPacking): a usable field and a fill that a
+// random bed can hold. Whether the grains really fit is known only once they are poured; the
+// packer says so (dem/core/poured_packing.h).
+#pragma once
+
+#include <vector>
+
+#include "dem/scene/scene_validate.h"
+#include "scene.pb.h"
+
+namespace pdsim {
+
+// A poured bed cannot be denser than random close packing.
+constexpr double kMaxPouredFraction = 0.64;
+
+// Problems of scene.particles(set_index)'s poured packing, field paths from the scene root.
+std::vector<SceneProblem> poured_packing_problems(const Scene& scene, int set_index);
+
+}  // namespace pdsim
