@@ -11,7 +11,7 @@ add_library(pdsim_cosim STATIC
 target_include_directories(pdsim_cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(pdsim_cosim PUBLIC pdsim_coupling pdsim_transport PRIVATE pdsim_warnings)
 
-add_executable(pdsim main.cc run_command.cc case_runner.cc children.cc device_choice.cc results_files.cc report/run_report.cc
+add_executable(pdsim main.cc run_command.cc case_runner.cc children.cc device_choice.cc results_files.cc report/run_report.cc report/gear_report.cc
   monitor/monitor_command.cc monitor/run_tap.cc)
 # pdsim_envelope: the monitor reads envelopes with its own wildcard-partition subscriber.
 target_link_libraries(pdsim PRIVATE pdsim_cosim pdsim_envelope pdsim_warnings)

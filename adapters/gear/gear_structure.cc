@@ -69,7 +69,7 @@ GearStructure::GearStructure(const Scenario& s)
   gear_body_ = scene_body_index(s.scene(), geometry_.gear.name);
   mesh_frequency_ = mesh_frequency(m);
   if (m.harmonics() > 0) harmonics_ = m.harmonics();
-  if (m.exchanges_per_mesh_period() > 0) exchanges_per_mesh_period_ = m.exchanges_per_mesh_period();
+  if (m.exchanges_per_period() > 0) exchanges_per_period_ = m.exchanges_per_period();
   if (m.transmission_error_size() > 0) ste_first_amplitude_ = m.transmission_error(0).amplitude();
   state_ = dynamics_.steady_start();
 }
@@ -170,7 +170,10 @@ std::vector<NamedEnergy> GearStructure::energy_terms() const {
 }
 
 double GearStructure::longest_exchange_interval() const {
-  return 1 / (excitation().frequency * exchanges_per_mesh_period_);
+  // The serial scheme hands the wrench over one interval late: on the particles' inertia that
+  // acts as a damping ratio of about (particle inertia / gear inertia) omega dt / 2 on the mesh
+  // mode, so the interval is a fraction of that mode's period (docs/gear.md, Exchange interval).
+  return dynamics_.shortest_period() / exchanges_per_period_;
 }
 
 void GearStructure::checkpoint(std::ostream& out) const {

@@ -16,7 +16,7 @@
 namespace pdsim {
 
 constexpr unsigned kDefaultGearHarmonics = 6;
-constexpr double kDefaultExchangesPerMeshPeriod = 16;
+constexpr double kDefaultExchangesPerPeriod = 64;
 constexpr unsigned kDefaultGearStepsPerPeriod = 40;
 
 // The dynamics' parameters of a validated scenario (defaults filled in).
@@ -63,7 +63,7 @@ class GearStructure : public StructuralModel {
   GearPairDynamics dynamics_;
   int pinion_body_ = -1, gear_body_ = -1;
   unsigned harmonics_ = kDefaultGearHarmonics;
-  double exchanges_per_mesh_period_ = kDefaultExchangesPerMeshPeriod;
+  double exchanges_per_period_ = kDefaultExchangesPerPeriod;
   double mesh_frequency_ = 0;       // Hz
   double ste_first_amplitude_ = 0;  // m, the first STE harmonic as given (the excitation)
   GearState state_;

@@ -231,9 +231,9 @@ void check_numerics(const GearModel& m, ProblemList* p) {
   if (m.steps_per_period() != 0 && (m.steps_per_period() < 8 || m.steps_per_period() > 100000))
     p->add("structure.gear.steps_per_period", std::to_string(m.steps_per_period()),
            "give 8 to 100000 integrator steps per shortest period (default 40), or leave it out");
-  p->non_negative("structure.gear.exchanges_per_mesh_period", m.exchanges_per_mesh_period(),
-                  "give the exchanges with the particles per mesh period, e.g. "
-                  "exchanges_per_mesh_period: 16 (0: default)");
+  p->non_negative("structure.gear.exchanges_per_period", m.exchanges_per_period(),
+                  "give the exchanges with the particles per shortest period of the pair, e.g. "
+                  "exchanges_per_period: 64 (0: default)");
 }
 
 void check_control(const Scenario& s, ProblemList* p) {

@@ -1,5 +1,7 @@
 #include "report/run_report.h"
 
+#include "report/gear_report.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -161,6 +163,7 @@ std::string plot_script(const CasesSummary& run, const std::string& dir, bool se
     << "set ylabel 'J per cycle'\nset style data histograms\nset style histogram rowstacked\nset style fill solid 0.8\n"
     << "set xtics rotate by -30\nplot '" << d << "levels.dat' using 3:xtic(2) title 'normal damping', '' using 4 "
     << "title 'tangential damping', '' using 5 title 'sliding friction', '' using 6 title 'rolling'\n";
+  g << gear_plot_script(run, dir);
   return g.str();
 }
 
@@ -246,6 +249,7 @@ void write_run_report(const CasesSummary& run, const std::string& dir, bool seve
   write_points(run, dir + "/plots/points.dat");
   write_control(run, dir + "/plots/control.dat");
   write_levels(run, dir + "/plots/levels.dat");
+  if (has_gear_results(run)) write_gear_data(run, dir);
   const std::string plots = make_plots(run, dir, several);
   std::ofstream md = open(dir + "/report.md");
   md << "# " << run.scenario() << " — pdsim report\n\n" << run.cases_size() << " case(s)";
@@ -256,7 +260,9 @@ void write_run_report(const CasesSummary& run, const std::string& dir, bool seve
     for (int i = 0; i < run.devices_size(); ++i) md << (i ? ", " : " ") << run.devices(i);
   }
   md << ". Every number here is in `summary.json`"
-     << (several ? " (and per case in `cases/NNN/summary.json`)" : "") << ".\n\n## Damping ratio by case\n\n"
+     << (several ? " (and per case in `cases/NNN/summary.json`)" : "") << ".\n";
+  if (has_gear_results(run)) gear_section(run, plots.empty(), md);
+  md << "\n## Damping ratio by case\n\n"
      << damping_table_markdown(run) << "\n";
   if (plots.empty())
     md << "![damping ratio against level](damping.png)\n\n![FRF](frf.png)\n\n![energy by mechanism](energy.png)\n\n"

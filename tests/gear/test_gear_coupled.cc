@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 #include "adapters/gear/gear_structure.h"
 #include "coupling/coupled_run.h"
@@ -218,6 +220,39 @@ coupling { dem_steps_per_exchange: 4 }
       "periods)\n",
       f_empty, f_locked, measured, up.size() - 1);
   EXPECT_NEAR(measured, f_locked, 0.02 * (f_empty - f_locked));
+}
+
+// The coupled pair with its holes filled (scenarios/gear-pair-short.pbtxt's pair, 4 windows of 2
+// mesh periods): each window's balance (net input - structural damping - particles' dissipation
+// - the change of the structure's and the particles' energy) closes to 1e-3 of the input torque's
+// work, as its sum does. That is loose: the input work is 10^5 times what the particles
+// dissipate. The coupling's error is judged against the latter: at the default exchange
+// interval the sum must close to 5% of it (measured 1.4%; 16 exchanges per mesh period, two per
+// shortest period, left 6-23%: docs/gear.md, Exchange interval).
+TEST(GearCoupled, TheEnergyBalanceClosesToAThousandthOfTheInputWork) {
+  std::ifstream file(std::string(PDSIM_SOURCE_DIR) + "/scenarios/gear-pair-short.pbtxt");
+  std::stringstream text;
+  text << file.rdbuf();
+  Scenario s = prepared(text.str());
+  s.mutable_control()->clear_study();
+  s.mutable_control()->set_periods_per_window(2);
+  s.mutable_control()->set_windows(4);
+  CoupledRun run(prepared_scenario(s, "short"));
+  double input = 0, residual = 0, particles = 0;
+  while (!run.finished()) {
+    const WindowRecord w = run.run_window();
+    double in = 0;
+    for (const EnergyTerm& e : w.structure_energy())
+      if (e.name() == "input_work") in = e.value();
+    std::printf("window %u: input work %.6g J, particles dissipate %.4g J, residual %.3g J\n",
+                w.index(), in, w.damper().total(), w.balance_residual());
+    EXPECT_LT(std::fabs(w.balance_residual()), 1e-3 * in);
+    input += in, residual += w.balance_residual(), particles += w.damper().total();
+  }
+  std::printf("sum: residual %.3g J = %.2g of the input work, %.2g of the particles' dissipation\n",
+              residual, residual / input, residual / particles);
+  EXPECT_LT(std::fabs(residual), 1e-3 * input);
+  EXPECT_LT(std::fabs(residual), 0.05 * particles);
 }
 
 }  // namespace

@@ -32,3 +32,6 @@ pdsim_cosim_test(cosim_controlled_cases controlled_cases.sh 240)
 pdsim_cosim_test(cosim_resume resume.sh 240)  # three runs of 3 cases; ~50 s on 2 idle cores
 # Device placement: four cases over --devices 0,1 on CPU particle solvers, and bad device lists.
 pdsim_cosim_test(cosim_device_placement device_placement.sh 90)
+# The gear pair with particle-filled holes over DDS against the in-process run (two cases: with
+# particles and the scenario's own case without), reductions and report.
+pdsim_cosim_test(cosim_gear_dds_equals_in_process gear_dds_equals_in_process.sh 240)
