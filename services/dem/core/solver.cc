@@ -100,7 +100,9 @@ std::unique_ptr<ParticleSolver> ParticleSolver::create(std::shared_ptr<const Sce
                                                        const SolverOptions& options) {
   const bool dbl = wants_double(*setup, options);
 #if PDSIM_HAVE_CUDA
-  if (resolve(options.backend) == Backend::kCuda)
+  // A scene without grains (a gear pair's case without particles) gives nothing for a card to
+  // do: the CPU backend returns the same zero wrench at once.
+  if (resolve(options.backend) == Backend::kCuda && !setup->particles.empty())
     return make_cuda_solver(setup, dbl, resort_interval(options, Backend::kCuda));
 #else
   resolve(options.backend);
