@@ -1,5 +1,5 @@
 // pdsim: the co-simulation orchestrator's command line.
-//   pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda] [--devices LIST|auto|none]
+//   pdsim run SCENARIO.pbtxt [--out DIR] [--force] [--dds-config FILE] [--backend auto|cpu|cuda] [--devices LIST|auto|none]
 //   pdsim run --resume DIR [--dds-config FILE] [--devices LIST|auto|none]
 //   pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]
 #include <cstdio>
@@ -15,7 +15,7 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: pdsim run SCENARIO.pbtxt [--out DIR] [--dds-config FILE] [--backend auto|cpu|cuda]\n"
+    "usage: pdsim run SCENARIO.pbtxt [--out DIR] [--force] [--dds-config FILE] [--backend auto|cpu|cuda]\n"
     "                [--devices 0,1,...|0-3|auto|none]\n"
     "       pdsim run --resume DIR [--dds-config FILE] [--devices ...]\n"
     "       pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]\n";
@@ -34,6 +34,7 @@ int monitor_main(int argc, char** argv) {
       return usage_error("unknown monitor argument `" + a + "`");
     if (i + 1 >= argc) return usage_error(a + " needs a value");
     const std::string v = argv[++i];
+    if (v.empty()) return usage_error(a + " \"\": an empty value would be ignored; give a value, or drop " + a + " for its default");
     if (a == "--run") opt.run_id = v;
     else if (a == "--csv") opt.csv_path = v;
     else if (a == "--dds-config") opt.dds_config = v;
@@ -65,6 +66,9 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--out" || a == "--dds-config" || a == "--backend" || a == "--resume" || a == "--devices") {
       if (i + 1 >= argc) return usage_error(a + " needs a value");
+      // An empty value would silently mean the default (--out "" wrote to runs/<name>).
+      if (argv[i + 1][0] == '\0' && a != "--devices")
+        return usage_error(a + " \"\": an empty value would be ignored; give a value, or drop " + a + " for its default");
       (a == "--out"          ? opt.out_dir
        : a == "--dds-config" ? opt.dds_config
        : a == "--backend"    ? opt.backend
@@ -72,6 +76,8 @@ int main(int argc, char** argv) {
                              : opt.resume_dir) = argv[++i];
       if (a == "--devices" && opt.devices.empty()) return usage_error("--devices needs a value: 0,1,... or 0-3, auto or none");
       if (a == "--backend") backend_given = true;
+    } else if (a == "--force") {
+      opt.force = true;
     } else if (!a.empty() && a[0] == '-') {
       return usage_error("unknown flag `" + a + "`");
     } else if (opt.scenario_path.empty()) {
@@ -83,9 +89,9 @@ int main(int argc, char** argv) {
   if (!opt.resume_dir.empty()) {
     // The run directory says what ran: another scenario, directory or backend would not
     // continue the same numbers.
-    if (!opt.scenario_path.empty() || !opt.out_dir.empty() || backend_given)
-      return usage_error("--resume DIR takes the scenario, --out and --backend from DIR/run.json; give only --dds-config "
-                         "(and --devices)");
+    if (!opt.scenario_path.empty() || !opt.out_dir.empty() || backend_given || opt.force)
+      return usage_error("--resume DIR takes the scenario, --out and --backend from DIR/run.json (and continues, never "
+                         "replaces: no --force); give only --dds-config (and --devices)");
     return pdsim::orchestrator::resume_run(opt);
   }
   if (opt.scenario_path.empty()) return usage_error("missing the scenario file");

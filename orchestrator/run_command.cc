@@ -15,7 +15,7 @@
 #include <fstream>
 #include <mutex>
 #include <sstream>
-#include <random>
+#include <set>
 #include <thread>
 
 #include <google/protobuf/struct.pb.h>
@@ -29,6 +29,7 @@
 #include "control/case_results.h"
 #include "control/device_placement.h"
 #include "control/output_results.h"
+#include "coupling/case_preflight.h"
 #include "coupling/coupled_run.h"
 #include "coupling/scenario_io.h"
 #include "coupling/window_files.h"
@@ -36,7 +37,10 @@
 #include "cosim/service_args.h"
 #include "cosim/topics.h"
 #include "dem/scene/scene_io.h"
+#include "files/atomic_file.h"
+#include "files/run_directory.h"
 #include "report/run_report.h"
+#include "run_id.h"
 
 namespace pdsim::orchestrator {
 namespace {
@@ -44,15 +48,6 @@ namespace {
 namespace fs = std::filesystem;
 
 void on_signal(int signal) { note_interrupt(signal); }
-
-std::string make_run_id(const std::string& scenario_name) {
-  std::string id;
-  for (char c : scenario_name) id += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
-  std::random_device random;
-  char suffix[32];
-  std::snprintf(suffix, sizeof suffix, "-%d-%08x", static_cast<int>(getpid()), random());
-  return id + suffix;
-}
 
 // The scenario file's bytes (FNV-1a 64): --resume refuses a scenario edited since the run began.
 std::string file_checksum(const std::string& path) {
@@ -66,6 +61,10 @@ std::string file_checksum(const std::string& path) {
 }
 
 constexpr const char* kRunFile = "run.json";
+// What `pdsim run` writes into its directory (and pdsim-dem's main files): a fresh run refuses
+// a directory holding any of them unless --force.
+const std::vector<std::string> kResults = {kRunFile, "summary.json", "windows.csv", "cases", "report.md",
+                                           "checkpoints", "checkpoint.bin", "energy.csv", "wrench.csv"};
 
 // DIR/run.json: what `pdsim run --resume DIR` needs to run the same again.
 void write_run_file(const std::string& out, const RunOptions& o, const std::string& run_id, size_t cases) {
@@ -83,13 +82,7 @@ void write_run_file(const std::string& out, const RunOptions& o, const std::stri
   google::protobuf::util::JsonPrintOptions print;
   print.add_whitespace = true;
   (void)google::protobuf::util::MessageToJsonString(run, &text, print);
-  const std::string path = out + "/" + kRunFile, aside = path + ".part";
-  {
-    std::ofstream file(aside);
-    file << text;
-    if (!file) throw std::runtime_error("cannot write `" + aside + "`");
-  }
-  fs::rename(aside, path);
+  write_file_atomically(out + "/" + kRunFile, text);
 }
 
 bool read_json(const std::string& path, google::protobuf::Message* m) {
@@ -102,36 +95,42 @@ bool read_json(const std::string& path, google::protobuf::Message* m) {
   return google::protobuf::util::JsonStringToMessage(text.str(), m, parse).ok();
 }
 
-// The case's latest committed checkpoint (its orchestrator file, and both services' files).
+// The case's latest committed checkpoint: its orchestrator file and both services' files, each
+// checked whole (frame and checksum) before anything starts; a file that fails is refused with
+// what is wrong and how to go on (BadFileError, exit 2).
 std::optional<CaseResume> latest_checkpoint(const std::string& case_dir, const std::vector<std::string>& services) {
   std::vector<uint32_t> windows;
   std::error_code ec;
-  const std::string suffix = std::string(".") + kCheckpointCommit + ".ckpt";
+  const std::string commit = std::string(".") + kCheckpointCommit + ".ckpt";
   for (const fs::directory_entry& e : fs::directory_iterator(fs::path(case_dir) / "checkpoints", ec)) {
     const std::string name = e.path().filename().string();
-    unsigned w = 0;
-    char tail[64] = {};
-    if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0 &&
-        std::sscanf(name.c_str(), "w%5u%63s", &w, tail) == 2 && suffix == tail)
+    uint32_t w = 0;
+    if (is_checkpoint_name(name, &w) && !is_aside_name(name) && name.size() > commit.size() &&
+        name.compare(name.size() - commit.size(), commit.size(), commit) == 0)
       windows.push_back(w);
   }
   std::sort(windows.rbegin(), windows.rend());
+  const std::string fix = "; remove " + (fs::path(case_dir) / "checkpoints").string() + " to run the case from its start";
   for (uint32_t w : windows) {
     CaseResume r;
     r.prefix = checkpoint_prefix(case_dir, w);
     bool complete = true;
     for (const std::string& s : services) complete = complete && fs::exists(cosim::checkpoint_path(r.prefix, s));
-    if (!complete) continue;
+    if (!complete) continue;  // the commit comes after both files: not the case for a commit of pdsim's
     try {
-      const std::string path = cosim::checkpoint_path(r.prefix, kCheckpointCommit);
-      std::ifstream in(path, std::ios::binary);
-      const cosim::CheckpointHead head = cosim::get_head(in, kCheckpointCommit, path);
-      cosim::get_proto(in, &r.summary);
-      if (head.window != w || static_cast<uint32_t>(r.summary.window_size()) != w) continue;
-      return r;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "pdsim: checkpoint %s not used: %s\n", r.prefix.c_str(), e.what());
+      cosim::CheckpointFile file(cosim::checkpoint_path(r.prefix, kCheckpointCommit));
+      file.read([&](std::istream& in) {
+        const cosim::CheckpointHead head = cosim::get_head(in, kCheckpointCommit);
+        cosim::get_proto(in, &r.summary);
+        if (head.window != w || static_cast<uint32_t>(r.summary.window_size()) != w)
+          cosim::refuse("the commit of window " + std::to_string(head.window) + " with " +
+                        std::to_string(r.summary.window_size()) + " windows, in the file of window " + std::to_string(w));
+      });
+      for (const std::string& s : services) cosim::CheckpointFile check(cosim::checkpoint_path(r.prefix, s));
+    } catch (const BadFileError& e) {
+      throw BadFileError(e.file(), e.detail() + fix);
     }
+    return r;
   }
   return std::nullopt;
 }
@@ -162,6 +161,35 @@ class RunStatus {
   transport::Writer<wire::ServiceStatus> writer_;
 };
 
+// A service started by hand (mode EXTERNAL) gets the run's secret from DIR/run.secret (mode
+// 0600), written for the run's length and removed at its end; the orchestrator says how to start it.
+class ExternalSecret {
+ public:
+  ExternalSecret(const Scenario& s, const std::string& out, const transport::RunSecret& secret,
+                 const std::string& run_id, size_t cases) {
+    std::vector<std::string> external;
+    if (s.services().dem().mode() == ServiceLaunch::EXTERNAL) external.push_back("pdsim-dem-serve --service " + std::string(cosim::kDemService));
+    if (s.services().structure().mode() == ServiceLaunch::EXTERNAL)
+      external.push_back("pdsim-adapter --service " + cosim::structure_service_name(s));
+    if (external.empty()) return;
+    path_ = fs::absolute(fs::path(out) / "run.secret").string();
+    transport::write_run_secret_file(path_, secret);
+    const std::string each = cases == 1 ? "" : " once for each case N from 0 to " + std::to_string(cases - 1);
+    for (const std::string& command : external)
+      std::printf("waiting for an external service: start `%s --run-id %s --case %s --secret-file %s`%s\n",
+                  command.c_str(), run_id.c_str(), cases == 1 ? "0" : "N", path_.c_str(), each.c_str());
+  }
+  ~ExternalSecret() {
+    std::error_code ec;
+    if (!path_.empty()) fs::remove(path_, ec);
+  }
+  ExternalSecret(const ExternalSecret&) = delete;
+  ExternalSecret& operator=(const ExternalSecret&) = delete;
+
+ private:
+  std::string path_;
+};
+
 struct CaseOutcome {
   ScenarioSummary summary;
   int code = 0;  // 0 finished, else the case's exit code
@@ -176,7 +204,8 @@ class Run {
         out_(out),
         cases_(case_specs(scenario)),
         run_id_(make_run_id(scenario.name())),
-        participant_(run_id_, cosim::kOrchestratorService),
+        secret_(transport::generate_run_secret()),
+        participant_(run_id_, cosim::kOrchestratorService, secret_),
         status_(participant_),
         writers_(participant_),
         outcomes_(cases_.size()),
@@ -203,6 +232,7 @@ class Run {
     std::printf("run %s: scenario %s, %zu case(s), %u at once, results in %s\n", run_id_.c_str(),
                 options_.scenario_path.c_str(), cases_.size(), workers, out_.c_str());
     if (!placement_.note.empty()) std::printf("%s\n", placement_.note.c_str());
+    const ExternalSecret external(scenario_, out_, secret_, run_id_, cases_.size());
     std::fflush(stdout);
     status_.publish(wire::ServiceStatus::RUNNING, 0, "");
     std::vector<std::thread> pool;
@@ -262,8 +292,8 @@ class Run {
     if (!driver.done()) return false;
     record_case_results(driver, spec, model->excitation().unit, model->outputs().at(0).unit, s);
     s->set_completed(driver.failure().empty());
-    std::error_code ec;
-    fs::remove_all(fs::path(dir) / "checkpoints", ec);
+    remove_own_files((fs::path(dir) / "checkpoints").string(),
+                     [](const std::string& name) { return is_checkpoint_name(name, nullptr); });
     ResultsFiles files(dir);  // windows.csv again, whole
     for (const WindowRecord& w : s->window()) files.add_window(w);
     files.write_summary(*s);
@@ -308,6 +338,7 @@ class Run {
     c.dir = several() ? case_directory(out_, spec.index) : out_;
     c.tag_lines = several();
     c.resume = resumes_[spec.index];
+    c.secret = &secret_;
     // Only a particle solver this run launches can be placed (not one started elsewhere).
     if (device >= 0 && scenario_.services().dem().mode() == ServiceLaunch::LOCAL) {
       c.device = device;
@@ -321,6 +352,8 @@ class Run {
       outcome.summary = runner->summary();
     } catch (const RunFailed& e) {
       report_failure(spec, runner.get(), e.what(), e.code, &outcome);
+    } catch (const FileWriteError& e) {  // a full disk, no permission: exit 2
+      report_failure(spec, runner.get(), e.what(), 2, &outcome);
     } catch (const std::exception& e) {
       report_failure(spec, runner.get(), e.what(), 1, &outcome);
     }
@@ -354,9 +387,17 @@ class Run {
     }
     all.set_completed(!interrupted());
     record_gear_results(scenario_, &all);  // a gear pair's figures and its reductions by particles
-    if (several()) write_cases_summary_json(out_ + "/summary.json", all);
+    try {
+      if (several()) write_cases_summary_json(out_ + "/summary.json", all);
+    } catch (const FileWriteError& e) {
+      std::fprintf(stderr, "pdsim: %s\n", e.what());
+      if (code == 0) code = 2;
+    }
     try {
       write_run_report(all, out_, several());
+    } catch (const FileWriteError& e) {  // a full disk: the cases' results are whole, the report is not
+      std::fprintf(stderr, "pdsim: report not written: %s\n", e.what());
+      if (code == 0) code = 2;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "pdsim: report not written: %s\n", e.what());
     }
@@ -366,6 +407,11 @@ class Run {
     if (failed > 0) {
       status_.publish(wire::ServiceStatus::FAILED, 0, std::to_string(failed) + " of " + std::to_string(cases_.size()) + " case(s) failed");
       std::fprintf(stderr, "pdsim: %d of %zu case(s) failed; results in %s\n", failed, cases_.size(), out_.c_str());
+      return code;
+    }
+    if (code != 0) {  // every case ended, a file of the run's could not be written
+      status_.publish(wire::ServiceStatus::FAILED, 0, "a results file could not be written");
+      std::fprintf(stderr, "pdsim: the cases ended but a results file could not be written; results in %s\n", out_.c_str());
       return code;
     }
     status_.publish(wire::ServiceStatus::DONE, 0, "");
@@ -379,6 +425,7 @@ class Run {
   std::string out_;
   std::vector<CaseSpec> cases_;
   std::string run_id_;
+  transport::RunSecret secret_;  // every envelope of the run is signed with it
   transport::Participant participant_;
   RunStatus status_;
   RunWriters writers_;
@@ -396,6 +443,23 @@ class Run {
 
 namespace {
 
+// Every case as its services will load and check it when they start (load_case_scenario,
+// case_preflight.h): a case they would refuse is refused here, before anything starts.
+void check_cases_can_start(const Scenario& scenario, const std::string& path) {
+  const size_t cases = case_specs(scenario).size();
+  std::set<std::string> checked;  // cases that differ only in their level are set up once
+  for (uint32_t k = 0; k < cases; ++k) {
+    Scenario cs = load_case_scenario(path, k);
+    cs.mutable_control()->clear_amplitude_control();
+    if (!checked.insert(cs.SerializeAsString()).second) continue;
+    try {
+      check_case_can_start(load_case_scenario(path, k));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path + (cases > 1 ? " (case " + std::to_string(k) + ")" : "") + ": " + e.what());
+    }
+  }
+}
+
 int start(const RunOptions& options, bool resume) {
   // Validation first: a bad scenario starts nothing.
   Scenario scenario;
@@ -404,6 +468,7 @@ int start(const RunOptions& options, bool resume) {
     scenario = load_scenario_file(options.scenario_path);
     (void)parse_backend(options.backend);
     placement = choose_devices(options.devices, scenario, options.scenario_path, options.backend);
+    check_cases_can_start(scenario, options.scenario_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
@@ -420,8 +485,23 @@ int start(const RunOptions& options, bool resume) {
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   try {
+    // One run at a time in a results directory, held to the end; a fresh run does not write
+    // over another's results unless --force (docs/cosim.md, Results directory).
+    const RunDirectoryLock lock(out);
+    if (!resume)
+      refuse_previous_results(out, kResults, options.force,
+                              "give another --out, `pdsim run --resume " + out + "` to continue it, or --force to replace its results");
     Run run(scenario, options, out, resume, std::move(placement));
     return run.run();
+  } catch (const RunDirectoryError& e) {
+    std::fprintf(stderr, "pdsim run: %s\n", e.what());
+    return 2;
+  } catch (const BadFileError& e) {
+    std::fprintf(stderr, "pdsim run --resume: %s\n", e.what());
+    return 2;
+  } catch (const FileWriteError& e) {
+    std::fprintf(stderr, "pdsim: run failed: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pdsim: run failed: %s\n", e.what());
     return 1;

@@ -20,6 +20,23 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kG = 9.80665;
 
+// A gear pair's fields, a few decades around a transmission's values (module 0.1-100 mm).
+constexpr Range kModule = Range::closed(1e-4, 0.1);               // m
+constexpr Range kFaceWidth = Range::closed(1e-4, 1);              // m
+constexpr Range kPressureAngle = Range::closed_open(0.1, 0.6);    // rad (or 0: 20 degrees)
+constexpr Range kGearDensity = Range::closed(0, 1e5);             // kg/m^3 (0: steel)
+constexpr Range kTorque = Range::closed(0, 1e6);                  // N m
+constexpr Range kRippleOrder = Range::open_closed(0, 1000);       // per pinion revolution
+constexpr Range kInertia = Range::closed(0, 1e6);                 // kg m^2 (0: the disk's)
+constexpr Range kGearMass = Range::closed(0, kStructureMass.hi);  // kg (0: the disk's)
+constexpr Range kContactRatio = Range::closed_open(1, 2);         // (or 0: the pair's)
+constexpr Range kDoubleToSingle = Range::closed(1, 10);           // (or 0: 1.5)
+constexpr Range kBacklash = Range::closed(0, 0.01);               // m
+constexpr Range kErrorAmplitude = Range::closed(0, 0.01);         // m
+constexpr Range kExchangesPerPeriod = Range::closed(0, 1e4);      // (0: 64)
+constexpr Range kHoleSize = Range::closed(1e-4, 1);               // m: radius, distance
+constexpr Range kSolidFraction = Range{0, false, 0.64, false};    // (or 0: as poured)
+
 const char* kWheels[2] = {"pinion", "gear"};
 
 const SpurGear& wheel_of(const GearModel& m, int w) { return w == 0 ? m.pinion() : m.gear(); }
@@ -39,26 +56,27 @@ bool has_material(const Scene& scene, const std::string& name) {
 }
 
 void check_pair(const GearModel& m, ProblemList* p) {
-  p->positive("structure.gear.module", m.module(), "give the module in m, e.g. module: 0.003");
-  p->positive("structure.gear.face_width", m.face_width(),
-              "give the face width in m, e.g. face_width: 0.02");
+  p->within("structure.gear.module", m.module(), kModule,
+            "give the module in m, e.g. module: 0.003");
+  p->within("structure.gear.face_width", m.face_width(), kFaceWidth,
+            "give the face width in m, e.g. face_width: 0.02");
   if (m.pressure_angle() != 0)
-    p->in_range(
-        "structure.gear.pressure_angle", m.pressure_angle(), 0.1, 0.6,
+    p->within(
+        "structure.gear.pressure_angle", m.pressure_angle(), kPressureAngle,
         "give the pressure angle in rad, e.g. pressure_angle: 0.349 (20 degrees), or leave it out");
-  p->non_negative("structure.gear.density", m.density(),
-                  "give the gears' density in kg/m^3, e.g. density: 7850 (0: steel)");
-  p->positive("structure.gear.speed", m.speed(),
-              "give the pinion's operating speed in rpm, e.g. speed: 1000");
-  p->non_negative("structure.gear.input_torque", m.input_torque(),
-                  "give the torque on the pinion in N m, e.g. input_torque: 100");
+  p->within("structure.gear.density", m.density(), kGearDensity,
+            "give the gears' density in kg/m^3, e.g. density: 7850 (0: steel)");
+  p->within("structure.gear.speed", m.speed(), kGearSpeed,
+            "give the pinion's operating speed in rpm, e.g. speed: 1000");
+  p->within("structure.gear.input_torque", m.input_torque(), kTorque,
+            "give the torque on the pinion in N m, e.g. input_torque: 100");
   const TorqueRipple& r = m.ripple();
-  p->non_negative("structure.gear.ripple.amplitude", r.amplitude(),
-                  "give the ripple amplitude in N m, e.g. amplitude: 5");
-  if (r.amplitude() > 0)
-    p->positive("structure.gear.ripple.order", r.order(),
-                "give the ripple's cycles per pinion revolution, e.g. order: 2");
-  p->finite("structure.gear.ripple.phase", r.phase(), "give the phase in rad");
+  p->within("structure.gear.ripple.amplitude", r.amplitude(), kTorque,
+            "give the ripple amplitude in N m, e.g. amplitude: 5");
+  if (r.amplitude() != 0 || r.order() != 0)
+    p->within("structure.gear.ripple.order", r.order(), kRippleOrder,
+              "give the ripple's cycles per pinion revolution, e.g. order: 2");
+  p->within("structure.gear.ripple.phase", r.phase(), kPhaseRange, "give the phase in rad");
 }
 
 void check_wheel(const Scene& scene, const GearModel& m, int w, ProblemList* p) {
@@ -69,14 +87,14 @@ void check_wheel(const Scene& scene, const GearModel& m, int w, ProblemList* p) 
            "a spur gear needs at least 6 teeth; give e.g. teeth: 40");
   else if (g.teeth() > 1000)
     p->add(path + ".teeth", std::to_string(g.teeth()), "give at most 1000 teeth");
-  p->non_negative(path + ".inertia", g.inertia(),
-                  "give the polar moment of inertia in kg m^2, or 0 for the steel disk's");
-  p->non_negative(path + ".mass", g.mass(), "give the mass in kg, or 0 for the steel disk's");
-  p->positive(
-      path + ".bearing_stiffness", g.bearing_stiffness(),
+  p->within(path + ".inertia", g.inertia(), kInertia,
+            "give the polar moment of inertia in kg m^2, or 0 for the steel disk's");
+  p->within(path + ".mass", g.mass(), kGearMass, "give the mass in kg, or 0 for the steel disk's");
+  p->within(
+      path + ".bearing_stiffness", g.bearing_stiffness(), kStructureStiffness,
       "give the bearing stiffness along the line of action in N/m, e.g. bearing_stiffness: 5e8");
-  p->in_range(path + ".bearing_damping_ratio", g.bearing_damping_ratio(), 0, 1,
-              "give the bearing's damping ratio, e.g. bearing_damping_ratio: 0.02");
+  p->within(path + ".bearing_damping_ratio", g.bearing_damping_ratio(), kDampingRatio,
+            "give the bearing's damping ratio, e.g. bearing_damping_ratio: 0.02");
   (void)scene;
 }
 
@@ -94,8 +112,8 @@ void check_fill(const Scene& scene, const GearHoles& h, const std::string& path,
     p->add(path + ".material", "\"" + f.material() + "\"",
            "no scene material is named `" + f.material() + "`; add material { name: \"" +
                f.material() + "\" ... } to the scene or name one of its materials");
-  if (p->positive(path + ".particle_radius", f.particle_radius(),
-                  "give the grain radius in m, e.g. particle_radius: 0.0015")) {
+  if (p->within(path + ".particle_radius", f.particle_radius(), kRadiusRange,
+                "give the grain radius in m, e.g. particle_radius: 0.0015")) {
     if (f.particle_radius() >= h.radius())
       p->add(path + ".particle_radius", number_text(f.particle_radius()),
              "a grain must be smaller than its hole (radius " + number_text(h.radius()) +
@@ -107,10 +125,9 @@ void check_fill(const Scene& scene, const GearHoles& h, const std::string& path,
   }
   switch (f.amount_case()) {
     case HoleFill::kBulkFraction:
-      if (!(f.bulk_fraction() > 0 && f.bulk_fraction() <= 1))
-        p->add(path + ".bulk_fraction", number_text(f.bulk_fraction()),
-               "bulk_fraction must be in (0, 1]: the share of the hole's volume the settled bed "
-               "takes, e.g. bulk_fraction: 0.7");
+      p->within(path + ".bulk_fraction", f.bulk_fraction(), kHoleBulkFraction,
+                "give the share of the hole's volume the settled bed takes, e.g. "
+                "bulk_fraction: 0.7");
       break;
     case HoleFill::kCount:
       if (f.count() == 0)
@@ -120,10 +137,9 @@ void check_fill(const Scene& scene, const GearHoles& h, const std::string& path,
       p->add(path + ".bulk_fraction", "(unset)",
              "the fill needs an amount; give bulk_fraction: 0.7 or count: 40 (grains per hole)");
   }
-  if (f.solid_fraction() != 0 && !(f.solid_fraction() > 0 && f.solid_fraction() < 0.64))
-    p->add(
-        path + ".solid_fraction", number_text(f.solid_fraction()),
-        "solid_fraction must be in (0, 0.64) (a settled bed; 0.58 when poured), or leave it out");
+  if (f.solid_fraction() != 0)
+    p->within(path + ".solid_fraction", f.solid_fraction(), kSolidFraction,
+              "give a settled bed's solid fraction (0.58 when poured), or leave it out");
   if (f.amount_case() == HoleFill::kBulkFraction && f.bulk_fraction() > 0 &&
       f.bulk_fraction() <= 1 && f.particle_radius() > 0 && f.particle_radius() < h.radius() &&
       2 * f.particle_radius() <= face_width && h.radius() > 0 && h.distance() > 0 &&
@@ -134,10 +150,10 @@ void check_fill(const Scene& scene, const GearHoles& h, const std::string& path,
 
 void check_hole_entry(const Scene& scene, const GearHoles& h, const std::string& path,
                       double face_width, ProblemList* p) {
-  p->positive(path + ".radius", h.radius(), "give the hole radius in m, e.g. radius: 0.0055");
-  p->positive(
-      path + ".distance", h.distance(),
-      "give the distance of the hole's axis from the gear's axis in m, e.g. distance: 0.035");
+  p->within(path + ".radius", h.radius(), kHoleSize,
+            "give the hole radius in m, e.g. radius: 0.0055");
+  p->within(path + ".distance", h.distance(), kHoleSize,
+            "give the distance of the hole's axis from the gear's axis in m, e.g. distance: 0.035");
   if (h.count() > 0 && h.angles_size() > 0)
     p->add(path + ".count", std::to_string(h.count()),
            "give count (evenly spaced) or angles, not both");
@@ -145,9 +161,11 @@ void check_hole_entry(const Scene& scene, const GearHoles& h, const std::string&
     p->add(path + ".count", "0",
            "give the number of evenly spaced holes, e.g. count: 4, or their angles, e.g. angles: "
            "[0, 3.1416]");
-  p->finite(path + ".first_angle", h.first_angle(), "give the first hole's angle in rad");
+  p->within(path + ".first_angle", h.first_angle(), kPhaseRange,
+            "give the first hole's angle in rad");
   for (int i = 0; i < h.angles_size(); ++i)
-    p->finite(path + ".angles[" + std::to_string(i) + "]", h.angles(i), "give the angle in rad");
+    p->within(path + ".angles[" + std::to_string(i) + "]", h.angles(i), kPhaseRange,
+              "give the angle in rad");
   check_fill(scene, h, path + ".fill", face_width, p);
 }
 
@@ -194,33 +212,32 @@ void check_hole_layout(const GearModel& m, int w, ProblemList* p) {
 
 void check_mesh(const GearModel& m, ProblemList* p) {
   const GearMesh& mesh = m.mesh();
-  p->positive("structure.gear.mesh.stiffness", mesh.stiffness(),
-              "give the mean mesh stiffness in N/m, e.g. stiffness: 3e8");
+  p->within("structure.gear.mesh.stiffness", mesh.stiffness(), kStructureStiffness,
+            "give the mean mesh stiffness in N/m, e.g. stiffness: 3e8");
   if (!GearMesh::Shape_IsValid(mesh.shape()))
     p->add("structure.gear.mesh.shape", std::to_string(mesh.shape()),
            "unknown shape; use RECTANGULAR or CONSTANT");
   if (mesh.contact_ratio() != 0)
-    p->in_range("structure.gear.mesh.contact_ratio", mesh.contact_ratio(), 1, 2,
-                "give the contact ratio of the pair, e.g. contact_ratio: 1.6, or leave it out "
-                "(full-depth teeth)");
-  if (mesh.double_to_single() != 0 &&
-      !(mesh.double_to_single() >= 1 && std::isfinite(mesh.double_to_single())))
-    p->add("structure.gear.mesh.double_to_single", number_text(mesh.double_to_single()),
-           "two tooth pairs are at least as stiff as one: give double_to_single >= 1, e.g. 1.5");
+    p->within("structure.gear.mesh.contact_ratio", mesh.contact_ratio(), kContactRatio,
+              "give the contact ratio of the pair, e.g. contact_ratio: 1.6, or leave it out "
+              "(full-depth teeth)");
+  if (mesh.double_to_single() != 0)
+    p->within("structure.gear.mesh.double_to_single", mesh.double_to_single(), kDoubleToSingle,
+              "two tooth pairs are at least as stiff as one: give e.g. double_to_single: 1.5");
   if (mesh.has_damping_ratio())
-    p->in_range("structure.gear.mesh.damping_ratio", mesh.damping_ratio(), 0, 1,
-                "give the mesh damping ratio, e.g. damping_ratio: 0.05");
-  p->non_negative("structure.gear.mesh.backlash", mesh.backlash(),
-                  "give the backlash in m, e.g. backlash: 1e-4 (0: none)");
+    p->within("structure.gear.mesh.damping_ratio", mesh.damping_ratio(), kDampingRatio,
+              "give the mesh damping ratio, e.g. damping_ratio: 0.05");
+  p->within("structure.gear.mesh.backlash", mesh.backlash(), kBacklash,
+            "give the backlash in m, e.g. backlash: 1e-4 (0: none)");
   for (int i = 0; i < m.transmission_error_size(); ++i) {
     const MeshHarmonic& h = m.transmission_error(i);
     const std::string path = "structure.gear.transmission_error[" + std::to_string(i) + "]";
     if (h.order() == 0)
       p->add(path + ".order", "0",
              "give the harmonic's multiple of the mesh frequency, e.g. order: 1");
-    p->non_negative(path + ".amplitude", h.amplitude(),
-                    "give the amplitude in m, e.g. amplitude: 5e-6");
-    p->finite(path + ".phase", h.phase(), "give the phase in rad");
+    p->within(path + ".amplitude", h.amplitude(), kErrorAmplitude,
+              "give the amplitude in m, e.g. amplitude: 5e-6");
+    p->within(path + ".phase", h.phase(), kPhaseRange, "give the phase in rad");
   }
 }
 
@@ -231,9 +248,9 @@ void check_numerics(const GearModel& m, ProblemList* p) {
   if (m.steps_per_period() != 0 && (m.steps_per_period() < 8 || m.steps_per_period() > 100000))
     p->add("structure.gear.steps_per_period", std::to_string(m.steps_per_period()),
            "give 8 to 100000 integrator steps per shortest period (default 40), or leave it out");
-  p->non_negative("structure.gear.exchanges_per_period", m.exchanges_per_period(),
-                  "give the exchanges with the particles per shortest period of the pair, e.g. "
-                  "exchanges_per_period: 64 (0: default)");
+  p->within("structure.gear.exchanges_per_period", m.exchanges_per_period(), kExchangesPerPeriod,
+            "give the exchanges with the particles per shortest period of the pair, e.g. "
+            "exchanges_per_period: 64 (0: default)");
 }
 
 void check_control(const Scenario& s, ProblemList* p) {

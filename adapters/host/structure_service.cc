@@ -18,6 +18,7 @@
 #include "coupling/window_stats.h"
 #include "cosim/await.h"
 #include "cosim/checkpoint_io.h"
+#include "cosim/service_checkpoints.h"
 #include "cosim/convert.h"
 #include "cosim/telemetry.h"
 #include "cosim/topics.h"
@@ -50,7 +51,11 @@ class StructureService {
     transport::Writer<WindowResult> result_writer(p);
     transport::Writer<wire::WindowReport> report_writer(p);
 
-    const CouplingSetup setup = *await_step(setups, p.run_id(), kDemService, case_id, 0, kStartupTimeout);
+    // Until its first exchange a service waits for the others' set-up (minutes at most): it
+    // still stops at once when its orchestrator is gone.
+    const std::function<bool()> orchestrator_gone = base_.orchestrator_watch();
+    const CouplingSetup setup =
+        *await_step(setups, p.run_id(), kDemService, case_id, 0, kStartupTimeout, orchestrator_gone);
     std::unique_ptr<StructuralModel> model = create_structural_model(scenario);
     const CouplingPlan plan = plan_coupling(scenario, *model, setup.dem_time_step());
     const int bodies = scenario.scene().body_size();
@@ -65,28 +70,26 @@ class StructureService {
       // The state at a window's first step s (written below): the model, Kinematics(s) and the
       // wrench W(s) it advances with next. The DEM restores the same step and sends W(s) again.
       const std::string path = checkpoint_path(base_.args().restore, base_.args().service);
-      std::ifstream in(path, std::ios::binary);
-      if (!in) throw std::runtime_error("cannot read the checkpoint `" + path + "`");
-      const CheckpointHead head = get_head(in, base_.args().service, path);
-      structure.restore(in);
-      kin = get_kinematics_sample(in);
-      wrench = get_wrench_sample(in);
-      get(in, &progress.dissipated_energy);
-      get(in, &progress.response_rms);
-      if (!in || kin.step != head.step || structure.next_step() != head.step)
-        throw std::runtime_error("`" + path + "` is truncated or inconsistent");
+      const StructureCheckpoint restored =
+          read_structure_checkpoint(path, base_.args().service, &structure, static_cast<size_t>(bodies));
+      const CheckpointHead& head = restored.head;
+      kin = restored.kinematics;
+      wrench = restored.wrench;
+      progress.dissipated_energy = restored.dissipated_energy;
+      progress.response_rms = restored.response_rms;
       first_window = head.window;
       last_step_ = kin.step;
       base_.status(wire::ServiceStatus::STARTING, kin.step, "restored window " + std::to_string(first_window) + " from " + path);
       const WrenchSample again =
-          from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, kin.step, kStartupTimeout), bodies);
+          from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, kin.step, kStartupTimeout, orchestrator_gone),
+                    bodies);
       if (again.mean.size() != wrench.mean.size() ||
           std::memcmp(again.mean.data(), wrench.mean.data(), wrench.mean.size() * sizeof(BodyWrench)) != 0)
-        throw std::runtime_error("the particle solver's checkpoint of step " + std::to_string(kin.step) +
-                                 " does not match this one (" + path + "): checkpoints of different runs?");
+        throw BadFileError(path, "the particle solver's checkpoint of step " + std::to_string(kin.step) +
+                                     " does not match this one: checkpoints of different runs?");
     } else {
       const WrenchSample preload =
-          from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, 0, kStartupTimeout), bodies);
+          from_wire(*await_step(wrenches, p.run_id(), kDemService, case_id, 0, kStartupTimeout, orchestrator_gone), bodies);
       kin = structure.start(preload.mean);
       wrench = preload;
     }
@@ -96,19 +99,13 @@ class StructureService {
     base_.status(wire::ServiceStatus::READY, kin.step, "");
     TelemetryPublisher telemetry(p, case_id, plan.windows * plan.exchanges_per_window, 1);
 
-    double particle_energy_now = 0;  // from the Wrench of the window's first step
-    // A service whose orchestrator vanished (kill -9: its writers lose liveliness) stops at the
-    // next exchange instead of running on as an orphan.
-    const auto orchestrator_gone = [this] {
-      if (base_.commands().peer_gone())
-        throw transport::PeerLostError("the orchestrator is gone (its WindowCommand writer lost liveliness)");
-      return false;
-    };
+    EnergyLedger particles_now;  // their energies at the last Wrench (its state fields)
     // As the DEM repeats its first Wrench: the first Kinematics may have gone out before this
     // case's particle solver matched the writer (another case's reader counts too). Repeat it
     // every second while waiting for the first command; the DEM drops the repeats.
     auto sent = std::chrono::steady_clock::now();
     const auto repeat_first = [&] {
+      orchestrator_gone();
       if (std::chrono::steady_clock::now() - sent >= std::chrono::seconds(1)) {
         publish(kinematics_writer, kin, first_window > 0 ? first_window - 1 : 0);
         sent = std::chrono::steady_clock::now();
@@ -118,7 +115,7 @@ class StructureService {
     for (uint32_t window = first_window;; ++window) {
       const std::optional<wire::WindowCommand> command =
           await_step(base_.commands(), p.run_id(), kOrchestratorService, case_id, kin.step, kStartupTimeout,
-                     window == first_window ? std::function<bool()>(repeat_first) : std::function<bool()>());
+                     window == first_window ? std::function<bool()>(repeat_first) : orchestrator_gone);
       if (command->action() == wire::WindowCommand::STOP) break;
       // Before the window's excitation is set: the state a resumed run starts the window from.
       if (!command->checkpoint().empty())
@@ -151,7 +148,7 @@ class StructureService {
           wrench = from_wire(*await_iteration(wrenches, next.step, 0, orchestrator_gone), bodies);
         }
         if (i == 0) ledger.set_particle_energy_start(wrench.losses.initial_total());
-        particle_energy_now = particle_energy(wrench.losses);
+        particles_now = wrench.losses;
         ledger.add_exchange(next.time, structure.model(), wrench.losses);
         last_step_ = next.step;
         kin = std::move(next);
@@ -159,7 +156,7 @@ class StructureService {
       }
       WindowResult result;
       *result.mutable_header() = p.header(case_id, kin.step, window, kin.time);
-      *result.mutable_record() = ledger.finish(window, structure.model(), kin.time, particle_energy_now);
+      *result.mutable_record() = ledger.finish(window, structure.model(), kin.time, particles_now);
       result_writer.write(result);
       report_writer.write(window_report(result));
       progress.response_rms = result.record().response_rms();
@@ -176,14 +173,10 @@ class StructureService {
  private:
   void write_checkpoint(const std::string& prefix, const StructureSide& structure, const KinematicsSample& kin,
                         const WrenchSample& wrench, uint32_t window, const TelemetryValues& progress) {
-    write_checkpoint_file(checkpoint_path(prefix, base_.args().service), [&](std::ostream& out) {
-      put_head(out, CheckpointHead{base_.args().service, kin.step, window});
-      structure.checkpoint(out);
-      put_sample(out, kin);
-      put_sample(out, wrench);
-      put(out, progress.dissipated_energy);
-      put(out, progress.response_rms);
-    });
+    write_structure_checkpoint(checkpoint_path(prefix, base_.args().service),
+                               StructureCheckpoint{{base_.args().service, kin.step, window}, kin, wrench,
+                                                   progress.dissipated_energy, progress.response_rms},
+                               structure);
   }
 
   // Wrench(step) answering Kinematics iteration `iteration`.
@@ -216,9 +209,11 @@ int serve_structure(const ServiceArgs& args) {
   try {
     return service.run();
   } catch (const std::exception& e) {
-    spdlog::error("{}: {}", args.service, e.what());
-    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), e.what());
-    return 1;
+    const std::string what = e.what();
+    const uint32_t code = failure_code(e);
+    spdlog::error("{}: {}", args.service, what);
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), what, code);
+    return static_cast<int>(code);
   }
 }
 

@@ -11,6 +11,8 @@ namespace pdsim::mbdyn {
 
 // $MBDYN if set (must be executable), else `mbdyn` on PATH; "" when neither.
 std::string find_mbdyn();
+// Throws std::runtime_error saying how to provide MBDyn when find_mbdyn() finds none.
+void require_mbdyn();
 
 class MbdynProcess {
  public:
@@ -34,7 +36,7 @@ class MbdynProcess {
   std::string where_to_look() const;
 
  private:
-  bool reap(bool block);
+  bool reap();  // true once exited (status_ set)
 
   std::string exe_, log_, stdout_;
   pid_t pid_ = -1;

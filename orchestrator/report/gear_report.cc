@@ -4,9 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
+
+#include "files/atomic_file.h"
+#include "report/gnuplot_quoted.h"
 
 namespace pdsim::orchestrator {
 namespace {
@@ -26,9 +29,9 @@ std::string num(double v, const char* format = "%.4g") {
   return b;
 }
 
-std::ofstream open(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write `" + path + "`; check the run directory");
+// A data file's text, written whole by write_file_atomically (a failed write throws).
+std::ostringstream text() {
+  std::ostringstream out;
   out.precision(10);
   return out;
 }
@@ -70,7 +73,8 @@ std::string percent(const ScenarioSummary& c, const std::string& name) {
   return r == nullptr ? "—" : num(r->percent(), "%.1f") + "%";
 }
 
-std::string quoted(std::string label) {
+// A label inside a data file's double quotes (gnuplot's xtic column): no quote of its own.
+std::string data_label(std::string label) {
   for (char& ch : label) ch = ch == '\'' || ch == '"' ? ' ' : ch;
   return label;
 }
@@ -84,7 +88,7 @@ bool has_gear_results(const CasesSummary& run) {
 }
 
 void write_gear_data(const CasesSummary& run, const std::string& dir) {
-  std::ofstream red = open(dir + "/plots/gear_reduction.dat");
+  std::ostringstream red = text();
   red << "# study_value dte% mesh_force% pinion_alpha% gear_alpha% centrifugal/vibration  (cases "
          "with particles)\n";
   for (const ScenarioSummary& c : run.cases()) {
@@ -101,16 +105,18 @@ void write_gear_data(const CasesSummary& run, const std::string& dir) {
     }
     red << ' ' << ratio << "\n";
   }
-  std::ofstream en = open(dir + "/plots/gear_energy.dat");
+  write_file_atomically(dir + "/plots/gear_reduction.dat", red.str());
+  std::ostringstream en = text();
   en << "# label";
   for (const char* name : kLosses) en << ' ' << name;
   en << "  (W, over the steady windows)\n";
   for (const ScenarioSummary& c : run.cases()) {
-    en << '"' << quoted(c.case_label()) << '"';
+    en << '"' << data_label(c.case_label()) << '"';
     for (const char* name : kLosses) en << ' ' << power(c, name);
     en << "\n";
   }
-  std::ofstream sp = open(dir + "/plots/gear_spectra.dat");
+  write_file_atomically(dir + "/plots/gear_energy.dat", en.str());
+  std::ostringstream sp = text();
   for (const ScenarioSummary& c : run.cases()) {
     sp << "# " << c.case_label() << ": harmonic, DTE amplitude (m), mesh force amplitude (N)\n";
     const OutputStatistics* dte = output(c, "dte");
@@ -120,43 +126,41 @@ void write_gear_data(const CasesSummary& run, const std::string& dir) {
          << (force && k < force->harmonic_size() ? force->harmonic(k) : 0) << "\n";
     sp << "\n\n";
   }
+  write_file_atomically(dir + "/plots/gear_spectra.dat", sp.str());
 }
 
-std::string gear_plot_script(const CasesSummary& run, const std::string& dir) {
+// Relative names only: gnuplot runs in the results directory (run_report.cc, plot_script).
+std::string gear_plot_script(const CasesSummary& run) {
   if (!has_gear_results(run)) return "";
-  const std::string d = dir + "/plots/";
+  const std::string xlabel = run.study_parameter().empty() ? "case" : run.study_parameter();
   std::string g =
-      "set output '" + dir +
-      "/gear_reduction.png'\nset title 'reduction by the particles (against the case without)'\n" +
-      "set xlabel '" +
-      (run.study_parameter().empty() ? std::string("case") : run.study_parameter()) +
-      "'\nset ylabel 'reduction of the RMS (%)'\nset style data linespoints\nunset style\nset "
-      "xtics norotate\n" +
-      "plot '" + d +
-      "gear_reduction.dat' using 1:2 with linespoints title 'DTE', '' using 1:3 with linespoints " +
-      "title 'mesh force', '' using 1:4 with linespoints title 'pinion angular acceleration'\n";
-  g += "set output '" + dir +
-       "/gear_energy.png'\nset title 'power dissipated, by mechanism (steady windows)'\nset xlabel "
-       "''\n" +
-       "set ylabel 'W'\nset style data histograms\nset style histogram rowstacked\nset style fill "
-       "solid 0.8\n" +
-       "set xtics rotate by -30\nplot '" + d +
-       "gear_energy.dat' using 2:xtic(1) title 'mesh damping'";
+      "set output 'gear_reduction.png'\n"
+      "set title 'reduction by the particles (against the case without)'\n"
+      "set xlabel " +
+      gnuplot_quoted(xlabel) +
+      "\nset ylabel 'reduction of the RMS (%)'\nset style data linespoints\nunset style\n"
+      "set xtics norotate\n"
+      "plot 'plots/gear_reduction.dat' using 1:2 with linespoints title 'DTE', '' using 1:3 with "
+      "linespoints title 'mesh force', '' using 1:4 with linespoints title 'pinion angular "
+      "acceleration'\n";
+  g += "set output 'gear_energy.png'\nset title 'power dissipated, by mechanism (steady windows)'\n"
+       "set xlabel ''\nset ylabel 'W'\nset style data histograms\nset style histogram rowstacked\n"
+       "set style fill solid 0.8\nset xtics rotate by -30\n"
+       "plot 'plots/gear_energy.dat' using 2:xtic(1) title 'mesh damping'";
   const char* titles[] = {"bearing damping", "particles: normal damping",
                           "particles: tangential damping", "particles: sliding friction",
                           "particles: rolling"};
   for (int i = 0; i < 5; ++i)
-    g += ", '' using " + std::to_string(i + 3) + " title '" + titles[i] + "'";
+    g += ", '' using " + std::to_string(i + 3) + " title " + gnuplot_quoted(titles[i]);
   g += "\nunset style\nset style data linespoints\nset xtics norotate\n";
-  g += "set output '" + dir +
-       "/gear_spectra.png'\nset title 'DTE at the mesh harmonics'\nset xlabel 'harmonic of the "
-       "mesh frequency'\n" +
-       std::string("set ylabel 'amplitude (m)'\nset logscale y\nset format y '%.0e'\n");
+  g += "set output 'gear_spectra.png'\nset title 'DTE at the mesh harmonics'\n"
+       "set xlabel 'harmonic of the mesh frequency'\nset ylabel 'amplitude (m)'\n"
+       "set logscale y\nset format y '%.0e'\n";
   std::string clauses;
   for (int i = 0; i < run.cases_size(); ++i)
-    clauses += std::string(i ? ", ''" : "plot '" + d + "gear_spectra.dat'") + " index " +
-               std::to_string(i) + " using 1:2 with linespoints title '" +
-               quoted(run.cases(i).case_label()) + "'";
+    clauses += std::string(i ? ", ''" : "plot 'plots/gear_spectra.dat'") + " index " +
+               std::to_string(i) + " using 1:2 with linespoints title " +
+               gnuplot_quoted(run.cases(i).case_label());
   return g + clauses + "\nunset logscale y\nset format y\n";
 }
 

@@ -14,10 +14,11 @@
 namespace pdsim::orchestrator {
 
 bool has_gear_results(const CasesSummary& run);
-// DIR/plots/gear_*.dat; throws std::runtime_error when they cannot be written.
+// DIR/plots/gear_*.dat, each written whole; throws FileWriteError when one cannot be.
 void write_gear_data(const CasesSummary& run, const std::string& dir);
-// The gnuplot commands of the three plots (appended to the report's script).
-std::string gear_plot_script(const CasesSummary& run, const std::string& dir);
+// The gnuplot commands of the three plots (appended to the report's script, which gnuplot
+// runs in the results directory).
+std::string gear_plot_script(const CasesSummary& run);
 // The report's section: tables and, when `plots`, the images.
 void gear_section(const CasesSummary& run, bool plots, std::ostream& md);
 

@@ -21,6 +21,20 @@ void record_case_results(const CaseDriver& driver, const CaseSpec& spec, const s
   if (!driver.points().empty()) s->set_target_rms(driver.points().front().target_rms());
   if (!driver.failure().empty()) s->set_stopped_because("amplitude control: " + driver.failure());
   record_output_results(spec, s);
+  s->set_ledger_warning(ledger_warnings(*s));
+}
+
+std::string ledger_warnings(const ScenarioSummary& summary) {
+  int count = 0;
+  const WindowRecord* first = nullptr;
+  for (const WindowRecord& w : summary.window())
+    if (!w.ledger_warning().empty()) {
+      if (!first) first = &w;
+      ++count;
+    }
+  if (!first) return "";
+  return std::to_string(count) + " of " + std::to_string(summary.window_size()) +
+         " windows missed their particle energy balance; the first, " + first->ledger_warning();
 }
 
 std::string point_line(const OperatingPoint& p, size_t index) {

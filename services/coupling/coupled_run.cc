@@ -4,6 +4,10 @@
 #include <cmath>
 
 #include "adapters/sdk/registry.h"
+#include "dem/core/ledger_check.h"
+#include "dem/core/settling.h"
+#include "dem/core/time_step.h"
+#include "dem/scene/value_range.h"
 
 namespace pdsim {
 namespace {
@@ -58,15 +62,32 @@ CouplingPlan plan_coupling(const Scenario& s, const StructuralModel& model, doub
   }
   plan.interval = plan.dem_steps_per_exchange * dem_dt;
   const double window = window_length(s, model);
-  plan.exchanges_per_window = static_cast<uint64_t>(std::max(1.0, std::round(window / plan.interval)));
-  const double span = static_cast<double>(plan.exchanges_per_window) * plan.interval;
-  if (s.control().length_case() == Control::kWindows)
-    plan.windows = s.control().windows();
-  else {
-    const double duration = s.control().length_case() == Control::kDuration ? s.control().duration()
-                                                                           : s.scene().duration();
-    plan.windows = static_cast<uint32_t>(std::max(1.0, std::ceil(duration / span - 1e-9)));
+  const double exchanges = std::max(1.0, std::round(window / plan.interval));
+  const double settling = std::round(settling_time_limit(s.scene()) / dem_dt);
+  // One window alone may be absurd (periods_per_window: 4e9), before the count of windows is.
+  const std::string per_window = s.control().window_duration() > 0 && model.excitation().frequency <= 0
+                                     ? "control.window_duration" : "control.periods_per_window";
+  check_step_count(settling + exchanges * plan.dem_steps_per_exchange, dem_dt, s.scene(), per_window,
+                   per_window == "control.window_duration" ? number_text(s.control().window_duration())
+                                                           : std::to_string(s.control().periods_per_window()),
+                   "one window of " + rounded_text(exchanges, 3) + " exchanges of " +
+                       std::to_string(plan.dem_steps_per_exchange) + " DEM steps");
+  plan.exchanges_per_window = static_cast<uint64_t>(exchanges);
+  const double span = exchanges * plan.interval;
+  std::string field = "control.windows", value = std::to_string(s.control().windows());
+  double windows = s.control().windows();
+  if (s.control().length_case() != Control::kWindows) {
+    const bool control = s.control().length_case() == Control::kDuration;
+    const double duration = control ? s.control().duration() : s.scene().duration();
+    field = control ? "control.duration" : "scene.duration";
+    value = number_text(duration);
+    windows = std::max(1.0, std::ceil(duration / span - 1e-9));
   }
+  check_step_count(settling + windows * exchanges * plan.dem_steps_per_exchange, dem_dt, s.scene(), field, value,
+                   rounded_text(settling * dem_dt, 3) + " s of settling and " + rounded_text(windows, 3) +
+                       " windows of " + rounded_text(exchanges, 3) + " exchanges of " +
+                       std::to_string(plan.dem_steps_per_exchange) + " DEM steps");
+  plan.windows = static_cast<uint32_t>(windows);
   return plan;
 }
 
@@ -85,10 +106,7 @@ CoupledRun::CoupledRun(const Scenario& scenario, const SolverOptions& options)
   wrench_.end = settled;
 }
 
-double CoupledRun::particle_energy() const {
-  const EnergyLedger l = dem_->ledger();
-  return l.kinetic_translation() + l.kinetic_rotation() + l.potential_gravity() + l.elastic();
-}
+double CoupledRun::particle_energy() const { return mechanical_energy(dem_->ledger()); }
 
 void CoupledRun::exchange() {
   const uint64_t k = kin_.step;
@@ -129,7 +147,7 @@ WindowSummary CoupledRun::run_window(uint64_t exchanges) {
   ledger_ = std::make_unique<WindowLedger>(structure(), kin_.time);
   ledger_->set_particle_energy_start(particle_energy());
   for (uint64_t i = 0; i < exchanges; ++i) exchange();
-  const WindowSummary w = ledger_->finish(window_++, structure(), kin_.time, particle_energy());
+  const WindowSummary w = ledger_->finish(window_++, structure(), kin_.time, dem_->ledger());
   ledger_.reset();
   return w;
 }

@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "envelope.h"
+#include "transport/envelope_mac.h"
 #include "transport/errors.h"
 #include "transport/qos_table.h"
+#include "transport/wait_budget.h"
 
 namespace pdsim::transport {
 namespace {
@@ -49,6 +51,14 @@ void EnvelopeWriter::write(uint32_t case_id, uint64_t step, const std::string& i
   envelope.payload._length = static_cast<uint32_t>(payload.size());
   envelope.payload._maximum = envelope.payload._length;
   envelope.payload._release = false;
+  EnvelopeMac mac{};
+  if (const RunSecret* secret = participant_.secret()) {
+    mac = envelope_mac(*secret, EnvelopeFields{participant_.run_id(), case_id, instance, participant_.service(), step,
+                                               topic_name_, payload});
+    envelope.mac._buffer = mac.data();
+    envelope.mac._length = envelope.mac._maximum = static_cast<uint32_t>(mac.size());
+    envelope.mac._release = false;
+  }
   dds_check(dds_write(writer_, &envelope),
             "writing step " + std::to_string(step) + " of case " + std::to_string(case_id) +
                 " on topic " + topic_name_);
@@ -90,9 +100,10 @@ int EnvelopeWriter::matched_readers_of_case(uint32_t case_id) const {
 
 bool EnvelopeWriter::wait_for_readers(int count, std::chrono::nanoseconds timeout,
                                       std::optional<uint32_t> of_case) const {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  WaitBudget budget(timeout);
   while ((of_case ? matched_readers_of_case(*of_case) : matched_readers()) < count) {
-    if (std::chrono::steady_clock::now() >= deadline) return false;
+    budget.count(kMatchPollInterval);
+    if (budget.spent()) return false;
     std::this_thread::sleep_for(kMatchPollInterval);
   }
   return true;

@@ -105,35 +105,44 @@ TEST(GearErrors, EveryFieldNamesItsRule) {
               "e.g. teeth: 40");
   expect_line(replaced(h, "gear   { teeth: 40 bearing_stiffness: 5e8",
                        "gear   { teeth: 40 bearing_stiffness: 0"),
-              "field `structure.gear.gear.bearing_stiffness` = 0: bearing_stiffness must be > 0; "
+              "field `structure.gear.gear.bearing_stiffness` = 0: bearing_stiffness must be in "
+              "[1e-6, 1e15]; "
               "give the bearing "
               "stiffness along the line of action in N/m, e.g. bearing_stiffness: 5e8");
-  expect_line(problems(h, "", "mesh { stiffness: -1 }"),
-              "field `structure.gear.mesh.stiffness` = -1: stiffness must be > 0");
+  expect_line(
+      problems(h, "", "mesh { stiffness: -1 }"),
+      "field `structure.gear.mesh.stiffness` = -1: stiffness must be in [1e-6, 1e15]; give the "
+      "mean mesh stiffness in N/m, e.g. stiffness: 3e8");
   expect_line(problems(h, "", "mesh { contact_ratio: 2.5 }"),
               "field `structure.gear.mesh.contact_ratio` = 2.5: contact_ratio must be in [1, 2); "
               "give the contact ratio");
   expect_line(problems(h, "", "mesh { double_to_single: 0.5 }"),
-              "field `structure.gear.mesh.double_to_single` = 0.5: two tooth pairs are at least as "
-              "stiff as one");
+              "field `structure.gear.mesh.double_to_single` = 0.5: double_to_single must be in [1, "
+              "10]; two tooth pairs are at least as stiff as one: give e.g. double_to_single: 1.5");
   expect_line(problems(h, "", "mesh { damping_ratio: 1.5 }"),
               "field `structure.gear.mesh.damping_ratio` = 1.5: damping_ratio must be in [0, 1)");
   expect_line(problems(h, "", "mesh { backlash: -1e-5 }"),
-              "field `structure.gear.mesh.backlash` = -1e-5: backlash must be >= 0");
+              "field `structure.gear.mesh.backlash` = -1e-5: backlash must be in [0, 0.01]; give "
+              "the backlash "
+              "in m, e.g. backlash: 1e-4 (0: none)");
   expect_line(problems(h, "", "transmission_error { order: 0 amplitude: 1e-6 }"),
               "field `structure.gear.transmission_error[0].order` = 0: give the harmonic's "
               "multiple of the mesh frequency");
   expect_line(replaced(h, "speed: 1000", "speed: 0"),
-              "field `structure.gear.speed` = 0: speed must be > 0; give the pinion's operating "
+              "field `structure.gear.speed` = 0: speed must be in [1, 100000]; give the pinion's "
+              "operating "
               "speed in rpm");
-  expect_line(replaced(h, "input_torque: 100", "input_torque: -5"),
-              "field `structure.gear.input_torque` = -5: input_torque must be >= 0");
+  expect_line(
+      replaced(h, "input_torque: 100", "input_torque: -5"),
+      "field `structure.gear.input_torque` = -5: input_torque must be in [0, 1e6]; give the "
+      "torque on the pinion in N m, e.g. input_torque: 100");
   expect_line(problems(h, "", "harmonics: 60"),
               "field `structure.gear.harmonics` = 60: report at most 50 harmonics");
   expect_line(problems(h, "", "steps_per_period: 4"),
               "field `structure.gear.steps_per_period` = 4: give 8 to 100000");
   expect_line(problems(h, "", "ripple { amplitude: 5 }"),
-              "field `structure.gear.ripple.order` = 0: order must be > 0");
+              "field `structure.gear.ripple.order` = 0: order must be in (0, 1000]; give the "
+              "ripple's cycles per pinion revolution, e.g. order: 2");
   expect_line(replaced(h, "gear   { teeth: 40", "gear   { name: \"pinion\" teeth: 40"),
               "field `structure.gear.gear.name` = \"pinion\": the two gears need different body "
               "names; rename one");
@@ -147,8 +156,10 @@ TEST(GearErrors, HolesAndFills) {
   expect_line(problems(holes("radius: 0.0055 distance: 0.035 count: 2 angles: [0, 1]")),
               "field `structure.gear.pinion.holes[0].count` = 2: give count (evenly spaced) or "
               "angles, not both");
-  expect_line(problems(holes("radius: 0 distance: 0.035 count: 2")),
-              "field `structure.gear.pinion.holes[0].radius` = 0: radius must be > 0");
+  expect_line(
+      problems(holes("radius: 0 distance: 0.035 count: 2")),
+      "field `structure.gear.pinion.holes[0].radius` = 0: radius must be in [0.0001, 1]; give the "
+      "hole radius in m, e.g. radius: 0.0055");
   expect_line(problems(holes("radius: 0.0055 distance: 0.035 count: 2",
                              "fill { material: \"bronze\" particle_radius: 0.0015 count: 5 }")),
               "field `structure.gear.pinion.holes[0].fill.material` = \"bronze\": no scene "
@@ -186,12 +197,15 @@ TEST(GearErrors, ControlAndStudiesAGearPairCannotRun) {
               "remove amplitude_control");
   expect_line(problems(h, "", "", "control { sweep { list { hz: [600, 700] } } }"),
               "field `control.sweep` = { ... }: the mesh frequency follows the speed");
-  expect_line(problems(h, "", "", "control { study { parameter: OPERATING_SPEED values: [-5] } }"),
-              "field `control.study.values[0]` = -5: values[0] must be > 0; give a speed in rpm, "
-              "e.g. 1500");
-  expect_line(problems(h, "", "", "control { study { parameter: FILL_FRACTION values: [1.2] } }"),
-              "field `control.study.values[0]` = 1.2: a gear hole's bulk fill fraction must be in "
-              "(0, 1], e.g. 0.7");
+  expect_line(
+      problems(h, "", "", "control { study { parameter: OPERATING_SPEED values: [-5] } }"),
+      "field `control.study.values[0]` = -5: values[0] must be in [1, 100000]; give a speed in "
+      "rpm, "
+      "e.g. 1500");
+  expect_line(
+      problems(h, "", "", "control { study { parameter: FILL_FRACTION values: [1.2] } }"),
+      "field `control.study.values[0]` = 1.2: values[0] must be in (0, 1]; give a hole's bulk "
+      "fill fraction, e.g. 0.7");
   EXPECT_EQ(problems(h, "", "", "control { study { parameter: FILL_FRACTION values: [0.9] } }"),
             "");
 }

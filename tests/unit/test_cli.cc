@@ -4,13 +4,16 @@
 #include <gtest/gtest.h>
 
 #include "dem/core/solver.h"
+#include "process/spawn.h"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -24,14 +27,32 @@ struct Result {
   std::string output;
 };
 
-Result run(const std::string& args) {
+// pdsim-dem with these arguments, its stdout and stderr captured in one file.
+Result run_args(const std::vector<std::string>& args) {
   // One file per process: ctest runs these tests in parallel.
   const std::string out = fs::temp_directory_path() / ("pdsim-cli-" + std::to_string(getpid()) + ".txt");
-  const int status = std::system((kExe + " " + args + " > " + out + " 2>&1").c_str());
+  std::vector<std::string> argv{kExe};
+  argv.insert(argv.end(), args.begin(), args.end());
+  int status = -1;
+  {
+    const pdsim::process::UniqueFd file = pdsim::process::open_output_file(out);
+    pdsim::process::SpawnOptions options;
+    options.stdout_fd = options.stderr_fd = file.get();
+    status = pdsim::process::run_to_end(argv, options, std::chrono::minutes(5));
+  }
   std::ifstream in(out);
   std::stringstream text;
   text << in.rdbuf();
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
+}
+
+// The same with the arguments as one line, split at spaces (no quoting: every path here is
+// free of spaces).
+Result run(const std::string& line) {
+  std::vector<std::string> args;
+  std::istringstream words(line);
+  for (std::string word; words >> word;) args.push_back(word);
+  return run_args(args);
 }
 
 std::string write_scene(const std::string& name, const std::string& text) {
@@ -177,6 +198,33 @@ TEST(Cli, RunWritesItsFiles) {
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
   EXPECT_EQ(read(out + "/wrench.csv").substr(0, 20), "t,fx,fy,fz,mx,my,mz\n");
   EXPECT_NE(read(out + "/summary.json").find("\"completed\": true"), std::string::npos);
+  // Its energy ledger closes (50 steps per contact): no warning, in the log or the summary.
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  EXPECT_NE(read(out + "/summary.json").find("\"ledger_warning\": \"\""), std::string::npos);
+}
+
+// The same bead at 10 steps per contact, the coarsest step the guard allows: the elastic bounce
+// then misses its energy by 0.5%, and the run says so at its end, in the log and the summary.
+TEST(Cli, LedgerThatDoesNotCloseIsAWarning) {
+  std::string scene = read(PDSIM_SOURCE_DIR "/scenarios/hertz-steel-bead.pbtxt");
+  const std::string given = "fraction_of_contact: 0.02";
+  ASSERT_NE(scene.find(given), std::string::npos);
+  scene.replace(scene.find(given), given.size(), "fraction_of_contact: 0.1");
+  const std::string path = write_scene("cli-coarse-bead.pbtxt", scene);
+  const std::string out = fs::temp_directory_path() / "pdsim-cli-coarse-bead";
+  fs::remove_all(out);
+  const Result r = run("run " + path + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.output;  // a warning, not a failure: the results are written
+  const std::string warning = "[warning] the run's energy ledger: the energy balance misses by ";
+  EXPECT_NE(r.output.find(warning), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("halve the time step (time_step.fraction_of_contact)"), std::string::npos) << r.output;
+  const std::string summary = read(out + "/summary.json");
+  EXPECT_NE(summary.find("\"ledger_warning\": \"the run's energy ledger: the energy balance misses by "),
+            std::string::npos)
+      << summary;
+  const size_t at = summary.find("\"ledger_residual_share\": ");
+  ASSERT_NE(at, std::string::npos) << summary;
+  EXPECT_GT(std::atof(summary.c_str() + at + 25), 1e-3) << summary;
 }
 
 TEST(Cli, RestartContinuesBitForBit) {
@@ -193,11 +241,88 @@ TEST(Cli, RestartContinuesBitForBit) {
   EXPECT_EQ(last_line(tmp + "/pdsim-cli-rest/energy.csv"), last_line(tmp + "/pdsim-cli-full/energy.csv"));
   // A checkpoint of another scene is refused, naming the fix.
   const std::string other = write_scene("cli-other.pbtxt", box_scene(0.04, "time_step { fraction_of_contact: 0.01 }"));
-  const Result refused = run("run " + other + " --out " + tmp + "/pdsim-cli-rest --quiet --restart " + tmp +
+  fs::remove_all(tmp + "/pdsim-cli-other");
+  const Result refused = run("run " + other + " --out " + tmp + "/pdsim-cli-other --quiet --restart " + tmp +
                              "/pdsim-cli-half/checkpoint.bin");
   EXPECT_EQ(refused.code, 2);
   EXPECT_NE(refused.output.find("restart from a checkpoint of the same scene file"), std::string::npos)
       << refused.output;
+}
+
+// ---- Runs refused before they start, and a guard while settling ------------------------------
+
+// A directory read as a scene was an empty file, validated as one.
+TEST(CliInputs, DirectoryAsSceneIsRefused) {
+  const Result r = run("run " + fs::temp_directory_path().string() + " --out " +
+                       (fs::temp_directory_path() / "pdsim-cli-dir").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("cannot read scene file `" + fs::temp_directory_path().string() +
+                          "`: it is a directory; give a scene file"),
+            std::string::npos)
+      << r.output;
+}
+
+// 1e-7 s is less than one step: the run ended "done: 0 steps" with exit 0.
+TEST(CliInputs, ZeroStepRunIsRefused) {
+  std::string text = box_scene(0.01);
+  text.replace(text.find("duration: 0.010000"), 18, "duration: 1e-7");
+  const std::string path = write_scene("cli-zero.pbtxt", text);
+  const std::string out = fs::temp_directory_path() / "pdsim-cli-zero";
+  fs::remove_all(out);
+  const Result r = run("run " + path + " --out " + out);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("field `duration` = 1e-7: the run would take no step of dt = "), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("(1e-7 s of motion); make it at least one step long"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "nothing is written for a refused run";
+}
+
+// More steps than time_step.max_steps: refused with the count; raised, the run goes.
+TEST(CliInputs, StepLimitIsNamedAndCanBeRaised) {
+  const std::string capped = write_scene("cli-capped.pbtxt", box_scene(0.01, "time_step { max_steps: 100 }"));
+  const std::string out = fs::temp_directory_path() / "pdsim-cli-capped";
+  fs::remove_all(out);
+  const Result r = run("run " + capped + " --out " + out);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("field `duration` = 0.01: the run would take "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(0.01 s of motion), more than the limit of 100 steps; shorten the run, or raise "
+                          "time_step.max_steps (0: 1e9) if it is meant to be that long"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  const std::string raised = write_scene("cli-raised.pbtxt", box_scene(0.01, "time_step { max_steps: 100000 }"));
+  EXPECT_EQ(run("run " + raised + " --out " + out + " --quiet").code, 0);
+}
+
+// A guard while the packing settles stops the run as one during the motion does: exit 3, the
+// state dumped, the summary saying so (it exited 2 with neither).
+TEST(CliInputs, GuardWhileSettlingExitsThreeAndDumpsTheState) {
+  const std::string path = write_scene("cli-settle-guard.pbtxt", R"(
+name: "cli-settle-guard"
+material { name: "steel" density: 7850 youngs_modulus: 2.1e11 poisson_ratio: 0.3 }
+interaction { material_a: "steel" material_b: "wall" restitution: 0.9 friction: 0 }
+interaction { material_a: "steel" material_b: "steel" restitution: 0.9 friction: 0 }
+body { name: "b" motion { translation { axis { z: 1 } amplitude: 0.001 frequency: 20 } }
+       cavity { name: "c" box { half_extents { x: 0.01 y: 0.01 z: 0.01 } } } }
+particles { name: "p" cavity: "c" material: "steel" radius: 0.001
+            explicit { position { x: 0 } velocity { x: 300 } } explicit { position { x: 0.005 } }
+            packing { settle: true settle_time: 0.001 } }
+time_step { characteristic_speed: 1 }
+duration: 0.001
+)");
+  const std::string out = fs::temp_directory_path() / "pdsim-cli-settle-guard";
+  fs::remove_all(out);
+  const Result r = run("run " + path + " --out " + out + " --quiet");
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("while settling the packing, before the motion: guard `speed` stopped the run at step 1"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::exists(out + "/guard-dump.csv"));
+  const std::string summary = read(out + "/summary.json");
+  EXPECT_NE(summary.find("\"completed\": false"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"message\": \"while settling the packing, before the motion: guard `speed`"),
+            std::string::npos)
+      << summary;
 }
 
 }  // namespace

@@ -11,10 +11,15 @@
 
 #include "dem/app/output_writers.h"
 #include "dem/app/vtk_writer.h"
+#include "dem/core/ledger_check.h"
 #include "dem/core/motion.h"
 #include "dem/core/settling.h"
 #include "dem/core/solver.h"
+#include "dem/core/time_step.h"
 #include "dem/scene/scene_io.h"
+#include "dem/scene/value_range.h"
+#include "files/atomic_file.h"
+#include "files/run_directory.h"
 
 namespace pdsim {
 namespace {
@@ -65,12 +70,64 @@ void fill_summary(RunSummary* sum, const ParticleSolver& solver, const EnergyLed
   r->set_steps_per_contact(ts.steps_per_contact);
   r->set_characteristic_speed(ts.characteristic_speed);
   r->set_reason(ts.reason);
+  r->set_damping_time(ts.damping_time);
   *sum->mutable_ledger() = ledger;
+  const double dissipated = total_dissipation(ledger);
+  const double in_play =
+      energy_in_play(ledger, mechanical_energy(ledger) - ledger.initial_total());
+  sum->set_ledger_residual_share(ledger_residual_share(ledger.residual(), dissipated, in_play));
+  sum->set_ledger_warning(
+      ledger_residual_warning("the run's energy ledger", ledger.residual(), dissipated, in_play));
   Wrench* w = sum->mutable_mean_wrench();
   w->set_fx(mean.force.x); w->set_fy(mean.force.y); w->set_fz(mean.force.z);
   w->set_mx(mean.moment.x); w->set_my(mean.moment.y); w->set_mz(mean.moment.z);
   sum->clear_calibration();
   for (const std::string& note : solver.setup().table.calibration_notes()) sum->add_calibration(note);
+}
+
+// Snapshots beyond this many are a vtk_interval far below the step, not a movie.
+constexpr double kMaxSnapshots = 1e5;
+
+// Before anything is written: a run of no step, of an absurd number of steps, or that would
+// write a snapshot file every few steps, is refused with its numbers.
+void check_run_length(const Scene& scene, const ParticleSolver& solver, bool restarted) {
+  const double dt = solver.dt(), motion = scene.duration() - solver.time();
+  const double settling = restarted ? 0 : settling_time_limit(scene);
+  const double steps = std::round(settling / dt) + std::round(motion / dt);
+  const std::string made_of =
+      restarted ? "from the checkpoint's t = " + number_text(solver.time()) + " s to the duration"
+      : settling > 0 ? number_text(settling) + " s of settling and " + number_text(motion) + " s of motion"
+                     : number_text(motion) + " s of motion";
+  check_step_count(steps, dt, scene, "duration", number_text(scene.duration()), made_of);
+  const double every = scene.outputs().vtk_interval();
+  if (every > 0 && motion / std::max(every, dt) > kMaxSnapshots)
+    throw SceneError("field `outputs.vtk_interval` = " + number_text(every) + ": the run would write " +
+                     rounded_text(motion / std::max(every, dt), 3) + " VTK snapshots, more than " +
+                     number_text(kMaxSnapshots) + "; give a longer interval (at least " +
+                     rounded_text(motion / kMaxSnapshots, 3) + " s), or 0 for none");
+}
+
+// What `pdsim-dem run` writes into --out: a directory holding any of these holds another run.
+const std::vector<std::string> kResults = {"summary.json", "checkpoint.bin", "wrench.csv", "energy.csv",
+                                           "particles.csv", "cavity.vtk", "vtk", "guard-dump.csv",
+                                           "run.json", "windows.csv"};
+
+// --restart: the checkpoint is checked whole before the solver takes it (dem/core/checkpoint.h).
+void restart_from(ParticleSolver& solver, const std::string& path) {
+  if (!fs::is_regular_file(path)) throw SceneError("--restart " + path + ": not a checkpoint file (no such file, or not a file)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError("--restart " + path + ": cannot read the checkpoint file");
+  try {
+    solver.restore(in);
+    if (in.peek() != std::char_traits<char>::eof())
+      throw BadFileError("checkpoint", "bytes follow the end of the checkpoint: the file is corrupt");
+  } catch (const BadFileError& e) {
+    throw e.in(path);
+  }
+}
+
+void write_checkpoint_file(const std::string& path, const ParticleSolver& solver) {
+  write_file_atomically(path, [&](std::ostream& out) { solver.checkpoint(out); });
 }
 
 int run_loaded(const RunOptions& opt, const Scene& scene) {
@@ -79,36 +136,50 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
   std::unique_ptr<ParticleSolver> solver = ParticleSolver::create(scene, options);
   spdlog::info("backend {}", backend_description(solver->backend_name(), options.backend));
   const PrescribedMotion motion(scene);
-  fs::create_directories(opt.out_dir);
   const std::string dir = opt.out_dir + "/";
   spdlog::info("scene `{}`: {} particles, backend {} ({}), dt = {:.4g} s ({})", scene.name(),
                solver->particle_count(), solver->backend_name(), solver->precision_name(),
                solver->dt(), solver->time_step().reason);
   if (!opt.restart.empty()) {
-    std::ifstream in(opt.restart, std::ios::binary);
-    if (!in) throw SceneError("--restart " + opt.restart + ": cannot read the checkpoint file");
-    solver->restore(in);
+    restart_from(*solver, opt.restart);
     spdlog::info("restarted from {} at t = {:.6g} s", opt.restart, solver->time());
-  } else {
-    const double settled = settle_packing(*solver, scene);
-    if (settled > 0) spdlog::info("settled for {:.4g} s before the motion starts", settled);
   }
-  write_cavities_vtk(dir + "cavity.vtk", solver->setup());
-  CsvWriter wrench(dir + "wrench.csv", wrench_header(scene.body_size()));
-  CsvWriter energy(dir + "energy.csv", energy_header());
-  CsvWriter probes(dir + "particles.csv", probe_header());
+  check_run_length(scene, *solver, !opt.restart.empty());
+  // One run at a time in --out, and none over another run's results unless --force.
+  const RunDirectoryLock lock(opt.out_dir);
+  refuse_previous_results(opt.out_dir, kResults, opt.force, "give another --out, or --force to replace them");
   RunSummary summary;
   summary.set_scene(opt.scene_path);
-  const double interval = output_interval(scene, solver->dt());
-  const double vtk_every = scene.outputs().vtk_interval();
-  const double ckp_every = scene.outputs().checkpoint_interval();
-  double next_vtk = solver->time(), next_ckp = solver->time() + ckp_every;
-  int vtk_index = 0;
   BodyWrench total;
-  const double t_start = solver->time();
+  const double t_start = solver->time();  // settling ends with the clock back there
   Progress progress{!opt.quiet && isatty(STDERR_FILENO) != 0};
-  const auto t0 = Clock::now();
+  auto t0 = Clock::now();
+  bool settling = false;  // a guard then stops the run as one during the motion does
+  // The summary of a run that stopped early: what it did up to the stop, and why.
+  const auto stopped = [&](const std::string& why) {
+    const double span = std::max(solver->time() - t_start, 1e-300);
+    fill_summary(&summary, *solver, solver->ledger(motion), seconds_since(t0),
+                 {total.force * (1 / span), total.moment * (1 / span)});
+    summary.set_completed(false);
+    summary.set_stopped_because(why);
+  };
   try {
+    if (opt.restart.empty()) {
+      settling = true;
+      const double settled = settle_packing(*solver, scene);
+      settling = false;
+      if (settled > 0) spdlog::info("settled for {:.4g} s before the motion starts", settled);
+      t0 = Clock::now();
+    }
+    write_cavities_vtk(dir + "cavity.vtk", solver->setup());
+    CsvWriter wrench(dir + "wrench.csv", wrench_header(scene.body_size()));
+    CsvWriter energy(dir + "energy.csv", energy_header());
+    CsvWriter probes(dir + "particles.csv", probe_header());
+    const double interval = output_interval(scene, solver->dt());
+    const double vtk_every = scene.outputs().vtk_interval();
+    const double ckp_every = scene.outputs().checkpoint_interval();
+    double next_vtk = solver->time(), next_ckp = solver->time() + ckp_every;
+    int vtk_index = 0;
     while (solver->time() < scene.duration() - 0.5 * solver->dt()) {
       if (vtk_every > 0 && solver->time() >= next_vtk - 0.5 * solver->dt()) {
         char name[64];
@@ -125,8 +196,7 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
       write_energy_row(energy, solver->time(), solver->ledger(motion));
       write_probe_rows(probes, solver->time(), solver->snapshot());
       if (ckp_every > 0 && solver->time() >= next_ckp - 0.5 * solver->dt()) {
-        std::ofstream out(dir + "checkpoint.bin", std::ios::binary);
-        solver->checkpoint(out);
+        write_checkpoint_file(dir + "checkpoint.bin", *solver);  // the last one stays until this is whole
         next_ckp += ckp_every;
       }
       progress.show(*solver, scene.duration(), t0);
@@ -134,17 +204,34 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
   } catch (const GuardError& e) {
     if (progress.enabled) std::fputc('\n', stderr);
     const std::string dump = dir + "guard-dump.csv";
-    write_state_dump(dump, solver->snapshot());
     GuardEvent* ev = summary.add_guard_events();
     *ev = e.event();
     ev->set_dump(dump);
-    const double span = std::max(solver->time() - t_start, 1e-300);
-    fill_summary(&summary, *solver, solver->ledger(motion), seconds_since(t0),
-                 {total.force * (1 / span), total.moment * (1 / span)});
-    summary.set_completed(false);
-    write_summary(dir + "summary.json", summary);
-    spdlog::error("{}; state dumped to {}", e.what(), dump);
+    const std::string why = (settling ? "while settling the packing, before the motion: " : "") + ev->message();
+    ev->set_message(why);
+    spdlog::error("{}", why);
+    stopped(why);
+    try {
+      write_state_dump(dump, solver->snapshot());
+      write_summary(dir + "summary.json", summary);
+    } catch (const FileWriteError& w) {
+      spdlog::error("{}", w.what());
+      return 2;
+    }
+    spdlog::error("state dumped to {}", dump);
+    if (!summary.ledger_warning().empty()) spdlog::warn("{}", summary.ledger_warning());
     return 3;
+  } catch (const FileWriteError& e) {
+    // The first write that fails stops the run: what was written before it stays whole.
+    if (progress.enabled) std::fputc('\n', stderr);
+    spdlog::error("{}; the run stopped at t = {:.6g} s", e.what(), solver->time());
+    stopped(e.what());
+    try {
+      write_summary(dir + "summary.json", summary);
+    } catch (const FileWriteError& again) {
+      spdlog::error("{}", again.what());
+    }
+    return 2;
   }
   if (progress.enabled) std::fputc('\n', stderr);
   const double wall = seconds_since(t0);
@@ -152,11 +239,9 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
   fill_summary(&summary, *solver, solver->ledger(motion), wall,
                {total.force * (1 / span), total.moment * (1 / span)});
   summary.set_completed(true);
-  {
-    std::ofstream out(dir + "checkpoint.bin", std::ios::binary);
-    solver->checkpoint(out);
-  }
+  write_checkpoint_file(dir + "checkpoint.bin", *solver);
   write_summary(dir + "summary.json", summary);
+  if (!summary.ledger_warning().empty()) spdlog::warn("{}", summary.ledger_warning());
   spdlog::info("done: {} steps in {:.3g} s ({:.3g} particle-steps/s); results in {}",
                solver->steps(), wall, summary.particle_steps_per_second(), opt.out_dir);
   return 0;

@@ -1,30 +1,15 @@
 #include "dem/scene/poured_validate.h"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "dem/scene/cavity_geometry.h"
+#include "dem/scene/value_range.h"
 
 namespace pdsim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::string text(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.4g", v);
-  return s;
-}
-
-std::string vector_text(const Vec3& v) {
-  return "{ x: " + text(v.x()) + " y: " + text(v.y()) + " z: " + text(v.z()) + " }";
-}
-
-bool usable(const Vec3& v) {
-  const double n = std::sqrt(v.x() * v.x() + v.y() * v.y() + v.z() * v.z());
-  return std::isfinite(n) && n > 0;
-}
 
 const Cavity* find_cavity(const Scene& scene, const std::string& name) {
   for (const Body& b : scene.body())
@@ -39,15 +24,8 @@ std::vector<SceneProblem> poured_packing_problems(const Scene& scene, int i) {
   std::vector<SceneProblem> problems;
   const ParticleSet& set = scene.particles(i);
   const std::string path = "particles[" + std::to_string(i) + "].packing.poured";
-  const PouredPacking& poured = set.packing().poured();
-  if (poured.field_case() == PouredPacking::kDirection && !usable(poured.direction()))
-    problems.push_back({path + ".direction", vector_text(poured.direction()),
-                        "the direction the grains fall along must be finite and non-zero, e.g. "
-                        "direction { z: -1 }"});
-  if (poured.field_case() == PouredPacking::kSpinAxis && !usable(poured.spin_axis()))
-    problems.push_back({path + ".spin_axis", vector_text(poured.spin_axis()),
-                        "the spin axis must be finite and non-zero, e.g. spin_axis { z: 1 }"});
-  if (poured.field_case() == PouredPacking::FIELD_NOT_SET && !usable(scene.gravity()))
+  if (set.packing().poured().field_case() == PouredPacking::FIELD_NOT_SET &&
+      !direction_problem(scene.gravity()).empty())
     problems.push_back({path, "{ }",
                         "without gravity the grains need a field to fall along; give poured { "
                         "direction { z: -1 } } "
@@ -67,11 +45,12 @@ std::vector<SceneProblem> poured_packing_problems(const Scene& scene, int i) {
                            : set.fill_fraction() * volume;
   if (volume > 0 && solid / volume > kMaxPouredFraction) {
     const std::string field = set.amount_case() == ParticleSet::kCount ? "count" : "fill_fraction";
-    problems.push_back({"particles[" + std::to_string(i) + "]." + field,
-                        field == "count" ? std::to_string(set.count()) : text(set.fill_fraction()),
-                        "the grains would fill " + text(solid / volume) + " of cavity `" +
-                            set.cavity() + "`, more than a random bed holds (" +
-                            text(kMaxPouredFraction) + "); use fewer or smaller grains"});
+    problems.push_back(
+        {"particles[" + std::to_string(i) + "]." + field,
+         field == "count" ? std::to_string(set.count()) : number_text(set.fill_fraction()),
+         "the grains would fill " + rounded_text(solid / volume, 3) + " of cavity `" +
+             set.cavity() + "`, more than a random bed holds (" + number_text(kMaxPouredFraction) +
+             "); use fewer or smaller grains"});
   }
   return problems;
 }

@@ -18,19 +18,15 @@
 #include "coupling/scenario_io.h"
 #include "cosim/await.h"
 #include "cosim/checkpoint_io.h"
+#include "cosim/service_checkpoints.h"
 #include "cosim/convert.h"
 #include "cosim/telemetry.h"
 #include "cosim/topics.h"
+#include "dem/core/ledger_check.h"
 #include "dem/core/solver.h"
 
 namespace pdsim::cosim {
 namespace {
-
-// Everything the particles lost so far (the mechanisms DamperDissipation sums).
-double dissipated(const EnergyLedger& l) {
-  return l.normal_damping() + l.tangential_damping() + l.sliding_friction() + l.rolling() +
-         l.tangential_stiffness();
-}
 
 std::chrono::nanoseconds seconds(double s) {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
@@ -85,30 +81,23 @@ class DemService {
     DemSide dem(*solver, plan.interval);
     if (scenario.structure().has_prescribed()) dem.follow_scene_motion(scenario.scene());  // as CoupledRun
     const uint32_t case_id = base_.args().case_id;
-    // A service whose orchestrator vanished (kill -9: its writers lose liveliness) stops at the
-    // next exchange instead of running on as an orphan.
-    const auto orchestrator_gone = [this] {
-      if (base_.commands().peer_gone())
-        throw transport::PeerLostError("the orchestrator is gone (its WindowCommand writer lost liveliness)");
-      return false;
-    };
+    // A service whose orchestrator vanished (kill -9) stops at the next exchange, or the next
+    // chunk of its settling, instead of running on as an orphan.
+    const std::function<bool()> orchestrator_gone = base_.orchestrator_watch();
     double energy = 0;  // the particles' energy at the current step (Wrench initial_total)
     WrenchSample first;  // Wrench(s) of the starting step s: the settled preload, or restored
     if (!base_.args().restore.empty()) {
+      // Checked whole before the solver takes it (cosim/service_checkpoints.h).
       const std::string path = checkpoint_path(base_.args().restore, base_.args().service);
-      std::ifstream in(path, std::ios::binary);
-      if (!in) throw std::runtime_error("cannot read the checkpoint `" + path + "`");
-      const CheckpointHead head = get_head(in, base_.args().service, path);
-      first = get_wrench_sample(in);
-      get(in, &energy);
-      dem.restore(in);
-      if (!in || dem.next_step() != head.step || first.step != head.step)
-        throw std::runtime_error("`" + path + "` is truncated or inconsistent");
+      const DemCheckpoint restored = read_dem_checkpoint(path, base_.args().service, &dem, static_cast<size_t>(bodies));
+      const CheckpointHead& head = restored.head;
+      first = restored.wrench;
+      energy = restored.energy;
       base_.status(wire::ServiceStatus::RUNNING, head.step, "restored from " + path);
     } else {
       base_.status(wire::ServiceStatus::RUNNING, 0, "settling the packing");
       settling_ = true;
-      first.mean = dem.settle(scenario.scene());
+      first.mean = dem.settle(scenario.scene(), [this] { base_.throw_if_orchestrator_gone(); });
       settling_ = false;
       first.end = first.mean;
     }
@@ -133,7 +122,7 @@ class DemService {
     KinematicsSample kin = from_wire(*k0, bodies);
     if (base_.args().restore.empty()) {
       dem.start(kin);
-      energy = particle_energy(dem.ledger());
+      energy = mechanical_energy(dem.ledger());
     } else {
       dem.resume(kin);
     }
@@ -154,17 +143,14 @@ class DemService {
       if (k == window_start) {
         std::optional<wire::WindowCommand> command =
             early_command_ ? std::move(early_command_)
-                           : await_step(base_.commands(), p.run_id(), kOrchestratorService, case_id, k, kStartupTimeout);
+                           : await_step(base_.commands(), p.run_id(), kOrchestratorService, case_id, k, kStartupTimeout,
+                                        orchestrator_gone);
         early_command_.reset();
         if (command->action() == wire::WindowCommand::STOP) return done(k);
         window_start = k + (command->exchanges() > 0 ? command->exchanges() : plan.exchanges_per_window);
         if (!command->checkpoint().empty())
-          write_checkpoint_file(checkpoint_path(command->checkpoint(), base_.args().service), [&](std::ostream& out) {
-            put_head(out, CheckpointHead{base_.args().service, k, command->header().window()});
-            put_sample(out, last_wrench_);
-            put(out, energy);
-            dem.checkpoint(out);
-          });
+          write_dem_checkpoint(checkpoint_path(command->checkpoint(), base_.args().service),
+                               DemCheckpoint{{base_.args().service, k, command->header().window()}, last_wrench_, energy}, dem);
       }
       orchestrator_gone();
       KinematicsSample next;
@@ -190,7 +176,7 @@ class DemService {
       const bool window_end = w.step == window_start;
       if (window_end || telemetry.due())
         telemetry.publish(w.step, static_cast<uint32_t>(w.step / plan.exchanges_per_window), w.time,
-                          TelemetryValues{0, 0, dissipated(dem.ledger())});
+                          TelemetryValues{0, 0, total_dissipation(dem.ledger())});
       if (w.step % 64 == 0) base_.status(wire::ServiceStatus::RUNNING, w.step, "");  // progress
       if (serial) kin = std::move(next);
     }
@@ -208,11 +194,12 @@ class DemService {
     const EnergyLedger now = dem.ledger();
     w->losses.set_kinetic_translation(now.kinetic_translation());
     w->losses.set_kinetic_rotation(now.kinetic_rotation());
+    w->losses.set_kinetic_relative(now.kinetic_relative());
     w->losses.set_potential_gravity(now.potential_gravity());
     w->losses.set_elastic(now.elastic());
     w->losses.set_initial_total(energy_k);
     publish(writer, *w);
-    return particle_energy(now);
+    return mechanical_energy(now);
   }
 
   // After Wrench(k+1): the structure's next iterate of step k+1 (the interval again from t_k,
@@ -288,14 +275,15 @@ int serve_dem(const ServiceArgs& args) {
     return service.run();
   } catch (const GuardError& e) {
     const std::string what = service.doing() + e.what();
-    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), "guard: " + what);
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), "guard: " + what, 3);
     spdlog::error("{}: guard: {}", args.service, what);
     return 3;
   } catch (const std::exception& e) {
     const std::string what = service.doing() + e.what();
+    const uint32_t code = failure_code(e);
     spdlog::error("{}: {}", args.service, what);
-    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), what);
-    return 1;
+    service.base().status(wire::ServiceStatus::FAILED, service.last_step(), what, code);
+    return static_cast<int>(code);
   }
 }
 

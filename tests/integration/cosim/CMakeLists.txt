@@ -3,6 +3,9 @@
 # multi-case runs: several times their time on 2 idle cores, for a loaded machine).
 add_executable(cosim_compare_summaries compare_summaries.cc)
 target_link_libraries(cosim_compare_summaries PRIVATE pdsim_messages pdsim_warnings)
+# A process outside the run that forges its WindowCommands (forged_commands.sh).
+add_executable(pdsim-test-forger forger.cc)
+target_link_libraries(pdsim-test-forger PRIVATE pdsim_transport pdsim_warnings)
 
 # pdsim_cosim_test(NAME SCRIPT TIMEOUT [EXTRA...]):
 #   bash SCRIPT PDSIM PDSIM_COUPLED COMPARE SOURCE_DIR WORK_DIR [EXTRA...]
@@ -17,12 +20,17 @@ pdsim_cosim_test(cosim_dds_equals_in_process dds_equals_in_process.sh 120)
 pdsim_cosim_test(cosim_kill_dem kill_dem.sh 90)
 pdsim_cosim_test(cosim_sigstop_timeout sigstop_timeout.sh 90)
 pdsim_cosim_test(cosim_stalled_peer stalled_peer.sh 120)
+pdsim_cosim_test(cosim_sigstop_group sigstop_group.sh 150)
 pdsim_cosim_test(cosim_two_runs two_runs.sh 120)
 pdsim_cosim_test(cosim_parallel_equals_in_process parallel_equals_in_process.sh 120)
 pdsim_cosim_test(cosim_bad_scenario bad_scenario.sh 30)
+# What the services would refuse at start-up, refused before launch; --out "", a directory.
+pdsim_cosim_test(cosim_refused_before_launch refused_before_launch.sh 60)
 pdsim_cosim_test(cosim_monitor_attach monitor_attach.sh 120)
+pdsim_cosim_test(cosim_monitor_gone monitor_gone.sh 120)
 
 pdsim_cosim_test(cosim_kill_adapter kill_dem.sh 90 adapter-sdof)  # same script, the other victim
+pdsim_cosim_test(cosim_kill_orchestrator_settling kill_orchestrator_settling.sh 90)
 pdsim_cosim_test(cosim_guard_stop guard_stop.sh 60)
 # The prescribed structure over DDS against the standalone particle solver (pdsim-dem).
 pdsim_cosim_test(cosim_prescribed_equals_standalone prescribed_equals_standalone.sh 60 $<TARGET_FILE:pdsim-dem>)
@@ -30,8 +38,24 @@ pdsim_cosim_test(cosim_prescribed_equals_standalone prescribed_equals_standalone
 pdsim_cosim_test(cosim_controlled_cases controlled_cases.sh 240)
 # pdsim run --resume after kill -9 of the orchestrator: the same windows bit for bit, none redone.
 pdsim_cosim_test(cosim_resume resume.sh 240)  # three runs of 3 cases; ~50 s on 2 idle cores
+# An interrupt in a checkpoint wait: both results files agree; corrupt checkpoints refused by
+# --resume (exit 2, the file and what is wrong); the good one resumes bit for bit.
+pdsim_cosim_test(cosim_interrupted_checkpoint interrupted_checkpoint.sh 180)
+# One run per results directory: the lock, --force, only pdsim's files replaced.
+pdsim_cosim_test(cosim_results_dir results_dir.sh 120)
+# A disk that fills during pdsim-dem run and pdsim run (a small tmpfs; root, else skipped).
+pdsim_cosim_test(cosim_full_disk full_disk.sh 180 $<TARGET_FILE:pdsim-dem>)
+set_tests_properties(cosim_full_disk PROPERTIES SKIP_RETURN_CODE 77)
 # Device placement: four cases over --devices 0,1 on CPU particle solvers, and bad device lists.
 pdsim_cosim_test(cosim_device_placement device_placement.sh 90)
 # The gear pair with particle-filled holes over DDS against the in-process run (two cases: with
 # particles and the scenario's own case without), reductions and report.
 pdsim_cosim_test(cosim_gear_dds_equals_in_process gear_dds_equals_in_process.sh 240)
+# Forged WindowCommands from a process outside the run: refused, the results unchanged.
+pdsim_cosim_test(cosim_forged_commands forged_commands.sh 180 $<TARGET_FILE:pdsim-test-forger>)
+# Every socket of the run's processes on 127.0.0.1; gnuplot and MBDyn inherit 0, 1, 2 only.
+pdsim_cosim_test(cosim_loopback_sockets loopback_sockets.sh 180 $<TARGET_FILE:pdsim-test-fd-lister>)
+# Quotes, ; and $( ) in the scenario's name, outputs.directory and --out: data, never a command.
+pdsim_cosim_test(cosim_hostile_names hostile_names.sh 120)
+# A particle solver started by hand with the run's secret file; refused without it.
+pdsim_cosim_test(cosim_external_service external_service.sh 120)
