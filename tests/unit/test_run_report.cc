@@ -109,5 +109,43 @@ TEST_F(RunReport, QuotesInTheDirectoryAndLabelsAreTextNotCode) {
     EXPECT_NE(e.path().filename(), "PWNED") << e.path();
 }
 
+// A gear pair's case (its outputs, a reduction, the pair's figures): the gear plots too take
+// the directory and the labels as text.
+CasesSummary gear_case(const std::string& label) {
+  CasesSummary run = one_case(0, label);
+  ScenarioSummary& c = *run.mutable_cases(0);
+  c.set_steady_time(0.024);
+  for (const char* name : {"dte", "mesh_force"}) {
+    OutputStatistics& o = *c.add_output();
+    o.set_name(name);
+    o.set_rms(1);
+    o.add_harmonic(1e-6);
+    o.add_harmonic(2e-7);
+    OutputReduction& r = *c.add_reduction();
+    r.set_name(name);
+    r.set_percent(2);
+  }
+  EnergyTerm& e = *c.add_energy();
+  e.set_name("mesh_damping");
+  e.set_value(0.02);
+  c.mutable_gear()->set_mesh_frequency(666.7);
+  c.mutable_gear()->set_speed(1000);
+  return run;
+}
+
+TEST_F(RunReport, AGearPairsPlotsTakeQuotesAsText) {
+  const fs::path work = scratch("hostile-gear");
+  const fs::path here = fs::current_path();
+  fs::current_path(work);
+  const fs::path dir = work / "g';touch PWNED;' \"x\" `touch PWNED` $(touch PWNED) end";
+  fs::create_directories(dir);
+  write_run_report(gear_case("it's 'a' `touch PWNED`\nlabel"), dir.string(), false);
+  fs::current_path(here);
+  for (const char* png : {"gear_reduction.png", "gear_energy.png", "gear_spectra.png"})
+    EXPECT_TRUE(made(dir / png)) << png << "\n" << read(dir / "plots/gnuplot.log");
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(work))
+    EXPECT_NE(e.path().filename(), "PWNED") << e.path();
+}
+
 }  // namespace
 }  // namespace pdsim::orchestrator
