@@ -23,7 +23,7 @@ while [ $# -gt 0 ]; do
     *) echo "exchange_study.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
-coupled="$build/bin/pdsim-coupled"
+coupled="$build/services/coupling/pdsim-coupled"  # not installed in bin/
 [ -x "$coupled" ] || { echo "exchange_study.sh: $coupled is missing; build pdsim-coupled first" >&2; exit 2; }
 for n in $steps $seeds; do
   case "$n" in ''|*[!0-9]*) echo "exchange_study.sh: \`$n\` is not a whole number > 0" >&2; exit 2 ;; esac
