@@ -13,7 +13,7 @@ target_include_directories(pdsim_cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAK
 target_link_libraries(pdsim_cosim PUBLIC pdsim_coupling pdsim_transport PRIVATE pdsim_warnings)
 
 # The run's report.md and its plots (gnuplot), from the run's summary.
-add_library(pdsim_report STATIC report/run_report.cc)
+add_library(pdsim_report STATIC report/run_report.cc report/gear_report.cc)
 target_include_directories(pdsim_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pdsim_report PUBLIC pdsim_messages PRIVATE pdsim_files pdsim_process pdsim_warnings)
 

@@ -20,6 +20,10 @@ inline constexpr Range kDampingRatio = Range::closed_open(0, 1);
 inline constexpr Range kForceAmplitude = Range::closed(0, 1e9);      // N
 inline constexpr Range kWaitTime = Range::closed(0, 86400);          // s: up to a day
 inline constexpr double kMaxOffset = 100;                            // m per component
+// A gear pair's operating speed (rpm of the pinion) and a hole's fill as designers give it: the
+// share of the hole's volume the settled bed takes (a parameter study's values too).
+inline constexpr Range kGearSpeed = Range::closed(1, 1e5);
+inline constexpr Range kHoleBulkFraction = Range::open_closed(0, 1);
 
 class ProblemList {
  public:

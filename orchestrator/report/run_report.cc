@@ -12,6 +12,8 @@
 
 #include "files/atomic_file.h"
 #include "process/spawn.h"
+#include "report/gear_report.h"
+#include "report/gnuplot_quoted.h"
 
 namespace pdsim::orchestrator {
 namespace {
@@ -113,18 +115,6 @@ std::vector<std::string> write_damping_series(const CasesSummary& run, const std
   return series;
 }
 
-// A gnuplot string literal: single quotes (no backquote substitution or escapes inside), a
-// quote doubled as gnuplot reads it, a line break (which would end the command) as a space.
-std::string gnuplot_quoted(const std::string& text) {
-  std::string out = "'";
-  for (const char ch : text) {
-    if (ch == '\'') out += "''";
-    else if (ch == '\n' || ch == '\r') out += ' ';
-    else out += ch;
-  }
-  return out + "'";
-}
-
 // True when some case identified a damping ratio (by energy, half-power or the SDOF fit).
 bool any_damping_ratio(const CasesSummary& run) {
   for (const ScenarioSummary& c : run.cases()) {
@@ -187,10 +177,13 @@ std::string plot_script(const CasesSummary& run, bool several, const std::vector
     << "set ylabel 'J per cycle'\nset style data histograms\nset style histogram rowstacked\nset style fill solid 0.8\n"
     << "set xtics rotate by -30\nplot 'plots/levels.dat' using 3:xtic(2) title 'normal damping', '' using 4 "
     << "title 'tangential damping', '' using 5 title 'sliding friction', '' using 6 title 'rolling'\n";
+  g << gear_plot_script(run);
   return g.str();
 }
 
-constexpr const char* kPlots[] = {"frf.png", "control.png", "damping.png", "energy.png"};
+constexpr const char* kPlots[] = {"frf.png",         "control.png",        "damping.png",
+                                  "energy.png",      "gear_reduction.png", "gear_energy.png",
+                                  "gear_spectra.png"};
 
 // Runs gnuplot (found on PATH, started without a shell, in `dir`); "" on success, else why the
 // plots are missing. A plot gnuplot could not finish is removed rather than left empty, and so
@@ -290,6 +283,7 @@ void write_run_report(const CasesSummary& run, const std::string& dir, bool seve
   write_points(run, dir + "/plots/points.dat");
   write_control(run, dir + "/plots/control.dat");
   write_levels(run, dir + "/plots/levels.dat");
+  if (has_gear_results(run)) write_gear_data(run, dir);
   const std::string plots = make_plots(run, dir, several);
   std::ostringstream md = text();
   md << "# " << run.scenario() << " — pdsim report\n\n" << run.cases_size() << " case(s)";
@@ -300,8 +294,9 @@ void write_run_report(const CasesSummary& run, const std::string& dir, bool seve
     for (int i = 0; i < run.devices_size(); ++i) md << (i ? ", " : " ") << run.devices(i);
   }
   md << ". Every number here is in `summary.json`"
-     << (several ? " (and per case in `cases/NNN/summary.json`)" : "") << ".\n\n## Damping ratio by case\n\n"
-     << damping_table_markdown(run) << "\n";
+     << (several ? " (and per case in `cases/NNN/summary.json`)" : "") << ".\n";
+  if (has_gear_results(run)) gear_section(run, plots.empty(), md);
+  md << "\n## Damping ratio by case\n\n" << damping_table_markdown(run) << "\n";
   if (plots.empty()) {
     if (any_damping_ratio(run))
       md << "![damping ratio against level](damping.png)\n\n";

@@ -31,6 +31,38 @@ control { periods_per_window: 1 window_duration: 0.05 duration: 0.5
 services { dem { wait_timeout: 60 } structure { wait_timeout: 60 } orchestrator { wait_timeout: 60 } }
 )";
 
+// The gear pair with every optional number given (ripple, transmission error, backlash, hole
+// angles, solid fraction) and a few grains per hole, so that each validation's pour is quick.
+const char* kGearPair = R"(name: "gear"
+scene {
+  name: "gear"
+  material { name: "steel" density: 7850 youngs_modulus: 210e9 poisson_ratio: 0.3 }
+  interaction { material_a: "steel" material_b: "steel" restitution: 0.6 friction: 0.3 }
+  interaction { material_a: "steel" material_b: "wall" restitution: 0.6 friction: 0.3 }
+  contact { normal: HERTZ tangential: MINDLIN young_scale: 0.01 }
+  time_step { fraction_of_contact: 0.03125 characteristic_speed: 3 }
+  duration: 0.01
+}
+structure { gear {
+  module: 0.003 pressure_angle: 0.349 face_width: 0.02 density: 7850 speed: 1000
+  input_torque: 100 ripple { amplitude: 5 order: 2 phase: 0.1 }
+  pinion { teeth: 40 inertia: 0.02 mass: 4 bearing_stiffness: 5e8 bearing_damping_ratio: 0.02
+           holes { radius: 0.0055 distance: 0.035 count: 1 first_angle: 0.1
+                   fill { material: "steel" particle_radius: 0.0015 count: 4 } } }
+  gear { teeth: 40 bearing_stiffness: 5e8 bearing_damping_ratio: 0.02
+         holes { radius: 0.0055 distance: 0.035 angles: [0.5]
+                 fill { material: "steel" particle_radius: 0.0015 bulk_fraction: 0.2
+                        solid_fraction: 0.55 } } }
+  mesh { stiffness: 3e8 contact_ratio: 1.6 double_to_single: 1.5 damping_ratio: 0.05
+         backlash: 1e-5 }
+  transmission_error { order: 1 amplitude: 5e-6 phase: 0.2 }
+  exchanges_per_period: 64
+} }
+coupling { scheme: SERIAL step_timeout: 10 }
+control { window_duration: 0.005 windows: 2 study { parameter: OPERATING_SPEED values: [800, 1000] } }
+services { dem { wait_timeout: 60 } structure { wait_timeout: 60 } orchestrator { wait_timeout: 60 } }
+)";
+
 std::string text_of(const std::string& path) {
   std::ifstream in(path);
   std::stringstream s;
@@ -65,6 +97,7 @@ std::vector<Scenario> base_scenarios() {
   mbdyn.mutable_structure()->mutable_mbdyn()->mutable_measurement()->mutable_offset()->set_z(0.001);
   mbdyn.mutable_structure()->mutable_mbdyn()->mutable_measurement()->set_stiffness(1e3);
   out.push_back(mbdyn);
+  out.push_back(parse_scenario_text(kGearPair, "gear"));
   return out;
 }
 

@@ -457,5 +457,44 @@ TEST_F(SceneErrors, InfiniteGravity) {
             "the gravity in m/s^2, e.g. gravity { z: -9.81 }");
 }
 
+// ---- Poured packings ---------------------------------------------------------------------------
+
+TEST_F(SceneErrors, PouredAlongAZeroDirection) {
+  grains().mutable_packing()->mutable_poured()->mutable_direction();
+  EXPECT_EQ(only_problem(),
+            "field `particles[0].packing.poured.direction` = { x: 0 y: 0 z: 0 }: "
+            "packing.poured.direction must be non-zero; give the direction the grains fall along, "
+            "e.g. direction { z: -1 }");
+}
+
+// A length normalising would overflow, on an explicit set too (it settles by the same packing).
+TEST_F(SceneErrors, PouredAwayFromAHugeAxis) {
+  grains().clear_count();
+  place(0, 0, 0);
+  grains().mutable_packing()->mutable_poured()->mutable_spin_axis()->set_z(1e300);
+  EXPECT_EQ(only_problem(),
+            "field `particles[0].packing.poured.spin_axis` = { x: 0 y: 0 z: 1e300 }: "
+            "packing.poured.spin_axis must have a length in [1e-6, 1e6] (it has 1e300); give the "
+            "axis the grains fall away "
+            "from, e.g. spin_axis { z: 1 }");
+}
+
+TEST_F(SceneErrors, PouredWithoutAFieldOrGravity) {
+  scene.clear_gravity();
+  grains().mutable_packing()->mutable_poured();
+  EXPECT_EQ(only_problem(),
+            "field `particles[0].packing.poured` = { }: without gravity the grains need a field to "
+            "fall along; give poured { direction { z: -1 } } or poured { spin_axis { z: 1 } }, or "
+            "set the scene's gravity");
+}
+
+TEST_F(SceneErrors, PouredDenserThanARandomBed) {
+  grains().set_count(1000);  // 1000 grains of 1.5 mm: 2.25 times the 20 mm cylinder's volume
+  grains().mutable_packing()->mutable_poured();
+  EXPECT_EQ(only_problem(),
+            "field `particles[0].count` = 1000: the grains would fill 2.25 of cavity `hole`, more "
+            "than a random bed holds (0.64); use fewer or smaller grains");
+}
+
 }  // namespace
 }  // namespace pdsim

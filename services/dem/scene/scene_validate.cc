@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "dem/scene/cavity_geometry.h"
+#include "dem/scene/poured_validate.h"
 
 namespace pdsim {
 namespace {
@@ -561,7 +562,11 @@ class SceneValidator {
       if (set.explicit__size() > 0) {
         check_explicit(i, set, radius ? cavity : nullptr);
       } else if (packing && amount && radius && cavity != nullptr && cavity->valid) {
-        check_random_fit(i, set, *cavity);
+        if (set.packing().has_poured()) {
+          for (const SceneProblem& q : poured_packing_problems(scene_, i)) problems_.push_back(q);
+        } else {
+          check_random_fit(i, set, *cavity);
+        }
       }
     }
     check_shared_cavity_fill();
@@ -783,6 +788,13 @@ class SceneValidator {
   bool check_packing(const std::string& path, const RandomPacking& packing) {
     check(path + ".settle_time", packing.settle_time(), kSettleTime,
           "give the settling time in s, or 0 for the default");
+    const PouredPacking& poured = packing.poured();
+    if (poured.field_case() == PouredPacking::kDirection)
+      check_direction(path + ".poured.direction", poured.direction(),
+                      "give the direction the grains fall along, e.g. direction { z: -1 }");
+    if (poured.field_case() == PouredPacking::kSpinAxis)
+      check_direction(path + ".poured.spin_axis", poured.spin_axis(),
+                      "give the axis the grains fall away from, e.g. spin_axis { z: 1 }");
     const bool whole_cavity = !packing.has_region_min() && !packing.has_region_max();
     return whole_cavity || check_region(path, packing);
   }

@@ -48,6 +48,9 @@ pdsim_cosim_test(cosim_full_disk full_disk.sh 180 $<TARGET_FILE:pdsim-dem>)
 set_tests_properties(cosim_full_disk PROPERTIES SKIP_RETURN_CODE 77)
 # Device placement: four cases over --devices 0,1 on CPU particle solvers, and bad device lists.
 pdsim_cosim_test(cosim_device_placement device_placement.sh 90)
+# The gear pair with particle-filled holes over DDS against the in-process run (two cases: with
+# particles and the scenario's own case without), reductions and report.
+pdsim_cosim_test(cosim_gear_dds_equals_in_process gear_dds_equals_in_process.sh 240)
 # Forged WindowCommands from a process outside the run: refused, the results unchanged.
 pdsim_cosim_test(cosim_forged_commands forged_commands.sh 180 $<TARGET_FILE:pdsim-test-forger>)
 # Every socket of the run's processes on 127.0.0.1; gnuplot and MBDyn inherit 0, 1, 2 only.
