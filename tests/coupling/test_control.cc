@@ -3,9 +3,12 @@
 // against exact SDOF FRFs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <functional>
+#include <random>
 #include <vector>
 
 #include "control/amplitude_controller.h"
@@ -73,16 +76,30 @@ TEST(AmplitudeController, NearlyFlatResponseDoesNotThrowTheSecantFar) {
         << "update " << k << ": " << amplitudes[k - 1] << " -> " << amplitudes[k];
 }
 
+// Steady means: the mean of the last M windows agrees with the mean of the M before. (This
+// test once pinned "M window-to-window changes below the tolerance", which let single noisy
+// windows decide; see the damper plants below.)
 TEST(AmplitudeController, WaitsUntilSteady) {
   ControlSettings s = settings(1.0);
   s.steady_windows = 3;
   AmplitudeController c(s, 1.0);
-  // On target but still settling: no decision before 3 changes in a row fall below 1e-4.
-  for (double r : {0.5, 0.9, 0.99}) EXPECT_EQ(c.observe(r).action, ControlAction::kWait) << r;
-  EXPECT_EQ(c.observe(1.0).action, ControlAction::kWait);     // change 1e-2
-  EXPECT_EQ(c.observe(1.00001).action, ControlAction::kWait); // 1e-5: 1 change below
-  EXPECT_EQ(c.observe(1.0).action, ControlAction::kWait);     // 2
-  EXPECT_EQ(c.observe(1.0).action, ControlAction::kAccept);   // 3
+  // On target but still settling: no decision before two 3-window means agree within 1e-4.
+  for (double r : {0.5, 0.9, 0.99, 1.0, 1.00001}) EXPECT_EQ(c.observe(r).action, ControlAction::kWait) << r;
+  EXPECT_EQ(c.observe(1.0).action, ControlAction::kWait);     // means 0.797, 1.000003
+  EXPECT_EQ(c.observe(1.0).action, ControlAction::kWait);     // 0.963, 1.000003
+  EXPECT_EQ(c.observe(1.0).action, ControlAction::kWait);     // 0.997, 1.0: 3e-3 apart
+  EXPECT_EQ(c.observe(1.0).action, ControlAction::kAccept);   // 1.000003, 1.0
+}
+
+TEST(AmplitudeController, AScatteringResponseIsSteadyInTheMean) {
+  ControlSettings s = settings(1.0);
+  s.steady_windows = 2;
+  s.steady_tolerance = 0.01;
+  s.tolerance = 0.01;
+  AmplitudeController c(s, 1.0);
+  // +-3% from window to window, no trend: every change is above the tolerance, the means agree.
+  for (double r : {1.03, 0.97, 1.03}) EXPECT_EQ(c.observe(r).action, ControlAction::kWait) << r;
+  EXPECT_EQ(c.observe(0.97).action, ControlAction::kAccept);
 }
 
 TEST(AmplitudeController, FailsWhenNeverSteady) {
@@ -90,9 +107,11 @@ TEST(AmplitudeController, FailsWhenNeverSteady) {
   s.max_windows = 20;
   AmplitudeController c(s, 1.0);
   ControlDecision d;
-  for (int w = 0; w < 20; ++w) d = c.observe(w % 2 ? 1.0 : 1.2);  // a response that beats
+  for (int w = 0; w < 20; ++w) d = c.observe(1.0 + 0.1 * w);  // a response that keeps ringing up
   ASSERT_EQ(d.action, ControlAction::kFail);
-  EXPECT_NE(d.failure.find("response not steady: 20 windows (control.amplitude_control.max_windows)"), std::string::npos)
+  EXPECT_NE(d.failure.find("response not steady: 20 windows (control.amplitude_control.max_windows) without the "
+                           "mean RMS of 2 windows agreeing with the mean of the 2 before within 0.0001"),
+            std::string::npos)
       << d.failure;
 }
 
@@ -116,6 +135,85 @@ TEST(AmplitudeController, FailsAtTheUpdateLimit) {
   EXPECT_NE(d.failure.find("limit reached: 2 amplitude updates (control.amplitude_control.max_updates)"), std::string::npos)
       << d.failure;
 }
+
+// A particle damper's window RMS as the controller sees it (the MBDyn cantilever's 1.5 g
+// level): the steady RMS is gain x the amplitude that set the damper's regime, and that regime
+// follows the excitation through a play of width `play` (hysteresis: inside it the regime, and
+// so the response, stays as it was reached); the beam rings towards the steady RMS, keeping
+// `memory` of the gap each window; and each window scatters by up to +-noise (uniform, from a
+// fixed seed: the same windows on every platform).
+class DamperPlant {
+ public:
+  DamperPlant(double gain, double play, double memory, double noise, uint32_t seed)
+      : gain_(gain), play_(play), memory_(memory), noise_(noise), rng_(seed) {}
+  double window(double amplitude) {
+    regime_ = std::clamp(regime_, amplitude - 0.5 * play_, amplitude + 0.5 * play_);
+    rms_ = memory_ * rms_ + (1 - memory_) * gain_ * regime_;
+    const double u = static_cast<double>(rng_()) / 4294967296.0;  // [0, 1)
+    return rms_ * (1 + noise_ * (2 * u - 1));
+  }
+  double settled() const { return gain_ * regime_; }  // where the response goes from here
+
+ private:
+  double gain_, play_, memory_, noise_;
+  std::mt19937 rng_;
+  double regime_ = 0, rms_ = 0;
+};
+
+// The cantilever's control settings (scenarios/mbdyn/cantilever-damper.pbtxt) at 1.5 g.
+ControlSettings cantilever_settings() {
+  ControlSettings s;
+  s.target = 1.5 * 9.80665;
+  s.tolerance = 0.03;
+  s.steady_tolerance = 0.01;
+  s.steady_windows = 3;
+  s.max_windows = 100;
+  return s;
+}
+
+struct PlantRun {
+  ControlDecision last;
+  unsigned windows = 0;
+  double settled = 0;
+};
+
+PlantRun control_plant(DamperPlant plant, double start_amplitude) {
+  AmplitudeController c(cantilever_settings(), start_amplitude);
+  PlantRun run;
+  for (int w = 0; w < 1000; ++w) {
+    run.last = c.observe(plant.window(c.amplitude()));
+    if (run.last.action == ControlAction::kAccept || run.last.action == ControlAction::kFail) break;
+  }
+  run.windows = c.windows();
+  run.settled = plant.settled();
+  return run;
+}
+
+// Every seed must be accepted within 60 windows at a point whose settled RMS is within the
+// tolerance plus one window's scatter (noise / sqrt(3), the standard deviation of +-noise) of
+// the target: the accepted 3-window mean carries about half of that.
+void expect_converges(double play, double memory, double noise) {
+  const double target = cantilever_settings().target;
+  for (uint32_t seed = 1; seed <= 20; ++seed) {
+    const PlantRun r = control_plant(DamperPlant(59.0, play, memory, noise, seed), 0.15);
+    std::printf("seed %u: %s after %u windows, settled at %.4f x the target\n", seed, control_action_name(r.last.action),
+                r.windows, r.settled / target);
+    EXPECT_EQ(r.last.action, ControlAction::kAccept) << "seed " << seed << ": " << r.last.failure;
+    EXPECT_LE(r.windows, 60u) << "seed " << seed;
+    EXPECT_NEAR(r.settled / target, 1.0, 0.03 + noise / std::sqrt(3.0)) << "seed " << seed;
+  }
+}
+
+// A linear response that rings (20% of the gap closed per window: the beam's 3.3% damping and
+// the damper's) and scatters by +-2.5%. Deciding on single windows, the controller waited for
+// three changes below 1% in a row and failed 5 of these 20 seeds at 100 windows.
+TEST(AmplitudeController, ConvergesOnARingingScatteringResponse) { expect_converges(0.0, 0.8, 0.025); }
+
+// The same with the damper's history: a play of 0.02 N (8% of the amplitude at the target) and
+// +-2% scatter. The secant through two points reached from different sides aims off, and an
+// end of the bracket measured on the way up can be stale on the way down (the controller
+// without a bracket failed 4 of these 20 seeds at 100 windows).
+TEST(AmplitudeController, ConvergesOnAHystereticScatteringResponse) { expect_converges(0.02, 0.5, 0.02); }
 
 // ---- case driver -------------------------------------------------------------------------
 
@@ -172,7 +270,7 @@ TEST(CaseDriver, AControlFailureEndsTheCaseWithTheFrequency) {
   s.start_amplitude = 1;
   s.interval = 1e-3;
   CaseDriver d(s);
-  for (uint32_t i = 0; !d.done(); ++i) d.record(window_at(i, d.next(), i % 2 ? 1.0 : 2.0));
+  for (uint32_t i = 0; !d.done(); ++i) d.record(window_at(i, d.next(), 1.0 + i));  // never steady
   EXPECT_EQ(d.failure().rfind("at 10 Hz: response not steady", 0), 0u) << d.failure();
   ASSERT_EQ(d.points().size(), 1u);
   EXPECT_FALSE(d.points()[0].converged());
