@@ -27,3 +27,9 @@ pdsim_mbdyn_test(mbdyn_damping_ratio_equals_builtin damping_ratio_equals_builtin
 # equals TIGHT in one process to 1e-12.
 pdsim_mbdyn_test(mbdyn_tight_agrees_with_loose tight_agrees_with_loose.sh 600
                  $<TARGET_FILE:pdsim-coupled> $<TARGET_FILE:cosim_compare_summaries>)
+# A damper at an offset on a node turning at a constant rate: the MBDyn joint's reaction against
+# the closed form of a ball at rest in the turning cavity (force and moment about the node).
+pdsim_mbdyn_test(mbdyn_rotating_offset rotating_offset.sh 300)
+# Two damper nodes turning at different rates with different bodies: each node's reaction is its
+# own body's closed-form wrench.
+pdsim_mbdyn_test(mbdyn_two_damper_nodes two_damper_nodes.sh 300)

@@ -1,0 +1,21 @@
+# A damper at an offset on a rotating MBDyn node (rotating-arm.mbd/.pbtxt): one ball resting
+# against the outer end of a tube 0.1 m out on an arm turning at 2 turns a second. The MBDyn
+# joint that drives the node reports the reaction, minus the particles' wrench on the node:
+# force m (g + omega^2 rho x) and moment about the node rho x force, rho = 0.107 m (offset 0.1 +
+# half the tube 0.01 - the ball's radius 0.003) and 1 mm below the tube's axis. Averaged over
+# the second window (the ball is at rest from about 0.2 s on). Tolerance 0.5% of each vector's
+# magnitude: the known errors are far smaller (the LOOSE wrench, a mean over the step, lags the
+# node's frame by omega dt / 2 = 6e-4 rad; contact overlaps 2e-7 m move rho by 2e-6), and an
+# error of the offset, the moment arm or the frame's acceleration is far larger (without the
+# offset the centrifugal force would be 1/15 of it and the moment 1/15).
+source "$(dirname "$0")/common.sh"
+HERE=$(dirname "$0")
+mbdyn_copy "$HERE/rotating-arm.mbd" "$WORK/rotating-arm.mbd"
+scenario_copy "$HERE/rotating-arm.pbtxt" "$WORK/rotating-arm.pbtxt" "$WORK/rotating-arm.mbd"
+"$PDSIM" run "$WORK/rotating-arm.pbtxt" --out "$WORK/run" > "$WORK/run.log" 2>&1 \
+  || { cat "$WORK/run.log"; fail "the rotating arm run failed"; }
+no_mbdyn_left "$WORK/rotating-arm.mbd"
+MASS=$(python3 -c 'import math; print(7850 * 4 / 3 * math.pi * 0.003**3)')
+python3 "$HERE/resting_wrench.py" "$WORK/mbdyn-rotating-arm/mbdyn.jnt" 101 "$(python3 -c 'import math; print(4 * math.pi)')" \
+  "$MASS" 5000 2e-3 0.107,0,-0.001 || fail "the reaction differs from the closed form"
+echo PASS
