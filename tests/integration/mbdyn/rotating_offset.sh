@@ -3,11 +3,12 @@
 # joint that drives the node reports the reaction, minus the particles' wrench on the node:
 # force m (g + omega^2 rho x) and moment about the node rho x force, rho = 0.107 m (offset 0.1 +
 # half the tube 0.01 - the ball's radius 0.003) and 1 mm below the tube's axis. Averaged over
-# the second window (the ball is at rest from about 0.2 s on). Tolerance 0.5% of each vector's
-# magnitude: the known errors are far smaller (the LOOSE wrench, a mean over the step, lags the
-# node's frame by omega dt / 2 = 6e-4 rad; contact overlaps 2e-7 m move rho by 2e-6), and an
-# error of the offset, the moment arm or the frame's acceleration is far larger (without the
-# offset the centrifugal force would be 1/15 of it and the moment 1/15).
+# the second window (the ball is at rest from about 0.2 s on). Tolerance 2e-3 of each vector's
+# magnitude, twice the largest known error: the LOOSE wrench, a mean over the step, lags the
+# node's frame by omega dt / 2 = 6.3e-4 rad, which tilts the force by that and puts
+# rho F omega dt / 2 = 1e-3 of |moment| about z; contact overlaps (2e-7 m) move rho by 2e-6. A
+# wrong offset, moment arm or frame acceleration errs by far more (without the offset the
+# centrifugal force and the moment would be 1/15 of theirs).
 source "$(dirname "$0")/common.sh"
 HERE=$(dirname "$0")
 mbdyn_copy "$HERE/rotating-arm.mbd" "$WORK/rotating-arm.mbd"

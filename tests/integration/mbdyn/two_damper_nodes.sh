@@ -4,7 +4,7 @@
 # closed form of its balls at rest against the outer end of its tube (as rotating_offset.sh).
 # The two wrenches differ in direction (x against y), size (one ball against two) and rate, so
 # a wrench sent to the wrong node, or kinematics taken from the wrong node, fails by far more
-# than the tolerance, 0.5% of each vector's magnitude (rotating_offset.sh says why it is that).
+# than the tolerance, 2e-3 of each vector's magnitude (rotating_offset.sh says why).
 source "$(dirname "$0")/common.sh"
 HERE=$(dirname "$0")
 mbdyn_copy "$HERE/two-arms.mbd" "$WORK/two-arms.mbd"
