@@ -9,8 +9,7 @@ namespace pdsim {
 namespace {
 
 constexpr double kSecantStretch = 4;  // the secant's largest log-step, in proportional ones
-// Inside a bracket the secant must land this fraction of its width clear of either end, or the
-// bisection is taken: a step next to an end learns little and lets the other end stay stale.
+// Inside a bracket the next amplitude stays this fraction of its width clear of either end.
 constexpr double kInnerMargin = 0.1;
 
 double mean(std::vector<double>::const_iterator from, std::vector<double>::const_iterator to) {
@@ -99,16 +98,19 @@ double AmplitudeController::outside_step(const SteadyPoint& p) const {
   return amplitude_ * std::exp(kSecantStretch * toward);
 }
 
-// Both sides known: the secant if it lands well inside the bracket and the bracket keeps
-// shrinking (halved at least every two updates), else the bracket's midpoint.
+// Both sides known: the secant while it lands inside the bracket and the bracket keeps
+// shrinking (halved at least every two updates), else the bracket's midpoint. A secant next to
+// an end is moved kInnerMargin of the width inside: a damper's regime may not change at all for
+// a step that small (its response depends on how the amplitude was reached).
 double AmplitudeController::next_amplitude(const SteadyPoint& p) const {
   const double step = outside_step(p);
   if (!below_ || !above_) return step;
   const auto [lo, hi] = bracket();
-  const double margin = kInnerMargin * (hi - lo);
   const size_t n = widths_.size();
   const bool stalled = n >= 3 && widths_[n - 1] > 0.5 * widths_[n - 3];
-  return !stalled && step >= lo + margin && step <= hi - margin ? step : 0.5 * (lo + hi);
+  if (stalled || !(step >= lo && step <= hi)) return 0.5 * (lo + hi);
+  const double margin = kInnerMargin * (hi - lo);
+  return std::clamp(step, lo + margin, hi - margin);
 }
 
 ControlDecision AmplitudeController::fail(const std::string& why) const {

@@ -137,27 +137,34 @@ TEST(AmplitudeController, FailsAtTheUpdateLimit) {
 }
 
 // A particle damper's window RMS as the controller sees it (the MBDyn cantilever's 1.5 g
-// level): the steady RMS is gain x the amplitude that set the damper's regime, and that regime
-// follows the excitation through a play of width `play` (hysteresis: inside it the regime, and
-// so the response, stays as it was reached); the beam rings towards the steady RMS, keeping
-// `memory` of the gap each window; and each window scatters by up to +-noise (uniform, from a
-// fixed seed: the same windows on every platform).
+// level, docs/mbdyn.md): the steady response is gain x the amplitude that set the damper's
+// regime, and that regime follows the excitation through a play of width `play` (hysteresis:
+// inside it the regime, and so the response, stays as it was reached). The structure's complex
+// amplitude X relaxes towards it by `ring` each window, turning by 2 pi / beat (a drive detuned
+// from the mode: the RMS |X| approaches with a beat, flat for a few windows at each turn), and
+// each window scatters by up to +-noise (uniform, from a fixed seed: the same on every platform).
+struct PlantSpec {
+  double play = 0, ring = 0.5, beat = 0, noise = 0;  // beat 0: no beat
+};
+
 class DamperPlant {
  public:
-  DamperPlant(double gain, double play, double memory, double noise, uint32_t seed)
-      : gain_(gain), play_(play), memory_(memory), noise_(noise), rng_(seed) {}
+  DamperPlant(const PlantSpec& p, uint32_t seed)
+      : p_(p), z_(std::polar(p.ring, p.beat > 0 ? 2 * M_PI / p.beat : 0.0)), rng_(seed) {}
   double window(double amplitude) {
-    regime_ = std::clamp(regime_, amplitude - 0.5 * play_, amplitude + 0.5 * play_);
-    rms_ = memory_ * rms_ + (1 - memory_) * gain_ * regime_;
+    regime_ = std::clamp(regime_, amplitude - 0.5 * p_.play, amplitude + 0.5 * p_.play);
+    x_ = settled() + (x_ - settled()) * z_;
     const double u = static_cast<double>(rng_()) / 4294967296.0;  // [0, 1)
-    return rms_ * (1 + noise_ * (2 * u - 1));
+    return std::abs(x_) * (1 + p_.noise * (2 * u - 1));
   }
-  double settled() const { return gain_ * regime_; }  // where the response goes from here
+  double settled() const { return kGain * regime_; }  // where the RMS goes from here
 
  private:
-  double gain_, play_, memory_, noise_;
+  static constexpr double kGain = 59.6;  // m/s^2 per N: the cantilever's 16.75 at 0.2811 N
+  PlantSpec p_;
+  std::complex<double> z_, x_ = 0;
   std::mt19937 rng_;
-  double regime_ = 0, rms_ = 0;
+  double regime_ = 0;
 };
 
 // The cantilever's control settings (scenarios/mbdyn/cantilever-damper.pbtxt) at 1.5 g.
@@ -189,31 +196,34 @@ PlantRun control_plant(DamperPlant plant, double start_amplitude) {
   return run;
 }
 
-// Every seed must be accepted within 60 windows at a point whose settled RMS is within the
-// tolerance plus one window's scatter (noise / sqrt(3), the standard deviation of +-noise) of
-// the target: the accepted 3-window mean carries about half of that.
-void expect_converges(double play, double memory, double noise) {
+// Every seed must be accepted within the scenario's max_windows (100) at a point whose settled
+// RMS is within
+// the tolerance plus one window's scatter (noise / sqrt(3), the standard deviation of +-noise)
+// of the target: the accepted 3-window mean carries about half of that. The controller that
+// decided on single windows, without a bracket, failed 3 of these 20 seeds in each (at 100
+// windows).
+void expect_converges(const PlantSpec& spec) {
   const double target = cantilever_settings().target;
   for (uint32_t seed = 1; seed <= 20; ++seed) {
-    const PlantRun r = control_plant(DamperPlant(59.0, play, memory, noise, seed), 0.15);
+    const PlantRun r = control_plant(DamperPlant(spec, seed), 0.15);
     std::printf("seed %u: %s after %u windows, settled at %.4f x the target\n", seed, control_action_name(r.last.action),
                 r.windows, r.settled / target);
     EXPECT_EQ(r.last.action, ControlAction::kAccept) << "seed " << seed << ": " << r.last.failure;
-    EXPECT_LE(r.windows, 60u) << "seed " << seed;
-    EXPECT_NEAR(r.settled / target, 1.0, 0.03 + noise / std::sqrt(3.0)) << "seed " << seed;
+    EXPECT_NEAR(r.settled / target, 1.0, 0.03 + spec.noise / std::sqrt(3.0)) << "seed " << seed;
   }
 }
 
-// A linear response that rings (20% of the gap closed per window: the beam's 3.3% damping and
-// the damper's) and scatters by +-2.5%. Deciding on single windows, the controller waited for
-// three changes below 1% in a row and failed 5 of these 20 seeds at 100 windows.
-TEST(AmplitudeController, ConvergesOnARingingScatteringResponse) { expect_converges(0.0, 0.8, 0.025); }
+// The cantilever's ring: 15% of the gap closed per window with a 30-window beat, +-2% scatter.
+// Deciding on single windows, the controller updated at the flat turns of the beat (three
+// changes below 1% in a row while 5% from the end), so the secant ran through points that were
+// not steady and sent the amplitude back and forth (0.238-0.286 N on the cantilever itself).
+TEST(AmplitudeController, ConvergesOnARingingBeatingResponse) { expect_converges({0.0, 0.85, 30, 0.02}); }
 
-// The same with the damper's history: a play of 0.02 N (8% of the amplitude at the target) and
-// +-2% scatter. The secant through two points reached from different sides aims off, and an
-// end of the bracket measured on the way up can be stale on the way down (the controller
-// without a bracket failed 4 of these 20 seeds at 100 windows).
-TEST(AmplitudeController, ConvergesOnAHystereticScatteringResponse) { expect_converges(0.02, 0.5, 0.02); }
+// The damper's history: a play of 0.02 N (8% of the amplitude at the target), 30% of the gap
+// closed per window, the same beat and scatter. The secant through two points reached from
+// different sides aims off, and an end of the bracket measured on the way up can be stale on
+// the way down.
+TEST(AmplitudeController, ConvergesOnAHystereticResponse) { expect_converges({0.02, 0.7, 30, 0.02}); }
 
 // ---- case driver -------------------------------------------------------------------------
 
