@@ -27,3 +27,12 @@ no_mbdyn_left() {
   sleep 0.5
   ! pgrep -f -- "-f $1" > /dev/null || fail "an MBDyn on $1 is still running"
 }
+
+# run_mbdyn_pair DIR NAME: DIR/NAME.mbd and DIR/NAME.pbtxt with this test's socket, run into
+# WORK/run (MBDyn's files in WORK/mbdyn-NAME/); fails if the run fails or leaves an MBDyn.
+run_mbdyn_pair() {
+  mbdyn_copy "$1/$2.mbd" "$WORK/$2.mbd"
+  scenario_copy "$1/$2.pbtxt" "$WORK/$2.pbtxt" "$WORK/$2.mbd"
+  "$PDSIM" run "$WORK/$2.pbtxt" --out "$WORK/run" > "$WORK/run.log" 2>&1 || { cat "$WORK/run.log"; fail "the $2 run failed"; }
+  no_mbdyn_left "$WORK/$2.mbd"
+}

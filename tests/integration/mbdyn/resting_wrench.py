@@ -4,13 +4,16 @@ pushes its cavity with m (g + omega^2 p_perp) (its weight and the centrifugal fo
 wrench about the node is the sum of those forces and of p x force. The joint's reaction on the
 node is minus that wrench (the node, on the axis with a symmetric inertia, needs none of its own).
 
-usage: resting_wrench.py JNT LABEL OMEGA MASS STEPS TOL X,Y,Z [X,Y,Z ...]
-Averages the last STEPS output lines of joint LABEL; each component of the force and of the
-moment must be within TOL x the magnitude of its vector. Prints the table, exits 1 if not."""
+usage: resting_wrench.py JNT LABEL TURNS RADIUS STEPS TOL X,Y,Z [X,Y,Z ...]
+TURNS: the node's turns per second about z (signed); RADIUS: the steel balls' radius (m);
+X,Y,Z: each ball's centre at rest, node frame. Averages the last STEPS output lines of joint
+LABEL; each component of the force and of the moment must be within TOL x the magnitude of its
+vector. Prints the table, exits 1 if not."""
 import math
 import sys
 
 G = (0.0, 0.0, -9.81)  # the scene's gravity, in the node frame too (the node turns about z)
+STEEL = 7850.0         # kg/m^3, the scenes' steel
 
 
 def cross(a, b):
@@ -39,8 +42,9 @@ def measured(path, label, steps):
 
 
 def main():
-    path, label, omega, mass, steps, tol = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), \
-        float(sys.argv[4]), int(sys.argv[5]), float(sys.argv[6])
+    path, label, steps, tol = sys.argv[1], int(sys.argv[2]), int(sys.argv[5]), float(sys.argv[6])
+    omega = 2 * math.pi * float(sys.argv[3])
+    mass = STEEL * 4 / 3 * math.pi * float(sys.argv[4]) ** 3
     balls = [tuple(float(v) for v in arg.split(",")) for arg in sys.argv[7:]]
     fe, me = expected(omega, mass, balls)
     fm, mm, _ = measured(path, label, steps)

@@ -11,12 +11,7 @@
 # centrifugal force and the moment would be 1/15 of theirs).
 source "$(dirname "$0")/common.sh"
 HERE=$(dirname "$0")
-mbdyn_copy "$HERE/rotating-arm.mbd" "$WORK/rotating-arm.mbd"
-scenario_copy "$HERE/rotating-arm.pbtxt" "$WORK/rotating-arm.pbtxt" "$WORK/rotating-arm.mbd"
-"$PDSIM" run "$WORK/rotating-arm.pbtxt" --out "$WORK/run" > "$WORK/run.log" 2>&1 \
-  || { cat "$WORK/run.log"; fail "the rotating arm run failed"; }
-no_mbdyn_left "$WORK/rotating-arm.mbd"
-MASS=$(python3 -c 'import math; print(7850 * 4 / 3 * math.pi * 0.003**3)')
-python3 "$HERE/resting_wrench.py" "$WORK/mbdyn-rotating-arm/mbdyn.jnt" 101 "$(python3 -c 'import math; print(4 * math.pi)')" \
-  "$MASS" 5000 2e-3 0.107,0,-0.001 || fail "the reaction differs from the closed form"
+run_mbdyn_pair "$HERE" rotating-arm
+python3 "$HERE/resting_wrench.py" "$WORK/mbdyn-rotating-arm/mbdyn.jnt" 101 2 0.003 5000 2e-3 0.107,0,-0.001 \
+  || fail "the reaction differs from the closed form"
 echo PASS
