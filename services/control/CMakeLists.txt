@@ -6,6 +6,7 @@ add_library(pdsim_control STATIC
   case_list.cc
   case_results.cc
   device_placement.cc
-  identification.cc)
+  identification.cc
+  settling.cc)
 target_include_directories(pdsim_control PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(pdsim_control PUBLIC pdsim_adapter_sdk pdsim_messages PRIVATE pdsim_warnings)

@@ -119,7 +119,11 @@ void CaseDriver::record(const WindowRecord& window) {
     if (++fixed_done_ >= s_.windows_per_point) close_point(true, "");
     return;
   }
-  const ControlDecision d = controller_->observe(window.response_rms());
+  // The first harmonic relative to the excitation: its settling tells the controller where the
+  // response is heading (control/settling.h).
+  const ControlDecision d = controller_->observe(
+      window.response_rms(),
+      std::polar(window.response_amplitude(), window.response_phase() - window.excitation_phase()));
   step.set_relative_change(d.relative_change);
   step.set_action(control_action_name(d.action));
   step.set_next_amplitude(d.amplitude);

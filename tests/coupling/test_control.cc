@@ -15,6 +15,7 @@
 #include "control/case_driver.h"
 #include "control/case_list.h"
 #include "control/identification.h"
+#include "control/settling.h"
 
 namespace pdsim {
 namespace {
@@ -60,46 +61,88 @@ TEST(AmplitudeController, SecantConvergesOnANonlinearPlant) {
 
 TEST(AmplitudeController, NearlyFlatResponseDoesNotThrowTheSecantFar) {
   // A saturated damper: the RMS barely grows with the amplitude (slope 1e-4), the target is 20%
-  // above it. The secant through two such steady points lands ~800x higher; it is held to 4
-  // times the proportional log-step (1.2^4 = 2.07x here), so no update more than doubles.
+  // above it. The secant through two such steady points lands ~800x higher; their RMS differ by
+  // less than their errors, so the step stays proportional (1.2x here), and a secant would be
+  // held to twice the proportional log-step (1.2^2 = 1.44x), so no update more than that.
   ControlSettings s = settings(1.2);
   s.max_updates = 6;
   AmplitudeController c(s, 1.0);
   std::vector<double> amplitudes{c.amplitude()};
-  drive(c, [&](double a) {
-    if (a != amplitudes.back()) amplitudes.push_back(a);
-    return 1.0 + 1e-4 * a;
-  }, 0.0);
+  drive(
+      c,
+      [&](double a) {
+        if (a != amplitudes.back()) amplitudes.push_back(a);
+        return 1.0 + 1e-4 * a;
+      },
+      0.0);
   ASSERT_GE(amplitudes.size(), 3u) << "the secant never ran";
   for (size_t k = 1; k < amplitudes.size(); ++k)
-    EXPECT_LE(amplitudes[k] / amplitudes[k - 1], 1.2 * 1.2 * 1.2 * 1.2 * 1.0001)
+    EXPECT_LE(amplitudes[k] / amplitudes[k - 1], 1.2 * 1.2 * 1.0001)
         << "update " << k << ": " << amplitudes[k - 1] << " -> " << amplitudes[k];
 }
 
-// Steady means: the mean of the last M windows agrees with the mean of the M before. (This
-// test once pinned "M window-to-window changes below the tolerance", which let single noisy
-// windows decide; see the damper plants below.)
-TEST(AmplitudeController, WaitsUntilSteady) {
+// Two steady points whose RMS differ by less than two steady tolerances (0.80 and 0.805 here,
+// each known to about 1%) say nothing of the slope: the secant through them would aim at 11
+// (and be held to twice the proportional log-step, 1.93); the proportional step stands.
+TEST(AmplitudeController, UnresolvedPointsGiveTheProportionalStep) {
+  ControlSettings s;
+  s.target = 1.0;
+  s.tolerance = 0.03;
+  s.steady_tolerance = 0.01;
+  s.steady_windows = 2;
+  AmplitudeController c(s, 1.0);
+  ControlDecision d;
+  for (int w = 0; w < 40 && d.action != ControlAction::kUpdate; ++w) d = c.observe(0.8);
+  ASSERT_EQ(d.action, ControlAction::kUpdate) << d.failure;
+  EXPECT_NEAR(d.amplitude, 1.25, 1e-12);  // proportional
+  d = ControlDecision();
+  for (int w = 0; w < 40 && d.action != ControlAction::kUpdate; ++w) d = c.observe(0.805);
+  ASSERT_EQ(d.action, ControlAction::kUpdate) << d.failure;
+  EXPECT_NEAR(d.amplitude, 1.25 / 0.805, 1e-12);
+}
+
+// Accepted on measured windows only: the trend of the last M + 1 windows flat within the
+// steady tolerance. (This test once pinned "M window-to-window changes below the tolerance",
+// then "two M-window means agree"; see the damper plants below.)
+TEST(AmplitudeController, AcceptsOnlyWhenTheMeasuredTrendIsFlat) {
   ControlSettings s = settings(1.0);
   s.steady_windows = 3;
   AmplitudeController c(s, 1.0);
-  // On target but still settling: no decision before two 3-window means agree within 1e-4.
-  for (double r : {0.5, 0.9, 0.99, 1.0, 1.00001}) EXPECT_EQ(c.observe(r).action, ControlAction::kWait) << r;
-  EXPECT_EQ(c.observe(1.0).action, ControlAction::kWait);     // means 0.797, 1.000003
-  EXPECT_EQ(c.observe(1.0).action, ControlAction::kWait);     // 0.963, 1.000003
-  EXPECT_EQ(c.observe(1.0).action, ControlAction::kWait);     // 0.997, 1.0: 3e-3 apart
-  EXPECT_EQ(c.observe(1.0).action, ControlAction::kAccept);   // 1.000003, 1.0
+  // On target but still settling by half of what is left per window: the prediction knows the
+  // level after a few windows, the measured windows change by more than 1e-4 for 13.
+  double rms = 0.5, gap = 0.5;
+  unsigned accepted = 0;
+  for (unsigned w = 1; w <= 30 && !accepted; ++w) {
+    const ControlDecision d = c.observe(rms);
+    ASSERT_NE(d.action, ControlAction::kUpdate) << "window " << w;
+    if (d.action == ControlAction::kAccept) accepted = w;
+    gap *= 0.5;
+    rms = 1 - gap;
+  }
+  // The trend of the last 4 windows (3 changes, the largest 2^-(w-2)) is below 1e-4 per window
+  // from window 15 on, and not before window 14.
+  EXPECT_GE(accepted, 14u);
+  EXPECT_LE(accepted, 16u);
 }
 
-TEST(AmplitudeController, AScatteringResponseIsSteadyInTheMean) {
+TEST(AmplitudeController, AScatterBelowTheToleranceIsSteady) {
   ControlSettings s = settings(1.0);
   s.steady_windows = 2;
   s.steady_tolerance = 0.01;
   s.tolerance = 0.01;
   AmplitudeController c(s, 1.0);
-  // +-3% from window to window, no trend: every change is above the tolerance, the means agree.
-  for (double r : {1.03, 0.97, 1.03}) EXPECT_EQ(c.observe(r).action, ControlAction::kWait) << r;
-  EXPECT_EQ(c.observe(0.97).action, ControlAction::kAccept);
+  // +-0.8% from window to window (uniform, a fixed seed), no trend: the differences of pure
+  // scatter show |z| of about 1/2, so the point is accepted once a transient that decays so
+  // fast would be gone (ln 0.01 / ln 0.5: 7 windows), not after kPatience.
+  std::mt19937 rng(1);
+  ControlDecision d;
+  unsigned w = 0;
+  while (w < 40 && d.action == ControlAction::kWait) {
+    d = c.observe(1 + 0.008 * (2 * static_cast<double>(rng()) / 4294967296.0 - 1));
+    ++w;
+  }
+  EXPECT_EQ(d.action, ControlAction::kAccept) << d.failure;
+  EXPECT_LE(w, 12u);
 }
 
 TEST(AmplitudeController, FailsWhenNeverSteady) {
@@ -109,10 +152,40 @@ TEST(AmplitudeController, FailsWhenNeverSteady) {
   ControlDecision d;
   for (int w = 0; w < 20; ++w) d = c.observe(1.0 + 0.1 * w);  // a response that keeps ringing up
   ASSERT_EQ(d.action, ControlAction::kFail);
-  EXPECT_NE(d.failure.find("response not steady: 20 windows (control.amplitude_control.max_windows) without the "
-                           "mean RMS of 2 windows agreeing with the mean of the 2 before within 0.0001"),
-            std::string::npos)
+  EXPECT_NE(
+      d.failure.find(
+          "response not steady: 20 windows (control.amplitude_control.max_windows) without the RMS "
+          "trend of the last 3 windows and their scatter about it within 0.0001 per window"),
+      std::string::npos)
       << d.failure;
+}
+
+// A lightly damped linear mode driven off resonance: each window's first harmonic closes 15% of
+// the gap to its steady value and turns by a 30th of a turn (the RMS rises with a beat for 30
+// windows). The prediction sees the steady response within a few windows; the proportional
+// step on it lands on the target without waiting for the transient (which takes 28 windows to
+// fall below 1%).
+TEST(AmplitudeController, MovesBeforeTheTransientIsOver) {
+  const std::complex<double> z = std::polar(0.85, 2 * M_PI / 30),
+                             gain(3.0, -1.0);                         // per unit force
+  ControlSettings s = settings(2 * std::abs(gain) / std::sqrt(2.0));  // twice the start's RMS
+  s.tolerance = 0.01;
+  s.steady_tolerance = 0.01;
+  s.steady_windows = 3;
+  AmplitudeController c(s, 1.0);
+  std::complex<double> x = 0;
+  unsigned first_update = 0;
+  ControlDecision d;
+  for (unsigned w = 1; w <= 100; ++w) {
+    x = gain * c.amplitude() + (x - gain * c.amplitude()) * z;
+    d = c.observe(std::abs(x) / std::sqrt(2.0), x);
+    if (d.action == ControlAction::kUpdate && !first_update) first_update = w;
+    if (d.action == ControlAction::kAccept || d.action == ControlAction::kFail) break;
+  }
+  ASSERT_EQ(d.action, ControlAction::kAccept) << d.failure;
+  EXPECT_LE(first_update, 8u);
+  EXPECT_EQ(c.updates(), 1u);
+  EXPECT_NEAR(c.amplitude(), 2.0, 2e-3);
 }
 
 TEST(AmplitudeController, FailsWhenTheTargetNeedsMoreThanMaxAmplitude) {
@@ -151,11 +224,12 @@ class DamperPlant {
  public:
   DamperPlant(const PlantSpec& p, uint32_t seed)
       : p_(p), z_(std::polar(p.ring, p.beat > 0 ? 2 * M_PI / p.beat : 0.0)), rng_(seed) {}
-  double window(double amplitude) {
+  // The window's first harmonic as measured (its RMS is its modulus here).
+  std::complex<double> window(double amplitude) {
     regime_ = std::clamp(regime_, amplitude - 0.5 * p_.play, amplitude + 0.5 * p_.play);
     x_ = settled() + (x_ - settled()) * z_;
     const double u = static_cast<double>(rng_()) / 4294967296.0;  // [0, 1)
-    return std::abs(x_) * (1 + p_.noise * (2 * u - 1));
+    return x_ * (1 + p_.noise * (2 * u - 1));
   }
   double settled() const { return kGain * regime_; }  // where the RMS goes from here
 
@@ -188,7 +262,8 @@ PlantRun control_plant(DamperPlant plant, double start_amplitude) {
   AmplitudeController c(cantilever_settings(), start_amplitude);
   PlantRun run;
   for (int w = 0; w < 1000; ++w) {
-    run.last = c.observe(plant.window(c.amplitude()));
+    const std::complex<double> x = plant.window(c.amplitude());
+    run.last = c.observe(std::abs(x), x);
     if (run.last.action == ControlAction::kAccept || run.last.action == ControlAction::kFail) break;
   }
   run.windows = c.windows();
@@ -224,6 +299,48 @@ TEST(AmplitudeController, ConvergesOnARingingBeatingResponse) { expect_converges
 // different sides aims off, and an end of the bracket measured on the way up can be stale on
 // the way down.
 TEST(AmplitudeController, ConvergesOnAHystereticResponse) { expect_converges({0.02, 0.7, 30, 0.02}); }
+
+// ---- settling -----------------------------------------------------------------------------
+
+// A real mode's first harmonic after a change: level + c z^k + e conj(z)^k. The fit must give
+// the level exactly (to rounding) from the windows of a stage, before the transient has decayed.
+TEST(SettlingFit, FindsTheLevelOfASpiralWithBothTurns) {
+  const std::complex<double> level(2.0, -0.7), c(-1.5, 0.4), e(0.1, -0.05),
+      z = std::polar(0.85, 2 * M_PI / 30);
+  SettlingFit fit;
+  for (int k = 0; k < 8; ++k) fit.add(level + c * std::pow(z, k) + e * std::pow(std::conj(z), k));
+  const Settling s = fit.estimate(16);
+  ASSERT_TRUE(s.known);
+  // z from the differences is a one-turn fit of a two-turn signal: close, and the level's
+  // least squares (both turns) carries what is left.
+  EXPECT_NEAR(std::abs(s.ratio - z), 0, 0.03);
+  EXPECT_NEAR(std::abs(s.level - level) / std::abs(level), 0, 0.01);
+}
+
+TEST(SettlingFit, ALaterStageUsesTheFirstStagesRatio) {
+  const std::complex<double> z = std::polar(0.8, 0.3);
+  SettlingFit fit;
+  std::complex<double> x = 0;
+  for (int k = 0; k < 6; ++k) fit.add(x = 1.0 + (x - 1.0) * z);
+  fit.next_stage();  // the amplitude doubles: the transient starts from where the first ended
+  for (int k = 0; k < 3; ++k) {
+    x = 2.0 + (x - 2.0) * z;
+    fit.add(x);
+  }
+  const Settling s = fit.estimate(16);
+  ASSERT_TRUE(s.known);  // three windows of its own suffice
+  EXPECT_NEAR(std::abs(s.ratio - z), 0, 1e-12);
+  EXPECT_NEAR(std::abs(s.level - 2.0), 0, 1e-9);
+}
+
+TEST(SettlingFit, ATransientTooSlowToTellIsUnknown) {
+  SettlingFit fit;
+  for (int k = 0; k < 10; ++k) fit.add(1.0 - std::pow(0.97, k));  // 3% of the gap a window
+  EXPECT_FALSE(fit.estimate(16).known);
+  SettlingFit few;
+  for (int k = 0; k < 3; ++k) few.add(1.0 - std::pow(0.5, k));
+  EXPECT_FALSE(few.estimate(16).known) << "two differences give one product, not two";
+}
 
 // ---- case driver -------------------------------------------------------------------------
 
