@@ -7,6 +7,7 @@ add_library(pdsim_control STATIC
   case_results.cc
   device_placement.cc
   identification.cc
-  output_results.cc)
+  output_results.cc
+  settling.cc)
 target_include_directories(pdsim_control PUBLIC ${PROJECT_SOURCE_DIR}/services)
 target_link_libraries(pdsim_control PUBLIC pdsim_adapter_sdk pdsim_messages PRIVATE pdsim_warnings)
