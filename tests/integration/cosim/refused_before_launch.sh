@@ -19,7 +19,7 @@ refused() {
 # The steps-per-contact guard (the particle solver's set-up; it exited 1 from dem-0).
 sed 's/fraction_of_contact: 0.03125/fraction_of_contact: 0.5/' "$SCENARIO" > "$WORK/unsafe.pbtxt"
 refused unsafe "$WORK/unsafe.pbtxt" \
-  "field \`scene.time_step\`: dt = 3.70016e-05 s gives only 2 steps per contact"
+  "field \`scene.time_step\`: dt = 3.25605e-05 s gives only 2.27 steps per contact"
 
 # An axis whose length overflows (normalised to 0 inside the services).
 sed 's/axis { z: 1 } radius: 0.01/axis { z: -1e308 } radius: 0.01/' "$SCENARIO" > "$WORK/axis.pbtxt"
