@@ -42,7 +42,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // What the blocks of the body hold, in file order (core/checkpoint_state.cc).
 enum class Kind { kHeader, kClock, kStep, kLedger, kWrench, kPosition, kVelocity, kSpin, kAcceleration, kAngular,
                   kSpring, kRadius, kMass, kInvMass, kInvInertia, kMaterial, kCavity, kId, kPartner, kContacts,
-                  kProbe, kSpringEnergy, kListed, kReference };
+                  kProbe, kSpringEnergy, kLowPart, kListed, kReference };
 
 struct Block {
   Kind kind;
@@ -50,12 +50,16 @@ struct Block {
   uint64_t size;  // bytes after the prefix
 };
 
-std::vector<Block> walk(const std::string& file) {
-  const Kind order[] = {Kind::kHeader, Kind::kClock, Kind::kStep, Kind::kLedger, Kind::kWrench, Kind::kPosition,
+// `low_part`: a float checkpoint, whose positions carry their rounding's low part.
+std::vector<Block> walk(const std::string& file, bool low_part) {
+  const Kind all[] = {Kind::kHeader, Kind::kClock, Kind::kStep, Kind::kLedger, Kind::kWrench, Kind::kPosition,
                         Kind::kVelocity, Kind::kSpin, Kind::kAcceleration, Kind::kAngular, Kind::kSpring,
                         Kind::kRadius, Kind::kMass, Kind::kInvMass, Kind::kInvInertia, Kind::kMaterial,
                         Kind::kCavity, Kind::kId, Kind::kPartner, Kind::kContacts, Kind::kProbe,
-                        Kind::kSpringEnergy, Kind::kListed, Kind::kReference};
+                        Kind::kSpringEnergy, Kind::kLowPart, Kind::kListed, Kind::kReference};
+  std::vector<Kind> order;
+  for (Kind k : all)
+    if (k != Kind::kLowPart || low_part) order.push_back(k);
   std::vector<Block> blocks;
   size_t at = kHead;
   for (Kind k : order) {
@@ -97,7 +101,7 @@ std::string with_value(const std::string& file, size_t offset, V v) {
 class Fuzz {
  public:
   Fuzz(const std::string& good, size_t real, int particles, int surfaces)
-      : good_(good), blocks_(walk(good)), real_(real), n_(particles), surfaces_(surfaces) {}
+      : good_(good), blocks_(walk(good, real == sizeof(float))), real_(real), n_(particles), surfaces_(surfaces) {}
 
   // One absurd value, in a random element of a random block; the checksum is valid.
   std::string absurd(std::mt19937_64& rng) {
@@ -129,6 +133,7 @@ class Fuzz {
       case Kind::kInvInertia:
         return real_value(rng, b, {kNan, -1e30, -1.0, 0.0, 1e-30, 1e30});
       case Kind::kSpringEnergy: return real_value(rng, b, {kNan, kInf, -1.0});
+      case Kind::kLowPart: return real_value(rng, b, {kNan, kInf, -kInf, 1e-3, -1e30});  // beyond any rounding
       case Kind::kMaterial:
       case Kind::kCavity: return int_value(rng, b, {-1, 1000, INT_MIN, INT_MAX});
       case Kind::kId: return int_value(rng, b, {-1, n_, INT_MAX, duplicate_id(rng, b)});
@@ -295,7 +300,7 @@ class CheckpointMessages : public ::testing::Test {
     std::stringstream out;
     a->checkpoint(out);
     good = out.str();
-    blocks = walk(good);
+    blocks = walk(good, false);  // a double scene
   }
   std::string error(const std::string& bytes) {
     auto s = test::make_solver(scene);
