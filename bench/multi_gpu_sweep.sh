@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Multi-GPU sweeps (issue 7, docs/PERFORMANCE.md "Multi-GPU sweeps"): one sweep of CASES
+# Multi-GPU sweeps (docs/PERFORMANCE.md "Multi-GPU sweeps"): one sweep of CASES
 # independent cases run by `pdsim run --devices 0-(G-1)` for each G in GPUS, one particle solver
 # per GPU at a time (PER_GPU at once with --per-gpu). Prints and writes OUT/multi_gpu_sweep.md
 # and .csv: wall time, speedup and scaling efficiency against the smallest G, cases per hour per
