@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CPU throughput of pdsim against LIGGGHTS 3.8 on the PMB cylinder scaled to N balls. 
+# CPU throughput of pdsim against LIGGGHTS 3.8 on the PMB cylinder scaled to N balls.
 # The numbers go into docs/PERFORMANCE.md with the machine named; this is not a test.
 #
 #   bench/run_cpu_vs_liggghts.sh [-o OUT] [-n "1000 10000 100000"] [-r REPEATS] [-b BENCH]
