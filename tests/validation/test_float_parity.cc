@@ -1,27 +1,30 @@
-// Float against double where float's resolution is tight: steel beads (Hertz-Mindlin,
-// E = 210 GPa) in holes of a spinning disk 60 mm from its axis, where a float position resolves
-// 3.7e-9 m while a step moves a slow bead by less. A disk spinning at 50 rad/s with a torsional
-// vibration (1 kHz), four holes, a layer of beads just off each hole's outer wall, pressed on it
-// at 15 g and sliding to and fro.
+// Float against double where float's resolution is tight, on steel (Hertz-Mindlin, E = 210 GPa):
+// beads in holes of a disk spinning 60 mm from its axis, where a float position resolves 3.7e-9
+// m while a step moves a slow bead by less and a bead pressed on the wall overlaps it by 2.2e-9
+// m (a disk spinning at 50 rad/s with a torsional vibration at 1 kHz, four holes, a layer of
+// beads just off each hole's outer wall, pressed on it at 15 g and sliding to and fro); a stiff
+// bed shaken near the origin and one 0.15 m from it.
 //
 // Tolerances, each entry its own, as a share of its scale (the entry itself; half the mean
 // wrench's largest component for each of its components; the dissipation for the signed
-// stiffness term): 10 times float's difference from double as measured, rounded up, and never
-// under 1e-5; 1% where float's own error is near that (the runs are short enough that the
-// trajectories have not parted: double against double at a step 1e-6 longer agrees to 0.03% on
-// every entry, so what float gives is its own error). Measured on the CPU backend (Debian 12,
-// 2 cores of an AMD EPYC, Release; the same with 1, 2 and 4 threads) in two builds: the default
-// one, and one with fused multiply-adds (-march=native -ffp-contract=fast), which rounds float
-// otherwise, as a card does; the larger of the two sets the tolerance (they differ by up to 4
-// times). Each run prints every entry beside its tolerance. The CUDA copies of these tests hold
-// the same tolerances. Before the drift carried the positions'
-// low parts (compensated.h) and a contact of zero overlap was dropped, float's ledger residual
-// was NaN on such scenes and its normal damping up to twice double's.
+// stiffness term): 10 times float's difference from double as measured, rounded up, never under
+// 1e-5 and never over 1% (the precision's goal); 1% where float's own error is near that (the
+// runs are short enough that the trajectories have not parted: double against double at a step
+// 1e-6 longer agrees to 0.03% on every entry, so what float gives is its own error). Measured on
+// the CPU backend (Debian 12, 2 cores of an AMD EPYC, Release; the same with 1, 2 and 4 threads);
+// the near bed's also in a build with fused multiply-adds (-march=native -ffp-contract=fast),
+// which rounds float otherwise, as a card does, the larger of the two setting the tolerance (they
+// differ by up to 4 times). Each run prints every entry beside its tolerance. The CUDA copies of
+// these tests hold the same tolerances.
 //
-// A stiff Hertz bed near the origin, where float resolves it, against double; and the start-up
-// check (dem/core/precision_check.h) on the scenes where float cannot split the losses.
+// What float needs here (compensated.h, walls.h): the drift carries each position's low part, and
+// a contact's geometry is taken from offsets (to the wall's origin, to the partner) with the low
+// parts added, so an overlap resolves to a float's spacing at the offset, not at the position.
+// Before the drift carried them, float's ledger residual was NaN on such scenes and its normal
+// damping up to twice double's; before the contacts used them, the spinning holes' split of the
+// tangential loss was 33% and 18% off and the far bed's normal damping 87%.
 //
-// Budget: about 3 s a backend in Release on the 2-core machine.
+// Budget: about 4 s a backend in Release on the 2-core machine.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -144,6 +147,17 @@ void compare_normal(const Outcome& f, const Outcome& d, const Tolerances& tol) {
   expect_close("mean moment z", ma.z, mb.z, m_scale, tol.moment.z);
 }
 
+// The tangential loss's split between damping and sliding, and the ledger's residual.
+void compare_tangential(const Outcome& f, const Outcome& d, double tolerance) {
+  const EnergyLedger &a = f.ledger, &b = d.ledger;
+  expect_close("tangential damping", a.tangential_damping(), b.tangential_damping(),
+               b.tangential_damping(), tolerance);
+  expect_close("sliding friction", a.sliding_friction(), b.sliding_friction(), b.sliding_friction(),
+               tolerance);
+  EXPECT_LE(std::fabs(a.residual()), 1e-3 * test::dissipated(a))
+      << "float's ledger misses by " << a.residual() << " J";
+}
+
 // Steel beads (three layers of a square patch at spacing 2.2 radii) at rest on the floor of a box
 // of half size 3.5 mm centred `height` above the body origin, in a field `g` along -z, the box
 // shaken at half the field vertically and at the field horizontally: the grains press, stick and
@@ -176,39 +190,41 @@ std::string shaken_bed(const std::string& precision, double bead, double g, doub
          strf("gravity { z: %.17g }\nduration: 0.003\nprecision: ", -g) + precision + "\n";
 }
 
-// At 3.4 times float's resolution limit (the test below) float's own error in the wall work and
-// the in-plane wrench is near 1% (measured, default build / fused multiply-adds: wall work
-// 2.6e-3 / 2.7e-3, force x 4.5e-3 / 6.2e-3, y 9.1e-3 / 7.7e-3, moment z 5.3e-3 / 5.4e-3), so
-// those keep 1%. The rest: normal damping 4.5e-4 / 2.4e-4, kinetic energy 9.5e-6 / 9.9e-6,
-// stiffness term 4.3e-4 / 4.4e-4 of the dissipation; force z and moments x, y are zero by the
-// layers' symmetry in float and 2e-19 of the scale or less in double.
+// Measured: wall work 1.9e-4, normal damping 2.4e-5, kinetic energy 6.3e-7, stiffness term
+// 5.7e-6 of the dissipation, force x 2.4e-4, y 6.3e-4, moment z 3.7e-4 of their scales; force z
+// and moments x, y zero by the layers' symmetry in float and 2e-19 of the scale or less in
+// double; the tangential split float's own error near 1% (damping 8.4e-3, sliding 4.3e-3).
 TEST(FloatParity, SpinningHolesFarFromTheAxis) {
   const Outcome f = run(spinning_holes("FLOAT")), d = run(spinning_holes("DOUBLE"));
   print(f, d);
   // wall work, normal damping, kinetic energy, stiffness term, force x y z, moment x y z
-  compare_normal(f, d, {0.01, 5e-3, 1e-4, 5e-3, {0.01, 0.01, 1e-5}, {1e-5, 1e-5, 0.01}});
+  compare_normal(f, d, {2e-3, 3e-4, 1e-5, 6e-5, {3e-3, 7e-3, 1e-5}, {1e-5, 1e-5, 4e-3}});
+  compare_tangential(f, d, 0.01);
 }
 
 double resolution_ratio(const std::string& text) {
   return check_float_resolution(SceneSetup(test::scene_from_text(text))).ratio;
 }
 
-// The split of the tangential loss between damping and sliding on the spinning holes is beyond
-// float (33% and 18% off: a bead pressed on the wall at 17 g overlaps it by 2.2e-9 m, a third of
-// the 7.45e-9 m a float resolves at 64 mm): the run says so at start-up.
-TEST(FloatParity, SpinningHolesTangentialSplitIsFlagged) {
-  const double ratio = resolution_ratio(spinning_holes("FLOAT"));
-  EXPECT_NEAR(ratio, 3.44, 0.01);
-  EXPECT_GT(ratio, kFloatResolutionLimit);
+// The start-up check (dem/core/precision_check.h): 0.21, within float's resolution.
+TEST(FloatParity, SpinningHolesAreWithinFloatsResolution) {
+  EXPECT_LE(resolution_ratio(spinning_holes("FLOAT")), kFloatResolutionLimit);
 }
 
-// A stiff bed at rest 0.15 m from the origin (0.5 mm beads under 1 g: resting overlaps of 3.2e-10
-// m against float's 1.49e-8 m there) is beyond float altogether: the normal damping is 87% off,
-// the ledger misses by half the dissipation. The check says so, with the normal damping.
-TEST(FloatParity, StiffBedFarFromTheOriginIsFlagged) {
-  const double ratio = resolution_ratio(shaken_bed("FLOAT", 0.0005, 9.81, 0.15));
-  EXPECT_NEAR(ratio, 46.0, 0.1);
-  EXPECT_GT(ratio, kFloatResolutionFailLimit);
+// A stiff bed 0.15 m from the origin (0.5 mm beads under 1 g), where a float position resolves
+// 1.49e-8 m: the contacts' offsets resolve the resting overlaps of 3.2e-10 m to 1.2e-10 m, as at
+// the origin, where the same bed gives the same errors. Measured: wall work 6.7e-4, normal
+// damping 2.7e-4, kinetic energy 2.1e-3, stiffness term 1.3e-5 of the dissipation, force x
+// 1.2e-5, z 5.3e-4, moment x 4.5e-5, y 7.3e-4, z 1.1e-6 of their scales (force y zero by
+// symmetry). The split of the tangential loss is beyond float at that resolution (damping 5.7%,
+// sliding 9.8% off, the ledger's residual 1.9e-3 of the dissipation): the start-up check flags it.
+TEST(FloatParity, StiffHertzBedFarFromTheOrigin) {
+  const std::string f_text = shaken_bed("FLOAT", 0.0005, 9.81, 0.15);
+  EXPECT_GT(resolution_ratio(f_text), kFloatResolutionLimit);
+  const Outcome f = run(f_text), d = run(shaken_bed("DOUBLE", 0.0005, 9.81, 0.15));
+  print(f, d);
+  // wall work, normal damping, kinetic energy, stiffness term, force x y z, moment x y z
+  compare_normal(f, d, {7e-3, 3e-3, 0.01, 2e-4, {2e-4, 1e-5, 6e-3}, {5e-4, 8e-3, 2e-5}});
 }
 
 // Where float resolves a stiff bed (1 mm beads at 20 g near the origin: resting overlaps of
@@ -225,13 +241,7 @@ TEST(FloatParity, StiffHertzBedNearTheOrigin) {
   print(f, d);
   // wall work, normal damping, kinetic energy, stiffness term, force x y z, moment x y z
   compare_normal(f, d, {1e-3, 4e-3, 3e-4, 2e-4, {1e-5, 1e-5, 2e-4}, {2e-4, 2e-4, 1e-5}});
-  const EnergyLedger &a = f.ledger, &b = d.ledger;
-  expect_close("tangential damping", a.tangential_damping(), b.tangential_damping(),
-               b.tangential_damping(), 0.01);
-  expect_close("sliding friction", a.sliding_friction(), b.sliding_friction(), b.sliding_friction(),
-               0.01);
-  EXPECT_LE(std::fabs(a.residual()), 1e-3 * test::dissipated(a))
-      << "float's ledger misses by " << a.residual() << " J";
+  compare_tangential(f, d, 0.01);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <vector>
 
 #include "dem/core/format.h"
 
@@ -18,21 +19,48 @@ double float_ulp(double x) {
   return static_cast<double>(std::nextafter(f, std::numeric_limits<float>::infinity()) - f);
 }
 
-// The cavity's largest |coordinate| and its farthest distance from the body's spin axis: its
-// bounding box, or for a half-space (unbounded) the grains in it.
-void cavity_extent(const SceneSetup& s, int c, const V3d& axis, double* coordinate, double* rho) {
+// The cavity's corners (its bounding box), or for a half-space (unbounded) its grains: where a
+// grain's offset from a wall's origin is largest.
+std::vector<V3d> cavity_points(const SceneSetup& s, int c) {
   const CavityModel& cav = s.cavities.cavities[c];
-  auto take = [&](const V3d& p) {
-    *coordinate = std::max({*coordinate, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-    *rho = std::max(*rho, norm(p - axis * dot(p, axis)));
-  };
+  std::vector<V3d> points;
   if (cav.bounded) {
     for (int k = 0; k < 8; ++k)
-      take(V3d{k & 1 ? cav.hi.x : cav.lo.x, k & 2 ? cav.hi.y : cav.lo.y, k & 4 ? cav.hi.z : cav.lo.z});
+      points.push_back(V3d{k & 1 ? cav.hi.x : cav.lo.x, k & 2 ? cav.hi.y : cav.lo.y, k & 4 ? cav.hi.z : cav.lo.z});
   } else {
     for (const ParticleInit& p : s.particles)
-      if (p.cavity == c) take(p.position);
+      if (p.cavity == c) points.push_back(p.position);
   }
+  return points;
+}
+
+// The largest offset from one of the cavity's walls' origins that enters a grain's distance to
+// the wall (walls.h): a plane's components off its normal's axis (an axis-aligned plane has none:
+// its offset along the normal is the grain's own size, `reach`), a cylinder's across its axis, a
+// sphere's all. A float offset of that size resolves the distance to its spacing.
+double wall_offset(const SceneSetup& s, int c, double reach) {
+  const CavityModel& cav = s.cavities.cavities[c];
+  double offset = reach;
+  for (const V3d& p : cavity_points(s, c))
+    for (int w = cav.first_surface; w < cav.first_surface + cav.surface_count; ++w) {
+      const WallSurface<double>& wall = s.cavities.surfaces[w];
+      const V3d d = p - wall.origin;
+      const double part[3] = {d.x, d.y, d.z}, dir[3] = {wall.direction.x, wall.direction.y, wall.direction.z};
+      for (int k = 0; k < 3; ++k) {
+        const bool enters = wall.kind == SurfaceKind::kPlane            ? dir[k] != 0 && std::fabs(dir[k]) < 1
+                            : wall.kind == SurfaceKind::kCylinderInside ? std::fabs(dir[k]) < 1
+                                                                        : true;
+        if (enters) offset = std::max(offset, std::fabs(part[k]));
+      }
+    }
+  return offset;
+}
+
+// The cavity's farthest distance from the spin axis.
+double axis_distance(const SceneSetup& s, int c, const V3d& axis) {
+  double rho = 0;
+  for (const V3d& p : cavity_points(s, c)) rho = std::max(rho, norm(p - axis * dot(p, axis)));
+  return rho;
 }
 
 struct Overlap {
@@ -80,50 +108,32 @@ PrecisionCheck check_float_resolution(const SceneSetup& s) {
     const Motion& motion = s.scene.body(cav.body).motion();
     const V3d axis = motion.spin_size() > 0 ? unit(to_v3(motion.spin(0).axis())) : V3d{0, 0, 1};
     const double rate = motion.spin_size() > 0 ? motion.spin(0).rate() : 0;
-    double coordinate = 0, rho = 0;
-    cavity_extent(s, c, axis, &coordinate, &rho);
-    const double field = norm(s.gravity) + rate * rate * rho;
+    const double field = norm(s.gravity) + rate * rate * axis_distance(s, c, axis);
     const double m = s.table.material(material).density() * 4.0 / 3.0 * M_PI * r * r * r;
     Overlap o;
     pair_overlaps(s, material, cav.wall_material, m, r, m, field, &o);
     pair_overlaps(s, material, material, m, r / 2, m / 2, field, &o);
-    const double resolution = float_ulp(coordinate);
-    if (std::isfinite(o.delta) && resolution / o.delta > worst.ratio) {
-      const V3d half = cav.bounded ? (cav.hi - cav.lo) * 0.5 : V3d{};
-      worst = {resolution, o.delta, o.kind, cav.name, coordinate, resolution / o.delta,
-               std::max({half.x, half.y, half.z}), rate != 0};
-    }
+    const double span = wall_offset(s, c, 2 * r), resolution = float_ulp(span);
+    if (std::isfinite(o.delta) && resolution / o.delta > worst.ratio)
+      worst = {resolution, o.delta, o.kind, cav.name, span, resolution / o.delta};
   }
   return worst;
 }
 
 std::string float_resolution_warning(const PrecisionCheck& c) {
   if (!(c.ratio > kFloatResolutionLimit)) return "";
-  // A float at |x| <= 2^k resolves at most 2^(k-23): the ratio is within the limit while the
-  // cavity stays within `within` of the origin, if it fits there at all.
-  const double within = kFloatResolutionLimit * c.overlap * std::pow(2.0, 23);
-  const std::string move =
-      c.spins ? " (the body spins about an axis through its origin: the cavity cannot move)"
-      : within > c.half_size
-          ? strf(", or place the cavity within %.3g m of the body origin",
-                 within)
-          : strf(" (no placement helps: the cavity's half size %.3g m is past the %.3g m where "
-                 "float would resolve it)",
-                 c.half_size, within);
   return strf(
-      "precision FLOAT: cavity `%s` reaches %.3g m from its body's origin, where a float position "
-      "resolves %.3g m, %.3g times the smallest overlap that matters there (%.3g m, %s; the limit "
-      "is %g). Float then cannot split the tangential loss between damping and sliding (measured "
-      "7.8%% off at 0.76 times, 33%% at 3.4)%s. Fix: run in double (`precision: DOUBLE`)%s",
-      c.cavity.c_str(), c.coordinate, c.resolution, c.ratio, c.overlap, c.overlap_kind.c_str(),
+      "precision FLOAT: in cavity `%s` a grain's distance to its walls is taken from offsets of up "
+      "to %.3g m, where float resolves %.3g m, %.3g times the smallest overlap that matters there (%.3g m, "
+      "%s; the limit is %g). Float then cannot split the tangential loss between damping and "
+      "sliding (measured 6-10%% off at 0.36)%s. Fix: run in double (`precision: DOUBLE`)",
+      c.cavity.c_str(), c.span, c.resolution, c.ratio, c.overlap, c.overlap_kind.c_str(),
       kFloatResolutionLimit,
       c.ratio > kFloatResolutionFailLimit
-          ? strf(", and past %g times not the normal damping and the ledger either (12%% off at "
-                 "14.5, 87%% at 46)",
+          ? strf(", and past %g times not the normal damping and the ledger either",
                  kFloatResolutionFailLimit)
                 .c_str()
-          : "",
-      move.c_str());
+          : "");
 }
 
 std::string precision_warning(const ParticleSolver& solver) {

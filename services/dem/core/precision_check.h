@@ -1,7 +1,8 @@
-// Whether float positions resolve a scene's contacts: a float position at distance X from the
-// body origin is a multiple of ulp(X) (3.7e-9 m at 60 mm), and so is every overlap computed from
-// two of them; an overlap of a few resolution steps moves in whole steps and the contact forces,
-// the Mindlin cap and the losses booked from them with it (docs/physics.md, "Float positions").
+// Whether float resolves a scene's contacts. The contact geometry is taken from offsets to a
+// wall's origin or to the partner, with the positions' low parts (compensated.h), so an overlap
+// resolves to a float's spacing at the cavity's span (4.7e-10 m for a hole of 4 mm radius), not
+// at its distance from the body origin; an overlap of a few spacings still moves in whole steps,
+// and the forces and losses with it (docs/physics.md, "Float positions").
 #pragma once
 
 #include <string>
@@ -11,26 +12,25 @@
 
 namespace pdsim {
 
-// The ratio of the position resolution to the smallest overlap that matters, measured against
-// double on steel beads pressed on the holes of a spinning disk (Hertz-Mindlin): the split of the
-// tangential loss between damping and sliding was 1.8% off at 0.33, 7.8% at 0.76, 13% at 1.6,
-// 33% at 3.4, while the wall work, the normal damping and the mean wrench stayed within 0.3%; a
-// steel bed at rest 0.15 m from the origin had its normal damping 12% off at 14.5 and 87% at 46.
-// The shipped scenes sit at or below 0.34 (PMB's soft LSD beds, where float's wrench and power
-// agree with double to 1e-6), so the warning starts at 0.5.
-constexpr double kFloatResolutionLimit = 0.5;
-// Past this the normal damping and the ledger go too.
+// The ratio of the resolution to the smallest overlap that matters. Measured against double on
+// steel (Hertz-Mindlin): beads pressed on the walls of holes spinning 60 mm from the axis (ratio
+// 0.21: every ledger entry, the wall work and the mean wrench within 0.9%), a bed of 1 mm beads
+// at 20 g (0.03: within 0.9%), and one of 0.5 mm beads at rest under 1 g (0.36, near the origin
+// or 0.15 m from it alike: the wall work, the normal damping and the mean wrench within 0.8%, the
+// split of the tangential loss 6-10% off). The shipped scenes sit at 0.09 or below. The warning
+// starts at 0.25.
+constexpr double kFloatResolutionLimit = 0.25;
+// Past this the normal damping and the ledger go too (measured when the geometry was taken from
+// the positions themselves: 12% off at 14.5, 87% at 46).
 constexpr double kFloatResolutionFailLimit = 10;
 
 struct PrecisionCheck {
-  double resolution = 0;  // m, ulp of a float at the largest coordinate of `cavity`
+  double resolution = 0;  // m, the spacing of floats at `span`
   double overlap = 0;     // m, the smallest overlap that matters there
   std::string overlap_kind;  // which: "resting under 15.3 g, steel on the wall", ...
   std::string cavity;
-  double coordinate = 0;  // m, the largest |coordinate| of the cavity in the body frame
+  double span = 0;        // m, the largest offset from a wall's origin or a partner that enters a contact
   double ratio = 0;       // resolution / overlap, the worst over the cavities
-  double half_size = 0;   // m, the cavity's largest half size: the closest it can come to the origin
-  bool spins = false;     // its body spins (about an axis through the origin: it cannot move)
 };
 
 // The worst cavity's ratio. The overlaps: an elastic impact at the characteristic speed and a

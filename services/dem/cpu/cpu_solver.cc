@@ -129,7 +129,9 @@ void CpuSolver<T>::wall_contacts(size_t i, T dt, GrainSums* sums, double* acc, B
   for (uint32_t near = near_walls_[i]; near != 0; near &= near - 1) {
     const int s = cavity_first_surface_[c] + __builtin_ctz(near);  // ascending: the CUDA backend's order
     ContactGeometry<T> g;
-    const T d = surface_distance(surfaces_[s], xi, &g.n);
+    T d;
+    if constexpr (kCarriesLowPart<T>) d = surface_distance(surfaces_[s], xi, p_.x_low[i], &g.n);
+    else d = surface_distance(surfaces_[s], xi, &g.n);
     if (d >= ri) continue;
     if (d < T(0) && hit->kind == 0) *hit = {static_cast<int>(i), 2, static_cast<double>(d), s};
     g.delta = ri - d;
@@ -164,10 +166,15 @@ void CpuSolver<T>::particle_contacts(size_t i, T dt, GrainSums* sums, double* ac
   const T overlap_limit = T(setup_->guards.max_overlap_fraction);
   for (size_t k = neighbors_.first(i); k < neighbors_.first(i + 1); ++k) {
     const size_t j = neighbors_.partner(k);
-    const V3<T> d = xi - p_.x[j];
+    V3<T> d = xi - p_.x[j];
     const T reach = ri + p_.radius[j];
-    const T dist2 = norm2(d);
+    T dist2 = norm2(d);
     pair_touching_[k] = 0;
+    if constexpr (kCarriesLowPart<T>) {
+      if (dist2 >= reach * reach * T(kLowPartGate)) continue;
+      d = compensated_offset(xi, p_.x_low[i], p_.x[j], p_.x_low[j]);
+      dist2 = norm2(d);
+    }
     if (dist2 >= reach * reach || dist2 <= T(0)) continue;
     const T dist = std::sqrt(dist2);
     // dist2 < reach^2 does not make reach - dist positive: in float the root often rounds to

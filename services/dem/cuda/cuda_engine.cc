@@ -314,6 +314,7 @@ void CudaEngine<T>::take_state_buffers(Take take) {
   if (state_.drift_in_forces) {
     take(next_balls_, n);
     for (auto* b : {&next_v_, &next_v_pred_}) take(*b, n);
+    if (kCarriesLowPart<T>) take(next_x_low_, n);
     if (state_.rotation)
       for (auto* b : {&next_w_, &next_w_pred_}) take(*b, n);
   }
@@ -419,13 +420,14 @@ void CudaEngine<T>::upload_initial() {
   control_.upload(stream_, std::vector<Control>{c});
 
   DeviceState<T>& s = state_;
-  s.motion[0] = Motion<T>{balls_.get(), v_.get(), w_.get(), v_pred_.get(), w_pred_.get()};
+  s.motion[0] = Motion<T>{balls_.get(), v_.get(), w_.get(), v_pred_.get(), w_pred_.get(),
+                          kCarriesLowPart<T> ? x_low_.get() : nullptr};
   s.motion[1] = s.motion[0];  // without drift_in_forces, never read
   if (state_.drift_in_forces)
     s.motion[1] = Motion<T>{next_balls_.get(), next_v_.get(), state_.rotation ? next_w_.get() : w_.get(),
-                            next_v_pred_.get(), state_.rotation ? next_w_pred_.get() : w_pred_.get()};
+                            next_v_pred_.get(), state_.rotation ? next_w_pred_.get() : w_pred_.get(),
+                            kCarriesLowPart<T> ? next_x_low_.get() : nullptr};
   s.a = a_.get(); s.wdot = wdot_.get();
-  s.x_low = kCarriesLowPart<T> ? x_low_.get() : nullptr;
   s.mass = mass_.get(); s.inv_mass = inv_mass_.get();
   s.inv_inertia = inv_inertia_.get();
   s.material = material_.get(); s.cavity = cavity_.get(); s.id = id_.get();

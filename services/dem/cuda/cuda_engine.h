@@ -104,6 +104,7 @@ class CudaEngine {
   DeviceBuffer<V3<T>> v_, w_, a_, wdot_, v_pred_, w_pred_;
   DeviceBuffer<Ball<T>> next_balls_;  // motion buffer 1, for the drift in the forces (else empty)
   DeviceBuffer<V3<T>> next_v_, next_w_, next_v_pred_, next_w_pred_;  // w's: with rotation only
+  DeviceBuffer<V3<T>> next_x_low_;  // float: motion buffer 1's low parts
   DeviceBuffer<T> mass_, inv_mass_, inv_inertia_;
   DeviceBuffer<int> material_, cavity_, id_;
   DeviceBuffer<int> partner_[2], contacts_[2];

@@ -94,10 +94,13 @@ struct Control {
 // next step, so no barrier separates a drift from the forces before it. Buffer 0 holds the
 // state between pieces (io, re-sort, checkpoints); a piece that ends in buffer 1 is copied back
 // by its closing kick. Only with DeviceState::drift_in_forces; without, buffer 0 is the only one. Without rotation w and w_pred are never written: both buffers share them.
+// Float: `low` holds what each position's rounding left out (compensated.h), null in double;
+// buffered with the balls because a contact reads its partner's (compensated_offset).
 template <class T>
 struct Motion {
   Ball<T>* ball;
   V3<T> *v, *w, *v_pred, *w_pred;
+  V3<T>* low;
 };
 
 template <class T>
@@ -117,11 +120,6 @@ struct DeviceState {
   // particles, storage order; cavity < 0 marks padding
   Motion<T> motion[2];
   V3<T> *a, *wdot;
-  // Float: what each position's rounding left out (compensated.h), null in double. One array,
-  // not one per motion buffer: only the grain's own drift reads and writes it, once a step. (A
-  // guard that stops a run may leave a grain's low part one drift ahead of the state kept: an
-  // error below the position's resolution, in a run that only a restore continues.)
-  V3<T>* x_low = nullptr;
   T *mass, *inv_mass, *inv_inertia;
   int *material, *cavity, *id;
   // Mindlin history, double-buffered by evaluation parity; partner: particle id or -1 - surface

@@ -175,6 +175,7 @@ struct ParticleWork {
   __device__ __forceinline__ int cavity() const { if constexpr (kEager) return c; else return held(&s.cavity[i]); }
   __device__ __forceinline__ Ball<T> own_ball() const { if constexpr (kEager) return me.drift.ball; else return load_ball(&motion.ball[i]); }
   __device__ __forceinline__ V3<T> own_x() const { if constexpr (kEager) return me.drift.ball.x; else return motion.ball[i].x; }
+  __device__ __forceinline__ V3<T> own_low() const { return motion.low[i]; }  // float only
   __device__ __forceinline__ V3<T> own_v_pred() const { if constexpr (kEager) return me.m.v_pred; else return motion.v_pred[i]; }
   __device__ __forceinline__ V3<T> own_w_pred() const { if constexpr (kEager) return me.m.w_pred; else return motion.w_pred[i]; }
   __device__ __forceinline__ V3<T> own_v() const { if constexpr (kEager) return me.m.v; else return motion.v[i]; }
@@ -252,12 +253,16 @@ struct ParticleWork {
     const Ball<T> bi = own_ball();
     const V3<T> xi = bi.x;
     const T ri = bi.r;
+    V3<T> low{};
+    if constexpr (kCarriesLowPart<T>) low = own_low();
     V3<T> fw{}, tw{};
     const int count = Tables::surface_count(s, c), first = Tables::first_surface(s, c);
     for (int w = first + lane; w < first + count; w += lanes) {
       order = w - first;
       ContactGeometry<T> g;
-      const T d = surface_distance(Tables::surface(s, w), xi, &g.n);
+      T d;
+      if constexpr (kCarriesLowPart<T>) d = surface_distance(Tables::surface(s, w), xi, low, &g.n);
+      else d = surface_distance(Tables::surface(s, w), xi, &g.n);
       if (d >= ri) continue;
       if (d < T(0)) guard(GuardKind::kEscape, d, w);
       g.delta = ri - d;
@@ -291,16 +296,23 @@ struct ParticleWork {
     const V3<T> xi = bi.x;
     const T ri = bi.r;
     const T overlap_limit = Tables::overlap_limit(s, cavity());
+    V3<T> low{};
+    if constexpr (kCarriesLowPart<T>) low = own_low();
     for (int e = first; e < listed; e += lanes) {
       order = kNeighbourOrder + e;
       int j;
       Ball<T> bj;
       PartnerMotion<T> pm;
       list.next(e, j, bj, pm);
-      const V3<T> d = xi - bj.x;
+      V3<T> d = xi - bj.x;
       const T rj = bj.r;
       const T reach = ri + rj;
-      const T dist2 = norm2(d);
+      T dist2 = norm2(d);
+      if constexpr (kCarriesLowPart<T>) {  // as the CPU backend: the low parts near contact only
+        if (dist2 >= reach * reach * T(kLowPartGate)) continue;
+        d = compensated_offset(xi, low, bj.x, motion.low[j]);
+        dist2 = norm2(d);
+      }
       if (dist2 >= reach * reach || dist2 <= T(0)) continue;
       const T dist = sqrt(dist2);
       if (dist >= reach) continue;  // the root rounded to reach: no overlap (as the CPU backend)

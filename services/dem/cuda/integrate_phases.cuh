@@ -16,6 +16,7 @@ namespace pdsim::cuda {
 template <class T>
 __device__ __forceinline__ void copy_motion(const DeviceState<T>& s, const Motion<T>& from, const Motion<T>& to, int i) {
   to.ball[i] = from.ball[i];
+  if constexpr (kCarriesLowPart<T>) to.low[i] = from.low[i];
   to.v[i] = from.v[i];
   to.v_pred[i] = from.v_pred[i];
   if (s.rotation) {
@@ -71,9 +72,9 @@ __device__ __forceinline__ void drift_motion(const DeviceState<T>& s, int i, T d
   }
   v += a * half;
   if constexpr (kCarriesLowPart<T>) {
-    V3<T> low = s.x_low[i];
+    V3<T> low = from.low[i];
     compensated_drift(&x, &low, v * dt);
-    s.x_low[i] = low;
+    to.low[i] = low;
   } else {
     x += v * dt;
   }

@@ -37,4 +37,19 @@ PDSIM_HD void compensated_drift(V3<T>* x, V3<T>* low, const V3<T>& step) {
   two_sum(x->z, step.z + low->z, &x->z, &low->z);
 }
 
+// The offset a - b of two positions carried with their low parts, to a float's precision at the
+// offset (1e-10 m for beads 1 mm apart), not at the positions: the high parts' difference is
+// exact or rounds at the offset's scale, and the low parts bring back what the positions'
+// roundings dropped.
+template <class T>
+PDSIM_HD V3<T> compensated_offset(const V3<T>& a, const V3<T>& a_low, const V3<T>& b, const V3<T>& b_low) {
+  return (a - b) + (a_low - b_low);
+}
+
+// A pair's high parts within this factor of the squared reach may touch once the low parts are
+// added (compensated_offset): those move the offset by at most sqrt(3) spacings of a float at the
+// positions, within reach * 2^-10 while the positions are within 4700 reaches of the origin.
+// Farther out a pair may touch by less than that spacing unseen, as without the low parts.
+constexpr double kLowPartGate = 1 + 1.0 / 512;
+
 }  // namespace pdsim

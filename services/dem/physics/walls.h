@@ -18,11 +18,10 @@ struct WallSurface {
   T radius = 0;     // cylinder/sphere: inner radius
 };
 
-// Distance from the point p to the surface, positive on the particles' side, and the unit
-// normal from the surface towards p.
+// Distance to the surface of the point `d` away from its origin, positive on the particles'
+// side, and the unit normal from the surface towards the point.
 template <class T>
-PDSIM_HD T surface_distance(const WallSurface<T>& w, const V3<T>& p, V3<T>* normal) {
-  const V3<T> d = p - w.origin;
+PDSIM_HD T offset_distance(const WallSurface<T>& w, const V3<T>& d, V3<T>* normal) {
   if (w.kind == SurfaceKind::kPlane) {
     *normal = w.direction;
     return dot(d, w.direction);
@@ -33,6 +32,21 @@ PDSIM_HD T surface_distance(const WallSurface<T>& w, const V3<T>& p, V3<T>* norm
   // On the axis every direction is as good; take one that stays stable.
   *normal = rho > T(0) ? radial * (T(-1) / rho) : V3<T>{T(0), T(0), T(1)};
   return w.radius - rho;
+}
+
+// Distance from the point p to the surface (offset_distance).
+template <class T>
+PDSIM_HD T surface_distance(const WallSurface<T>& w, const V3<T>& p, V3<T>* normal) {
+  return offset_distance(w, p - w.origin, normal);
+}
+
+// The same for the point p + low, a float position and what its rounding left out
+// (compensated.h). The offset from the surface's origin is taken before the low part is added:
+// the distance then resolves to a float's precision at the offset (5e-10 m at 4 mm), not at the
+// position (7e-9 m at 60 mm), and a contact's overlap moves smoothly instead of in whole steps.
+template <class T>
+PDSIM_HD T surface_distance(const WallSurface<T>& w, const V3<T>& p, const V3<T>& low, V3<T>* normal) {
+  return offset_distance(w, (p - w.origin) + low, normal);
 }
 
 }  // namespace pdsim
