@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "coupling/step_handshake.h"
 #include "transport/transport.h"
 
 namespace pdsim::cosim {
@@ -58,6 +59,18 @@ std::optional<Msg> await_step(transport::Reader<Msg>& reader, const std::string&
                               const std::function<bool()>& stop = {}) {
   return await_message<Msg>(reader, run_id, peer, case_id, step, Msg::descriptor()->name() + " step " + std::to_string(step),
                             [step](const Msg& m) { return m.header().step() == step; }, timeout, stop);
+}
+
+// The step handshake's message `awaited` (coupling/step_handshake.h) of `peer`, as await_message.
+template <class Msg>
+std::optional<Msg> await_handshake(transport::Reader<Msg>& reader, const std::string& run_id,
+                                   const std::string& peer, uint32_t case_id,
+                                   const Awaited& awaited, std::chrono::nanoseconds timeout,
+                                   const std::function<bool()>& stop = {}) {
+  return await_message<Msg>(
+      reader, run_id, peer, case_id, awaited.step, awaited.text(),
+      [&awaited](const Msg& m) { return awaited.matches(m.header().step(), m.iteration()); },
+      timeout, stop);
 }
 
 }  // namespace pdsim::cosim

@@ -12,12 +12,13 @@
 
 namespace pdsim::cosim {
 
-namespace {
 transport::ReaderOptions for_case(uint32_t case_id) {
   transport::ReaderOptions o;
   o.case_id = case_id;
   return o;
 }
+
+namespace {
 // The orchestrator that started this service: its pid, when it is this process's parent (0
 // for a service started by hand, which the lease alone judges).
 pid_t parent_orchestrator() {

@@ -19,6 +19,9 @@ namespace pdsim::cosim {
 // for a file (a checkpoint it cannot use, a write that failed: files/file_errors.h), else 1.
 uint32_t failure_code(const std::exception& e);
 
+// A reader that takes only this case's messages (its user data names the case).
+transport::ReaderOptions for_case(uint32_t case_id);
+
 class ServiceBase {
  public:
   ServiceBase(const ServiceArgs& args, wire::Role role);

@@ -1,10 +1,12 @@
-# The coupling core: the two sides of the step handshake (StructureSide, DemSide), the interval
+# The coupling core: the two sides of the step handshake (StructureSide, DemSide) and the
+# handshake itself (step_handshake.h, which every transport drives), the interval
 # kinematics the particle solver sees, the schemes, the in-process driver and the scenario
 # files. No DDS here: the transport (services/transport) wraps these classes into processes.
 add_library(pdsim_coupling STATIC
   interval_kinematics.cc
   structure_side.cc
   dem_side.cc
+  step_handshake.cc
   window_stats.cc
   damper_losses.cc
   window_files.cc

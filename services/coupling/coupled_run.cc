@@ -98,31 +98,22 @@ CoupledRun::CoupledRun(const Scenario& scenario, const SolverOptions& options)
   structure_ = std::make_unique<StructureSide>(std::move(model), scenario.scene().body_size(), plan_.interval);
   dem_ = std::make_unique<DemSide>(*solver_, plan_.interval);
   if (scenario.structure().has_prescribed()) dem_->follow_scene_motion(scenario.scene());
-  dem_->keep_step_start(structure_->iterates());
+  particles_ = std::make_unique<DemHandshake>(*dem_, plan_.scheme, structure_->iterates(), false);
   const std::vector<BodyWrench> settled = dem_->settle(scenario.scene());
   kin_ = structure_->start(settled);
-  dem_->start(kin_);
   wrench_.mean = settled;
   wrench_.end = settled;
+  particles_->start(kin_, wrench_);
 }
 
 double CoupledRun::particle_energy() const { return mechanical_energy(dem_->ledger()); }
 
 void CoupledRun::exchange() {
-  const uint64_t k = kin_.step;
-  const bool serial = plan_.scheme == CouplingSchemeKind::kSerial;
-  KinematicsSample next;
-  WrenchSample w;
-  if (structure_->iterates()) {
-    // Each iterate of the step runs the particles' interval again from t_k (as over DDS).
-    next = structure_->step_iterated(
-        k, [&](const KinematicsSample& trial) {
-          return trial.iteration == 0 ? dem_->step(k, kin_, &trial) : dem_->repeat(k, kin_, trial);
-        }, &w);
-  } else {
-    next = structure_->step(k, wrench_.mean);
-    w = dem_->step(k, kin_, serial ? &next : nullptr);
-  }
+  WrenchSample w = wrench_;
+  KinematicsSample next = structure_exchange(
+      *structure_, kin_, &w,
+      [&](const KinematicsSample& trial) { return answer_directly(*particles_, kin_, trial); });
+  particles_->finish_step();  // the structure accepted its last iterate
   const std::vector<double> measured = structure().measured();
   ledger_->add_exchange(next.time, structure(), w.losses);
   if (observer_) {

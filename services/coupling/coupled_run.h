@@ -1,9 +1,6 @@
 // The in-process co-simulation: a structural model, a particle solver and a coupling scheme in
-// one process, window by window. It calls StructureSide::step and DemSide::step in the order
-// the scheme prescribes, exactly as the two DDS processes will:
-//   SERIAL:   kin(k+1) = structure.step(k, W(k));  W(k+1) = dem.step(k, kin(k), &kin(k+1))
-//   PARALLEL: kin(k+1) = structure.step(k, W(k));  W(k+1) = dem.step(k, kin(k), nullptr)
-// (in PARALLEL the two calls are independent and may overlap).
+// one process, window by window. It drives the step handshake (coupling/step_handshake.h) with
+// its two halves linked by direct calls, as the two DDS processes drive it over messages.
 #pragma once
 
 #include <functional>
@@ -12,6 +9,7 @@
 
 #include "control/case_driver.h"
 #include "coupling/dem_side.h"
+#include "coupling/step_handshake.h"
 #include "coupling/structure_side.h"
 #include "coupling/window_ledger.h"
 #include "scenario.pb.h"
@@ -72,6 +70,7 @@ class CoupledRun {
   std::unique_ptr<ParticleSolver> solver_;
   std::unique_ptr<StructureSide> structure_;
   std::unique_ptr<DemSide> dem_;
+  std::unique_ptr<DemHandshake> particles_;  // the particle solver's half of the handshake
   CouplingPlan plan_;
   KinematicsSample kin_;   // step k
   WrenchSample wrench_;    // step k (the interval ending at t_k)
