@@ -78,9 +78,10 @@ WrenchSample DemHandshake::run() {
   if (awaited())
     throw std::logic_error("particle solver: step " + std::to_string(k_) + " needs " +
                            awaited()->text());
-  return run_step();
+  return serial_ ? run_step(kin_, next_) : run_step(kin_, std::nullopt);
 }
 
+// A message DemSide refuses leaves the handshake as it was.
 std::optional<WrenchSample> DemHandshake::take(const KinematicsSample& kin) {
   if (iterate_ > 0) {
     if (kin.step == k_ + 2 && kin.iteration == 0) {  // accepts the last iterate of step k+1
@@ -88,22 +89,22 @@ std::optional<WrenchSample> DemHandshake::take(const KinematicsSample& kin) {
       next_ = kin;
       return std::nullopt;
     }
+    WrenchSample w = answer(dem_.repeat(k_, kin_, kin));
     next_ = kin;  // the iterate the next step starts from, if it is accepted
     ++iterate_;
-    return answer(dem_.repeat(k_, kin_, *next_));
+    return w;
   }
-  if (serial_)
-    next_ = kin;
-  else
-    kin_ = kin;
-  return run_step();
+  return serial_ ? run_step(kin_, kin) : run_step(kin, std::nullopt);
 }
 
-WrenchSample DemHandshake::run_step() {
+WrenchSample DemHandshake::run_step(KinematicsSample kin_k,
+                                    std::optional<KinematicsSample> kin_k1) {
   // SERIAL: W(k+1) from Kinematics(k) and (k+1), interpolated. PARALLEL: W(k+1) from
   // Kinematics(k) alone, extrapolated, while the structure computes Kinematics(k+1).
-  energy_k_ = energy_;
-  WrenchSample w = answer(dem_.step(k_, kin_, serial_ ? &*next_ : nullptr));
+  energy_k_ = energy_;  // the same for every iterate of the step
+  WrenchSample w = answer(dem_.step(k_, kin_k, kin_k1 ? &*kin_k1 : nullptr));
+  kin_ = std::move(kin_k);
+  next_ = std::move(kin_k1);
   if (repeats_)
     iterate_ = 1;  // open until the structure accepts an iterate
   else

@@ -83,7 +83,7 @@ class DemHandshake {
  private:
   void begin(const KinematicsSample& kin_s, const WrenchSample& wrench_s, double energy);
   WrenchSample answer(WrenchSample w);
-  WrenchSample run_step();
+  WrenchSample run_step(KinematicsSample kin_k, std::optional<KinematicsSample> kin_k1);
   void close_step();
 
   DemSide& dem_;

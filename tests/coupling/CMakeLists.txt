@@ -29,3 +29,6 @@ pdsim_coupling_test(test_control unit test_control.cc)
 pdsim_coupling_test(test_control_scenarios validation test_control_scenarios.cc)
 # Device placement (docs/cosim.md "Devices"): cases x devices -> assignment, the --devices flag, its messages.
 pdsim_coupling_test(test_device_placement unit test_device_placement.cc)
+# The step handshake over a fake transport: the order of the messages, the numbers against the
+# scheme's calls by hand, what each half awaits, a wrong step refused.
+pdsim_coupling_test(test_step_handshake unit test_step_handshake.cc)
