@@ -1,6 +1,7 @@
 // The particle solver's half of the step handshake: "kinematics of steps k (and k+1)" in,
-// "wrench of step k+1" (interval mean, end value, losses) out. A DDS particle-solver process
-// calls exactly these functions; the in-process CoupledRun does too.
+// "wrench of step k+1" (interval mean, end value, losses) out. The step handshake
+// (step_handshake.h) calls these functions for the DDS particle-solver process and
+// CoupledRun alike.
 #pragma once
 
 #include <functional>

@@ -1,6 +1,6 @@
 // The structure's half of the step handshake: it owns a StructuralModel and answers
-// "wrench of step k" with "kinematics of step k+1". A DDS adapter process calls exactly these
-// functions, one exchange at a time; the in-process CoupledRun does too.
+// "wrench of step k" with "kinematics of step k+1". The step handshake (step_handshake.h) calls
+// these functions, one exchange at a time, for the DDS adapter process and CoupledRun alike.
 #pragma once
 
 #include <functional>
