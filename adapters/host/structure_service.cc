@@ -28,10 +28,6 @@
 namespace pdsim::cosim {
 namespace {
 
-std::chrono::nanoseconds seconds(double s) {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
-}
-
 // The structure's topics of one case, opened once the case is assigned.
 struct StructureTopics {
   StructureTopics(transport::Participant& p, uint32_t case_id)
@@ -56,7 +52,7 @@ class StructureService {
     const wire::CaseAssignment assignment = base_.await_assignment();
     const Scenario scenario = in_results_dir(load_case_scenario(assignment.scene_path(), base_.args().case_id),
                                              assignment.results_dir());
-    step_timeout_ = seconds(scenario.coupling().step_timeout() > 0 ? scenario.coupling().step_timeout() : 30);
+    step_timeout_ = step_timeout(scenario);
     topics_ = std::make_unique<StructureTopics>(base_.participant(), base_.args().case_id);
     // Until its first exchange a service waits for the others' set-up (minutes at most): it
     // still stops at once when its orchestrator is gone.

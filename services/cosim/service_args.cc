@@ -59,4 +59,9 @@ std::string structure_service_name(const Scenario& scenario) {
   return "adapter-" + structural_model_name(scenario);
 }
 
+std::chrono::nanoseconds step_timeout(const Scenario& scenario) {
+  const double s = scenario.coupling().step_timeout() > 0 ? scenario.coupling().step_timeout() : 30;
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
+}
+
 }  // namespace pdsim::cosim

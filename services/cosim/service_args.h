@@ -3,6 +3,7 @@
 // [--dds-config FILE] [--backend B] [--restore PREFIX].
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <string>
 
@@ -38,5 +39,7 @@ inline constexpr const char* kDemService = "dem-0";
 inline constexpr const char* kOrchestratorService = "orchestrator";
 // The structural adapter's service name: "adapter-<model>" ("adapter-sdof").
 std::string structure_service_name(const Scenario& scenario);
+// How long a service waits for its peer's step: coupling.step_timeout (0: 30 s).
+std::chrono::nanoseconds step_timeout(const Scenario& scenario);
 
 }  // namespace pdsim::cosim

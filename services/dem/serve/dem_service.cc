@@ -31,10 +31,6 @@
 namespace pdsim::cosim {
 namespace {
 
-std::chrono::nanoseconds seconds(double s) {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
-}
-
 // Where the solver runs, for the orchestrator's records: the backend, the CUDA_VISIBLE_DEVICES
 // placement gave this process, and the card (CUDA only).
 void describe_device(const std::string& backend, CouplingSetup* setup) {
@@ -63,8 +59,7 @@ class DemService {
     const wire::CaseAssignment assignment = base_.await_assignment();
     const Scenario scenario = load_case_scenario(assignment.scene_path(), base_.args().case_id);
     structure_peer_ = structure_service_name(scenario);
-    step_timeout_ =
-        seconds(scenario.coupling().step_timeout() > 0 ? scenario.coupling().step_timeout() : 30);
+    step_timeout_ = step_timeout(scenario);
     set_up(scenario);
     // A service whose orchestrator vanished (kill -9) stops at the next exchange, or the next
     // chunk of its settling, instead of running on as an orphan.
