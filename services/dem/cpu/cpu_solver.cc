@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "dem/core/body_frame.h"
 #include "dem/core/format.h"
 #include "dem/core/particle_ledger.h"
 #include "dem/physics/compensated.h"
@@ -95,11 +96,7 @@ template <class T>
 void CpuSolver<T>::update_frames(const KinematicsSource& kinematics, double t) {
   for (size_t b = 0; b < kin_.size(); ++b) {
     kin_[b] = kinematics.at(static_cast<int>(b), t);
-    const BodyKinematics& k = kin_[b];
-    const Mat3d& r = k.rotation;
-    frame_[b].gravity_minus_origin = V3<T>(r.apply_transpose(setup_->gravity - k.acceleration));
-    frame_[b].omega = V3<T>(r.apply_transpose(k.omega));
-    frame_[b].alpha = V3<T>(r.apply_transpose(k.alpha));
+    frame_[b] = body_frame<T>(kin_[b], setup_->gravity);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "dem/core/body_frame.h"
 #include "dem/core/format.h"
 #include "dem/core/guard_report.h"
 #include "dem/cuda/cuda_engine.h"
@@ -20,11 +21,8 @@ constexpr int kGraphSteps = 100;
 template <class T>
 StepFrame<T> frame_of(const BodyKinematics& k, const V3d& gravity) {
   StepFrame<T> f;
-  const Mat3d& r = k.rotation;
-  f.accel.gravity_minus_origin = V3<T>(r.apply_transpose(gravity - k.acceleration));
-  f.accel.omega = V3<T>(r.apply_transpose(k.omega));
-  f.accel.alpha = V3<T>(r.apply_transpose(k.alpha));
-  f.rotation = r;
+  f.accel = body_frame<T>(k, gravity);
+  f.rotation = k.rotation;
   f.velocity = k.velocity;
   f.omega = k.omega;
   return f;
