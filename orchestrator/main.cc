@@ -2,6 +2,7 @@
 //   pdsim run SCENARIO.pbtxt [--out DIR] [--force] [--dds-config FILE] [--backend auto|cpu|cuda] [--devices LIST|auto|none]
 //   pdsim run --resume DIR [--dds-config FILE] [--devices LIST|auto|none]
 //   pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]
+//   pdsim validate SCENARIO.pbtxt|SCENE.pbtxt [--backend auto|cpu|cuda]
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include "monitor/monitor_command.h"
 #include "transport/peer_check.h"
 #include "run_command.h"
+#include "validate_command.h"
 
 namespace {
 
@@ -18,7 +20,8 @@ constexpr const char* kUsage =
     "usage: pdsim run SCENARIO.pbtxt [--out DIR] [--force] [--dds-config FILE] [--backend auto|cpu|cuda]\n"
     "                [--devices 0,1,...|0-3|auto|none]\n"
     "       pdsim run --resume DIR [--dds-config FILE] [--devices ...]\n"
-    "       pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]\n";
+    "       pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]\n"
+    "       pdsim validate SCENARIO.pbtxt|SCENE.pbtxt [--backend auto|cpu|cuda]\n";
 
 int usage_error(const std::string& what) {
   std::fprintf(stderr, "pdsim: %s\n%s", what.c_str(), kUsage);
@@ -49,6 +52,24 @@ int monitor_main(int argc, char** argv) {
   return pdsim::monitor::run_monitor(opt);
 }
 
+// pdsim validate's arguments: the scenario and an optional backend.
+int validate_main(int argc, char** argv) {
+  std::string path, backend = "auto";
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--backend") {
+      if (i + 1 >= argc || argv[i + 1][0] == '\0') return usage_error("--backend needs a value: auto, cpu or cuda");
+      backend = argv[++i];
+    } else if (!a.empty() && a[0] != '-' && path.empty()) {
+      path = a;
+    } else {
+      return usage_error("unknown validate argument `" + a + "`");
+    }
+  }
+  if (path.empty()) return usage_error("validate needs a scenario or scene file");
+  return pdsim::orchestrator::validate_scenario(path, backend);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,6 +78,7 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   if (std::strcmp(argv[1], "monitor") == 0) return monitor_main(argc, argv);
+  if (std::strcmp(argv[1], "validate") == 0) return validate_main(argc, argv);
   if (std::strcmp(argv[1], "run") != 0) return usage_error(std::string("unknown command `") + argv[1] + "`");
   // A child's lapsed lease is load, not death, while waitpid has not reported it.
   pdsim::transport::set_peer_running_check(pdsim::orchestrator::child_running);

@@ -441,10 +441,6 @@ class Run {
 
 }  // namespace
 
-namespace {
-
-// Every case as its services will load and check it when they start (load_case_scenario,
-// case_preflight.h): a case they would refuse is refused here, before anything starts.
 void check_cases_can_start(const Scenario& scenario, const std::string& path) {
   const size_t cases = case_specs(scenario).size();
   std::set<std::string> checked;  // cases that differ only in their level are set up once
@@ -459,6 +455,8 @@ void check_cases_can_start(const Scenario& scenario, const std::string& path) {
     }
   }
 }
+
+namespace {
 
 int start(const RunOptions& options, bool resume) {
   // Validation first: a bad scenario starts nothing.

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "scenario.pb.h"
+
 namespace pdsim::orchestrator {
 
 struct RunOptions {
@@ -25,5 +27,10 @@ struct RunOptions {
 int run_scenario(const RunOptions& options);
 // The same exit codes; 2 also when DIR is not a run directory or its scenario changed.
 int resume_run(const RunOptions& options);
+
+// Every case as its services will load and check it when they start (load_case_scenario,
+// case_preflight.h): a case they would refuse is refused before anything starts. Throws with
+// the message (the file, the case, the field and the fix).
+void check_cases_can_start(const Scenario& scenario, const std::string& path);
 
 }  // namespace pdsim::orchestrator

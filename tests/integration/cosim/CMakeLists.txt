@@ -30,6 +30,7 @@ pdsim_cosim_test(cosim_sigstop_group sigstop_group.sh 150)
 pdsim_cosim_test(cosim_two_runs two_runs.sh 120)
 pdsim_cosim_test(cosim_parallel_equals_in_process parallel_equals_in_process.sh 120)
 pdsim_cosim_test(cosim_bad_scenario bad_scenario.sh 30)
+pdsim_cosim_test(cosim_validate validate.sh 60)
 # What the services would refuse at start-up, refused before launch; --out "", a directory.
 pdsim_cosim_test(cosim_refused_before_launch refused_before_launch.sh 60)
 pdsim_cosim_test(cosim_monitor_attach monitor_attach.sh 120)
