@@ -203,6 +203,22 @@ TEST(Cli, RunWritesItsFiles) {
   EXPECT_NE(read(out + "/summary.json").find("\"ledger_warning\": \"\""), std::string::npos);
 }
 
+// Progress lines asked for where stderr is no terminal (a log): one at the motion's end at least,
+// with the simulated time, the share done, the particle-steps per second and the ETA; without
+// --progress, none.
+TEST(Cli, ProgressLinesWhenAskedFor) {
+  const std::string out = fs::temp_directory_path() / "pdsim-cli-progress";
+  fs::remove_all(out);
+  const std::string run_line = "run " PDSIM_SOURCE_DIR "/scenarios/hertz-steel-bead.pbtxt --out " + out;
+  const Result asked = run(run_line + " --progress");
+  ASSERT_EQ(asked.code, 0) << asked.output;
+  for (const char* part : {" / 3.2e-05 s  100.0%", "particle-steps/s", "ETA 0 s\n"})
+    EXPECT_NE(asked.output.find(part), std::string::npos) << part << " missing from: " << asked.output;
+  const Result plain = run(run_line + " --force");
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  EXPECT_EQ(plain.output.find("ETA"), std::string::npos) << plain.output;
+}
+
 // The same bead at 10 steps per contact, the coarsest step the guard allows: the elastic bounce
 // then misses its energy by 0.5%, and the run says so at its end, in the log and the summary.
 TEST(Cli, LedgerThatDoesNotCloseIsAWarning) {

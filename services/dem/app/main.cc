@@ -1,6 +1,6 @@
 // pdsim-dem: the particle solver's command line.
 //   pdsim-dem run SCENE.pbtxt --out DIR [--backend auto|cpu|cuda] [--restart CHECKPOINT]
-//                                       [--allow-unsafe-step] [--force] [--quiet]
+//                                       [--allow-unsafe-step] [--force] [--quiet] [--progress]
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -13,7 +13,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: pdsim-dem run SCENE.pbtxt --out DIR [--backend auto|cpu|cuda] [--restart CHECKPOINT]\n"
-    "                 [--allow-unsafe-step] [--force] [--quiet]\n";
+    "                 [--allow-unsafe-step] [--force] [--quiet] [--progress]\n";
 
 int usage_error(const std::string& what) {
   std::fprintf(stderr, "pdsim-dem: %s\n%s", what.c_str(), kUsage);
@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
       (a == "--out" ? opt.out_dir : a == "--backend" ? opt.backend : opt.restart) = v;
     } else if (a == "--quiet") {
       opt.quiet = true;
+    } else if (a == "--progress") {
+      opt.progress = true;
     } else if (a == "--allow-unsafe-step") {
       opt.allow_unsafe_step = true;
     } else if (a == "--force") {

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,17 +39,25 @@ double output_interval(const Scene& scene, double dt) {
   return std::max(1.0, std::round(wanted / dt)) * dt;
 }
 
+// The motion's progress on stderr: on a terminal one line rewritten each second; asked for
+// (--progress) elsewhere, a line every 10 s, which a log keeps readable.
 struct Progress {
   bool enabled;
+  bool terminal;
   Clock::time_point last = Clock::now();
-  void show(const ParticleSolver& s, double duration, Clock::time_point t0) {
-    if (!enabled || seconds_since(last) < 1.0) return;
+  // `last_line`: the motion's end, shown whatever the interval.
+  void show(const ParticleSolver& s, double t_start, double duration, Clock::time_point t0,
+            bool last_line = false) {
+    if (!enabled || (!last_line && seconds_since(last) < (terminal ? 1.0 : 10.0))) return;
     last = Clock::now();
-    const double wall = seconds_since(t0);
-    std::fprintf(stderr, "\r  t = %.4g / %.4g s  %5.1f%%  steps %llu  %.3g particle-steps/s   ",
-                 s.time(), duration, 100 * s.time() / duration,
+    // The last step may end past the duration (whole steps): no share past 100%, no time left.
+    const double wall = seconds_since(t0), done = s.time() - t_start, left = std::max(0.0, duration - s.time());
+    const double eta = done > 0 ? wall * left / done : 0;
+    std::fprintf(stderr, "%s  t = %.4g / %.4g s  %5.1f%%  steps %llu  %.3g particle-steps/s  ETA %.0f s%s",
+                 terminal ? "\r" : "", s.time(), duration, std::min(100.0, 100 * s.time() / duration),
                  static_cast<unsigned long long>(s.steps()),
-                 static_cast<double>(s.steps()) * static_cast<double>(s.particle_count()) / wall);
+                 static_cast<double>(s.steps()) * static_cast<double>(s.particle_count()) / wall, eta,
+                 terminal ? "   " : "\n");
   }
 };
 
@@ -155,7 +164,8 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
   if (!summary.precision_warning().empty()) spdlog::warn("{}", summary.precision_warning());
   BodyWrench total;
   const double t_start = solver->time();  // settling ends with the clock back there
-  Progress progress{!opt.quiet && isatty(STDERR_FILENO) != 0};
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  Progress progress{opt.progress || (!opt.quiet && terminal), terminal};
   auto t0 = Clock::now();
   bool settling = false;  // a guard then stops the run as one during the motion does
   // The summary of a run that stopped early: what it did up to the stop, and why.
@@ -169,6 +179,9 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
   try {
     if (opt.restart.empty()) {
       settling = true;
+      if (settling_time_limit(scene) > 0)
+        spdlog::info("settling the packing: up to {:.4g} s of simulated time before the motion",
+                     settling_time_limit(scene));
       const double settled = settle_packing(*solver, scene);
       settling = false;
       if (settled > 0) spdlog::info("settled for {:.4g} s before the motion starts", settled);
@@ -202,10 +215,10 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
         write_checkpoint_file(dir + "checkpoint.bin", *solver);  // the last one stays until this is whole
         next_ckp += ckp_every;
       }
-      progress.show(*solver, scene.duration(), t0);
+      progress.show(*solver, t_start, scene.duration(), t0);
     }
   } catch (const GuardError& e) {
-    if (progress.enabled) std::fputc('\n', stderr);
+    if (progress.enabled && progress.terminal) std::fputc('\n', stderr);
     const std::string dump = dir + "guard-dump.csv";
     GuardEvent* ev = summary.add_guard_events();
     *ev = e.event();
@@ -226,7 +239,7 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
     return 3;
   } catch (const FileWriteError& e) {
     // The first write that fails stops the run: what was written before it stays whole.
-    if (progress.enabled) std::fputc('\n', stderr);
+    if (progress.enabled && progress.terminal) std::fputc('\n', stderr);
     spdlog::error("{}; the run stopped at t = {:.6g} s", e.what(), solver->time());
     stopped(e.what());
     try {
@@ -236,7 +249,8 @@ int run_loaded(const RunOptions& opt, const Scene& scene) {
     }
     return 2;
   }
-  if (progress.enabled) std::fputc('\n', stderr);
+  progress.show(*solver, t_start, scene.duration(), t0, true);
+  if (progress.enabled && progress.terminal) std::fputc('\n', stderr);
   const double wall = seconds_since(t0);
   const double span = std::max(solver->time() - t_start, 1e-300);
   fill_summary(&summary, *solver, solver->ledger(motion), wall,

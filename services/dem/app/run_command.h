@@ -11,6 +11,7 @@ struct RunOptions {
   std::string backend = "auto";
   std::string restart;      // checkpoint to continue from
   bool quiet = false;
+  bool progress = false;  // progress lines even when stderr is not a terminal
   bool allow_unsafe_step = false;
   bool force = false;       // write over the results of an earlier run in out_dir
 };
