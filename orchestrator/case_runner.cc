@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +22,17 @@
 
 namespace pdsim::orchestrator {
 namespace {
+
+// A window line's progress of its case: "  [3/10, ETA 12 s]" after `done` of `total` windows,
+// this run having run those from `first` on in `elapsed` s; "" while the count is open (amplitude
+// control and sweeps end when their points settle).
+std::string window_progress(uint32_t done, uint32_t total, uint32_t first, double elapsed) {
+  if (total == 0 || done <= first) return "";
+  const double eta = elapsed * (total > done ? total - done : 0) / (done - first);
+  char text[64];
+  std::snprintf(text, sizeof text, "  [%u/%u, ETA %.0f s]", done, total, eta);
+  return text;
+}
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
@@ -170,6 +182,9 @@ void CaseRunner::run() {
     say("resumed at window " + std::to_string(window) + " (step " + std::to_string(step) + ") from " + context_.resume->prefix);
   }
   if (!driver.done()) start_window(window, step, driver.next(), summary_);
+  const bool counted = !scenario_.control().has_amplitude_control() && !scenario_.control().has_sweep();
+  const uint32_t first_window = window;
+  const auto windows_start = std::chrono::steady_clock::now();
   while (!driver.done()) {
     const WindowRequest request = driver.next();
     const cosim::WindowResult result =
@@ -188,10 +203,12 @@ void CaseRunner::run() {
     // A failure or an interrupt meanwhile records it in fail().
     if (!driver.done()) start_window(window, step, driver.next(), *pending_);
     record_pending();
-    std::snprintf(line, sizeof line, "window %2u  t %.4f-%.4f s  f %.4g Hz  excitation %.4g %s  rms %.5g  in %.4g J  damper %.4g J  residual %.2g J%s",
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - windows_start;
+    std::snprintf(line, sizeof line, "window %2u  t %.4f-%.4f s  f %.4g Hz  excitation %.4g %s  rms %.5g  in %.4g J  damper %.4g J  residual %.2g J%s%s",
                   w.index(), w.t_start(), w.t_end(), w.frequency(), w.excitation_amplitude(), excitation_unit.c_str(),
                   w.response_rms(), w.energy_in(), w.damper().total(), w.balance_residual(),
-                  summary_.control_size() > 0 && summary_.control(summary_.control_size() - 1).action() == "ACCEPT" ? "  accepted" : "");
+                  summary_.control_size() > 0 && summary_.control(summary_.control_size() - 1).action() == "ACCEPT" ? "  accepted" : "",
+                  window_progress(window, counted ? plan.windows : 0, first_window, elapsed.count()).c_str());
     say(line);
   }
   command(wire::WindowCommand::STOP, step, window, WindowRequest{});
