@@ -81,7 +81,9 @@ if(PDSIM_HAVE_CUDA)
                                   COMPILE_OPTIONS "${PDSIM_CUDA_${REAL}_FLAGS}")
     endforeach()
   endforeach()
-  target_link_libraries(pdsim_dem PUBLIC CUDA::cudart PRIVATE spdlog::spdlog)
+  # The CUDA runtime linked in: the programs then need only the card's driver (libcuda, which the
+  # runtime loads), not the toolkit's libcudart on the library path, installed or packaged.
+  target_link_libraries(pdsim_dem PUBLIC CUDA::cudart_static PRIVATE spdlog::spdlog)
 else()
   target_compile_definitions(pdsim_dem PRIVATE PDSIM_HAVE_CUDA=0)
 endif()
