@@ -31,6 +31,7 @@ pdsim_cosim_test(cosim_two_runs two_runs.sh 120)
 pdsim_cosim_test(cosim_parallel_equals_in_process parallel_equals_in_process.sh 120)
 pdsim_cosim_test(cosim_bad_scenario bad_scenario.sh 30)
 pdsim_cosim_test(cosim_validate validate.sh 60)
+pdsim_cosim_test(cosim_dds_security dds_security.sh 180)  # two runs and two monitors: ~25 s
 pdsim_cosim_test(cosim_installed installed.sh 240 ${CMAKE_BINARY_DIR})  # install, run, cpack: ~40 s
 # What the services would refuse at start-up, refused before launch; --out "", a directory.
 pdsim_cosim_test(cosim_refused_before_launch refused_before_launch.sh 60)
