@@ -32,6 +32,8 @@ pdsim_cosim_test(cosim_parallel_equals_in_process parallel_equals_in_process.sh 
 pdsim_cosim_test(cosim_bad_scenario bad_scenario.sh 30)
 pdsim_cosim_test(cosim_validate validate.sh 60)
 pdsim_cosim_test(cosim_dds_security dds_security.sh 180)  # two runs and two monitors: ~25 s
+pdsim_cosim_test(cosim_two_hosts two_hosts.sh 180)  # two network namespaces: ~20 s
+set_tests_properties(cosim_two_hosts PROPERTIES SKIP_RETURN_CODE 77)
 pdsim_cosim_test(cosim_installed installed.sh 240 ${CMAKE_BINARY_DIR})  # install, run, cpack: ~40 s
 # What the services would refuse at start-up, refused before launch; --out "", a directory.
 pdsim_cosim_test(cosim_refused_before_launch refused_before_launch.sh 60)
