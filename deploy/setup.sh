@@ -13,7 +13,7 @@ build=${PDSIM_BUILD_DIR:-$root/build}
 
 packages=(cmake ninja-build g++ pkg-config protobuf-compiler libprotobuf-dev libeigen3-dev
           libspdlog-dev libgtest-dev googletest cyclonedds-dev cyclonedds-tools libssl-dev liggghts
-          gnuplot-nox python3)
+          gnuplot-nox python3 openssl iproute2 dpkg-dev file)
 
 install_missing() {
   local missing=()
