@@ -1,15 +1,14 @@
 #include "adapters/gear/gear_structure.h"
 
 #include <cmath>
-#include <cstring>
 #include <istream>
 #include <ostream>
 #include <stdexcept>
 
+#include "dem/core/motion.h"
 #include "structure/binary_io.h"
 #include "structure/registry.h"
 #include "structure/scene_bodies.h"
-#include "dem/core/motion.h"
 
 namespace pdsim {
 namespace {
@@ -177,18 +176,14 @@ double GearStructure::longest_exchange_interval() const {
 }
 
 void GearStructure::checkpoint(std::ostream& out) const {
-  out.write(kMagic, sizeof kMagic);
+  write_checkpoint_header(out, kMagic);
   put(out, state_);
   put(out, loads_);
   put(out, dynamics_.parameters().transmission_error.scale);
 }
 
 void GearStructure::restore(std::istream& in) {
-  char magic[sizeof kMagic] = {};
-  in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
-    throw std::runtime_error("gear restore: not a gear checkpoint (expected header `" +
-                             std::string(kMagic) + "`)");
+  read_checkpoint_header(in, kMagic, "gear");
   double scale = 1;
   get(in, &state_);
   get(in, &loads_);

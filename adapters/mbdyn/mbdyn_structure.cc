@@ -14,13 +14,12 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "structure/excitation_phase.h"
 #include "adapters/mbdyn/mbdyn_input.h"
 #include "adapters/mbdyn/mbdyn_scenario.h"
+#include "dem/core/cavity_model.h"
 #include "structure/binary_io.h"
 #include "structure/problems.h"
 #include "structure/registry.h"
-#include "dem/core/cavity_model.h"
 
 namespace pdsim {
 namespace {
@@ -137,9 +136,7 @@ MbdynStructure::MbdynStructure(const Scenario& s) {
   }
   for (const uint32_t n : m.excitation().node()) excitation_nodes_.push_back(index(n));
   excitation_direction_ = unit(to_v3(m.excitation().direction()));
-  amplitude_ = m.excitation().amplitude();
-  frequency_ = m.excitation().frequency();
-  phase_ = m.excitation().phase();
+  drive_ = {m.excitation().amplitude(), m.excitation().frequency(), m.excitation().phase()};
   measurement_node_ = index(m.measurement().node());
   measurement_offset_ = to_v3(m.measurement().offset());
   measurement_direction_ = unit(to_v3(m.measurement().direction()));
@@ -253,7 +250,8 @@ std::vector<MbdynNodeState> MbdynStructure::states(const mbdyn::NodalKinematics&
 }
 
 V3d MbdynStructure::excitation_force(double t) const {
-  return excitation_direction_ * (amplitude_ * std::sin(kTwoPi * frequency_ * t + phase_));
+  return excitation_direction_ *
+         (drive_.amplitude * std::sin(kTwoPi * drive_.frequency * t + drive_.phase));
 }
 
 // The moment arm of each damper's offset comes from `at`, the node states the wrench acts at.
@@ -434,14 +432,13 @@ double MbdynStructure::strain_energy() const {
 }
 
 void MbdynStructure::set_excitation(double amplitude, double frequency) {
-  phase_ = continuous_phase(phase_, frequency_, frequency, t_);
-  amplitude_ = amplitude;
-  frequency_ = frequency;
+  drive_.retune(amplitude, frequency, t_);
 }
 
 void MbdynStructure::checkpoint(std::ostream& out) const {
-  out.write(kMagic, sizeof kMagic);
-  for (double v : {t_, amplitude_, frequency_, energy_.input, energy_.damper_work}) put(out, v);
+  write_checkpoint_header(out, kMagic);
+  for (double v : {t_, drive_.amplitude, drive_.frequency, energy_.input, energy_.damper_work})
+    put(out, v);
 }
 
 void MbdynStructure::restore(std::istream&) {

@@ -10,8 +10,9 @@
 
 #include "adapters/mbdyn/mbc_codec.h"
 #include "adapters/mbdyn/mbdyn_process.h"
-#include "structure/structural_model.h"
 #include "scenario.pb.h"
+#include "structure/sine_excitation.h"
+#include "structure/structural_model.h"
 
 namespace pdsim {
 
@@ -46,7 +47,7 @@ class MbdynStructure : public StructuralModel {
   double time() const override { return t_; }
   std::vector<BodyKinematics> kinematics() const override;
   std::vector<double> measured() const override;
-  Excitation excitation() const override { return {amplitude_, frequency_, "N", phase_}; }
+  Excitation excitation() const override { return drive_.described("N"); }
   void set_excitation(double amplitude, double frequency) override;
   StructureEnergy energy() const override { return energy_; }
   // k u^2 / 2 at the measurement point with structure.mbdyn.measurement.stiffness (else 0).
@@ -95,7 +96,7 @@ class MbdynStructure : public StructuralModel {
   std::vector<Damper> dampers_;
   std::vector<size_t> excitation_nodes_;
   V3d excitation_direction_;
-  double amplitude_ = 0, frequency_ = 0, phase_ = 0;
+  SineExcitation drive_;  // the force on each excitation node, N
   size_t measurement_node_ = 0;
   V3d measurement_offset_, measurement_direction_;
   double measurement_stiffness_ = 0;

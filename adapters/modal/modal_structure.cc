@@ -3,16 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <istream>
 #include <ostream>
 #include <stdexcept>
 
-#include "structure/excitation_phase.h"
-#include "structure/gauss_legendre.h"
-#include "structure/binary_io.h"
-#include "structure/registry.h"
 #include "dem/core/motion.h"
+#include "structure/binary_io.h"
+#include "structure/gauss_legendre.h"
+#include "structure/registry.h"
 
 namespace pdsim {
 namespace {
@@ -43,9 +41,7 @@ ModalStructure::ModalStructure(const Scenario& s) : modes_(modal_basis(s.structu
   const ModalModel& m = s.structure().modal();
   for (const ModeData& d : modes_) osc_.push_back(oscillator_of(d));
   for (const std::string& name : m.body()) bodies_.push_back({name, body_index(s.scene(), name)});
-  amplitude_ = m.force().amplitude();
-  frequency_ = m.force().frequency();
-  phase_ = m.force().phase();
+  drive_ = {m.force().amplitude(), m.force().frequency(), m.force().phase()};
   measure_displacement_ = m.output() == ModalModel::DISPLACEMENT;
   start_unloaded_ = m.start_unloaded();
   state_.assign(modes_.size(), {});
@@ -68,7 +64,7 @@ std::vector<double> ModalStructure::generalised(const std::vector<BodyWrench>& w
 }
 
 HarmonicLoad ModalStructure::load(size_t n, double p) const {
-  return {p, amplitude_ * modes_[n].drive, kTwoPi * frequency_, phase_};
+  return {p, drive_.amplitude * modes_[n].drive, kTwoPi * drive_.frequency, drive_.phase};
 }
 
 double ModalStructure::modal_acceleration(size_t n) const {
@@ -142,9 +138,7 @@ std::vector<double> ModalStructure::measured() const {
 }
 
 void ModalStructure::set_excitation(double amplitude, double frequency) {
-  phase_ = continuous_phase(phase_, frequency_, frequency, t_);
-  amplitude_ = amplitude;
-  frequency_ = frequency;
+  drive_.retune(amplitude, frequency, t_);
 }
 
 StructureEnergy ModalStructure::energy() const {
@@ -171,21 +165,17 @@ double ModalStructure::shortest_period() const {
 }
 
 void ModalStructure::checkpoint(std::ostream& out) const {
-  out.write(kMagic, sizeof kMagic);
+  write_checkpoint_header(out, kMagic);
   put(out, static_cast<uint64_t>(modes_.size()));
-  for (double v : {t_, amplitude_, frequency_, phase_, energy_.input, energy_.damping,
-                   energy_.damper_work, energy_.stored})
+  for (double v : {t_, drive_.amplitude, drive_.frequency, drive_.phase, energy_.input,
+                   energy_.damping, energy_.damper_work, energy_.stored})
     put(out, v);
   for (size_t n = 0; n < modes_.size(); ++n)
     for (double v : {state_[n].q, state_[n].v, p_[n]}) put(out, v);
 }
 
 void ModalStructure::restore(std::istream& in) {
-  char magic[sizeof kMagic] = {};
-  in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
-    throw std::runtime_error("modal restore: not a modal checkpoint (expected header `" +
-                             std::string(kMagic) + "`)");
+  read_checkpoint_header(in, kMagic, "modal");
   uint64_t count = 0;
   get(in, &count);
   if (in && count != modes_.size())
@@ -198,9 +188,9 @@ void ModalStructure::restore(std::istream& in) {
   check_time_and_frequency("modal", v[0], v[2]);
   std::vector<std::array<double, 3>> modes(modes_.size());
   for (auto& m : modes) m = get_finite_values<3>(in, "modal", {"modal coordinate", "modal velocity", "modal force"});
-  double* const state[] = {&t_, &amplitude_, &frequency_, &phase_, &energy_.input, &energy_.damping,
-                           &energy_.damper_work, &energy_.stored};
-  for (size_t i = 0; i < v.size(); ++i) *state[i] = v[i];
+  t_ = v[0];
+  drive_ = {v[1], v[2], v[3]};
+  energy_ = {v[4], v[5], v[6], v[7]};
   for (size_t n = 0; n < modes_.size(); ++n) {
     state_[n].q = modes[n][0];
     state_[n].v = modes[n][1];

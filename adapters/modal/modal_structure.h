@@ -9,9 +9,10 @@
 #include <vector>
 
 #include "adapters/modal/modal_basis.h"
-#include "structure/structural_model.h"
 #include "adapters/sdof/oscillator.h"
 #include "scenario.pb.h"
+#include "structure/sine_excitation.h"
+#include "structure/structural_model.h"
 
 namespace pdsim {
 
@@ -27,7 +28,7 @@ class ModalStructure : public StructuralModel {
   double time() const override { return t_; }
   std::vector<BodyKinematics> kinematics() const override;
   std::vector<double> measured() const override;
-  Excitation excitation() const override { return {amplitude_, frequency_, "N", phase_}; }
+  Excitation excitation() const override { return drive_.described("N"); }
   void set_excitation(double amplitude, double frequency) override;
   StructureEnergy energy() const override;
   double strain_energy() const override;  // sum of k_n q_n^2 / 2
@@ -49,7 +50,7 @@ class ModalStructure : public StructuralModel {
   std::vector<ModeData> modes_;
   std::vector<DampedOscillator> osc_;
   std::vector<StructuralBody> bodies_;
-  double amplitude_ = 0, frequency_ = 0, phase_ = 0;
+  SineExcitation drive_;  // the force at the drive point, N
   bool measure_displacement_ = false;
   bool start_unloaded_ = false;
 

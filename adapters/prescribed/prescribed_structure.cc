@@ -1,13 +1,12 @@
 #include "adapters/prescribed/prescribed_structure.h"
 
-#include <cstring>
 #include <istream>
 #include <ostream>
 #include <stdexcept>
 
+#include "dem/core/cavity_model.h"
 #include "structure/binary_io.h"
 #include "structure/registry.h"
-#include "dem/core/cavity_model.h"
 
 namespace pdsim {
 namespace {
@@ -82,17 +81,13 @@ void PrescribedStructure::set_excitation(double amplitude, double frequency) {
 }
 
 void PrescribedStructure::checkpoint(std::ostream& out) const {
-  out.write(kMagic, sizeof kMagic);
+  write_checkpoint_header(out, kMagic);
   const Excitation e = excitation();
   for (double v : {t_, e.amplitude, e.frequency, energy_.input, energy_.damper_work}) put(out, v);
 }
 
 void PrescribedStructure::restore(std::istream& in) {
-  char magic[sizeof kMagic] = {};
-  in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
-    throw std::runtime_error("prescribed restore: not a prescribed checkpoint (expected header `" +
-                             std::string(kMagic) + "`)");
+  read_checkpoint_header(in, kMagic, "prescribed");
   const auto v = get_finite_values<5>(in, "prescribed", {"time", "amplitude", "frequency", "energy input", "damper work"});
   check_time_and_frequency("prescribed", v[0], v[2]);
   t_ = v[0];

@@ -1,17 +1,14 @@
 #include "adapters/sdof/sdof_structure.h"
 
 #include <cmath>
-#include <cstring>
 #include <istream>
 #include <ostream>
-#include <stdexcept>
 
+#include "dem/core/cavity_model.h"
 #include "structure/binary_io.h"
-#include "structure/excitation_phase.h"
 #include "structure/gauss_legendre.h"
 #include "structure/problems.h"
 #include "structure/registry.h"
-#include "dem/core/cavity_model.h"
 
 namespace pdsim {
 namespace {
@@ -176,13 +173,10 @@ SdofStructure::SdofStructure(const Scenario& s)
   base_ = m.has_base();
   if (base_) {
     amplitude_is_accel_ = m.base().amplitude_case() == BaseExcitation::kAcceleration;
-    amplitude_ = amplitude_is_accel_ ? m.base().acceleration() : m.base().displacement();
-    frequency_ = m.base().frequency();
-    phase_ = m.base().phase();
+    sine_ = {amplitude_is_accel_ ? m.base().acceleration() : m.base().displacement(),
+             m.base().frequency(), m.base().phase()};
   } else {
-    amplitude_ = m.force().amplitude();
-    frequency_ = m.force().frequency();
-    phase_ = m.force().phase();
+    sine_ = {m.force().amplitude(), m.force().frequency(), m.force().phase()};
   }
   newmark_ = m.integrator() == SdofModel::NEWMARK;
   measure_displacement_ = m.output() == SdofModel::DISPLACEMENT;
@@ -191,28 +185,28 @@ SdofStructure::SdofStructure(const Scenario& s)
 
 double SdofStructure::base_amplitude() const {
   if (!base_) return 0;
-  if (!amplitude_is_accel_) return amplitude_;
-  const double w = kTwoPi * frequency_;
-  return amplitude_ / (w * w);
+  if (!amplitude_is_accel_) return sine_.amplitude;
+  const double w = kTwoPi * sine_.frequency;
+  return sine_.amplitude / (w * w);
 }
 
 double SdofStructure::base_position(double t) const {
-  return base_amplitude() * std::sin(kTwoPi * frequency_ * t + phase_);
+  return base_amplitude() * std::sin(kTwoPi * sine_.frequency * t + sine_.phase);
 }
 double SdofStructure::base_velocity(double t) const {
-  const double w = kTwoPi * frequency_;
-  return base_amplitude() * w * std::cos(w * t + phase_);
+  const double w = kTwoPi * sine_.frequency;
+  return base_amplitude() * w * std::cos(w * t + sine_.phase);
 }
 double SdofStructure::base_acceleration(double t) const {
-  const double w = kTwoPi * frequency_;
-  return -base_amplitude() * w * w * std::sin(w * t + phase_);
+  const double w = kTwoPi * sine_.frequency;
+  return -base_amplitude() * w * w * std::sin(w * t + sine_.phase);
 }
 
 HarmonicLoad SdofStructure::load(double p) const {
-  const double w = kTwoPi * frequency_;
+  const double w = kTwoPi * sine_.frequency;
   // -m x_b'' = m w^2 X sin(w t + phi): the base motion seen from the moving mass.
-  const double s = base_ ? osc_.mass() * w * w * base_amplitude() : amplitude_;
-  return {p, s, w, phase_};
+  const double s = base_ ? osc_.mass() * w * w * base_amplitude() : sine_.amplitude;
+  return {p, s, w, sine_.phase};
 }
 
 std::vector<StructuralBody> SdofStructure::bodies() const { return {{body_name_, scene_body_}}; }
@@ -296,15 +290,13 @@ std::vector<double> SdofStructure::measured() const {
 }
 
 Excitation SdofStructure::excitation() const {
-  return {amplitude_, frequency_, base_ ? (amplitude_is_accel_ ? "m/s^2" : "m") : "N", phase_};
+  return sine_.described(base_ ? (amplitude_is_accel_ ? "m/s^2" : "m") : "N");
 }
 
 double SdofStructure::strain_energy() const { return 0.5 * osc_.stiffness() * state_.q * state_.q; }
 
 void SdofStructure::set_excitation(double amplitude, double frequency) {
-  phase_ = continuous_phase(phase_, frequency_, frequency, t_);
-  amplitude_ = amplitude;
-  frequency_ = frequency;
+  sine_.retune(amplitude, frequency, t_);
 }
 
 StructureEnergy SdofStructure::energy() const {
@@ -319,25 +311,23 @@ double SdofStructure::shortest_period() const {
 }
 
 void SdofStructure::checkpoint(std::ostream& out) const {
-  out.write(kMagic, sizeof kMagic);
-  for (double v : {t_, state_.q, state_.v, p_, amplitude_, frequency_, phase_, energy_.input,
-                   energy_.damping, energy_.damper_work, energy_.stored})
+  write_checkpoint_header(out, kMagic);
+  for (double v : {t_, state_.q, state_.v, p_, sine_.amplitude, sine_.frequency, sine_.phase,
+                   energy_.input, energy_.damping, energy_.damper_work, energy_.stored})
     put(out, v);
 }
 
 void SdofStructure::restore(std::istream& in) {
-  char magic[sizeof kMagic] = {};
-  in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
-    throw std::runtime_error("sdof restore: not an sdof checkpoint (expected header `" +
-                             std::string(kMagic) + "`)");
+  read_checkpoint_header(in, kMagic, "sdof", "an");
   const auto v = get_finite_values<11>(in, "sdof", {"time", "displacement", "velocity", "force", "amplitude",
                                                    "frequency", "phase", "energy input", "damping energy",
                                                    "damper work", "stored energy"});
   check_time_and_frequency("sdof", v[0], v[5]);
-  double* const state[] = {&t_, &state_.q, &state_.v, &p_, &amplitude_, &frequency_, &phase_,
-                           &energy_.input, &energy_.damping, &energy_.damper_work, &energy_.stored};
-  for (size_t i = 0; i < v.size(); ++i) *state[i] = v[i];
+  t_ = v[0];
+  state_ = {v[1], v[2]};
+  p_ = v[3];
+  sine_ = {v[4], v[5], v[6]};
+  energy_ = {v[7], v[8], v[9], v[10]};
 }
 
 PDSIM_REGISTER_STRUCTURAL_MODEL("sdof", SdofStructure)

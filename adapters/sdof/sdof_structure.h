@@ -7,9 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "structure/structural_model.h"
 #include "adapters/sdof/oscillator.h"
 #include "scenario.pb.h"
+#include "structure/sine_excitation.h"
+#include "structure/structural_model.h"
 
 namespace pdsim {
 
@@ -55,7 +56,7 @@ class SdofStructure : public StructuralModel {
   V3d axis_;
   bool base_ = false;             // base excitation (else force)
   bool amplitude_is_accel_ = false;  // base amplitude given as an acceleration
-  double amplitude_ = 0, frequency_ = 0, phase_ = 0;
+  SineExcitation sine_;  // force (N) or base motion (m, or m/s^2 when amplitude_is_accel_)
   bool newmark_ = false;
   bool measure_displacement_ = false;
   bool start_unloaded_ = false;

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <istream>
 #include <ostream>
 #include <stdexcept>
@@ -18,6 +19,25 @@ void put(std::ostream& out, const T& v) {
 template <class T>
 void get(std::istream& in, T* v) {
   in.read(reinterpret_cast<char*>(v), sizeof *v);
+}
+
+// A model checkpoint starts with its magic string, the terminating NUL included
+// (e.g. "pdsim-sdof-checkpoint-1"), so that a checkpoint of another model, or no checkpoint at
+// all, is refused before any number is read.
+inline void write_checkpoint_header(std::ostream& out, const char* magic) {
+  out.write(magic, static_cast<std::streamsize>(std::strlen(magic) + 1));
+}
+
+// Reads and checks the header write_checkpoint_header wrote. Throws std::runtime_error
+// "<model> restore: not <article> <model> checkpoint (expected header `<magic>`)"; the article
+// is the one the model's name takes read aloud ("an sdof", "a modal").
+inline void read_checkpoint_header(std::istream& in, const char* magic, const char* model,
+                                   const char* article = "a") {
+  std::string header(std::strlen(magic) + 1, '\0');
+  in.read(header.data(), static_cast<std::streamsize>(header.size()));
+  if (!in || std::memcmp(header.data(), magic, header.size()) != 0)
+    throw std::runtime_error(std::string(model) + " restore: not " + article + " " + model +
+                             " checkpoint (expected header `" + magic + "`)");
 }
 
 // Reads a model checkpoint's numbers, each of which must be finite (`names` for the message): a

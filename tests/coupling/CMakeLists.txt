@@ -4,6 +4,9 @@ function(pdsim_coupling_test name label)
   target_link_libraries(${name} PRIVATE pdsim_coupling)
 endfunction()
 
+# The SDK a model is written with: the sine excitation's retune, the checkpoint header.
+pdsim_test(test_structure_sdk unit test_structure_sdk.cc)
+target_link_libraries(test_structure_sdk PRIVATE pdsim_adapter_sdk)
 # The SDOF model against its closed form, Newmark's order, checkpoints, the registry.
 pdsim_coupling_test(test_structural_models unit test_structural_models.cc)
 # Interval kinematics, harmonic fits, the exchange interval, the step handshake's guards.

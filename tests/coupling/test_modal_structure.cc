@@ -5,13 +5,17 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "adapters/modal/cantilever.h"
 #include "adapters/modal/modal_structure.h"
 #include "adapters/sdof/sdof_structure.h"
 #include "modal_builders.h"
+#include "model_restore.h"
+#include "structure/binary_io.h"
 
 namespace pdsim {
 namespace {
@@ -308,6 +312,31 @@ TEST(Modal, CheckpointRestoreRoundTrip) {
   std::stringstream four_modes;
   beam("modes: 4").checkpoint(four_modes);
   EXPECT_THROW(b.restore(four_modes), std::runtime_error);
+}
+
+// The checkpoint layout restart files already hold: the header (magic and its NUL), the mode
+// count, t, amplitude, frequency, phase, energy input, damping, damper work, stored, then q, q'
+// and the wrench per mode. Written by hand it restores, and is written back byte for byte.
+TEST(Modal, CheckpointLayoutRestoresAndIsWrittenBackUnchanged) {
+  ModalStructure m = beam("modes: 2");
+  std::stringstream file;
+  file.write("pdsim-modal-checkpoint-1", 25);
+  put(file, uint64_t{2});
+  for (double v : {0.5, 2.5, 8.5, -0.7, 1.25, 0.5, 0.125, 0.875}) put(file, v);
+  for (double v : {1e-3, -0.02, 0.1, -2e-4, 0.03, -0.05}) put(file, v);
+  const std::string bytes = file.str();
+  m.restore(file);
+  EXPECT_EQ(m.time(), 0.5);
+  EXPECT_EQ(m.excitation().amplitude, 2.5);
+  EXPECT_EQ(m.excitation().frequency, 8.5);
+  EXPECT_EQ(m.excitation().phase, -0.7);
+  EXPECT_EQ(m.state()[1].q, -2e-4);
+  EXPECT_EQ(m.state()[1].v, 0.03);
+  std::stringstream again;
+  m.checkpoint(again);
+  EXPECT_EQ(again.str(), bytes);
+  EXPECT_EQ(test::restore_error(&m, std::string("pdsim-sdof-checkpoint-1", 24)),
+            "modal restore: not a modal checkpoint (expected header `pdsim-modal-checkpoint-1`)");
 }
 
 }  // namespace

@@ -4,12 +4,15 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "adapters/prescribed/prescribed_structure.h"
 #include "adapters/sdof/oscillator.h"
-#include "structure/registry.h"
 #include "adapters/sdof/sdof_structure.h"
+#include "model_restore.h"
 #include "scenario_builders.h"
+#include "structure/binary_io.h"
+#include "structure/registry.h"
 
 namespace pdsim {
 namespace {
@@ -182,6 +185,40 @@ TEST(Sdof, CheckpointRestoreRoundTrip) {
   EXPECT_THROW(b.restore(foreign), std::runtime_error);
 }
 
+// The checkpoint layout restart files already hold: the header (magic and its NUL), then t, q,
+// q', the wrench, amplitude, frequency, phase, energy input, damping, damper work, stored.
+// Written by hand, it restores, and the restored model writes the same bytes back.
+TEST(Sdof, CheckpointLayoutRestoresAndIsWrittenBackUnchanged) {
+  std::stringstream file;
+  file.write("pdsim-sdof-checkpoint-1", 24);
+  for (double v : {0.125, 1e-4, -2e-3, 0.75, 2e-4, 19.5, 0.3, 1.5, 0.25, -0.125, 1.0}) put(file, v);
+  const std::string bytes = file.str();
+  SdofStructure s = make_sdof("base { displacement: 1e-4 frequency: 19 }", 0.01);
+  s.restore(file);
+  EXPECT_EQ(s.time(), 0.125);
+  EXPECT_EQ(s.state().q, 1e-4);
+  EXPECT_EQ(s.state().v, -2e-3);
+  const Excitation e = s.excitation();
+  EXPECT_EQ(e.amplitude, 2e-4);
+  EXPECT_EQ(e.frequency, 19.5);
+  EXPECT_EQ(e.phase, 0.3);
+  EXPECT_EQ(e.unit, "m");
+  EXPECT_EQ(s.energy().input, 1.5);
+  EXPECT_EQ(s.energy().damper_work, -0.125);
+  std::stringstream again;
+  s.checkpoint(again);
+  EXPECT_EQ(again.str(), bytes);
+}
+
+TEST(Sdof, AForeignCheckpointIsRefusedNamingTheHeader) {
+  SdofStructure s = make_sdof("force { amplitude: 1 frequency: 20 }", 0.01);
+  const std::string message =
+      "sdof restore: not an sdof checkpoint (expected header `pdsim-sdof-checkpoint-1`)";
+  EXPECT_EQ(test::restore_error(&s, "not a checkpoint at all"), message);
+  EXPECT_EQ(test::restore_error(&s, std::string("pdsim-modal-checkpoint-1", 25)), message);
+  EXPECT_EQ(test::restore_error(&s, ""), message);
+}
+
 // preload: the mass starts in equilibrium under the damper's weight, so a constant wrench
 // leaves it still (q = p/k) instead of starting a free vibration.
 TEST(Sdof, PreloadStartsInEquilibrium) {
@@ -226,6 +263,32 @@ TEST(Prescribed, FollowsTheSceneMotionAndRestores) {
   EXPECT_EQ(q.time(), p.time());
   EXPECT_EQ(q.excitation().amplitude, 2e-3);
   EXPECT_EQ(q.kinematics()[0].position.z, p.kinematics()[0].position.z);
+}
+
+// Its checkpoint layout: the header, then t, amplitude, frequency, energy input, damper work;
+// written by hand it restores and is written back byte for byte. A foreign one is refused.
+TEST(Prescribed, CheckpointLayoutRestoresAndForeignIsRefused) {
+  std::string text = test::seated_ball_scenario(0.005, "prescribed { }");
+  const std::string rest = "motion { at_rest: true }";
+  text.replace(text.find(rest), rest.size(),
+               "motion { translation { axis { z: 1 } amplitude: 1e-3 frequency: 15 } }");
+  PrescribedStructure p(test::scenario_from_text(text));
+  std::stringstream file;
+  file.write("pdsim-prescribed-checkpoint-1", 30);
+  for (double v : {0.25, 2e-3, 16.0, 0.5, -0.25}) put(file, v);
+  const std::string bytes = file.str();
+  p.restore(file);
+  EXPECT_EQ(p.time(), 0.25);
+  EXPECT_EQ(p.excitation().amplitude, 2e-3);
+  EXPECT_EQ(p.excitation().frequency, 16);
+  EXPECT_EQ(p.energy().input, 0.5);
+  EXPECT_EQ(p.energy().damper_work, -0.25);
+  std::stringstream again;
+  p.checkpoint(again);
+  EXPECT_EQ(again.str(), bytes);
+  EXPECT_EQ(test::restore_error(&p, std::string("pdsim-sdof-checkpoint-1", 24)),
+            "prescribed restore: not a prescribed checkpoint (expected header "
+            "`pdsim-prescribed-checkpoint-1`)");
 }
 
 }  // namespace

@@ -4,17 +4,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <sstream>
+#include <stdexcept>
 
 #include "adapters/gear/gear_geometry.h"
 #include "adapters/gear/gear_scene.h"
 #include "adapters/gear/gear_structure.h"
-#include "structure/registry.h"
 #include "control/case_list.h"
 #include "coupling/scenario_io.h"
 #include "dem/core/motion.h"
 #include "dem/core/scene_setup.h"
 #include "gear_fixture.h"
+#include "model_restore.h"
+#include "structure/registry.h"
 
 namespace pdsim {
 namespace {
@@ -207,6 +210,31 @@ TEST(GearScene, CheckpointContinuesBitForBit) {
   EXPECT_EQ(a.energy().stored, b.energy().stored);
   std::stringstream foreign("pdsim-sdof-checkpoint-1");
   EXPECT_THROW(b.restore(foreign), std::runtime_error);
+}
+
+// The checkpoint layout restart files already hold: the header (magic and its NUL), the state,
+// the last interval's loads, the transmission error's scale; restored, written back unchanged.
+TEST(GearScene, CheckpointLayoutIsTheHeaderThenTheStateAndRefusesAForeignOne) {
+  const Scenario s = scenario(kHoles, "", "transmission_error { order: 1 amplitude: 5e-6 }");
+  GearStructure a(s), b(s);
+  std::vector<BodyWrench> w(2);
+  w[0].moment = {0, 0, 0.01};
+  for (int i = 0; i < 10; ++i) a.advance(1e-5, w);
+  a.set_excitation(1e-5, a.excitation().frequency);
+  std::stringstream file;
+  a.checkpoint(file);
+  const std::string bytes = file.str();
+  EXPECT_EQ(bytes.substr(0, 24), std::string("pdsim-gear-checkpoint-1", 24));
+  EXPECT_EQ(bytes.size(), 24 + sizeof(GearState) + sizeof(GearLoads) + sizeof(double));
+  double scale = 0;
+  std::memcpy(&scale, bytes.data() + bytes.size() - sizeof scale, sizeof scale);
+  EXPECT_EQ(scale, 2);
+  b.restore(file);
+  std::stringstream again;
+  b.checkpoint(again);
+  EXPECT_EQ(again.str(), bytes);
+  EXPECT_EQ(test::restore_error(&b, std::string("pdsim-modal-checkpoint-1", 25)),
+            "gear restore: not a gear checkpoint (expected header `pdsim-gear-checkpoint-1`)");
 }
 
 }  // namespace
