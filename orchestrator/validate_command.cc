@@ -34,11 +34,11 @@ struct StepTime {
 // timed, the bodies held still (their motion comes from the structure in the run). A bed at rest
 // costs less than a shaken one (more contacts made and broken, the lists rebuilt), so the
 // estimate is a lower bound.
-StepTime time_steps(const Scene& scene, Backend backend) {
+StepTime time_steps(const std::shared_ptr<const SceneSetup>& setup, Backend backend) {
   SolverOptions options;
   options.backend = backend;
-  const std::unique_ptr<ParticleSolver> solver = ParticleSolver::create(scene, options);
-  const PrescribedMotion motion(scene);
+  const std::unique_ptr<ParticleSolver> solver = ParticleSolver::create(setup, options);
+  const PrescribedMotion motion(setup->scene);
   solver->advance(solver->dt(), motion);
   const auto start = std::chrono::steady_clock::now();
   solver->advance(static_cast<double>(kTimedSteps) * solver->dt(), motion);
@@ -54,7 +54,8 @@ std::string duration_text(double seconds) {
 
 // One case's plan; returns the particle solver's estimated wall time for the case.
 double print_case(const CaseSpec& spec, const Scenario& cs, Backend backend, std::map<std::string, StepTime>* timed) {
-  const SceneSetup setup(cs.scene());
+  const auto shared = std::make_shared<const SceneSetup>(cs.scene());  // the packing made once
+  const SceneSetup& setup = *shared;
   const std::unique_ptr<StructuralModel> model = create_structural_model(cs);
   const TimeStepChoice& dt = setup.time_step;
   const CouplingPlan plan = plan_coupling(cs, *model, dt.dt);
@@ -79,7 +80,7 @@ double print_case(const CaseSpec& spec, const Scenario& cs, Backend backend, std
     return 0;
   }
   const std::string key = cs.scene().SerializeAsString();
-  if (!timed->count(key)) (*timed)[key] = time_steps(cs.scene(), backend);
+  if (!timed->count(key)) (*timed)[key] = time_steps(shared, backend);
   const StepTime& t = timed->at(key);
   const double window = t.seconds * static_cast<double>(steps_per_window);
   std::printf("  particle solver on %s: %s a step (%llu steps timed here) -> %s a window, %s for %u "
@@ -99,14 +100,15 @@ int validate_scene(const std::string& path, Backend backend) {
     std::fprintf(stderr, "pdsim validate: %s\n", e.what());
     return 2;
   }
-  const SceneSetup setup(scene);
+  const auto shared = std::make_shared<const SceneSetup>(scene);
+  const SceneSetup& setup = *shared;
   const TimeStepChoice& dt = setup.time_step;
   const double steps = std::round(scene.duration() / dt.dt);
   std::printf("%s: a valid scene (pdsim-dem run); %zu particles; step %s s (%s); %.0f steps for %s s\n",
               path.c_str(), setup.particles.size(), six_digits(dt.dt).c_str(), dt.reason.c_str(), steps,
               six_digits(scene.duration()).c_str());
   if (setup.particles.empty()) return 0;
-  const StepTime t = time_steps(scene, backend);
+  const StepTime t = time_steps(shared, backend);
   std::printf("particle solver on %s: %s a step (%llu steps timed here) -> about %s (a bed at rest: "
               "shaken, it takes more), settling and output not counted\n",
               t.backend.c_str(), duration_text(t.seconds).c_str(), static_cast<unsigned long long>(kTimedSteps),

@@ -15,6 +15,21 @@ wait_rows() {
   done
 }
 
+# external_instructions LOG: waits (30 s) for the line in which `pdsim run` says how to start an
+# EXTERNAL particle solver and sets RUN_ID and SECRET from it.
+external_instructions() {
+  local line deadline=$((SECONDS + 30))
+  local pattern='^waiting for an external service: start `pdsim-dem-serve --service dem-0 --run-id \([^ ]*\) --case 0 --secret-file \([^`]*\)`$'
+  until line=$(grep "^waiting for an external service" "$1" 2>/dev/null) && [ -n "$line" ]; do
+    [ $SECONDS -lt $deadline ] || { cat "$1"; fail "pdsim never said how to start the external service"; }
+    sleep 0.1
+  done
+  echo "$line"
+  RUN_ID=$(sed -n "s/$pattern/\1/p" <<< "$line")
+  SECRET=$(sed -n "s/$pattern/\2/p" <<< "$line")
+  [ -n "$RUN_ID" ] && [ -n "$SECRET" ] || fail "unexpected instructions: $line"
+}
+
 # child_pid LOG SERVICE: the pid `pdsim run` printed for SERVICE ("started dem-0 (pid 123)").
 child_pid() {
   local deadline=$((SECONDS + 30))

@@ -10,16 +10,8 @@ sed -e "s|duration: 0.5 .*|duration: 0.1|" "$SCENARIO" > "$WORK/local.pbtxt"
 
 "$PDSIM" run "$WORK/external.pbtxt" --out "$WORK/run" > "$WORK/run.log" 2>&1 &
 orchestrator=$!
-deadline=$((SECONDS + 30))
-pattern='^waiting for an external service: start `pdsim-dem-serve --service dem-0 --run-id \([^ ]*\) --case 0 --secret-file \([^`]*\)`$'
-until line=$(grep "^waiting for an external service" "$WORK/run.log" 2>/dev/null) && [ -n "$line" ]; do
-  [ $SECONDS -lt $deadline ] || { cat "$WORK/run.log"; fail "pdsim never said how to start the external service"; }
-  sleep 0.1
-done
-echo "$line"
-run_id=$(sed -n "s/$pattern/\1/p" <<< "$line")
-secret=$(sed -n "s/$pattern/\2/p" <<< "$line")
-[ -n "$run_id" ] && [ -n "$secret" ] || fail "unexpected instructions: $line"
+external_instructions "$WORK/run.log"
+run_id=$RUN_ID secret=$SECRET
 [ "$(stat -c %a "$secret")" = 600 ] || fail "$secret has mode $(stat -c %a "$secret"), not 600"
 
 rc=0; "$DEM_SERVE" --service dem-0 --run-id "$run_id" --case 0 > "$WORK/no-secret.log" 2>&1 || rc=$?

@@ -31,13 +31,8 @@ sed -e "s|duration: 0.5 .*|duration: 0.1|" "$SCENARIO" > "$WORK/local.pbtxt"
 ip netns exec "$A" "$PDSIM" run "$WORK/external.pbtxt" --out "$WORK/run" \
   --dds-config "$WORK/keys/hosts/host-a/dds.xml" > "$WORK/run.log" 2>&1 &
 orchestrator=$!
-deadline=$((SECONDS + 30))
-until line=$(grep "^waiting for an external service" "$WORK/run.log" 2>/dev/null) && [ -n "$line" ]; do
-  [ $SECONDS -lt $deadline ] || { cat "$WORK/run.log"; fail "pdsim never said how to start the external service"; }
-  sleep 0.1
-done
-pattern='^waiting for an external service: start `pdsim-dem-serve --service dem-0 --run-id \([^ ]*\) --case 0 --secret-file \([^`]*\)`$'
-run_id=$(sed -n "s/$pattern/\1/p" <<< "$line") secret=$(sed -n "s/$pattern/\2/p" <<< "$line")
+external_instructions "$WORK/run.log"
+run_id=$RUN_ID secret=$SECRET
 ip netns exec "$B" "$DEM_SERVE" --service dem-0 --run-id "$run_id" --case 0 --secret-file "$secret" \
   --dds-config "$WORK/keys/hosts/host-b/dds.xml" > "$WORK/dem.log" 2>&1 &
 dem=$!
