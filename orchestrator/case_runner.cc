@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cctype>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -256,34 +257,47 @@ void CaseRunner::launch() {
     common.push_back("--dds-config");
     common.push_back(fs::absolute(context_.options->dds_config).string());
   }
-  if (scenario_.services().dem().mode() == ServiceLaunch::LOCAL) {
-    std::vector<std::string> args = common;
-    args.insert(args.end(), {"--service", cosim::kDemService, "--backend", context_.options->backend});
-    if (context_.resume) args.insert(args.end(), {"--restore", context_.resume->prefix});
-    std::vector<std::pair<std::string, std::string>> env;
-    if (context_.device >= 0) env.emplace_back("CUDA_VISIBLE_DEVICES", context_.visible_devices);
-    const Child& c = start_service(cosim::kDemService, dir + "/pdsim-dem-serve", args, env);
-    say("started " + c.service + " (pid " + std::to_string(c.pid) + ")" +
-        (context_.device >= 0 ? " on device " + std::to_string(context_.device) + " (CUDA_VISIBLE_DEVICES=" +
-                                    context_.visible_devices + ")"
-                              : ""));
-  }
+  if (scenario_.services().dem().mode() == ServiceLaunch::LOCAL) launch_particle_solver(common);
   if (scenario_.services().structure().mode() == ServiceLaunch::LOCAL) {
     std::vector<std::string> args = common;
     args.insert(args.end(), {"--service", structure_service_});
     if (context_.resume) args.insert(args.end(), {"--restore", context_.resume->prefix});
-    const Child& c = start_service(structure_service_, dir + "/pdsim-adapter", args);
+    const Child& c = start_service(children_, structure_service_, dir + "/pdsim-adapter", args);
     say("started " + c.service + " (pid " + std::to_string(c.pid) + ")");
   }
 }
 
-const Child& CaseRunner::start_service(const std::string& service, const std::string& program,
+// The case's own pdsim-dem-serve, or the batch's one (started by whichever case comes first).
+void CaseRunner::launch_particle_solver(const std::vector<std::string>& common) {
+  std::vector<std::string> args = common;
+  args.insert(args.end(), {"--service", cosim::kDemService, "--backend", context_.options->backend});
+  if (context_.resume) args.insert(args.end(), {"--restore", context_.resume->prefix});
+  std::vector<std::pair<std::string, std::string>> env;
+  if (context_.device >= 0) env.emplace_back("CUDA_VISIBLE_DEVICES", context_.visible_devices);
+  const std::string program = Children::executable_dir() + "/pdsim-dem-serve";
+  const std::string where = context_.device >= 0 ? " on device " + std::to_string(context_.device) +
+                                                       " (CUDA_VISIBLE_DEVICES=" + context_.visible_devices + ")"
+                                                 : "";
+  if (!context_.shared_dem) {
+    const Child& c = start_service(children_, cosim::kDemService, program, args, env);
+    say("started " + c.service + " (pid " + std::to_string(c.pid) + ")" + where);
+    return;
+  }
+  SharedParticleSolver& shared = *context_.shared_dem;
+  *(std::find(args.begin(), args.end(), "--case") + 1) = shared.case_list();  // one process for the batch
+  const auto [c, started] = shared.start_once(
+      [&](Children& children) -> const Child& { return start_service(children, cosim::kDemService, program, args, env); });
+  say((started ? "started " : "shares ") + c.service + " (pid " + std::to_string(c.pid) + ") for cases " +
+      shared.case_list() + where + ", batched where they advance in step");
+}
+
+const Child& CaseRunner::start_service(Children& children, const std::string& service, const std::string& program,
                                       std::vector<std::string> args,
                                       const std::vector<std::pair<std::string, std::string>>& env) {
   // The child reads the secret at start-up and closes its end; this end closes on return.
   const process::UniqueFd secret(transport::secret_pipe(*context_.secret));
   args.insert(args.end(), {"--secret-fd", std::to_string(secret.get())});
-  return children_.start(service, program, args, env, {secret.get()});
+  return children.start(service, program, args, env, {secret.get()});
 }
 
 void CaseRunner::assign(const std::string& service, wire::Role role) {
@@ -455,21 +469,25 @@ void CaseRunner::watch() {
   repeat_command();
   for (const wire::ServiceStatus& s : statuses_.take()) last_status_[s.header().sender()] = s;
   throw_if_failed("");
-  if (std::optional<Child> dead = children_.reap()) {
-    std::string why = dead->service + " (pid " + std::to_string(dead->pid) + ") " + process::describe_exit(dead->status);
-    const auto it = last_status_.find(dead->service);
-    if (it != last_status_.end()) why += "; its last reported coupling step: " + std::to_string(it->second.header().step());
-    // A service that fails says why (FAILED) just before it exits, and that status can land a
-    // moment after waitpid has seen the exit. Nothing else is worth waiting for: the surviving
-    // peers trust a silent peer while this process lives (transport/peer_check.h).
-    const auto until = std::chrono::steady_clock::now() + kExitReportGrace;
-    while (std::chrono::steady_clock::now() < until) {
-      for (const wire::ServiceStatus& s : statuses_.take()) last_status_[s.header().sender()] = s;
-      throw_if_failed(why);
-      statuses_.wait_until(std::chrono::steady_clock::now() + 20ms);
-    }
-    throw RunFailed(why, 1);
+  if (std::optional<Child> dead = children_.reap()) fail_for_exit(*dead);
+  if (context_.shared_dem)
+    if (std::optional<Child> dead = context_.shared_dem->exited()) fail_for_exit(*dead);
+}
+
+void CaseRunner::fail_for_exit(const Child& dead) {
+  std::string why = dead.service + " (pid " + std::to_string(dead.pid) + ") " + process::describe_exit(dead.status);
+  const auto it = last_status_.find(dead.service);
+  if (it != last_status_.end()) why += "; its last reported coupling step: " + std::to_string(it->second.header().step());
+  // A service that fails says why (FAILED) just before it exits, and that status can land a
+  // moment after waitpid has seen the exit. Nothing else is worth waiting for: the surviving
+  // peers trust a silent peer while this process lives (transport/peer_check.h).
+  const auto until = std::chrono::steady_clock::now() + kExitReportGrace;
+  while (std::chrono::steady_clock::now() < until) {
+    for (const wire::ServiceStatus& s : statuses_.take()) last_status_[s.header().sender()] = s;
+    throw_if_failed(why);
+    statuses_.wait_until(std::chrono::steady_clock::now() + 20ms);
   }
+  throw RunFailed(why, 1);
 }
 
 template <class Msg>

@@ -17,6 +17,7 @@
 #include "cosim/topics.h"
 #include "results_files.h"
 #include "run_command.h"
+#include "shared_particle_solver.h"
 #include "scenario.pb.h"
 
 namespace pdsim::orchestrator {
@@ -57,6 +58,8 @@ struct CaseContext {
   int device = -1;              // placement: the device of this case's particle solver (-1: none)
   std::string visible_devices;  // and the CUDA_VISIBLE_DEVICES it gets for it
   const transport::RunSecret* secret = nullptr;  // the run's: handed to each service it launches
+  // Set: the case's particle solver is this process, shared with the other cases of its batch.
+  std::shared_ptr<SharedParticleSolver> shared_dem;
 };
 
 // The run's writers, shared by its cases for the whole run: a writer deleted when its case ends
@@ -82,9 +85,12 @@ class CaseRunner {
 
  private:
   void launch();
-  // Starts one service with the run's secret on an inherited pipe (--secret-fd).
-  const Child& start_service(const std::string& service, const std::string& program, std::vector<std::string> args,
+  void launch_particle_solver(const std::vector<std::string>& common);
+  // Starts one service in `children` with the run's secret on an inherited pipe (--secret-fd).
+  const Child& start_service(Children& children, const std::string& service, const std::string& program,
+                             std::vector<std::string> args,
                              const std::vector<std::pair<std::string, std::string>>& env = {});
+  [[noreturn]] void fail_for_exit(const Child& dead);
   void assign(const std::string& service, wire::Role role);
   void command(wire::WindowCommand::Action action, uint64_t step, uint32_t window, const WindowRequest& r,
                const std::string& checkpoint = "");

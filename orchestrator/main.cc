@@ -1,6 +1,7 @@
 // pdsim: the co-simulation orchestrator's command line.
 //   pdsim run SCENARIO.pbtxt [--out DIR] [--force] [--dds-config FILE] [--backend auto|cpu|cuda] [--devices LIST|auto|none]
-//   pdsim run --resume DIR [--dds-config FILE] [--devices LIST|auto|none]
+//             [--batch N]
+//   pdsim run --resume DIR [--dds-config FILE] [--devices LIST|auto|none] [--batch N]
 //   pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]
 //   pdsim validate SCENARIO.pbtxt|SCENE.pbtxt [--backend auto|cpu|cuda]
 #include <cstdio>
@@ -18,8 +19,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: pdsim run SCENARIO.pbtxt [--out DIR] [--force] [--dds-config FILE] [--backend auto|cpu|cuda]\n"
-    "                [--devices 0,1,...|0-3|auto|none]\n"
-    "       pdsim run --resume DIR [--dds-config FILE] [--devices ...]\n"
+    "                [--devices 0,1,...|0-3|auto|none] [--batch N]\n"
+    "       pdsim run --resume DIR [--dds-config FILE] [--devices ...] [--batch N]\n"
     "       pdsim monitor [--run RUN_ID] [--csv FILE] [--timeout S] [--dds-config FILE]\n"
     "       pdsim validate SCENARIO.pbtxt|SCENE.pbtxt [--backend auto|cpu|cuda]\n";
 
@@ -98,6 +99,12 @@ int main(int argc, char** argv) {
                              : opt.resume_dir) = argv[++i];
       if (a == "--devices" && opt.devices.empty()) return usage_error("--devices needs a value: 0,1,... or 0-3, auto or none");
       if (a == "--backend") backend_given = true;
+    } else if (a == "--batch") {
+      const std::string v = i + 1 < argc ? argv[++i] : "";
+      if (v.empty() || v.size() > 6 || v.find_first_not_of("0123456789") != std::string::npos || std::stoi(v) < 1)
+        return usage_error("--batch " + v + ": give the number of cases one particle solver hosts, a whole number >= 1 "
+                           "(e.g. --batch 4; 1: each case its own)");
+      opt.batch = std::stoi(v);
     } else if (a == "--force") {
       opt.force = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -113,7 +120,7 @@ int main(int argc, char** argv) {
     // continue the same numbers.
     if (!opt.scenario_path.empty() || !opt.out_dir.empty() || backend_given || opt.force)
       return usage_error("--resume DIR takes the scenario, --out and --backend from DIR/run.json (and continues, never "
-                         "replaces: no --force); give only --dds-config (and --devices)");
+                         "replaces: no --force); give only --dds-config (and --devices, --batch)");
     return pdsim::orchestrator::resume_run(opt);
   }
   if (opt.scenario_path.empty()) return usage_error("missing the scenario file");

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <set>
@@ -135,8 +136,40 @@ std::optional<CaseResume> latest_checkpoint(const std::string& case_dir, const s
   return std::nullopt;
 }
 
+// Cases one particle solver process hosts: --batch, else control.batch_cases (0 and 1: each case
+// its own). Throws std::invalid_argument for a batch the run cannot start.
+unsigned batch_size(const Scenario& s, const RunOptions& options) {
+  const bool flag = options.batch > 0;
+  const unsigned batch = flag ? static_cast<unsigned>(options.batch) : std::max(1u, s.control().batch_cases());
+  if (batch > 1 && s.services().dem().mode() == ServiceLaunch::EXTERNAL)
+    throw std::invalid_argument(
+        (flag ? "--batch " + std::to_string(batch) : "field `control.batch_cases` = " + std::to_string(batch)) +
+        ": a batch is one particle solver process that this run starts, and services.dem.mode is EXTERNAL; "
+        "give " + (flag ? "--batch 1" : "batch_cases: 0") + ", or mode LOCAL");
+  return batch;
+}
+
+// The cases in batches of `batch`, in case order: those finished before (--resume) are not run,
+// one resumed from a checkpoint runs alone (its particle solver restores its own clock).
+std::vector<std::vector<size_t>> case_batches(size_t cases, unsigned batch, const std::vector<bool>& kept,
+                                              const std::vector<std::optional<CaseResume>>& resumes) {
+  std::vector<std::vector<size_t>> out;
+  std::vector<size_t> open;
+  for (size_t k = 0; k < cases; ++k) {
+    if (kept[k]) continue;
+    if (resumes[k]) {
+      out.push_back({k});
+      continue;
+    }
+    open.push_back(k);
+    if (open.size() == batch) out.push_back(std::move(open)), open.clear();
+  }
+  if (!open.empty()) out.push_back(std::move(open));
+  return out;
+}
+
 // control.concurrent_cases, else one case per placed device (one particle solver per GPU: two
-// processes on one GPU time-slice it), else one per core.
+// processes on one GPU time-slice it), else one per core. With batches, a batch counts as one.
 unsigned concurrency(const Scenario& s, size_t cases, size_t devices) {
   unsigned want = s.control().concurrent_cases();
   if (want == 0) want = devices > 0 ? static_cast<unsigned>(devices) : std::max(1u, std::thread::hardware_concurrency());
@@ -212,6 +245,7 @@ class Run {
         kept_(cases_.size(), false),
         resumes_(cases_.size()) {
     if (resume) plan_resume();
+    batches_ = case_batches(cases_.size(), batch_size(scenario_, options_), kept_, resumes_);
     if (placement_.on()) pool_.emplace(placement_.devices);
   }
 
@@ -227,10 +261,14 @@ class Run {
     } else {
       write_run_file(out_, options_, run_id_, cases_.size());
     }
-    const size_t to_run = cases_.size() - static_cast<size_t>(std::count(kept_.begin(), kept_.end(), true));
-    const unsigned workers = to_run == 0 ? 0 : concurrency(scenario_, to_run, placement_.devices.size());
-    std::printf("run %s: scenario %s, %zu case(s), %u at once, results in %s\n", run_id_.c_str(),
-                options_.scenario_path.c_str(), cases_.size(), workers, out_.c_str());
+    const unsigned workers = batches_.empty() ? 0 : concurrency(scenario_, batches_.size(), placement_.devices.size());
+    const bool batched = batches_.size() < static_cast<size_t>(std::count(kept_.begin(), kept_.end(), false));
+    const std::string in_batches = batched ? " in " + std::to_string(batches_.size()) +
+                                                 (batches_.size() == 1 ? " batch" : " batches") + " of up to " +
+                                                 std::to_string(batch_size(scenario_, options_))
+                                           : "";
+    std::printf("run %s: scenario %s, %zu case(s)%s, %u at once, results in %s\n", run_id_.c_str(),
+                options_.scenario_path.c_str(), cases_.size(), in_batches.c_str(), workers, out_.c_str());
     if (!placement_.note.empty()) std::printf("%s\n", placement_.note.c_str());
     const ExternalSecret external(scenario_, out_, secret_, run_id_, cases_.size());
     std::fflush(stdout);
@@ -301,16 +339,15 @@ class Run {
   }
 
   struct Slot {
-    size_t k;
-    int device;  // -1: no placement
+    std::vector<size_t> batch;  // the cases: one, or a batch sharing a particle solver
+    int device;                 // -1: no placement
   };
-  // The next case to run and its device, taken under one lock: cases start on the devices in
-  // list order, and a device freed by a case that ended is the next one taken.
+  // The next batch to run and its device, taken under one lock: batches start on the devices in
+  // list order, and a device freed by a batch that ended is the next one taken.
   std::optional<Slot> take_case() {
     const std::lock_guard<std::mutex> lock(take_mutex_);
-    while (next_ < cases_.size() && kept_[next_]) ++next_;
-    if (next_ >= cases_.size()) return std::nullopt;
-    return Slot{next_++, pool_ ? pool_->acquire() : -1};
+    if (next_ >= batches_.size()) return std::nullopt;
+    return Slot{batches_[next_++], pool_ ? pool_->acquire() : -1};
   }
 
   void release(int device) {
@@ -321,16 +358,33 @@ class Run {
   void work() {
     while (const std::optional<Slot> slot = take_case()) {
       if (interrupted()) {
-        outcomes_[slot->k].code = 1;
-        outcomes_[slot->k].summary.set_stopped_because("not started: interrupted");
+        for (size_t k : slot->batch) {
+          outcomes_[k].code = 1;
+          outcomes_[k].summary.set_stopped_because("not started: interrupted");
+        }
+      } else if (slot->batch.size() == 1) {
+        run_case(cases_[slot->batch.front()], slot->device, nullptr);
       } else {
-        run_case(cases_[slot->k], slot->device);
+        run_batch(slot->batch, slot->device);
       }
       release(slot->device);
     }
   }
 
-  void run_case(const CaseSpec& spec, int device) {
+  // The batch's cases at once, each in its thread with its own structure service, all with one
+  // particle solver process; it ends by itself once every case has sent it STOP.
+  void run_batch(const std::vector<size_t>& batch, int device) {
+    std::vector<uint32_t> ids;
+    for (size_t k : batch) ids.push_back(static_cast<uint32_t>(k));
+    const auto shared = std::make_shared<SharedParticleSolver>(ids);
+    std::vector<std::thread> threads;
+    for (size_t k : batch) threads.emplace_back([&, k] { run_case(cases_[k], device, shared); });
+    for (std::thread& t : threads) t.join();
+    for (const std::string& s : shared->stop(std::chrono::seconds(10)))
+      std::printf("%s (cases %s) did not stop by itself; signalled\n", s.c_str(), shared->case_list().c_str());
+  }
+
+  void run_case(const CaseSpec& spec, int device, std::shared_ptr<SharedParticleSolver> shared) {
     CaseContext c;
     c.options = &options_;
     c.scenario_path = fs::absolute(options_.scenario_path).string();
@@ -339,6 +393,7 @@ class Run {
     c.tag_lines = several();
     c.resume = resumes_[spec.index];
     c.secret = &secret_;
+    c.shared_dem = std::move(shared);
     // Only a particle solver this run launches can be placed (not one started elsewhere).
     if (device >= 0 && scenario_.services().dem().mode() == ServiceLaunch::LOCAL) {
       c.device = device;
@@ -433,8 +488,9 @@ class Run {
   std::vector<bool> kept_;                        // --resume: finished before
   std::vector<std::optional<CaseResume>> resumes_;  // --resume: the checkpoint to start from
   std::optional<DevicePool> pool_;  // with placement: the devices' loads
+  std::vector<std::vector<size_t>> batches_;  // the cases to run, each batch with one particle solver
   std::mutex take_mutex_;           // next_ and pool_
-  size_t next_ = 0;
+  size_t next_ = 0;                 // the next of batches_
   double wall_ = 0;
   double wall_before_ = 0;  // --resume: the wall time the run had spent before
 };
@@ -466,6 +522,7 @@ int start(const RunOptions& options, bool resume) {
     scenario = load_scenario_file(options.scenario_path);
     (void)parse_backend(options.backend);
     placement = choose_devices(options.devices, scenario, options.scenario_path, options.backend);
+    (void)batch_size(scenario, options);
     check_cases_can_start(scenario, options.scenario_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
@@ -538,6 +595,7 @@ int resume_run(const RunOptions& options) {
   o.dds_config = !options.dds_config.empty() ? options.dds_config : field("dds_config");
   o.out_dir = dir;
   o.resume_dir = dir;
+  o.batch = options.batch;  // batches place cases, they do not change a number
   if (o.scenario_path.empty()) return bad("`" + run_file + "` names no scenario");
   if (!fs::exists(o.scenario_path))
     return bad("the run's scenario `" + o.scenario_path + "` (named in " + run_file + ") does not exist any more");

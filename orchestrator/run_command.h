@@ -18,6 +18,7 @@ struct RunOptions {
   std::string resume_dir;  // set: resume that run (scenario, out and backend from DIR/run.json)
   std::string devices;     // --devices: "0,1", "0-3", "auto", "none"; "": the scenario's control.devices
   bool force = false;      // --force: write over the results of an earlier run in the directory
+  int batch = 0;           // --batch N: cases a particle solver process hosts (0: the scenario's control.batch_cases)
 };
 
 // Exit codes: 0 finished, 1 the run failed (a service died, failed or timed out), 2 bad input

@@ -15,6 +15,11 @@ int main(int argc, char** argv) {
                  "(--secret-fd N | --secret-file FILE) --service adapter-<model> [--dds-config FILE]\n", e.what());
     return 2;
   }
+  if (args.cases.size() > 1) {
+    std::fprintf(stderr, "pdsim-adapter: --case names %zu cases: an adapter serves one case; start one "
+                 "for each (only the particle solver hosts several)\n", args.cases.size());
+    return 2;
+  }
   if (args.service.empty()) {
     std::fprintf(stderr, "pdsim-adapter: missing --service adapter-<model> (the orchestrator passes it)\n");
     return 2;

@@ -8,20 +8,25 @@
 # with the machine, date and commit.
 #
 #   bench/gear/studies.sh [--build DIR] [--out DIR] [--backend cpu|cuda] [--only "speed friction"]
+#                         [--batch N]
+#
+# --batch N: N cases share one particle solver process, their scenes advanced together where
+# they share the time step and exchange interval (pdsim run --batch; on CUDA one launch).
 #
 # Studies: speed radius friction restitution fill (default: these five, 28 cases in all), and
 # highspeed (4000, 8000 and 16000 rpm, 6 cases).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
-build="$root/build" out=gear-studies backend=cpu only="speed radius friction restitution fill"
+build="$root/build" out=gear-studies backend=cpu only="speed radius friction restitution fill" batch=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --backend) backend="$2"; shift 2 ;;
     --only) only="$2"; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    --batch) batch="$2"; shift 2 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "studies.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -48,7 +53,7 @@ out="$(cd "$out" && pwd)"
   echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
   echo "commit: $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
   echo "host: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load $(cut -d' ' -f1-3 /proc/loadavg)"
-  echo "backend: $backend"
+  echo "backend: $backend, batch: $batch"
 } | tee "$out/studies.md"
 for s in $only; do
   run="$out/$s"
@@ -61,7 +66,7 @@ for s in $only; do
     { echo "studies.sh: could not set the $s study in $out/$s.pbtxt" >&2; exit 1; }
   echo "study $s ..."
   start=$(date +%s)
-  "$pdsim" run "$out/$s.pbtxt" --backend "$backend" --out "$run" > "$out/$s.log" 2>&1 ||
+  "$pdsim" run "$out/$s.pbtxt" --backend "$backend" --batch "$batch" --out "$run" > "$out/$s.log" 2>&1 ||
     { echo "studies.sh: the $s study failed; see $out/$s.log" >&2; exit 1; }
   { echo; echo "## $s ($(( $(date +%s) - start )) s wall)"; echo '```'
     cat "$run/plots/gear_reduction.dat"; echo '```'; } | tee -a "$out/studies.md"

@@ -29,6 +29,25 @@ transport::RunSecret read_secret(const std::string& fd, const std::string& file)
   }
 }
 
+// "3" or "0,1,2": case numbers, each once.
+std::vector<uint32_t> parse_cases(const std::string& v) {
+  std::vector<uint32_t> cases;
+  size_t start = 0;
+  for (;;) {
+    const size_t end = v.find(',', start);
+    const std::string item = v.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (item.empty() || item.size() > 9 || item.find_first_not_of("0123456789") != std::string::npos)
+      throw std::invalid_argument("--case " + v + ": `" + item +
+                                  "` is not a case number; give one (--case 3) or a list (--case 0,1,2)");
+    const auto c = static_cast<uint32_t>(std::stoul(item));
+    for (uint32_t seen : cases)
+      if (seen == c) throw std::invalid_argument("--case " + v + ": case " + item + " is named twice; name each case once");
+    cases.push_back(c);
+    if (end == std::string::npos) return cases;
+    start = end + 1;
+  }
+}
+
 }  // namespace
 
 ServiceArgs parse_service_args(int argc, char** argv, const std::string& default_service) {
@@ -40,7 +59,10 @@ ServiceArgs parse_service_args(int argc, char** argv, const std::string& default
     if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
     const std::string v = argv[++i];
     if (flag == "--run-id") a.run_id = v;
-    else if (flag == "--case") a.case_id = static_cast<uint32_t>(std::stoul(v));
+    else if (flag == "--case") {
+      a.cases = parse_cases(v);
+      a.case_id = a.cases.front();
+    }
     else if (flag == "--service") a.service = v;
     else if (flag == "--dds-config") a.dds_config = v;
     else if (flag == "--backend") a.backend = v;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "scenario.pb.h"
 #include "transport/run_secret.h"
@@ -19,6 +20,9 @@ inline constexpr const char* kOrchestratorPidVariable = "PDSIM_ORCHESTRATOR_PID"
 struct ServiceArgs {
   std::string run_id;
   uint32_t case_id = 0;
+  // --case N,M,...: the cases one particle solver process hosts (pdsim run --batch), each in a
+  // thread of its own, their scenes batched where they advance in step; case_id is the first.
+  std::vector<uint32_t> cases{0};
   std::string service;     // default: the role's name ("dem-0", "adapter")
   std::string dds_config;  // empty: transport default (loopback)
   std::string backend = "auto";

@@ -34,6 +34,7 @@ add_library(pdsim_dem STATIC
   core/scene_setup.cc
   core/settling.cc
   core/solver.cc
+  core/batch_host.cc
   core/checkpoint.cc
   core/checkpoint_state.cc
   core/guard_report.cc

@@ -13,6 +13,7 @@ pdsim_test(test_files unit test_files.cc)
 pdsim_test(test_checkpoint_fuzz unit test_checkpoint_fuzz.cc)
 pdsim_test(test_determinism unit test_determinism.cc)
 pdsim_test(test_batch unit test_batch.cc)
+pdsim_test(test_batch_host unit test_batch_host.cc)
 pdsim_test(test_solver_options unit test_solver_options.cc)
 # The energy ledger's check: the residual's share and the warning past its limit.
 pdsim_test(test_ledger_check unit test_ledger_check.cc)
@@ -28,6 +29,7 @@ pdsim_gpu_copy(test_checkpoint)
 pdsim_gpu_copy(test_checkpoint_fuzz)
 pdsim_gpu_copy(test_determinism)
 pdsim_gpu_copy(test_batch)
+pdsim_gpu_copy(test_batch_host)
 # The bench tools' flags: a bad value is refused with the flag, the value and what to give.
 add_test(NAME bench_flags COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_flags.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE:pdsim-bench-cpu> $<$<TARGET_EXISTS:pdsim-bench-cuda>:$<TARGET_FILE:pdsim-bench-cuda>>)

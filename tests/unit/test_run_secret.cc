@@ -275,5 +275,25 @@ TEST(ServiceSecretFlags, TheSecretFileIsRead) {
   EXPECT_EQ(parsed.case_id, 2u);
 }
 
+// --case N or a list of cases one particle solver process hosts (pdsim run --batch).
+TEST(ServiceCaseFlag, AListOfCasesEachOnceOrAClearError) {
+  EXPECT_EQ(service_args_error({"--run-id", "r1", "--case", "0,1,x", "--secret-fd", "9"}),
+            "--case 0,1,x: `x` is not a case number; give one (--case 3) or a list (--case 0,1,2)");
+  EXPECT_EQ(service_args_error({"--run-id", "r1", "--case", "2,", "--secret-fd", "9"}),
+            "--case 2,: `` is not a case number; give one (--case 3) or a list (--case 0,1,2)");
+  EXPECT_EQ(service_args_error({"--run-id", "r1", "--case", "1,2,1", "--secret-fd", "9"}),
+            "--case 1,2,1: case 1 is named twice; name each case once");
+  EXPECT_EQ(service_args_error({"--run-id", "r1", "--case", "-1", "--secret-fd", "9"}),
+            "--case -1: `-1` is not a case number; give one (--case 3) or a list (--case 0,1,2)");
+  const fs::path path = scratch() / "cases.secret";
+  write_run_secret_file(path, secret_of(5));
+  std::vector<std::string> args{"pdsim-dem-serve", "--run-id", "r1", "--case", "4,2,7", "--secret-file", path.string()};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  const cosim::ServiceArgs parsed = cosim::parse_service_args(static_cast<int>(argv.size()), argv.data(), "dem-0");
+  EXPECT_EQ(parsed.cases, (std::vector<uint32_t>{4, 2, 7}));
+  EXPECT_EQ(parsed.case_id, 4u);
+}
+
 }  // namespace
 }  // namespace pdsim::transport

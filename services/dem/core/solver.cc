@@ -37,15 +37,20 @@ class CpuBatch : public SolverBatch {
     return out;
   }
   EnergyLedger ledger(size_t k, const KinematicsSource& kin) const override { return solvers_[k]->ledger(kin); }
+  void reset_clock(const std::vector<const KinematicsSource*>& kinematics) override {
+    for (size_t k = 0; k < solvers_.size(); ++k) solvers_[k]->reset_clock(*kinematics[k]);
+  }
   ParticleSnapshot snapshot(size_t k) const override { return solvers_[k]->snapshot(); }
   void checkpoint(size_t k, std::ostream& out) const override { solvers_[k]->checkpoint(out); }
   double time() const override { return solvers_.front()->time(); }
+  uint64_t steps() const override { return solvers_.front()->steps(); }
   size_t particle_count() const override {
     size_t n = 0;
     for (const auto& s : solvers_) n += s->particle_count();
     return n;
   }
   std::string backend_name() const override { return "cpu"; }
+  std::string precision_name() const override { return solvers_.front()->precision_name(); }
 
  private:
   std::vector<std::unique_ptr<ParticleSolver>> solvers_;
@@ -120,9 +125,14 @@ std::unique_ptr<ParticleSolver> ParticleSolver::create(const Scene& scene, const
 
 std::unique_ptr<SolverBatch> SolverBatch::create(const std::vector<Scene>& scenes,
                                                  const SolverOptions& options) {
-  if (scenes.empty()) throw SceneError("batch: no scenes; give at least one");
   std::vector<std::shared_ptr<const SceneSetup>> setups;
   for (const Scene& s : scenes) setups.push_back(std::make_shared<const SceneSetup>(s));
+  return create(setups, options);
+}
+
+std::unique_ptr<SolverBatch> SolverBatch::create(const std::vector<std::shared_ptr<const SceneSetup>>& setups,
+                                                 const SolverOptions& options) {
+  if (setups.empty()) throw SceneError("batch: no scenes; give at least one");
 #if PDSIM_HAVE_CUDA
   if (resolve(options.backend) == Backend::kCuda)
     return make_cuda_batch(setups, wants_double(*setups.front(), options), resort_interval(options, Backend::kCuda));
@@ -132,7 +142,7 @@ std::unique_ptr<SolverBatch> SolverBatch::create(const std::vector<Scene>& scene
   std::vector<std::unique_ptr<ParticleSolver>> solvers;
   SolverOptions on_cpu = options;
   on_cpu.backend = Backend::kCpu;
-  for (auto& s : setups) solvers.push_back(ParticleSolver::create(s, on_cpu));
+  for (const auto& s : setups) solvers.push_back(ParticleSolver::create(s, on_cpu));
   return std::make_unique<CpuBatch>(std::move(solvers));
 }
 

@@ -119,17 +119,24 @@ class SolverBatch {
   // Throws SceneError for scenes that cannot share a batch (CUDA: same time step and model).
   static std::unique_ptr<SolverBatch> create(const std::vector<Scene>& scenes,
                                              const SolverOptions& options = {});
+  // The same for scenes already set up (each case's service sets up its own scene).
+  static std::unique_ptr<SolverBatch> create(const std::vector<std::shared_ptr<const SceneSetup>>& setups,
+                                             const SolverOptions& options = {});
 
   virtual size_t size() const = 0;
   // kinematics[k] drives scene k; returns one result per scene.
   virtual std::vector<IntervalResult> advance(double interval,
                                               const std::vector<const KinematicsSource*>& kinematics) = 0;
   virtual EnergyLedger ledger(size_t k, const KinematicsSource& kinematics) const = 0;
+  // ParticleSolver::reset_clock for every scene at once (they share one clock).
+  virtual void reset_clock(const std::vector<const KinematicsSource*>& kinematics) = 0;
   virtual ParticleSnapshot snapshot(size_t k) const = 0;
   virtual void checkpoint(size_t k, std::ostream& out) const = 0;
   virtual double time() const = 0;
+  virtual uint64_t steps() const = 0;
   virtual size_t particle_count() const = 0;  // all scenes
   virtual std::string backend_name() const = 0;
+  virtual std::string precision_name() const = 0;
 };
 
 }  // namespace pdsim

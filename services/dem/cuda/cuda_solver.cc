@@ -46,15 +46,18 @@ class CudaBatch : public SolverBatch {
     return engine_.advance(interval, kinematics);
   }
   EnergyLedger ledger(size_t k, const KinematicsSource& kin) const override { return engine_.ledger(k, kin); }
+  void reset_clock(const std::vector<const KinematicsSource*>& kinematics) override { engine_.reset_clock(kinematics); }
   ParticleSnapshot snapshot(size_t k) const override { return engine_.snapshot(k); }
   void checkpoint(size_t k, std::ostream& out) const override { engine_.checkpoint(k, out); }
   double time() const override { return engine_.time(); }
+  uint64_t steps() const override { return engine_.steps(); }
   size_t particle_count() const override {
     size_t n = 0;
     for (size_t k = 0; k < engine_.scenes(); ++k) n += static_cast<size_t>(engine_.slot(k).count);
     return n;
   }
   std::string backend_name() const override { return "cuda"; }
+  std::string precision_name() const override { return sizeof(T) == sizeof(double) ? "double" : "float"; }
 
  private:
   cuda::CudaEngine<T> engine_;

@@ -23,8 +23,11 @@
 #include "coupling/dem_side.h"
 #include "coupling/scenario_io.h"
 #include "coupling/step_handshake.h"
+#include "dem/core/batch_host.h"
+#include "dem/core/format.h"
 #include "dem/core/ledger_check.h"
 #include "dem/core/precision_check.h"
+#include "dem/core/settling.h"
 #include "dem/core/solver.h"
 #include "structure/registry.h"
 
@@ -41,6 +44,22 @@ void describe_device(const std::string& backend, CouplingSetup* setup) {
   if (backend == "cuda" && cuda_device_present(&card)) setup->set_card(card);
 }
 
+// What cases must share to advance together in one batch (BatchHost): the time step, the
+// exchange interval, the settling's length and the precision; or, empty, why this case cannot:
+// `why` gets it.
+std::string lockstep(const Scenario& scenario, const SceneSetup& setup, const CouplingPlan& plan,
+                     const StructuralModel& model, bool restoring, std::string* why) {
+  if (restoring) *why = "it resumes from a checkpoint, on a clock of its own";
+  else if (model.iterates_with_particles()) *why = "its structure repeats each interval with it (a restore each time)";
+  else if (setup.particles.empty()) *why = "it has no grains";
+  for (const ParticleSet& s : scenario.scene().particles())
+    if (why->empty() && s.packing().settle() && !(s.packing().settle_time() > 0))
+      *why = "it settles until its bed is still (no packing.settle_time), each case to its own moment";
+  if (!why->empty()) return "";
+  return strf("dt %.17g s, exchange %.17g s, settling %.17g s, %s", setup.time_step.dt, plan.interval,
+              settling_time_limit(scenario.scene()), Precision_Name(scenario.scene().precision()).c_str());
+}
+
 // The particle solver's topics of one case.
 struct DemTopics {
   DemTopics(transport::Participant& p, uint32_t case_id)
@@ -52,7 +71,7 @@ struct DemTopics {
 
 class DemService {
  public:
-  explicit DemService(const ServiceArgs& args) : base_(args, wire::PARTICLE_SOLVER) {}
+  DemService(const ServiceArgs& args, BatchHost* host) : base_(args, wire::PARTICLE_SOLVER), host_(host) {}
 
   int run() {
     base_.status(wire::ServiceStatus::STARTING, 0, "waiting for the case assignment");
@@ -93,12 +112,18 @@ class DemService {
   void set_up(const Scenario& scenario) {
     SolverOptions options;
     options.backend = parse_backend(base_.args().backend);
-    solver_ = ParticleSolver::create(scenario.scene(), options);
-    // Which backend and device this case landed on (device placement, docs/cosim.md "Devices").
-    spdlog::info("{} case {}: backend {}", base_.args().service, base_.args().case_id,
-                 backend_description(solver_->backend_name(), options.backend));
+    auto setup = std::make_shared<const SceneSetup>(scenario.scene());
     const std::unique_ptr<StructuralModel> model = create_structural_model(scenario);
-    plan_ = plan_coupling(scenario, *model, solver_->dt());
+    plan_ = plan_coupling(scenario, *model, setup->time_step.dt);
+    const uint32_t case_id = base_.args().case_id;
+    std::string alone_because;
+    const std::string in_step =
+        host_ ? lockstep(scenario, *setup, plan_, *model, !base_.args().restore.empty(), &alone_because) : "";
+    solver_ = host_ ? host_->join(case_id, setup, in_step, alone_because) : ParticleSolver::create(setup, options);
+    // Which backend and device this case landed on (device placement, docs/cosim.md "Devices").
+    spdlog::info("{} case {}: backend {}{}", base_.args().service, case_id,
+                 backend_description(solver_->backend_name(), options.backend),
+                 host_ ? "; " + host_->describe(case_id) : std::string());
     bodies_ = scenario.scene().body_size();
     topics_ = std::make_unique<DemTopics>(base_.participant(), base_.args().case_id);
     telemetry_ = std::make_unique<TelemetryPublisher>(base_.participant(), base_.args().case_id,
@@ -259,6 +284,7 @@ class DemService {
   }
 
   ServiceBase base_;
+  BatchHost* host_;
   std::string structure_peer_;
   std::chrono::nanoseconds step_timeout_{};
   uint64_t last_step_ = 0;
@@ -277,8 +303,16 @@ class DemService {
 
 }  // namespace
 
-int serve_dem(const ServiceArgs& args) {
-  DemService service(args);
+int serve_dem(const ServiceArgs& args, BatchHost* host) {
+  // However this case ends, the process' other cases stop waiting for it to join their batch.
+  struct Withdraw {
+    BatchHost* host;
+    uint32_t case_id;
+    ~Withdraw() {
+      if (host) host->withdraw(case_id);
+    }
+  } withdraw{host, args.case_id};
+  DemService service(args, host);
   try {
     return service.run();
   } catch (const GuardError& e) {

@@ -59,6 +59,8 @@ pdsim_cosim_test(cosim_full_disk full_disk.sh 180 $<TARGET_FILE:pdsim-dem>)
 set_tests_properties(cosim_full_disk PROPERTIES SKIP_RETURN_CODE 77)
 # Device placement: four cases over --devices 0,1 on CPU particle solvers, and bad device lists.
 pdsim_cosim_test(cosim_device_placement device_placement.sh 90)
+# Batches: cases sharing one particle solver process equal the unbatched run exactly; bad --batch.
+pdsim_cosim_test(cosim_batch batch.sh 180)
 # The gear pair with particle-filled holes over DDS against the in-process run (two cases: with
 # particles and the scenario's own case without), reductions and report.
 pdsim_cosim_test(cosim_gear_dds_equals_in_process gear_dds_equals_in_process.sh 240)
