@@ -30,6 +30,9 @@ pdsim_gpu_copy(test_checkpoint_fuzz)
 pdsim_gpu_copy(test_determinism)
 pdsim_gpu_copy(test_batch)
 pdsim_gpu_copy(test_batch_host)
+# README.md's layout is the code's: no include points down its list of layers, no folder unlisted.
+add_test(NAME readme_layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(readme_layers PROPERTIES LABELS unit)
 # The bench tools' flags: a bad value is refused with the flag, the value and what to give.
 add_test(NAME bench_flags COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_flags.sh ${PROJECT_SOURCE_DIR}
          $<TARGET_FILE:pdsim-bench-cpu> $<$<TARGET_EXISTS:pdsim-bench-cuda>:$<TARGET_FILE:pdsim-bench-cuda>>)
