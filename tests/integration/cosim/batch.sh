@@ -7,27 +7,15 @@
 source "$(dirname "$0")/common.sh"
 
 S=$WORK/scenario.pbtxt
-sed -e 's/^control {.*}/control { periods_per_window: 1 windows: 2 study { parameter: FRICTION values: [0.1, 0.2, 0.3, 0.4] } }/' \
-    -e 's/count: 150/count: 30/' -e 's/time_series: true/time_series: false/' "$SCENARIO" > "$S"
-grep -q "values: \[0.1, 0.2, 0.3, 0.4\]" "$S" || fail "the test scenario was not made"
+friction_study "$S" 2
 
-# bad NAME EXPECTED ARGS...: exit 2, the message has EXPECTED, nothing started.
-bad() {
-  local name=$1 expected=$2; shift 2
-  local rc=0
-  "$@" > "$WORK/$name.log" 2>&1 || rc=$?
-  cat "$WORK/$name.log"
-  [ $rc -eq 2 ] || fail "$name: exit $rc, expected 2"
-  grep -qF -- "$expected" "$WORK/$name.log" || fail "$name: the message lacks: $expected"
-  ! grep -q "started" "$WORK/$name.log" || fail "$name: a service was started"
-}
-bad zero "pdsim: --batch 0: give the number of cases one particle solver hosts, a whole number >= 1 (e.g. --batch 4; 1: each case its own)" \
+refused zero "pdsim: --batch 0: give the number of cases one particle solver hosts, a whole number >= 1 (e.g. --batch 4; 1: each case its own)" \
     "$PDSIM" run "$S" --out "$WORK/bad" --batch 0
-bad text "pdsim: --batch two: give the number of cases" "$PDSIM" run "$S" --out "$WORK/bad" --batch two
+refused text "pdsim: --batch two: give the number of cases" "$PDSIM" run "$S" --out "$WORK/bad" --batch two
 sed -e 's/^control { /control { batch_cases: 4 /' "$S" > "$WORK/external.pbtxt"
 printf 'services { dem { mode: EXTERNAL } }\n' >> "$WORK/external.pbtxt"
 grep -q "batch_cases: 4" "$WORK/external.pbtxt" || fail "the external scenario was not made"
-bad external "field \`control.batch_cases\` = 4: a batch is one particle solver process that this run starts, and services.dem.mode is EXTERNAL; give batch_cases: 0, or mode LOCAL" \
+refused external "field \`control.batch_cases\` = 4: a batch is one particle solver process that this run starts, and services.dem.mode is EXTERNAL; give batch_cases: 0, or mode LOCAL" \
     "$PDSIM" run "$WORK/external.pbtxt" --out "$WORK/bad"
 [ ! -e "$WORK/bad" ] || fail "a refused run created its directory"
 

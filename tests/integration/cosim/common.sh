@@ -46,3 +46,22 @@ child_pid() {
 now() { echo "${EPOCHREALTIME/,/.}"; }
 seconds_since() { awk -v t0="$1" -v t1="${EPOCHREALTIME/,/.}" 'BEGIN { printf "%.2f", t1 - t0 }'; }
 at_most() { awk -v s="$1" -v limit="$2" 'BEGIN { exit !(s <= limit) }'; }
+
+# friction_study FILE WINDOWS: the shipped sdof damper cut to 30 grains, WINDOWS windows, no
+# time series, and a study of four friction values (four cases).
+friction_study() {
+  sed -e "s/^control {.*}/control { periods_per_window: 1 windows: $2 study { parameter: FRICTION values: [0.1, 0.2, 0.3, 0.4] } }/" \
+      -e 's/count: 150/count: 30/' -e 's/time_series: true/time_series: false/' "$SCENARIO" > "$1"
+  grep -q "values: \[0.1, 0.2, 0.3, 0.4\]" "$1" || fail "the test scenario was not made"
+}
+
+# refused NAME EXPECTED ARGS...: ARGS exits 2, its message has EXPECTED, and it started nothing.
+refused() {
+  local name=$1 expected=$2; shift 2
+  local rc=0
+  "$@" > "$WORK/$name.log" 2>&1 || rc=$?
+  cat "$WORK/$name.log"
+  [ $rc -eq 2 ] || fail "$name: exit $rc, expected 2"
+  grep -qF -- "$expected" "$WORK/$name.log" || fail "$name: the message lacks: $expected"
+  ! grep -q "started" "$WORK/$name.log" || fail "$name: a service was started"
+}

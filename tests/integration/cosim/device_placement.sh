@@ -8,31 +8,19 @@
 source "$(dirname "$0")/common.sh"
 
 S=$WORK/scenario.pbtxt
-sed -e 's/^control {.*}/control { periods_per_window: 1 windows: 3 study { parameter: FRICTION values: [0.1, 0.2, 0.3, 0.4] } }/' \
-    -e 's/count: 150/count: 30/' -e 's/time_series: true/time_series: false/' "$SCENARIO" > "$S"
-grep -q "values: \[0.1, 0.2, 0.3, 0.4\]" "$S" || fail "the test scenario was not made"
+friction_study "$S" 3
 
-# bad NAME EXPECTED ARGS...: exit 2, the message has EXPECTED, nothing started.
-bad() {
-  local name=$1 expected=$2; shift 2
-  local rc=0
-  "$@" > "$WORK/$name.log" 2>&1 || rc=$?
-  cat "$WORK/$name.log"
-  [ $rc -eq 2 ] || fail "$name: exit $rc, expected 2"
-  grep -qF -- "$expected" "$WORK/$name.log" || fail "$name: the message lacks: $expected"
-  ! grep -q "started" "$WORK/$name.log" || fail "$name: a service was started"
-}
-bad twice "pdsim run: --devices 0,0: device 0 is named twice; name each device once, e.g. --devices 0,1" \
+refused twice "pdsim run: --devices 0,0: device 0 is named twice; name each device once, e.g. --devices 0,1" \
     "$PDSIM" run "$S" --out "$WORK/bad" --devices 0,0
-bad negative "pdsim run: --devices 0,-1: device -1 is negative: CUDA numbers its devices from 0" \
+refused negative "pdsim run: --devices 0,-1: device -1 is negative: CUDA numbers its devices from 0" \
     "$PDSIM" run "$S" --out "$WORK/bad" --devices 0,-1
-bad text "--devices 0,x: \`x\` is not a device index" "$PDSIM" run "$S" --out "$WORK/bad" --devices 0,x
-bad beyond "pdsim run: --devices 0,2: there is no device 2: " \
+refused text "--devices 0,x: \`x\` is not a device index" "$PDSIM" run "$S" --out "$WORK/bad" --devices 0,x
+refused beyond "pdsim run: --devices 0,2: there is no device 2: " \
     env CUDA_VISIBLE_DEVICES=5,7 "$PDSIM" run "$S" --out "$WORK/bad" --devices 0,2
 grep -qF "2 device(s)" "$WORK/beyond.log" && grep -qF "(0-1); give indices below 2, e.g. --devices 0,1" "$WORK/beyond.log" ||
   fail "beyond: the message does not say which devices there are"
 sed 's/^control { /control { devices: [1, -1] /' "$S" > "$WORK/bad-field.pbtxt"
-bad field "field \`control.devices[1]\` = -1: device -1 is negative" "$PDSIM" run "$WORK/bad-field.pbtxt" --out "$WORK/bad"
+refused field "field \`control.devices[1]\` = -1: device -1 is negative" "$PDSIM" run "$WORK/bad-field.pbtxt" --out "$WORK/bad"
 [ ! -e "$WORK/bad" ] || fail "a refused run created its directory"
 
 "$PDSIM" run "$S" --out "$WORK/run" --devices 0,1 --backend cpu > "$WORK/run.log" 2>&1 || { cat "$WORK/run.log"; fail "pdsim run failed"; }
