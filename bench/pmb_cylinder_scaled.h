@@ -84,9 +84,10 @@ duration: 1.2
   return parse_scene_text(text, "pmb-cylinder-scaled");
 }
 
-// Scene `scene` with its balls at rest at `bed` (body frame), replacing the random packing.
-inline Scene with_bed(Scene scene, const std::vector<V3d>& bed) {
-  ParticleSet* set = scene.mutable_particles(0);
+// Scene `scene` with the balls of particle set `set_index` at rest at `bed` (body frame),
+// replacing its packing.
+inline Scene with_bed(Scene scene, const std::vector<V3d>& bed, int set_index = 0) {
+  ParticleSet* set = scene.mutable_particles(set_index);
   set->clear_count();
   set->clear_packing();
   set->clear_explicit_();

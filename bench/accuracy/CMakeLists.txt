@@ -1,7 +1,8 @@
-# Speed against error (CUDA-backend issue): step size, precision, contact model and softening
-# on the Hertz impact and the PMB cylinder; bench/accuracy/run.sh plots the table.
+# Speed against error: step size, precision, contact model and softening on the Hertz impact,
+# the PMB cylinder and a spinning disk's holes; bench/accuracy/run.sh plots the table.
 add_executable(pdsim-speed-vs-error
   main.cc
+  rotating_case.cc
   hertz_case.cc
   pmb_case.cc
   csv_rows.cc)

@@ -5,6 +5,7 @@
 // variants are measured against the unsoftened model. The bed's random packing makes a single
 // number noisy, so the same reference is also run from a second packing seed and from the
 // seed-1 bed moved by 1 nm (the spread a step change alone can cause, by chaos).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -73,16 +74,6 @@ std::vector<V3d> settled_bed(const Scene& base, int seed, double settle, const s
   return bed;
 }
 
-// Every ball moved by kPerturbation in a fixed pseudo-random direction.
-std::vector<V3d> perturbed(std::vector<V3d> bed) {
-  for (size_t i = 0; i < bed.size(); ++i) {
-    const double k = static_cast<double>(i);
-    const V3d d{std::sin(1.1 * k), std::sin(2.3 * k + 1), std::sin(3.7 * k + 2)};
-    bed[i] += d * (kPerturbation / std::max(norm(d), 1e-12));
-  }
-  return bed;
-}
-
 Scene shake_scene(const Scene& base, const Shake& s, const std::vector<V3d>& bed, double dt,
                   double duration) {
   Scene scene = bench::with_bed(base, bed);
@@ -102,8 +93,7 @@ Scene shake_scene(const Scene& base, const Shake& s, const std::vector<V3d>& bed
 // The step for s.steps per contact, rounded so that a wrench sample is a whole number of steps.
 double shake_dt(const Scene& base, const Shake& s, const std::vector<V3d>& bed, double sample) {
   const SceneSetup setup(shake_scene(base, s, bed, 0, sample));
-  const double n = std::max(1.0, std::round(sample * s.steps / setup.time_step.contact_duration));
-  return sample / n;
+  return step_dividing(sample, setup.time_step.contact_duration / s.steps);
 }
 
 struct Measured {
@@ -177,13 +167,17 @@ class PmbSweep {
     return r;
   }
 
-  // The converged reference of s's model and seed: unsoftened, double, the finest step
-  // (of --steps-per-contact) that fits under the cost cap.
+  // The converged reference of s's model and seed: unsoftened, double, at --pmb-reference or
+  // else the finest step (of --steps-per-contact) that fits under the cost cap.
   Shake reference_of(Shake s) {
     s.single = false;
     s.young_scale = 1;
     s.lsd_stiffness = 1e5;
     s.family = s.model() + " reference";
+    if (o_.pmb_reference > 0) {
+      s.steps = o_.pmb_reference;
+      return s;
+    }
     std::vector<double> fine = o_.steps_per_contact;
     std::sort(fine.rbegin(), fine.rend());
     for (double n : fine) {
@@ -202,7 +196,7 @@ class PmbSweep {
     auto it = beds_.find(key);
     if (it != beds_.end()) return it->second;
     std::vector<V3d> b = settled_bed(base_, s.seed, o_.pmb_settle, o_.out_dir);
-    return beds_[key] = s.perturbed ? perturbed(b) : b;
+    return beds_[key] = s.perturbed ? perturbed_bed(b, kPerturbation) : b;
   }
 
   Row describe(const Shake& s, const std::string& role) const {
@@ -230,8 +224,8 @@ class PmbSweep {
 
 // The families of the sweep: the scenario's model in double and float, its MINDLIN and HERTZ
 // variants (HERTZ with COULOMB and MINDLIN in both precisions), and softened LSD (k_n / 10,
-// / 100) and HERTZ (young_scale 0.1, 0.01).
-std::vector<Shake> families(bool noise) {
+// / 100) and HERTZ (young_scale 0.1, 0.01); `models`, when not empty, keeps only those models.
+std::vector<Shake> families(bool noise, const std::vector<std::string>& models) {
   std::vector<Shake> f;
   auto add = [&](std::string normal, std::string tangential, bool single, double ys, double k,
                  int seed, std::string label) {
@@ -259,6 +253,12 @@ std::vector<Shake> families(bool noise) {
   add("HERTZ", "MINDLIN", true, 1, 1e5, 1, "HERTZ-MINDLIN float");
   add("HERTZ", "COULOMB", false, 0.1, 1e5, 1, "HERTZ-COULOMB young_scale 0.1");
   add("HERTZ", "COULOMB", false, 0.01, 1e5, 1, "HERTZ-COULOMB young_scale 0.01");
+  if (!models.empty())
+    f.erase(std::remove_if(f.begin(), f.end(),
+                           [&](const Shake& s) {
+                             return std::find(models.begin(), models.end(), s.model()) == models.end();
+                           }),
+            f.end());
   return f;
 }
 
@@ -276,6 +276,19 @@ ReferenceRow compare(const std::string& kind, const Row& a, const Row& b, const 
 
 }  // namespace
 
+std::vector<V3d> perturbed_bed(std::vector<V3d> bed, double by) {
+  for (size_t i = 0; i < bed.size(); ++i) {
+    const double k = static_cast<double>(i);
+    const V3d d{std::sin(1.1 * k), std::sin(2.3 * k + 1), std::sin(3.7 * k + 2)};
+    bed[i] += d * (by / std::max(norm(d), 1e-12));
+  }
+  return bed;
+}
+
+double step_dividing(double interval, double dt) {
+  return interval / std::max(1.0, std::round(interval / dt));
+}
+
 SweepResult run_pmb_case(const SweepOptions& o) {
   PmbSweep sweep(o);
   SweepResult out;
@@ -291,7 +304,7 @@ SweepResult run_pmb_case(const SweepOptions& o) {
     }
     return refs[key];
   };
-  for (const Shake& family : families(o.pmb_noise)) {
+  for (const Shake& family : families(o.pmb_noise, o.pmb_models)) {
     const Row& ref = ref_for(family);
     for (double n : o.steps_per_contact) {
       Shake s = family;
@@ -300,6 +313,9 @@ SweepResult run_pmb_case(const SweepOptions& o) {
       out.rows.push_back(sweep.run(s, &ref, s.seed == 1 ? "sweep" : "seed2"));
     }
   }
+  // The model differences and the noise are against the scenario's model, LSD-COULOMB: with
+  // --pmb-models they cost references the sweep did not ask for, so they are left out.
+  if (!o.pmb_models.empty()) return out;
   Shake lsd;
   const Row& base = ref_for(lsd);
   Shake mindlin = lsd, hertz = lsd;

@@ -18,10 +18,19 @@ namespace pdsim::accuracy {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Every quantity either case measures; a case leaves the others NaN (empty in the CSV).
-enum Quantity { kFmax, kContactTime, kRestitution, kPower, kWrenchRms, kQuantityCount };
+// Every quantity a case measures; a case leaves the others NaN (empty in the CSV). The rotating
+// case's are the window's ledger entries (J) and its mean wrench: |F| and the moment about the
+// spin axis.
+enum Quantity {
+  kFmax, kContactTime, kRestitution, kPower, kWrenchRms,
+  kWallWork, kNormalDamping, kSlidingFriction, kTangentialDamping, kMeanForce, kAxialMoment,
+  kQuantityCount
+};
 inline const char* quantity_name(int q) {
-  static const char* names[] = {"fmax_N", "tc_s", "restitution", "power_W", "wrench_rms_N"};
+  static const char* names[] = {"fmax_N", "tc_s", "restitution", "power_W", "wrench_rms_N",
+                                "wall_work_J", "normal_damping_J", "sliding_friction_J",
+                                "tangential_damping_J", "mean_force_N", "axial_moment_Nm"};
+  static_assert(sizeof names / sizeof names[0] == kQuantityCount);
   return names[q];
 }
 
@@ -85,6 +94,14 @@ struct SweepOptions {
   double pmb_settle = 0.2;        // s, the scenario's settling (once per seed, cached)
   double pmb_max_steps = 1.5e6;   // runs needing more steps are skipped (cost cap)
   bool pmb_noise = true;          // second seed and a perturbed bed
+  double pmb_reference = 0;       // steps per contact of the references (0: the finest that fits)
+  std::vector<std::string> pmb_models;  // only these (LSD-COULOMB, HERTZ-MINDLIN, ...); empty: all
+  std::string rotating_scene;     // bench/float/spinning-holes.pbtxt
+  int rotating_holes = 3;         // the scene's first holes kept
+  int rotating_beads = 200;       // per hole
+  double rotating_periods = 1;    // window, in periods of the torsional vibration
+  double rotating_reference = 256;  // steps per contact of the converged reference
+  bool rotating_noise = true;     // the reference from a bed moved by 1 nm
   std::string out_dir;
 };
 
@@ -95,6 +112,13 @@ struct SweepResult {
 
 SweepResult run_hertz_case(const SweepOptions& options);
 SweepResult run_pmb_case(const SweepOptions& options);
+SweepResult run_rotating_case(const SweepOptions& options);
+
+// What both bed cases share: every grain moved by `by` (m) in a fixed pseudo-random direction
+// (the spread a step change alone can cause, by chaos), and the step nearest `dt` that divides
+// `interval` into whole steps.
+std::vector<V3d> perturbed_bed(std::vector<V3d> bed, double by);
+double step_dividing(double interval, double dt);
 
 void write_rows_csv(const std::string& path, const std::vector<Row>& rows);
 void write_references_csv(const std::string& path, const std::vector<ReferenceRow>& refs);
