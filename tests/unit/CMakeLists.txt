@@ -30,7 +30,8 @@ pdsim_gpu_copy(test_determinism)
 pdsim_gpu_copy(test_batch)
 # The bench tools' flags: a bad value is refused with the flag, the value and what to give.
 add_test(NAME bench_flags COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_flags.sh ${PROJECT_SOURCE_DIR}
-         $<TARGET_FILE:pdsim-bench-cpu> $<$<TARGET_EXISTS:pdsim-bench-cuda>:$<TARGET_FILE:pdsim-bench-cuda>>)
+         $<TARGET_FILE:pdsim-bench-cpu> $<TARGET_FILE:pdsim-speed-vs-error>
+         $<$<TARGET_EXISTS:pdsim-bench-cuda>:$<TARGET_FILE:pdsim-bench-cuda>>)
 set_tests_properties(bench_flags PROPERTIES LABELS unit)
 # The MBDyn socket protocol against a scripted peer (no MBDyn needed).
 pdsim_test(test_mbc_codec unit test_mbc_codec.cc)

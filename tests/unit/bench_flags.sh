@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The bench tools refuse a bad flag value with the flag, the value and what to give, and exit 2
 # (before any build, run or install check); a scene they cannot build is refused the same way.
-#   bench_flags.sh SOURCE_DIR PDSIM_BENCH_CPU [PDSIM_BENCH_CUDA]
+#   bench_flags.sh SOURCE_DIR PDSIM_BENCH_CPU PDSIM_SPEED_VS_ERROR [PDSIM_BENCH_CUDA]
 set -uo pipefail
-usage="usage: bench_flags.sh SOURCE_DIR PDSIM_BENCH_CPU [PDSIM_BENCH_CUDA]"
+usage="usage: bench_flags.sh SOURCE_DIR PDSIM_BENCH_CPU PDSIM_SPEED_VS_ERROR [PDSIM_BENCH_CUDA]"
 src=${1:?$usage}
 cpu=${2:?$usage}
-cuda=${3:-}
+accuracy=${3:?$usage}
+cuda=${4:-}
 fails=0
 expect() {  # MESSAGE CMD...: CMD exits 2 and its stderr holds MESSAGE
   local want=$1; shift
@@ -32,6 +33,19 @@ expect "pdsim-bench-cpu: --tangential 'HERTZ': give COULOMB or MINDLIN" "$cpu" -
 expect "pdsim-bench-cpu: --warmup needs a value" "$cpu" --warmup
 expect "pdsim-bench-cpu: unknown flag --thread" "$cpu" --thread 4
 expect "pdsim-bench-cpu: field \`particles[0].count\`: only 0 of 10 particles fit in cavity" "$cpu" --particles 10 --steps 1 --warmup 0
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+expect "pdsim-speed-vs-error: --case spin: use hertz, pmb, rotating or all" "$accuracy" --case spin
+expect "pdsim-speed-vs-error: --rotating-beads '2x': give the beads per hole as a whole number >= 1" \
+  "$accuracy" --case rotating --rotating-beads 2x
+expect "pdsim-speed-vs-error: --rotating-holes '0': give the holes kept as a whole number >= 1" \
+  "$accuracy" --case rotating --rotating-holes 0
+expect "pdsim-speed-vs-error: --rotating-periods 0: give the window in periods of the vibration, > 0" \
+  "$accuracy" --case rotating --rotating-periods 0
+expect "pdsim-speed-vs-error: --pmb-models 'HERTZ-MINDLIN,HERTZ': 'HERTZ' is not a model of the PMB sweep; give a comma-separated list of LSD-COULOMB, LSD-MINDLIN, HERTZ-COULOMB, HERTZ-MINDLIN" \
+  "$accuracy" --pmb-models HERTZ-MINDLIN,HERTZ
+expect "has 8 holes; give 1 to 8" "$accuracy" --case rotating --rotating-holes 9 --out "$scratch/holes"
+[ ! -e "$scratch/holes/speed_vs_error.csv" ] || { echo "FAIL: --rotating-holes 9 wrote a CSV"; fails=$((fails + 1)); }
 if [ -n "$cuda" ]; then
   expect "pdsim-bench-cuda: --warmup '-5': give the untimed steps as a whole number >= 0" "$cuda" --warmup -5
   expect "pdsim-bench-cuda: --warmup '4k': give the untimed steps as a whole number >= 0" "$cuda" --warmup 4k
