@@ -262,10 +262,12 @@ std::vector<Shake> families(bool noise, const std::vector<std::string>& models) 
   return f;
 }
 
+}  // namespace
+
 ReferenceRow compare(const std::string& kind, const Row& a, const Row& b, const std::string& note) {
   ReferenceRow r;
   r.kind = kind;
-  r.case_name = "pmb";
+  r.case_name = a.case_name;
   r.config = a.config;
   r.versus = b.config;
   r.value = a.value;
@@ -273,8 +275,6 @@ ReferenceRow compare(const std::string& kind, const Row& a, const Row& b, const 
   r.note = note;
   return r;
 }
-
-}  // namespace
 
 std::vector<V3d> perturbed_bed(std::vector<V3d> bed, double by) {
   for (size_t i = 0; i < bed.size(); ++i) {

@@ -132,18 +132,6 @@ Row spin(const Scene& bed, const Spin& s, const SolverOptions& options, double w
   return r;
 }
 
-ReferenceRow compare(const std::string& kind, const Row& a, const Row& b, const std::string& note) {
-  ReferenceRow r;
-  r.kind = kind;
-  r.case_name = "rotating";
-  r.config = a.config;
-  r.versus = b.config;
-  r.value = a.value;
-  r.difference = relative_difference(a.value, b.value);
-  r.note = note;
-  return r;
-}
-
 }  // namespace
 
 SweepResult run_rotating_case(const SweepOptions& o) {

@@ -2,11 +2,12 @@
 # Speed against error: runs pdsim-speed-vs-error (built beforehand, e.g.
 #   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release && ninja -C build pdsim-speed-vs-error)
 # and turns its CSV into OUT/speed_vs_error.png (gnuplot: wall time against the worst relative
-# error, log-log, one series per family; Hertz impact and PMB cylinder panels) and
-# OUT/speed_vs_error.md (the tables).
+# error, log-log, one series per family; Hertz impact, PMB cylinder and spinning disk panels)
+# and OUT/speed_vs_error.md (the tables).
 #   bench/accuracy/run.sh [--backend auto|cpu|cuda] [OUT]      (OUT default: speed-vs-error)
 # Environment: PDSIM_BUILD (build directory, default build/), PDSIM_ACCURACY_ARGS (more flags
-# for the program, e.g. "--pmb-periods 1 --pmb-max-steps 1.5e6").
+# for the program, after --case all, so they may narrow it: e.g. "--case rotating", or
+# "--case pmb --pmb-models HERTZ-MINDLIN --pmb-reference 128 --pmb-noise 0").
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"

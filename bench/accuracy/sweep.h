@@ -119,6 +119,8 @@ SweepResult run_rotating_case(const SweepOptions& options);
 // `interval` into whole steps.
 std::vector<V3d> perturbed_bed(std::vector<V3d> bed, double by);
 double step_dividing(double interval, double dt);
+// a's values and their difference from b's, as a reference.csv row of a's case.
+ReferenceRow compare(const std::string& kind, const Row& a, const Row& b, const std::string& note);
 
 void write_rows_csv(const std::string& path, const std::vector<Row>& rows);
 void write_references_csv(const std::string& path, const std::vector<ReferenceRow>& refs);

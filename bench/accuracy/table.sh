@@ -14,36 +14,43 @@ awk -F, '
     o = s; sub(/.*overlap of /, "", o); sub(/ of the radius.*/, "", o)
     return "stopped by the overlap guard at t = " t " s (overlap " o " r)"
   }
+  # A section: its title, then the table'"'"'s header and rule for columns separated by " | ".
+  function heading(title, cols,   x, i, n, rule) {
+    print "### " title "\n"
+    print "| " cols " |"
+    n = split(cols, x, / [|] /); rule = "|"
+    for (i = 1; i <= n; ++i) rule = rule "---|"
+    print rule
+  }
+  # A run'"'"'s family, with its role when it is not a sweep point.
+  function family(f) {
+    if (f[c["role"]] == "reference") return f[c["family"]] " (**reference**)"
+    if (f[c["role"]] == "perturbed") return f[c["family"]] " (1 nm perturbed bed)"
+    return f[c["family"]]
+  }
   NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
   { rows[NR] = $0; has[$c["case"]] = 1 }
   END {
     if (has["hertz"]) {
-    print "### Hertz impact (errors in %, against the converged reference of the same law)\n"
-    print "| family | steps/contact | steps | wall (s) | cpu (s) | F_max err | t_c err | e err | worst |"
-    print "|---|---|---|---|---|---|---|---|---|"
+    heading("Hertz impact (errors in %, against the converged reference of the same law)",
+            "family | steps/contact | steps | wall (s) | cpu (s) | F_max err | t_c err | e err | worst")
     for (n = 2; n <= NR; ++n) { split(rows[n], f, ","); if (f[c["case"]] != "hertz" || f[c["role"]] == "reference") continue
       printf "| %s | %s | %s | %.3g | %.3g | %s | %s | %s | %s |\n", f[c["family"]], f[c["steps_per_contact"]], f[c["steps"]],
         f[c["wall_s"]], f[c["cpu_s"]], p(f[c["err_fmax_N"]]), p(f[c["err_tc_s"]]), p(f[c["err_restitution"]]), g(100 * f[c["max_abs_err"]]) }
     print "" }
     if (has["pmb"]) {
-    print "### PMB cylinder (errors in %, against the converged reference of the same model and seed)\n"
-    print "| family | steps/contact | seed | steps | wall (s) | cpu (s) | power (W) | power err | wrench RMS (N) | wrench err | worst | status |"
-    print "|---|---|---|---|---|---|---|---|---|---|---|---|"
+    heading("PMB cylinder (errors in %, against the converged reference of the same model and seed)",
+            "family | steps/contact | seed | steps | wall (s) | cpu (s) | power (W) | power err | wrench RMS (N) | wrench err | worst | status")
     for (n = 2; n <= NR; ++n) { split(rows[n], f, ","); if (f[c["case"]] != "pmb") continue
-      fam = f[c["family"]]; if (f[c["role"]] == "reference") fam = fam " (**reference**)"
-      if (f[c["role"]] == "perturbed") fam = fam " (1 nm perturbed bed)"
-      printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", fam, f[c["steps_per_contact"]], f[c["seed"]],
+      printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", family(f), f[c["steps_per_contact"]], f[c["seed"]],
         f[c["steps"]], g(f[c["wall_s"]]), g(f[c["cpu_s"]]), g(f[c["power_W"]]), p(f[c["err_power_W"]]), g(f[c["wrench_rms_N"]]),
         p(f[c["err_wrench_rms_N"]]), f[c["max_abs_err"]] == "" ? "" : g(100 * f[c["max_abs_err"]]), st(f[c["status"]]) }
     print "" }
     if (has["rotating"]) {
-    print "### Spinning disk (errors in %, against the converged double reference)\n"
-    print "| family | steps/contact | steps | wall (s) | cpu (s) | wall work (J) | err | normal damping (J) | err | sliding friction (J) | err | tangential damping (J) | err | \\|F\\| (N) | err | M_axis (N m) | err | worst | status |"
-    print "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    heading("Spinning disk (errors in %, against the converged double reference)",
+            "family | steps/contact | steps | wall (s) | cpu (s) | wall work (J) | err | normal damping (J) | err | sliding friction (J) | err | tangential damping (J) | err | \\|F\\| (N) | err | M_axis (N m) | err | worst | status")
     for (n = 2; n <= NR; ++n) { split(rows[n], f, ","); if (f[c["case"]] != "rotating") continue
-      fam = f[c["family"]]; if (f[c["role"]] == "reference") fam = fam " (**reference**)"
-      if (f[c["role"]] == "perturbed") fam = fam " (1 nm perturbed bed)"
-      printf "| %s | %s | %s | %s | %s |", fam, f[c["steps_per_contact"]], f[c["steps"]], g(f[c["wall_s"]]), g(f[c["cpu_s"]])
+      printf "| %s | %s | %s | %s | %s |", family(f), f[c["steps_per_contact"]], f[c["steps"]], g(f[c["wall_s"]]), g(f[c["cpu_s"]])
       split("wall_work_J normal_damping_J sliding_friction_J tangential_damping_J mean_force_N axial_moment_Nm", rq, " ")
       for (k = 1; k <= 6; ++k) printf " %s | %s |", g(f[c[rq[k]]]), p(f[c["err_" rq[k]]])
       printf " %s | %s |\n", f[c["max_abs_err"]] == "" ? "" : g(100 * f[c["max_abs_err"]]), st(f[c["status"]]) }
