@@ -16,6 +16,7 @@
 #include "bench/pmb_cylinder_scaled.h"
 #include "dem/core/format.h"
 #include "dem/core/motion.h"
+#include "dem/core/precision_check.h"
 #include "dem/scene/scene_io.h"
 
 namespace pdsim::accuracy {
@@ -138,6 +139,11 @@ SweepResult run_rotating_case(const SweepOptions& o) {
   const Scene poured = scaled_disk(o);
   const Scene bed = with_poured_bed(poured, 0);
   const double window = o.rotating_periods / kVibration;
+  // Float's resolution of the bed's overlaps (the solver's start-up warning is from 0.25), for
+  // reading the float rows.
+  const PrecisionCheck check = check_float_resolution(SceneSetup(spin_scene(bed, Spin{}, 0, window)));
+  std::fprintf(stderr, "  float resolution / overlap %.3g (%s, %s)\n", check.ratio, check.overlap_kind.c_str(),
+               check.cavity.c_str());
   SweepResult out;
   Spin ref_spin{false, o.rotating_reference, false, "HERTZ-MINDLIN reference"};
   Row ref = spin(bed, ref_spin, o.solver, window);
