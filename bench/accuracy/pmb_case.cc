@@ -313,9 +313,29 @@ SweepResult run_pmb_case(const SweepOptions& o) {
       out.rows.push_back(sweep.run(s, &ref, s.seed == 1 ? "sweep" : "seed2"));
     }
   }
-  // The model differences and the noise are against the scenario's model, LSD-COULOMB: with
-  // --pmb-models they cost references the sweep did not ask for, so they are left out.
-  if (!o.pmb_models.empty()) return out;
+  // The reference of `model` from its bed moved by kPerturbation: the spread chaos alone causes.
+  auto perturbation_spread = [&](const Shake& model) {
+    Shake moved = model;
+    moved.perturbed = true;
+    const Row& ref = ref_for(model);
+    Row p = sweep.run(sweep.reference_of(moved), &ref, "perturbed");
+    out.rows.push_back(p);
+    out.references.push_back(compare("perturbation_spread", p, ref,
+                                     strf("seed-1 bed, every ball moved by %g m", kPerturbation)));
+  };
+  // The model differences and the seed spread are against the scenario's model, LSD-COULOMB:
+  // with --pmb-models they cost references the sweep did not ask for, so only each listed
+  // model's perturbation spread is run.
+  if (!o.pmb_models.empty()) {
+    for (const std::string& m : o.pmb_models) {
+      if (!o.pmb_noise) break;
+      Shake model;
+      model.normal = m.substr(0, m.find('-'));
+      model.tangential = m.substr(m.find('-') + 1);
+      perturbation_spread(model);
+    }
+    return out;
+  }
   Shake lsd;
   const Row& base = ref_for(lsd);
   Shake mindlin = lsd, hertz = lsd;
@@ -324,14 +344,10 @@ SweepResult run_pmb_case(const SweepOptions& o) {
   out.references.push_back(compare("model_difference", ref_for(mindlin), base, "COULOMB -> MINDLIN"));
   out.references.push_back(compare("model_difference", ref_for(hertz), base, "LSD -> HERTZ (unsoftened steel)"));
   if (o.pmb_noise) {
-    Shake seed2 = lsd, moved = lsd;
+    Shake seed2 = lsd;
     seed2.seed = 2;
-    moved.perturbed = true;
     out.references.push_back(compare("seed_spread", ref_for(seed2), base, "packing seed 2 against seed 1"));
-    Row p = sweep.run(sweep.reference_of(moved), &base, "perturbed");
-    out.rows.push_back(p);
-    out.references.push_back(compare("perturbation_spread", p, base,
-                                     strf("seed-1 bed, every ball moved by %g m", kPerturbation)));
+    perturbation_spread(lsd);
   }
   return out;
 }
