@@ -38,7 +38,8 @@ std::string spin_config(const Spin& s) {
 }
 
 // The file's disk with its first o.rotating_holes holes, o.rotating_beads beads in each, poured
-// outward from the spin axis; throws std::invalid_argument when the file has too few holes.
+// outward from the spin axis; the file lists one particle set a hole, in the holes' order (as
+// spinning-holes.pbtxt). Throws std::invalid_argument when it has too few holes.
 Scene scaled_disk(const SweepOptions& o) {
   Scene scene = load_scene_file(o.rotating_scene);
   Body* disk = scene.mutable_body(0);
@@ -68,6 +69,9 @@ Scene with_poured_bed(const Scene& poured, double by) {
   std::vector<V3d> bed = ParticleSolver::create(poured, cpu_double)->snapshot().position;
   if (by != 0) bed = perturbed_bed(bed, by);
   Scene scene = poured;
+  if (bed.size() != static_cast<size_t>(scene.particles_size()) * scene.particles(0).count())
+    throw std::invalid_argument(strf("--rotating-beads %u: the holes took %zu beads in all; give fewer",
+                                     scene.particles(0).count(), bed.size()));
   size_t from = 0;
   for (int k = 0; k < scene.particles_size(); ++k) {
     const size_t n = scene.particles(k).count();

@@ -7,7 +7,7 @@
 #   bench/accuracy/run.sh [--backend auto|cpu|cuda] [OUT]      (OUT default: speed-vs-error)
 # Environment: PDSIM_BUILD (build directory, default build/), PDSIM_ACCURACY_ARGS (more flags
 # for the program, after --case all, so they may narrow it: e.g. "--case rotating", or
-# "--case pmb --pmb-models HERTZ-MINDLIN --pmb-reference 128 --pmb-noise 0").
+# "--case pmb --pmb-models HERTZ-MINDLIN --pmb-reference 128").
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
