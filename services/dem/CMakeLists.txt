@@ -10,6 +10,7 @@ add_library(pdsim_scene STATIC
   scene/settings_validate.cc
   scene/material_validate.cc
   scene/contact_validate.cc
+  scene/contact_laws.cc
   scene/interaction_validate.cc
   scene/body_validate.cc
   scene/cavity_validate.cc
@@ -26,6 +27,7 @@ target_link_libraries(pdsim_scene PUBLIC pdsim_messages pdsim_files PRIVATE pdsi
 add_library(pdsim_dem STATIC
   core/restitution.cc
   core/contact_table.cc
+  core/law_setup.cc
   core/cavity_model.cc
   core/time_step.cc
   core/motion.cc

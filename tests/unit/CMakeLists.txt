@@ -6,6 +6,8 @@ pdsim_test(test_scene_errors unit test_scene_errors.cc)
 # Hostile values: every numeric field's range, the set-up's bounded loops and memory.
 pdsim_test(test_scene_limits unit test_scene_limits.cc)
 pdsim_test(test_contact_laws unit test_contact_laws.cc)
+# The contact-law registry: each law complete, CPU and CUDA dispatch, unknown laws refused.
+pdsim_test(test_law_registry unit test_law_registry.cc)
 pdsim_test(test_checkpoint unit test_checkpoint.cc)
 # Checked, atomic writes, appended records, the results directory's lock and clean-up.
 pdsim_test(test_files unit test_files.cc)

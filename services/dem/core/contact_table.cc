@@ -5,17 +5,17 @@
 #include "dem/core/format.h"
 #include <map>
 
-#include "dem/core/restitution.h"
+#include "dem/core/law_setup.h"
+#include "dem/scene/contact_laws.h"
 #include "dem/scene/scene_io.h"
 
 namespace pdsim {
 
 ContactConfig contact_config(const ContactModel& model) {
-  ContactConfig c;
-  c.normal = model.normal() == LSD ? NormalLaw::kLsd : NormalLaw::kHertz;
-  c.tangential = model.tangential() == MINDLIN ? TangentialLaw::kMindlin : TangentialLaw::kCoulomb;
-  c.rolling = model.rolling() == CONSTANT_TORQUE ? RollingLaw::kConstantTorque : RollingLaw::kNone;
-  return c;
+  ProblemList problems;
+  const LawSelection laws = select_laws(model, &problems);
+  if (!problems.problems().empty()) throw SceneError(format_problem(problems.problems().front()));
+  return {*laws.normal, *laws.tangential, *laws.rolling};
 }
 
 ContactTable::ContactTable(const Scene& scene)
@@ -69,9 +69,7 @@ double calibrated(NormalLaw law, double e) {
   const auto key = std::make_pair(static_cast<int>(law), e);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
-  const double d = law == NormalLaw::kLsd ? lsd_damping_for_restitution(e)
-                                          : hertz_damping_for_restitution(e);
-  return cache[key] = d;
+  return cache[key] = damping_for_restitution(law, e);
 }
 
 }  // namespace
@@ -97,9 +95,8 @@ void ContactTable::fill_pair(const InteractionPair& pair, int a, int b) {
   laws_[b * size() + a] = law;
   notes_.push_back(strf("%s-%s: restitution %.4g -> %s %.6g (closed form %.6g)",
                 names_[a].c_str(), names_[b].c_str(), pair.restitution(),
-                config_.normal == NormalLaw::kLsd ? "zeta" : "g", law.damping,
-                config_.normal == NormalLaw::kLsd ? lsd_closed_form_zeta(pair.restitution())
-                                                  : edem_closed_form_g(pair.restitution())));
+                damping_symbol(config_.normal), law.damping,
+                closed_form_damping(config_.normal, pair.restitution())));
 }
 
 }  // namespace pdsim

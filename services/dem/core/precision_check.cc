@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dem/core/format.h"
+#include "dem/core/law_setup.h"
 
 namespace pdsim {
 namespace {
@@ -81,14 +82,12 @@ void pair_overlaps(const SceneSetup& s, int a, int b, double m, double r_eff, do
   const PairLaw<double>& law = s.table.law(a, b);
   const double v = s.time_step.characteristic_speed;
   const std::string pair = s.table.name(a) + (s.table.is_rigid(b) ? " on the wall" : " on " + s.table.name(b));
-  const bool hertz = s.table.config().normal == NormalLaw::kHertz;
+  const NormalLaw normal = s.table.config().normal;
   if (field > 0) {
-    const double rest = hertz ? std::pow(3 * m * field / (4 * law.e_star * std::sqrt(r_eff)), 2.0 / 3)
-                              : m * field / law.kn;
+    const double rest = resting_overlap(normal, law, r_eff, m, field);
     out->consider(rest, strf("%s resting under %.3g g", pair.c_str(), field / kG));
   }
-  const double impact = hertz ? std::pow(15 * m_eff * v * v / (16 * law.e_star * std::sqrt(r_eff)), 0.4)
-                              : v * std::sqrt(m_eff / law.kn);
+  const double impact = impact_overlap(normal, law, r_eff, m_eff, v);
   out->consider(impact, strf("%s, impact at %.3g m/s", pair.c_str(), v));
 }
 

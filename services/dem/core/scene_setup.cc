@@ -1,5 +1,7 @@
 #include "dem/core/scene_setup.h"
 
+#include "dem/physics/contact.h"
+
 #include <algorithm>
 #include <functional>
 
@@ -33,7 +35,7 @@ SceneSetup::SceneSetup(const Scene& s)
   if (s.guards().max_overlap_fraction() > 0) guards.max_overlap_fraction = s.guards().max_overlap_fraction();
   if (s.guards().max_speed() > 0) guards.max_speed = s.guards().max_speed();
   needs_rotation = any_pair(table, &PairLaw<double>::mu) || any_pair(table, &PairLaw<double>::mu_roll);
-  needs_history = needs_rotation && table.config().tangential == TangentialLaw::kMindlin;
+  needs_history = needs_rotation && keeps_history(table.config().tangential);
   // A restart may run longer (under another step limit) or write other outputs: the hash covers
   // only the physics.
   Scene physics = s;

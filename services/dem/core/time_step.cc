@@ -7,7 +7,8 @@
 #include <map>
 
 #include "dem/core/format.h"
-#include "dem/physics/normal_contact.h"
+#include "dem/core/law_setup.h"
+#include "dem/physics/contact.h"
 #include "dem/scene/scene_io.h"
 #include "dem/scene/value_range.h"
 
@@ -15,34 +16,21 @@ namespace pdsim {
 
 double contact_duration(const ContactTable& table, int a, int b, double r_eff, double m_eff,
                         double v) {
-  const PairLaw<double>& law = table.law(a, b);
-  if (table.config().normal == NormalLaw::kLsd) {
-    const double w0 = std::sqrt(law.kn / m_eff);
-    // The undamped half period: under the no-tension rule a damped contact ends sooner (0.59 of
-    // it at e = 0.1, 0.98 at e = 0.9), while pi/omega_d grows without bound as zeta -> 1 and
-    // left 3 steps in a contact meant to get 50.
-    // An overdamped contact (low restitution) is over within the damping time m*/c: at
-    // e = 0.01 (zeta = 4.8) steps of pi/(50 w0) made c dt/m* = 0.6 and the damping loss was
-    // booked 25% high, so the duration is capped at pi m*/c.
-    return M_PI / (w0 * std::max(1.0, 2 * law.damping));
-  }
-  return 2.8683 * std::pow(m_eff * m_eff / (r_eff * law.e_star * law.e_star * v), 0.2);
+  return contact_duration(table.config().normal, table.law(a, b), r_eff, m_eff, v);
 }
 
 double damping_time(const ContactTable& table, int a, int b, double r_eff, double m_eff, double v,
                     std::string* which) {
   const PairLaw<double>& law = table.law(a, b);
   const ContactConfig& cfg = table.config();
-  // Hertz damping grows as delta^1/4: taken at the deepest overlap of an elastic impact at v,
-  // delta = (15 m* v^2 / (16 E* sqrt(R*)))^2/5 (a damped impact goes less deep).
-  const double delta =
-      cfg.normal == NormalLaw::kHertz
-          ? std::pow(15 * m_eff * v * v / (16 * law.e_star * std::sqrt(r_eff)), 0.4)
-          : 0.0;
+  // Damping may grow with the overlap (Hertz: as delta^1/4): taken at the deepest overlap of an
+  // elastic impact at v.
+  const double delta = impact_overlap(cfg.normal, law, r_eff, m_eff, v);
   const double c_n = normal_damping_coefficient(cfg.normal, law, delta, m_eff, r_eff);
   double t = c_n > 0 ? m_eff / c_n : std::numeric_limits<double>::infinity();
   *which = "normal";
-  if (cfg.tangential == TangentialLaw::kMindlin && law.mu > 0) {
+  // A law with a spring has its damping c_t beside the normal one.
+  if (keeps_history(cfg.tangential) && law.mu > 0) {
     double kt = 0, ct = 0;
     tangential_coefficients(cfg.normal, law, delta, m_eff, r_eff, &kt, &ct);
     // Sliding at the contact point moves and spins both grains: 1/m_t = 7/2 (1/m_i + 1/m_j).
@@ -121,7 +109,7 @@ TimeStepChoice choose_time_step(const Scene& scene, const ContactTable& table,
       if (kb.first == ka.first)
         consider(ka.second, kb.second, ga.radius * gb.radius / (ga.radius + gb.radius),
                  ga.mass * gb.mass / (ga.mass + gb.mass));
-    if (table.config().normal == NormalLaw::kHertz) {
+    if (elastic_law(table.config().normal)) {
       const double tr = rayleigh_time(table.material(ka.second), ga.radius, table.young_scale());
       c.rayleigh_time = c.rayleigh_time > 0 ? std::min(c.rayleigh_time, tr) : tr;
     }

@@ -43,6 +43,75 @@ struct ContactResult {
   V3<T> damping_force;
 };
 
+// What the solver asks of a tangential law, one specialisation per entry of
+// PDSIM_TANGENTIAL_LAWS (physics/law_list.h), CPU and CUDA. force: the tangential force of the
+// contact at tangential velocity v_t under the normal force fn (history: its spring, null where
+// kHistory is false; *loss_stiffness: the stored energy's change with no work done, J);
+// kHistory: the law keeps a spring per contact (core/scene_setup.cc sizes the buffers).
+template <>
+struct TangentialLawOps<TangentialLaw::kCoulomb> {
+  static constexpr bool kHistory = false;
+  template <class T>
+  static PDSIM_HD TangentialResult<T> force(NormalLaw, const PairLaw<T>& law,
+                                            const ContactGeometry<T>& g, const ContactMotion<T>&,
+                                            const V3<T>& v_t, T fn, T, V3<T>*, T dt, T*) {
+    const T gamma_t = law.coulomb_viscosity > T(0) ? law.coulomb_viscosity
+                                                   : law.relax_rate * T(2.0 / 7.0) * g.m_eff;
+    return coulomb_tangential(v_t, fn, law.mu, gamma_t, dt);
+  }
+};
+
+template <>
+struct TangentialLawOps<TangentialLaw::kMindlin> {
+  static constexpr bool kHistory = true;
+  template <class T>
+  static PDSIM_HD TangentialResult<T> force(NormalLaw normal, const PairLaw<T>& law,
+                                            const ContactGeometry<T>& g, const ContactMotion<T>& m,
+                                            const V3<T>& v_t, T fn, T delta_dot, V3<T>* history,
+                                            T dt, T* loss_stiffness) {
+    T kt = 0, ct = 0;
+    tangential_coefficients(normal, law, g.delta, g.m_eff, g.r_eff, &kt, &ct);
+    const T xi2_before = history ? norm2(*history) : T(0);
+    const V3<T> drift = m.v_drift - cross(m.w_i_drift * g.arm_i + m.w_j_drift * g.arm_j, g.n);
+    // A contact younger than one step has slipped only for its age (delta / delta'), not dt.
+    const bool young = dt > T(0) && delta_dot > T(0) && g.delta < delta_dot * dt;
+    const T slip_time = young ? g.delta / delta_dot : dt;
+    const V3<T> slip = (drift - g.n * dot(drift, g.n)) * slip_time;
+    const TangentialResult<T> tr =
+        mindlin_tangential(history, g.n, v_t, slip, fn, law.mu, kt, ct, dt);
+    // k_t ~ sqrt(delta): the stored 1/2 k_t xi^2 changes at 1/4 k_t xi^2 delta'/delta with no
+    // work done; book it (signed, xi^2 at mid-step) or the ledger cannot balance.
+    if (spring_follows_overlap(normal) && history)
+      *loss_stiffness =
+          -T(0.125) * kt * (xi2_before + norm2(*history)) * delta_dot / g.delta * dt;
+    return tr;
+  }
+};
+
+// What the solver asks of a rolling law, one specialisation per entry of PDSIM_ROLLING_LAWS:
+// resist, which adds the law's torques and loss to `out` (fn: the normal force).
+template <>
+struct RollingLawOps<RollingLaw::kNone> {
+  template <class T>
+  static PDSIM_HD void resist(const PairLaw<T>&, const ContactGeometry<T>&,
+                              const ContactMotion<T>&, T, T, ContactResult<T>*) {}
+};
+
+template <>
+struct RollingLawOps<RollingLaw::kConstantTorque> {
+  template <class T>
+  static PDSIM_HD void resist(const PairLaw<T>& law, const ContactGeometry<T>& g,
+                              const ContactMotion<T>& m, T fn, T dt, ContactResult<T>* out) {
+    if (law.mu_roll <= T(0)) return;
+    const T gamma_r = law.relax_rate * T(0.4) * g.m_eff * g.r_eff * g.r_eff;
+    const RollingResult<T> rr =
+        rolling_torque(m.w_i - m.w_j, g.n, fn, law.mu_roll, g.r_eff, gamma_r, dt);
+    out->torque += rr.torque;
+    out->torque_j -= rr.torque;
+    out->loss_rolling = rr.loss;
+  }
+};
+
 template <class T>
 PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairLaw<T>& law,
                                            const ContactGeometry<T>& g, const ContactMotion<T>& m,
@@ -60,29 +129,12 @@ PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairL
   out.loss_normal = (nr.elastic - nr.force) * v_n * dt;
   out.damping_force = g.n * (nr.force - nr.elastic);
 
-  if (cfg.tangential == TangentialLaw::kNone || law.mu <= T(0)) return out;
+  if (law.mu <= T(0)) return out;
   const V3<T> v_t = v_contact - g.n * v_n;
-  TangentialResult<T> tr;
-  if (cfg.tangential == TangentialLaw::kCoulomb) {
-    const T gamma_t = law.coulomb_viscosity > T(0) ? law.coulomb_viscosity
-                                                   : law.relax_rate * T(2.0 / 7.0) * g.m_eff;
-    tr = coulomb_tangential(v_t, nr.force, law.mu, gamma_t, dt);
-  } else {
-    T kt = 0, ct = 0;
-    tangential_coefficients(cfg.normal, law, g.delta, g.m_eff, g.r_eff, &kt, &ct);
-    const T xi2_before = history ? norm2(*history) : T(0);
-    const V3<T> drift = m.v_drift - cross(m.w_i_drift * g.arm_i + m.w_j_drift * g.arm_j, g.n);
-    // A contact younger than one step has slipped only for its age (delta / delta'), not dt.
-    const bool young = dt > T(0) && delta_dot > T(0) && g.delta < delta_dot * dt;
-    const T slip_time = young ? g.delta / delta_dot : dt;
-    const V3<T> slip = (drift - g.n * dot(drift, g.n)) * slip_time;
-    tr = mindlin_tangential(history, g.n, v_t, slip, nr.force, law.mu, kt, ct, dt);
-    // k_t ~ sqrt(delta): the stored 1/2 k_t xi^2 changes at 1/4 k_t xi^2 delta'/delta with no
-    // work done; book it (signed, xi^2 at mid-step) or the ledger cannot balance.
-    if (cfg.normal == NormalLaw::kHertz && history)
-      out.loss_stiffness =
-          -T(0.125) * kt * (xi2_before + norm2(*history)) * delta_dot / g.delta * dt;
-  }
+  const TangentialResult<T> tr = on_tangential_law(cfg.tangential, [&](auto k) {
+    return OpsOf<decltype(k)>::force(cfg.normal, law, g, m, v_t, nr.force, delta_dot, history, dt,
+                                     &out.loss_stiffness);
+  });
   out.force += tr.force;
   const V3<T> n_cross_ft = cross(g.n, tr.force);
   out.torque = n_cross_ft * (-g.arm_i);
@@ -92,14 +144,15 @@ PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairL
   out.loss_tangential = tr.damping_loss;
   out.loss_sliding = tr.sliding_loss;
 
-  if (cfg.rolling == RollingLaw::kNone || law.mu_roll <= T(0)) return out;
-  const T gamma_r = law.relax_rate * T(0.4) * g.m_eff * g.r_eff * g.r_eff;
-  const RollingResult<T> rr =
-      rolling_torque(m.w_i - m.w_j, g.n, nr.force, law.mu_roll, g.r_eff, gamma_r, dt);
-  out.torque += rr.torque;
-  out.torque_j -= rr.torque;
-  out.loss_rolling = rr.loss;
+  on_rolling_law(cfg.rolling, [&](auto k) {
+    OpsOf<decltype(k)>::resist(law, g, m, nr.force, dt, &out);
+  });
   return out;
+}
+
+// Whether the tangential law keeps a spring per contact.
+PDSIM_HD bool keeps_history(TangentialLaw law_kind) {
+  return on_tangential_law(law_kind, [](auto k) { return OpsOf<decltype(k)>::kHistory; });
 }
 
 // The rest of a step's normal damping loss, per grain. Velocity Verlet hands a grain the step's

@@ -6,3 +6,7 @@
 #else
 #define PDSIM_HD inline
 #endif
+
+// After a switch over every registered law (physics/law_list.h): the set-up refuses a law that
+// is not registered (contact_config), so no other value reaches the physics.
+#define PDSIM_NO_OTHER_LAW() __builtin_unreachable()

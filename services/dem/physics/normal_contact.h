@@ -55,6 +55,65 @@ PDSIM_HD NormalResult<T> hertz_normal(const PairLaw<T>& law, T delta, T delta_do
   return r;
 }
 
+// What the solver asks of a normal law, one specialisation per entry of PDSIM_NORMAL_LAWS
+// (physics/law_list.h); CPU and CUDA both call these. force: the law at overlap delta;
+// damping_coefficient: its c of F_d = c delta'; onset_damping: its mean damping force over a
+// contact's first `span` at approach speed v (normal_force); tangential_spring: k_t and c_t of
+// MINDLIN's spring beside it; kSpringFollowsOverlap: k_t changes with delta, so the spring's
+// stored energy changes with no work done and evaluate_contact books that exchange.
+
+template <>
+struct NormalLawOps<NormalLaw::kLsd> {
+  static constexpr bool kSpringFollowsOverlap = false;
+  template <class T>
+  static PDSIM_HD NormalResult<T> force(const PairLaw<T>& law, T delta, T delta_dot, T m_eff, T) {
+    return lsd_normal(law, delta, delta_dot, m_eff);
+  }
+  template <class T>
+  static PDSIM_HD T damping_coefficient(const PairLaw<T>& law, T, T m_eff, T) {
+    return lsd_damping_coefficient(law, m_eff);
+  }
+  template <class T>
+  static PDSIM_HD T onset_damping(const PairLaw<T>& law, T span, T v, T m_eff, T, T dt) {
+    return lsd_damping_coefficient(law, m_eff) * v * span / dt;
+  }
+  // k_t = ratio k_n, c_t = 2 zeta sqrt(k_t m*).
+  template <class T>
+  static PDSIM_HD void tangential_spring(const PairLaw<T>& law, T, T m_eff, T, T* kt, T* ct) {
+    *kt = law.kt_ratio * law.kn;
+    *ct = T(2) * law.damping * std::sqrt(*kt * m_eff);
+  }
+};
+
+template <>
+struct NormalLawOps<NormalLaw::kHertz> {
+  static constexpr bool kSpringFollowsOverlap = true;
+  template <class T>
+  static PDSIM_HD NormalResult<T> force(const PairLaw<T>& law, T delta, T delta_dot, T m_eff,
+                                        T r_eff) {
+    return hertz_normal(law, delta, delta_dot, m_eff, r_eff);
+  }
+  template <class T>
+  static PDSIM_HD T damping_coefficient(const PairLaw<T>& law, T delta, T m_eff, T r_eff) {
+    return hertz_damping_coefficient(law, T(4) / T(3) * law.e_star * std::sqrt(r_eff),
+                                     std::sqrt(delta), m_eff);
+  }
+  template <class T>
+  static PDSIM_HD T onset_damping(const PairLaw<T>& law, T span, T v, T m_eff, T r_eff, T dt) {
+    const T k = T(4) / T(3) * law.e_star * std::sqrt(r_eff);
+    const T reach = v * span;  // overlap half a step ahead
+    return law.damping * std::sqrt(m_eff * k) * std::sqrt(std::sqrt(reach)) * reach / T(1.25) / dt;
+  }
+  // Mindlin k_t = 8 G* sqrt(R* delta), c_t = g sqrt(2/3) sqrt(k_t m*) (the EDEM form with the
+  // calibrated g).
+  template <class T>
+  static PDSIM_HD void tangential_spring(const PairLaw<T>& law, T delta, T m_eff, T r_eff, T* kt,
+                                         T* ct) {
+    *kt = T(8) * law.g_star * std::sqrt(r_eff * delta);
+    *ct = law.damping * T(0.816496580927726) * std::sqrt(*kt * m_eff);
+  }
+};
+
 // Mean damping force over the time since touch plus half a step, for the first step of a
 // contact (approach speed taken as constant over it). Velocity Verlet applies each step's force
 // for a whole step, so without this the impulse depends on where inside a step the grains
@@ -65,19 +124,22 @@ template <class T>
 PDSIM_HD T onset_mean_damping(NormalLaw law_kind, const PairLaw<T>& law, T age, T delta_dot,
                               T m_eff, T r_eff, T dt) {
   const T span = age + T(0.5) * dt, v = delta_dot;
-  if (law_kind == NormalLaw::kLsd) return lsd_damping_coefficient(law, m_eff) * v * span / dt;
-  const T k = T(4) / T(3) * law.e_star * std::sqrt(r_eff);
-  const T reach = v * span;  // overlap half a step ahead
-  return law.damping * std::sqrt(m_eff * k) * std::sqrt(std::sqrt(reach)) * reach / T(1.25) / dt;
+  return on_normal_law(
+      law_kind, [&](auto k) { return OpsOf<decltype(k)>::onset_damping(law, span, v, m_eff, r_eff, dt); });
+}
+
+template <class T>
+PDSIM_HD NormalResult<T> law_normal_force(NormalLaw law_kind, const PairLaw<T>& law, T delta,
+                                          T delta_dot, T m_eff, T r_eff) {
+  return on_normal_law(
+      law_kind, [&](auto k) { return OpsOf<decltype(k)>::force(law, delta, delta_dot, m_eff, r_eff); });
 }
 
 // dt > 0 enables the first-step treatment (a contact younger than one step: delta < delta' dt).
 template <class T>
 PDSIM_HD NormalResult<T> normal_force(NormalLaw law_kind, const PairLaw<T>& law, T delta,
                                       T delta_dot, T m_eff, T r_eff, T dt = T(0)) {
-  NormalResult<T> r = law_kind == NormalLaw::kLsd
-                          ? lsd_normal(law, delta, delta_dot, m_eff)
-                          : hertz_normal(law, delta, delta_dot, m_eff, r_eff);
+  NormalResult<T> r = law_normal_force(law_kind, law, delta, delta_dot, m_eff, r_eff);
   if (dt > T(0) && delta_dot > T(0) && delta < delta_dot * dt)
     r.force = r.elastic + onset_mean_damping(law_kind, law, delta / delta_dot, delta_dot, m_eff,
                                              r_eff, dt);
@@ -88,24 +150,23 @@ PDSIM_HD NormalResult<T> normal_force(NormalLaw law_kind, const PairLaw<T>& law,
 template <class T>
 PDSIM_HD T normal_damping_coefficient(NormalLaw law_kind, const PairLaw<T>& law, T delta, T m_eff,
                                       T r_eff) {
-  if (law_kind == NormalLaw::kLsd) return lsd_damping_coefficient(law, m_eff);
-  return hertz_damping_coefficient(law, T(4) / T(3) * law.e_star * std::sqrt(r_eff),
-                                   std::sqrt(delta), m_eff);
+  return on_normal_law(
+      law_kind, [&](auto k) { return OpsOf<decltype(k)>::damping_coefficient(law, delta, m_eff, r_eff); });
 }
 
-// Tangential spring stiffness and damping coefficient matching the normal law:
-// LSD k_t = ratio k_n, c_t = 2 zeta sqrt(k_t m*); Hertz-Mindlin k_t = 8 G* sqrt(R* delta),
-// c_t = g sqrt(2/3) sqrt(k_t m*) (the EDEM form with the calibrated g).
+// Tangential spring stiffness and damping coefficient matching the normal law
+// (NormalLawOps::tangential_spring).
 template <class T>
 PDSIM_HD void tangential_coefficients(NormalLaw law_kind, const PairLaw<T>& law, T delta,
                                       T m_eff, T r_eff, T* kt, T* ct) {
-  if (law_kind == NormalLaw::kLsd) {
-    *kt = law.kt_ratio * law.kn;
-    *ct = T(2) * law.damping * std::sqrt(*kt * m_eff);
-  } else {
-    *kt = T(8) * law.g_star * std::sqrt(r_eff * delta);
-    *ct = law.damping * T(0.816496580927726) * std::sqrt(*kt * m_eff);
-  }
+  on_normal_law(law_kind,
+                [&](auto k) { OpsOf<decltype(k)>::tangential_spring(law, delta, m_eff, r_eff, kt, ct); });
+}
+
+// Whether the normal law's tangential spring stiffens with the overlap.
+PDSIM_HD bool spring_follows_overlap(NormalLaw law_kind) {
+  return on_normal_law(law_kind,
+                       [](auto k) { return OpsOf<decltype(k)>::kSpringFollowsOverlap; });
 }
 
 }  // namespace pdsim

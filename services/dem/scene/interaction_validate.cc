@@ -1,5 +1,6 @@
 // Scene section `interaction`: the coefficients of each pair of materials, given once, and
 // given for every pair of materials whose surfaces the particle sets bring together.
+#include "dem/scene/contact_laws.h"
 #include "dem/scene/scene_check.h"
 
 namespace pdsim {
@@ -32,6 +33,7 @@ void register_pair(SceneCheck* c, const std::string& path, const InteractionPair
 }
 
 void check_coefficients(SceneCheck* c, const std::string& path, const InteractionPair& p) {
+  const std::optional<RollingLaw> rolling = select_laws(c->scene.contact()).rolling;
   c->problems.within(path + ".restitution", p.restitution(), kRestitutionRange,
                      "give the normal coefficient of restitution, e.g. restitution: 0.8 (0.001: a "
                      "plastic impact)");
@@ -40,7 +42,7 @@ void check_coefficients(SceneCheck* c, const std::string& path, const Interactio
   if (c->problems.within(
           path + ".rolling_friction", p.rolling_friction(), kRollingFriction,
           "give the rolling resistance coefficient, e.g. rolling_friction: 0.01 (0: none)") &&
-      p.rolling_friction() > 0 && c->scene.contact().rolling() == ROLLING_NONE) {
+      p.rolling_friction() > 0 && rolling.has_value() && !reads_rolling_friction(rolling)) {
     c->problems.add(path + ".rolling_friction", number_text(p.rolling_friction()),
                     "rolling_friction is given but contact.rolling is ROLLING_NONE, so it would "
                     "be ignored; "
@@ -57,8 +59,7 @@ bool may_hold_several(const ParticleSet& set) {
 void need_pair(SceneCheck* c, const std::string& a, const std::string& b, const std::string& why) {
   const auto key = pair_key(a, b);
   if (c->pairs.count(key) > 0 || !c->missing_pairs.insert(key).second) return;
-  const std::string rolling =
-      c->scene.contact().rolling() == CONSTANT_TORQUE ? " rolling_friction: 0.01" : "";
+  const std::string rolling = reads_rolling_friction(select_laws(c->scene.contact()).rolling) ? " rolling_friction: 0.01" : "";
   c->problems.add(
       "interaction", "(no " + pair_text(a, b) + " entry)",
       why + ", but no interaction entry gives their coefficients; add interaction { material_a: " +

@@ -1,5 +1,6 @@
 // Scene section `material`: names, density and, where Hertz contact uses a material, its
 // elastic constants.
+#include "dem/scene/contact_laws.h"
 #include "dem/scene/scene_check.h"
 
 namespace pdsim {
@@ -9,8 +10,9 @@ constexpr Range kDensity = Range::closed(1, 1e5);           // kg/m^3: aerogel .
 constexpr Range kYoungsModulus = Range::closed(1e3, 1e13);  // Pa: soft gels .. past diamond
 constexpr Range kPoissonRatio = Range::closed_open(0, 0.5);
 
-bool hertz(const Scene& scene) {
-  return scene.contact().normal() == HERTZ || scene.contact().normal() == NORMAL_UNSET;
+// The selected normal law reads the elastic constants (contact_laws.h).
+bool elastic(const Scene& scene) {
+  return uses_elastic_constants(select_laws(scene.contact()).normal);
 }
 
 // Materials the particles or the walls use: only those need Hertz constants.
@@ -63,7 +65,7 @@ void check_materials(SceneCheck* c) {
     }
     c->problems.within(path + ".density", m.density(), kDensity,
                        "give the density in kg/m^3, e.g. density: 7800");
-    check_elastic_constants(c, path, m, hertz(c->scene) && used.count(m.name()) > 0);
+    check_elastic_constants(c, path, m, elastic(c->scene) && used.count(m.name()) > 0);
   }
 }
 
