@@ -89,28 +89,37 @@ struct TangentialLawOps<TangentialLaw::kMindlin> {
 };
 
 // What the solver asks of a rolling law, one specialisation per entry of PDSIM_ROLLING_LAWS:
-// resist, which adds the law's torques and loss to `out` (fn: the normal force).
+// kResists, whether it puts a torque on a contact at all; torque, that torque (on i) and its
+// loss, for a pair with rolling friction (fn: the normal force).
 template <>
 struct RollingLawOps<RollingLaw::kNone> {
+  static constexpr bool kResists = false;
   template <class T>
-  static PDSIM_HD void resist(const PairLaw<T>&, const ContactGeometry<T>&,
-                              const ContactMotion<T>&, T, T, ContactResult<T>*) {}
+  static PDSIM_HD RollingResult<T> torque(const PairLaw<T>&, const ContactGeometry<T>&,
+                                          const ContactMotion<T>&, T, T) {
+    return {};
+  }
 };
 
 template <>
 struct RollingLawOps<RollingLaw::kConstantTorque> {
+  static constexpr bool kResists = true;
   template <class T>
-  static PDSIM_HD void resist(const PairLaw<T>& law, const ContactGeometry<T>& g,
-                              const ContactMotion<T>& m, T fn, T dt, ContactResult<T>* out) {
-    if (law.mu_roll <= T(0)) return;
+  static PDSIM_HD RollingResult<T> torque(const PairLaw<T>& law, const ContactGeometry<T>& g,
+                                          const ContactMotion<T>& m, T fn, T dt) {
     const T gamma_r = law.relax_rate * T(0.4) * g.m_eff * g.r_eff * g.r_eff;
-    const RollingResult<T> rr =
-        rolling_torque(m.w_i - m.w_j, g.n, fn, law.mu_roll, g.r_eff, gamma_r, dt);
-    out->torque += rr.torque;
-    out->torque_j -= rr.torque;
-    out->loss_rolling = rr.loss;
+    return rolling_torque(m.w_i - m.w_j, g.n, fn, law.mu_roll, g.r_eff, gamma_r, dt);
   }
 };
+
+// Whether the rolling law puts a torque on a contact. Comparisons, not on_rolling_law's lambda
+// (see normal_force).
+PDSIM_HD bool resists_rolling(RollingLaw law_kind) {
+#define PDSIM_RESISTS(e, value, NAME) \
+  (law_kind == RollingLaw::e && RollingLawOps<RollingLaw::e>::kResists) ||
+  return PDSIM_ROLLING_LAWS(PDSIM_RESISTS) false;
+#undef PDSIM_RESISTS
+}
 
 template <class T>
 PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairLaw<T>& law,
@@ -131,10 +140,17 @@ PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairL
 
   if (law.mu <= T(0)) return out;
   const V3<T> v_t = v_contact - g.n * v_n;
-  const TangentialResult<T> tr = on_tangential_law(cfg.tangential, [&](auto k) {
-    return OpsOf<decltype(k)>::force(cfg.normal, law, g, m, v_t, nr.force, delta_dot, history, dt,
-                                     &out.loss_stiffness);
-  });
+  TangentialResult<T> tr;
+  switch (cfg.tangential) {  // a case per registered law, as normal_force's
+#define PDSIM_CASE(e, value, NAME)                                                            \
+  case TangentialLaw::e:                                                                      \
+    tr = TangentialLawOps<TangentialLaw::e>::force(cfg.normal, law, g, m, v_t, nr.force,      \
+                                                   delta_dot, history, dt, &out.loss_stiffness); \
+    break;
+    PDSIM_TANGENTIAL_LAWS(PDSIM_CASE)
+#undef PDSIM_CASE
+    default: PDSIM_NO_OTHER_LAW();
+  }
   out.force += tr.force;
   const V3<T> n_cross_ft = cross(g.n, tr.force);
   out.torque = n_cross_ft * (-g.arm_i);
@@ -144,15 +160,29 @@ PDSIM_HD ContactResult<T> evaluate_contact(const ContactConfig& cfg, const PairL
   out.loss_tangential = tr.damping_loss;
   out.loss_sliding = tr.sliding_loss;
 
-  on_rolling_law(cfg.rolling, [&](auto k) {
-    OpsOf<decltype(k)>::resist(law, g, m, nr.force, dt, &out);
-  });
+  if (!resists_rolling(cfg.rolling) || law.mu_roll <= T(0)) return out;
+  RollingResult<T> rr;
+  switch (cfg.rolling) {
+#define PDSIM_CASE(e, value, NAME)                                               \
+  case RollingLaw::e:                                                            \
+    rr = RollingLawOps<RollingLaw::e>::torque(law, g, m, nr.force, dt); \
+    break;
+    PDSIM_ROLLING_LAWS(PDSIM_CASE)
+#undef PDSIM_CASE
+    default: PDSIM_NO_OTHER_LAW();
+  }
+  out.torque += rr.torque;
+  out.torque_j -= rr.torque;
+  out.loss_rolling = rr.loss;
   return out;
 }
 
-// Whether the tangential law keeps a spring per contact.
+// Whether the tangential law keeps a spring per contact (comparisons, as resists_rolling).
 PDSIM_HD bool keeps_history(TangentialLaw law_kind) {
-  return on_tangential_law(law_kind, [](auto k) { return OpsOf<decltype(k)>::kHistory; });
+#define PDSIM_KEEPS(e, value, NAME) \
+  (law_kind == TangentialLaw::e && TangentialLawOps<TangentialLaw::e>::kHistory) ||
+  return PDSIM_TANGENTIAL_LAWS(PDSIM_KEEPS) false;
+#undef PDSIM_KEEPS
 }
 
 // The rest of a step's normal damping loss, per grain. Velocity Verlet hands a grain the step's

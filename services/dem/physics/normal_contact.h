@@ -120,19 +120,35 @@ struct NormalLawOps<NormalLaw::kHertz> {
 // touched: a first-order error in dt, because the damping force starts at once (LSD: c v) or
 // steeply (Hertz: as delta^1/4); it cost up to 7% in restitution at 50 steps per contact. The
 // elastic force starts from zero and its start and end errors cancel: it is left as it is.
+// The dispatches below are switches with a case per registered law (physics/law_list.h), not
+// on_normal_law's lambdas: a kernel's compiler inlines a lambda later than these forced-inline
+// calls, and the float kernels then fused other products into FMAs than the two-way branches
+// they replace did (different roundings).
 template <class T>
 PDSIM_HD T onset_mean_damping(NormalLaw law_kind, const PairLaw<T>& law, T age, T delta_dot,
                               T m_eff, T r_eff, T dt) {
   const T span = age + T(0.5) * dt, v = delta_dot;
-  return on_normal_law(
-      law_kind, [&](auto k) { return OpsOf<decltype(k)>::onset_damping(law, span, v, m_eff, r_eff, dt); });
+  switch (law_kind) {
+#define PDSIM_CASE(e, value, NAME) \
+  case NormalLaw::e:               \
+    return NormalLawOps<NormalLaw::e>::onset_damping(law, span, v, m_eff, r_eff, dt);
+    PDSIM_NORMAL_LAWS(PDSIM_CASE)
+#undef PDSIM_CASE
+  }
+  PDSIM_NO_OTHER_LAW();
 }
 
 template <class T>
 PDSIM_HD NormalResult<T> law_normal_force(NormalLaw law_kind, const PairLaw<T>& law, T delta,
                                           T delta_dot, T m_eff, T r_eff) {
-  return on_normal_law(
-      law_kind, [&](auto k) { return OpsOf<decltype(k)>::force(law, delta, delta_dot, m_eff, r_eff); });
+  switch (law_kind) {
+#define PDSIM_CASE(e, value, NAME) \
+  case NormalLaw::e:               \
+    return NormalLawOps<NormalLaw::e>::force(law, delta, delta_dot, m_eff, r_eff);
+    PDSIM_NORMAL_LAWS(PDSIM_CASE)
+#undef PDSIM_CASE
+  }
+  PDSIM_NO_OTHER_LAW();
 }
 
 // dt > 0 enables the first-step treatment (a contact younger than one step: delta < delta' dt).
@@ -150,8 +166,14 @@ PDSIM_HD NormalResult<T> normal_force(NormalLaw law_kind, const PairLaw<T>& law,
 template <class T>
 PDSIM_HD T normal_damping_coefficient(NormalLaw law_kind, const PairLaw<T>& law, T delta, T m_eff,
                                       T r_eff) {
-  return on_normal_law(
-      law_kind, [&](auto k) { return OpsOf<decltype(k)>::damping_coefficient(law, delta, m_eff, r_eff); });
+  switch (law_kind) {
+#define PDSIM_CASE(e, value, NAME) \
+  case NormalLaw::e:               \
+    return NormalLawOps<NormalLaw::e>::damping_coefficient(law, delta, m_eff, r_eff);
+    PDSIM_NORMAL_LAWS(PDSIM_CASE)
+#undef PDSIM_CASE
+  }
+  PDSIM_NO_OTHER_LAW();
 }
 
 // Tangential spring stiffness and damping coefficient matching the normal law
@@ -159,14 +181,23 @@ PDSIM_HD T normal_damping_coefficient(NormalLaw law_kind, const PairLaw<T>& law,
 template <class T>
 PDSIM_HD void tangential_coefficients(NormalLaw law_kind, const PairLaw<T>& law, T delta,
                                       T m_eff, T r_eff, T* kt, T* ct) {
-  on_normal_law(law_kind,
-                [&](auto k) { OpsOf<decltype(k)>::tangential_spring(law, delta, m_eff, r_eff, kt, ct); });
+  switch (law_kind) {
+#define PDSIM_CASE(e, value, NAME) \
+  case NormalLaw::e:               \
+    return NormalLawOps<NormalLaw::e>::tangential_spring(law, delta, m_eff, r_eff, kt, ct);
+    PDSIM_NORMAL_LAWS(PDSIM_CASE)
+#undef PDSIM_CASE
+  }
+  PDSIM_NO_OTHER_LAW();
 }
 
-// Whether the normal law's tangential spring stiffens with the overlap.
+// Whether the normal law's tangential spring stiffens with the overlap: comparisons, not
+// on_normal_law, because the check shapes evaluate_contact's branches (see resists_rolling).
 PDSIM_HD bool spring_follows_overlap(NormalLaw law_kind) {
-  return on_normal_law(law_kind,
-                       [](auto k) { return OpsOf<decltype(k)>::kSpringFollowsOverlap; });
+#define PDSIM_FOLLOWS(e, value, NAME) \
+  (law_kind == NormalLaw::e && NormalLawOps<NormalLaw::e>::kSpringFollowsOverlap) ||
+  return PDSIM_NORMAL_LAWS(PDSIM_FOLLOWS) false;
+#undef PDSIM_FOLLOWS
 }
 
 }  // namespace pdsim
