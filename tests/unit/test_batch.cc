@@ -82,5 +82,41 @@ TEST_P(Batch, EachSceneGetsTheBitsItGetsAlone) {
 
 INSTANTIATE_TEST_SUITE_P(Precision, Batch, ::testing::Values("DOUBLE", "FLOAT"));
 
+// Between re-sorts a scene's neighbour list is rebuilt when its own grains have moved half a
+// skin: in a batch, when another scene's have, a scene's list must not be rebuilt with it (its
+// contacts would be summed in another order: other last bits). Scene a's grains start at
+// 0.5 m/s and drift past half a skin within tens of steps; scene c's start at rest in their
+// lattice. Ten intervals of 100 steps, no re-sort among them; exact comparisons.
+TEST(BatchRebuilds, EachSceneRebuildsItsListAtTheStepsItWouldAlone) {
+  Scene quiet = checked_scene(colliding_scene("batch-quiet", 5, 5, 5, "DOUBLE", 0.6));
+  for (ParticleSet& set : *quiet.mutable_particles())
+    for (ExplicitParticle& p : *set.mutable_explicit_())
+      p.clear_velocity();
+  const std::vector<Scene> list{checked_scene(colliding_scene("batch-lively", 10, 10, 6, "DOUBLE")), quiet};
+  constexpr int kLongResort = 100000, kTen = 10;
+  std::vector<PrescribedMotion> motions;
+  for (const Scene& s : list) motions.emplace_back(s);
+  auto batch = SolverBatch::create(list, test::test_options(false, kLongResort));
+  const double dt = test::make_solver(list.front())->dt();
+  std::vector<std::vector<IntervalResult>> got(list.size());
+  for (int i = 0; i < kTen; ++i) {
+    const std::vector<IntervalResult> step = batch->advance(kStepsPerInterval * dt, {&motions[0], &motions[1]});
+    for (size_t k = 0; k < list.size(); ++k) got[k].push_back(step[k]);
+  }
+  for (size_t k = 0; k < list.size(); ++k) {
+    auto solver = test::make_solver(list[k], kLongResort);
+    RunResult solo, batched;
+    for (int i = 0; i < kTen; ++i) solo.intervals.push_back(solver->advance(kStepsPerInterval * dt, motions[k]));
+    solo.end = solver->snapshot();
+    solo.ledger = solver->ledger(motions[k]).SerializeAsString();
+    solo.particles = solo.end.position.size();
+    batched.intervals = got[k];
+    batched.end = batch->snapshot(k);
+    batched.ledger = batch->ledger(k, motions[k]).SerializeAsString();
+    batched.particles = batched.end.position.size();
+    expect_identical(batched, solo, list[k].name() + " in the batch vs alone");
+  }
+}
+
 }  // namespace
 }  // namespace pdsim

@@ -341,6 +341,7 @@ void CudaEngine<T>::take_state_buffers(Take take) {
   take(body_impulse_, static_cast<size_t>(state_.bodies) * 6);
   take(scenes_rec_, slots_.size());
   take(scene_blocks_done_, slots_.size());
+  take(scene_rebuild_, 2 * slots_.size());
   take(group_done_, static_cast<size_t>(state_.blocks) * state_.lanes);
   take(group_sums_, static_cast<size_t>(state_.blocks) * state_.lanes * state_.stride);
   take(control_, 1);
@@ -449,6 +450,10 @@ void CudaEngine<T>::upload_initial() {
   s.group_done = group_done_.get(); s.group_sums = group_sums_.get();
   s.body_end = body_end_.get(); s.body_impulse = body_impulse_.get();
   s.guard = guard_.get(); s.ctl = control_.get();
+  s.scene_rebuild = scene_rebuild_.get();
+  std::vector<int> stale(scene_rebuild_.size(), 0);  // every scene's, as c.rebuild[0] above
+  std::fill(stale.begin(), stale.begin() + static_cast<std::ptrdiff_t>(slots_.size()), 1);
+  scene_rebuild_.upload(stream_, stale);
   if (phase_clock_.size() > 0) {
     phase_clock_.upload(stream_, std::vector<unsigned long long>(phase_clock_.size(), 0));
     s.phase_clock = phase_clock_.get();

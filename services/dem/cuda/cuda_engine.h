@@ -124,6 +124,7 @@ class CudaEngine {
   DeviceBuffer<int> d_block_scene_;
   DeviceBuffer<SceneRecord> scenes_rec_;
   DeviceBuffer<unsigned> scene_blocks_done_, group_done_;
+  DeviceBuffer<int> scene_rebuild_;  // [parity * scenes + scene] (DeviceState::scene_rebuild)
   DeviceBuffer<double> group_sums_;
   DeviceBuffer<GuardRecord> guard_;
   DeviceBuffer<Control> control_;

@@ -58,6 +58,10 @@ void CudaEngine<T>::set_control_word(size_t offset, bool value) {
 template <class T>
 void CudaEngine<T>::set_rebuild(bool value) {
   set_control_word(offsetof(Control, rebuild) + sizeof(int) * static_cast<size_t>(evaluations_ & 1), value);
+  // Every scene's own flag of that evaluation with it (a byte pattern of 1s reads as true).
+  const size_t scenes = slots_.size();
+  check(cudaMemsetAsync(scene_rebuild_.get() + static_cast<size_t>(evaluations_ & 1) * scenes, value ? 1 : 0,
+                        scenes * sizeof(int), stream_), "setting the scenes' rebuild flags");
 }
 
 // Frames for `count` instants: the clock at t0 (priming) or t0 + dt, t0 + 2 dt, ... (stepping,

@@ -158,6 +158,10 @@ struct DeviceState {
   double* body_impulse;   // [body * 6]: their time integral over the current interval
   GuardRecord* guard;     // per particle, written only on a hit
   Control* ctl;
+  // [parity * scenes + scene]: that scene's list is stale. Control::rebuild says whether any is
+  // (the rebuild phases then run); a batch rebuilds the list of those scenes only, at the steps
+  // each alone would, so a scene's contacts are summed in the order they are alone.
+  int* scene_rebuild;
   unsigned long long* phase_clock = nullptr;  // kClockSlots sums and stamps (phase_clock.cuh), or null
   // This state's copy in device memory. Kernels whose device functions keep a reference to the
   // state take it from there: a reference to a kernel parameter would make every thread copy

@@ -88,7 +88,10 @@ __device__ __forceinline__ void drift_motion(const DeviceState<T>& s, int i, T d
     to.w[i] = w;
     to.w_pred[i] = w + wd * half;
   }
-  if (in.searched && norm2(V3d(x) - in.ref) > s.half_skin2) rebuild_flag(s.ctl, drifted) = 1;
+  if (in.searched && norm2(V3d(x) - in.ref) > s.half_skin2) {
+    rebuild_flag(s.ctl, drifted) = 1;
+    scene_rebuild_flag(s.scene_rebuild, s.scenes, drifted, s.block_scene[i / kBlock]) = 1;
+  }
 }
 
 template <class T>

@@ -44,9 +44,12 @@ __device__ __forceinline__ void sort_cell(const DeviceState<T>& s, const StepCou
   }
 }
 
+// Only the lists of the scenes flagged stale (the bins above are every scene's: cheap, and read
+// only here).
 template <class T>
 __device__ __forceinline__ void build_list(const DeviceState<T>& s, const StepCount& k, int i, int buffer) {
   if (!rebuilding(s.ctl, k) || s.cavity[i] < 0) return;
+  if (!scene_rebuild_flag(s.scene_rebuild, s.scenes, k, s.block_scene[i / kBlock])) return;
   const Ball<T>* balls = s.motion[buffer].ball;
   const Ball<T> bi = load_ball(&balls[i]);
   const V3<T> xi = bi.x;

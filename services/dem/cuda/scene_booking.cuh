@@ -184,6 +184,7 @@ __device__ __forceinline__ void book_scene_step(const DeviceState<T>& s, int sce
 template <class T>
 __device__ __forceinline__ void move_clock(const DeviceState<T>& s, const StepCount& k, bool advance) {
   rebuild_flag(s.ctl, k) = 0;  // this evaluation's; the next one's may already be set (its drift ran)
+  for (int scene = 0; scene < s.scenes; ++scene) scene_rebuild_flag(s.scene_rebuild, s.scenes, k, scene) = 0;
   if (advance) ++s.ctl->steps;
   ++s.ctl->frame;
   ++s.ctl->evaluations;

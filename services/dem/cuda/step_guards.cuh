@@ -34,6 +34,11 @@ __device__ __forceinline__ int& rebuild_flag(Control* c, const StepCount& k) {
   return c->rebuild[k.evaluations & 1];
 }
 
+// Scene `scene`'s own staleness flag for the evaluation of count k (DeviceState::scene_rebuild).
+__device__ __forceinline__ int& scene_rebuild_flag(int* flags, int scenes, const StepCount& k, int scene) {
+  return flags[(k.evaluations & 1) * scenes + scene];
+}
+
 // True when a guard tripped in an earlier kernel: later kernels leave the state alone.
 __device__ __forceinline__ bool stopped(const Control* c, unsigned long long seq) {
   const unsigned long long key = c->guard_key;
