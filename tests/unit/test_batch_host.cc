@@ -1,7 +1,6 @@
 // BatchHost: cases of one process, each driving its particle solver from its own thread, meet
 // at every advance and clock reset; each gets the bits its scene gets alone (the scenes of
-// test_batch, exact comparisons on purpose; docs/cosim.md, Batches, says where on the card a
-// batched scene can differ in its last bits). A member that ends early does not hold the others;
+// test_batch, exact comparisons on purpose). A member that ends early does not hold the others;
 // members that disagree on the interval fail with a message naming both; a case with no
 // lockstep, or one that withdrew, leaves the others batched.
 #include <gtest/gtest.h>

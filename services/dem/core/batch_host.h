@@ -2,8 +2,8 @@
 // be (one SolverBatch: on CUDA one launch for all of them, where each small damper alone would
 // leave the card idle). Each case keeps its own thread and its own coupling: it drives a
 // ParticleSolver as if it were alone. The batch's members meet at every advance (and clock
-// reset): the last to arrive advances all scenes, and each member gets its own result (on the
-// CPU the bits of a solver of its own; on CUDA see docs/cosim.md, Batches). What happens between those meetings
+// reset): the last to arrive advances all scenes, and each member gets its own result, the
+// same bits as a solver of its own (SolverBatch's promise). What happens between those meetings
 // (ledger, checkpoint, snapshot) is the member's own, one at a time.
 #pragma once
 
