@@ -78,6 +78,18 @@ bool same_bits(const std::vector<V>& a, const std::vector<V>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(V)) == 0;
 }
 
+// Three scenes for the batch tests: different sizes (600, 294 and 125 grains: 3, 2 and 1 blocks
+// of 256), friction (another pair law each) and motion (b shaken twice as hard, c half as hard:
+// each needs its own frames).
+inline std::vector<Scene> batch_scenes(const char* precision) {
+  std::vector<Scene> out{checked_scene(colliding_scene("batch-a", 10, 10, 6, precision)),
+                         checked_scene(colliding_scene("batch-b", 7, 7, 6, precision, 0.2)),
+                         checked_scene(colliding_scene("batch-c", 5, 5, 5, precision, 0.6))};
+  out[1].mutable_body(0)->mutable_motion()->mutable_translation(0)->set_amplitude(1e-3);
+  out[2].mutable_body(0)->mutable_motion()->mutable_translation(0)->set_amplitude(2.5e-4);
+  return out;
+}
+
 inline bool same_bits(const V3d& a, const V3d& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // What a run leaves to compare: the end state, the ledger and every interval's result.

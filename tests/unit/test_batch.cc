@@ -26,37 +26,28 @@ using test::RunResult;
 
 constexpr int kIntervals = 4, kStepsPerInterval = 100;
 
-std::vector<Scene> scenes(const char* precision) {
-  std::vector<Scene> out{checked_scene(colliding_scene("batch-a", 10, 10, 6, precision)),
-                         checked_scene(colliding_scene("batch-b", 7, 7, 6, precision, 0.2)),
-                         checked_scene(colliding_scene("batch-c", 5, 5, 5, precision, 0.6))};
-  // Scene b shaken twice as hard, scene c half as hard: each needs its own frames.
-  out[1].mutable_body(0)->mutable_motion()->mutable_translation(0)->set_amplitude(1e-3);
-  out[2].mutable_body(0)->mutable_motion()->mutable_translation(0)->set_amplitude(2.5e-4);
-  return out;
-}
-
-RunResult alone(const Scene& scene) {
+RunResult alone(const Scene& scene, int intervals = kIntervals, int resort_every = test::kTestResortEvery) {
   const PrescribedMotion motion(scene);
-  auto solver = test::make_solver(scene, test::kTestResortEvery);
+  auto solver = test::make_solver(scene, resort_every);
   RunResult r;
   r.particles = solver->particle_count();
-  for (int i = 0; i < kIntervals; ++i)
+  for (int i = 0; i < intervals; ++i)
     r.intervals.push_back(solver->advance(kStepsPerInterval * solver->dt(), motion));
   r.end = solver->snapshot();
   r.ledger = solver->ledger(motion).SerializeAsString();
   return r;
 }
 
-std::vector<RunResult> together(const std::vector<Scene>& list) {
+std::vector<RunResult> together(const std::vector<Scene>& list, int intervals = kIntervals,
+                                int resort_every = test::kTestResortEvery) {
   std::vector<PrescribedMotion> motions;
   for (const Scene& s : list) motions.emplace_back(s);
   std::vector<const KinematicsSource*> kinematics;
   for (const PrescribedMotion& m : motions) kinematics.push_back(&m);
   const double dt = test::make_solver(list.front())->dt();  // the batch's one step
-  auto batch = SolverBatch::create(list, test::test_options(false, test::kTestResortEvery));
+  auto batch = SolverBatch::create(list, test::test_options(false, resort_every));
   std::vector<RunResult> out(list.size());
-  for (int i = 0; i < kIntervals; ++i) {
+  for (int i = 0; i < intervals; ++i) {
     const std::vector<IntervalResult> step = batch->advance(kStepsPerInterval * dt, kinematics);
     for (size_t k = 0; k < list.size(); ++k) out[k].intervals.push_back(step[k]);
   }
@@ -71,7 +62,7 @@ std::vector<RunResult> together(const std::vector<Scene>& list) {
 class Batch : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(Batch, EachSceneGetsTheBitsItGetsAlone) {
-  const std::vector<Scene> list = scenes(GetParam());
+  const std::vector<Scene> list = test::batch_scenes(GetParam());
   const std::vector<RunResult> batch = together(list);
   for (size_t k = 0; k < list.size(); ++k) {
     const RunResult solo = alone(list[k]);
@@ -94,28 +85,9 @@ TEST(BatchRebuilds, EachSceneRebuildsItsListAtTheStepsItWouldAlone) {
       p.clear_velocity();
   const std::vector<Scene> list{checked_scene(colliding_scene("batch-lively", 10, 10, 6, "DOUBLE")), quiet};
   constexpr int kLongResort = 100000, kTen = 10;
-  std::vector<PrescribedMotion> motions;
-  for (const Scene& s : list) motions.emplace_back(s);
-  auto batch = SolverBatch::create(list, test::test_options(false, kLongResort));
-  const double dt = test::make_solver(list.front())->dt();
-  std::vector<std::vector<IntervalResult>> got(list.size());
-  for (int i = 0; i < kTen; ++i) {
-    const std::vector<IntervalResult> step = batch->advance(kStepsPerInterval * dt, {&motions[0], &motions[1]});
-    for (size_t k = 0; k < list.size(); ++k) got[k].push_back(step[k]);
-  }
-  for (size_t k = 0; k < list.size(); ++k) {
-    auto solver = test::make_solver(list[k], kLongResort);
-    RunResult solo, batched;
-    for (int i = 0; i < kTen; ++i) solo.intervals.push_back(solver->advance(kStepsPerInterval * dt, motions[k]));
-    solo.end = solver->snapshot();
-    solo.ledger = solver->ledger(motions[k]).SerializeAsString();
-    solo.particles = solo.end.position.size();
-    batched.intervals = got[k];
-    batched.end = batch->snapshot(k);
-    batched.ledger = batch->ledger(k, motions[k]).SerializeAsString();
-    batched.particles = batched.end.position.size();
-    expect_identical(batched, solo, list[k].name() + " in the batch vs alone");
-  }
+  const std::vector<RunResult> batched = together(list, kTen, kLongResort);
+  for (size_t k = 0; k < list.size(); ++k)
+    expect_identical(batched[k], alone(list[k], kTen, kLongResort), list[k].name() + " in the batch vs alone");
 }
 
 }  // namespace

@@ -19,21 +19,10 @@
 namespace pdsim {
 namespace {
 
-using test::checked_scene;
-using test::colliding_scene;
 using test::expect_identical;
 using test::RunResult;
 
 constexpr int kSteps = 100;
-
-std::vector<Scene> scenes() {
-  std::vector<Scene> out{checked_scene(colliding_scene("host-a", 10, 10, 6, "DOUBLE")),
-                         checked_scene(colliding_scene("host-b", 7, 7, 6, "DOUBLE", 0.2)),
-                         checked_scene(colliding_scene("host-c", 5, 5, 5, "DOUBLE", 0.6))};
-  out[1].mutable_body(0)->mutable_motion()->mutable_translation(0)->set_amplitude(1e-3);
-  out[2].mutable_body(0)->mutable_motion()->mutable_translation(0)->set_amplitude(2.5e-4);
-  return out;
-}
 
 // What a case's service does with its solver: a clock reset, `intervals` exchanges, the end.
 RunResult drive(ParticleSolver& solver, const Scene& scene, int intervals, double interval) {
@@ -81,7 +70,7 @@ BatchHost host_of(size_t n) {
 }
 
 TEST(BatchHost, EachCaseGetsTheBitsItGetsAloneAndAShortCaseHoldsNoOne) {
-  const std::vector<Scene> list = scenes();
+  const std::vector<Scene> list = test::batch_scenes("DOUBLE");
   const double interval = kSteps * common_dt(list);
   // Case 1 ends after one exchange: the others go on without it.
   const std::vector<int> intervals{3, 1, 3};
@@ -97,7 +86,7 @@ TEST(BatchHost, EachCaseGetsTheBitsItGetsAloneAndAShortCaseHoldsNoOne) {
 }
 
 TEST(BatchHost, CasesThatDisagreeOnTheIntervalFailNamingBoth) {
-  const std::vector<Scene> list = scenes();
+  const std::vector<Scene> list = test::batch_scenes("DOUBLE");
   const double interval = kSteps * common_dt(list);
   BatchHost host = host_of(2);
   std::vector<std::string> errors;
@@ -110,7 +99,7 @@ TEST(BatchHost, CasesThatDisagreeOnTheIntervalFailNamingBoth) {
 }
 
 TEST(BatchHost, ACaseWithoutLockstepRunsAloneAndAWithdrawnOneIsNotAwaited) {
-  const std::vector<Scene> list = scenes();
+  const std::vector<Scene> list = test::batch_scenes("DOUBLE");
   const double interval = kSteps * common_dt(list);
   std::vector<uint32_t> cases{0, 1, 2, 3};
   BatchHost host(cases, test::test_options(false, test::kTestResortEvery));
